@@ -1,0 +1,100 @@
+"""A BehaviorTree.CPP document: its trees, models and the palette it sees."""
+from __future__ import annotations
+
+from lxml import etree
+
+from .palette import Palette, models_from_tree_nodes_model
+from .parse import ParsedXml, parse_xml
+
+EXPLICIT_TAGS = frozenset(["Action", "Condition", "Control", "Decorator", "SubTree"])
+
+
+def is_element(node) -> bool:
+    return isinstance(node.tag, str)
+
+
+def element_children(el) -> list:
+    return [c for c in el if isinstance(c.tag, str)]
+
+
+def node_type(el) -> str:
+    """The registered node name an element instantiates (explicit form: its ID)."""
+    tag = el.tag
+    if tag in EXPLICIT_TAGS and tag != "SubTree":
+        return el.get("ID") or ""
+    return tag
+
+
+class Document:
+    """Parsed text + trees + palette (built-ins, given models, in-document models)."""
+
+    def __init__(self, text: str, palette: Palette | None = None, parsed: ParsedXml | None = None):
+        self.text = text
+        self.parsed = parsed or parse_xml(text)
+        self.root = self.parsed.root
+        base = palette or Palette("4")
+        self.format = None
+        self.trees: dict[str, object] = {}
+        self.tree_elements: list = []
+        self.models_elements: list = []
+        if self.root is not None and self.root.tag == "root":
+            self.format = self.root.get("BTCPP_format")
+            for child in self.root:
+                if not is_element(child):
+                    continue
+                if child.tag == "BehaviorTree":
+                    self.tree_elements.append(child)
+                    tid = child.get("ID")
+                    if tid is not None and tid not in self.trees:
+                        self.trees[tid] = child
+                elif child.tag == "TreeNodesModel":
+                    self.models_elements.append(child)
+        fmt = self.effective_format
+        doc_models = []
+        for t in self.models_elements:
+            doc_models.extend(models_from_tree_nodes_model(t, "document"))
+        self.palette = base.with_models(doc_models, fmt=fmt) if (doc_models or fmt != base.format) else base
+        # SubTree models (ports of a tree called through <SubTree>)
+        self.subtree_models = {m.name: m for m in self.palette.user.values() if m.category == "SubTree"}
+
+    @property
+    def effective_format(self) -> str:
+        """'3' for v3 files (BTCPP_format="3", or no attribute and v3-only names), else '4'."""
+        if self.format == "3":
+            return "3"
+        return "4"
+
+    @property
+    def ok(self) -> bool:
+        return self.root is not None
+
+    @property
+    def main_tree_id(self) -> str | None:
+        if self.root is None:
+            return None
+        m = self.root.get("main_tree_to_execute")
+        if m:
+            return m
+        if len(self.tree_elements) == 1:
+            return self.tree_elements[0].get("ID") or ""
+        return None
+
+    def nodes(self):
+        """(element, tree element) for every node inside every BehaviorTree."""
+        for tree in self.tree_elements:
+            for el in tree.iter(etree.Element):
+                if el is not tree:
+                    yield el, tree
+
+    def span(self, el):
+        return self.parsed.element_span(el)
+
+
+def is_bt_document(text: str) -> bool:
+    """Cheap test: is this XML text a BehaviorTree.CPP file (root <root> with BT children)?"""
+    import re
+
+    head = re.sub(r"<!--.*?-->|<\?.*?\?>", "", text[:20000], flags=re.S).lstrip()
+    if not head.startswith("<root"):
+        return False
+    return "<BehaviorTree" in text or "<TreeNodesModel" in text

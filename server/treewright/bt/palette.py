@@ -1,0 +1,170 @@
+"""Node palettes: what nodes exist, their category, ports and child rules.
+
+One source for the validator, completion, hover, the generator's grammar and
+the executor. Built-ins come from ``schemas/builtins-v4.json`` (or -v3);
+users add TreeNodesModel files (the format Groot2 reads and writes), and a
+document may carry its own <TreeNodesModel>.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+from .. import SCHEMAS
+from .parse import parse_xml
+
+CATEGORIES = ("Action", "Condition", "Control", "Decorator", "SubTree")
+PORT_TAGS = {"input_port": "input", "output_port": "output", "inout_port": "inout"}
+#: attributes every node accepts (BT.CPP reserved attributes)
+RESERVED_ATTRS = frozenset(
+    ["name", "ID", "_autoremap", "_failureIf", "_successIf", "_skipIf", "_while",
+     "_onHalted", "_onFailure", "_onSuccess", "_post", "_description", "_uid", "_fullpath"]
+)
+SCRIPT_ATTRS = frozenset(["_failureIf", "_successIf", "_skipIf", "_while", "_onHalted", "_onFailure", "_onSuccess", "_post"])
+DEFAULT_CHILDREN = {"Action": (0, 0), "Condition": (0, 0), "Control": (1, None), "Decorator": (1, 1), "SubTree": (0, 0)}
+
+
+class PaletteError(Exception):
+    """A palette file that cannot be read; the message says why and where."""
+
+
+@dataclass(frozen=True)
+class PortModel:
+    name: str
+    direction: str  # input | output | inout
+    type: str | None = None
+    default: str | None = None
+    description: str = ""
+
+    @property
+    def reads(self) -> bool:
+        return self.direction in ("input", "inout")
+
+    @property
+    def writes(self) -> bool:
+        return self.direction in ("output", "inout")
+
+
+@dataclass
+class NodeModel:
+    name: str
+    category: str
+    ports: dict[str, PortModel] = field(default_factory=dict)
+    children: tuple[int, int | None] = (0, 0)
+    description: str = ""
+    source: str = "builtin"  # builtin | document | a palette file path
+    builtin: bool = False
+
+    def describe(self) -> str:
+        lo, hi = self.children
+        return f"{self.category} {self.name}"
+
+
+def _load_builtins(fmt: str) -> dict[str, NodeModel]:
+    data = json.loads((SCHEMAS / f"builtins-v{fmt}.json").read_text())
+    out = {}
+    for name, d in data["nodes"].items():
+        ports = {
+            p["name"]: PortModel(p["name"], p["direction"], p.get("type"), p.get("default"), p.get("description", ""))
+            for p in d["ports"]
+        }
+        lo, hi = d["children"]
+        out[name] = NodeModel(name, d["category"], ports, (lo, hi), d.get("description", ""), "builtin", True)
+    return out
+
+
+@lru_cache(maxsize=2)
+def builtins(fmt: str = "4") -> dict[str, NodeModel]:
+    return _load_builtins("3" if fmt == "3" else "4")
+
+
+def models_from_tree_nodes_model(tnm, source: str) -> list[NodeModel]:
+    """NodeModels from an lxml <TreeNodesModel> element."""
+    out = []
+    for el in tnm:
+        if not isinstance(el.tag, str) or el.tag not in CATEGORIES:
+            continue
+        nid = el.get("ID") or el.get("name")
+        if not nid:
+            continue
+        ports = {}
+        for p in el:
+            if isinstance(p.tag, str) and p.tag in PORT_TAGS and p.get("name"):
+                ports[p.get("name")] = PortModel(
+                    p.get("name"), PORT_TAGS[p.tag], p.get("type"), p.get("default"), (p.text or "").strip()
+                )
+        desc = ""
+        for d in el:
+            if isinstance(d.tag, str) and d.tag in ("description", "MetadataFields"):
+                desc = (d.text or "").strip()
+        out.append(NodeModel(nid, el.tag, ports, DEFAULT_CHILDREN[el.tag], desc, source, False))
+    return out
+
+
+@lru_cache(maxsize=64)
+def _load_file_cached(path: str, mtime: float) -> tuple[NodeModel, ...]:
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8", errors="replace")
+    except OSError as e:
+        raise PaletteError(f"cannot read palette {path}: {e.strerror or e}") from e
+    parsed = parse_xml(text)
+    if parsed.root is None:
+        line, col = parsed.index.position(parsed.problem.span.start)
+        raise PaletteError(f"palette {path}:{line + 1}:{col + 1}: {parsed.problem.message}")
+    root = parsed.root
+    tnms = [root] if root.tag == "TreeNodesModel" else [e for e in root if e.tag == "TreeNodesModel"]
+    if not tnms:
+        raise PaletteError(f"palette {path}: no <TreeNodesModel> found (expected <root><TreeNodesModel>...)")
+    models = []
+    for t in tnms:
+        models.extend(models_from_tree_nodes_model(t, str(p)))
+    return tuple(models)
+
+
+def load_palette_file(path: str | Path) -> list[NodeModel]:
+    p = Path(path)
+    try:
+        mtime = p.stat().st_mtime
+    except OSError as e:
+        raise PaletteError(f"cannot read palette {path}: {e.strerror or e}") from e
+    return list(_load_file_cached(str(p.resolve()), mtime))
+
+
+class Palette:
+    """Built-ins of one format plus user models (later ones win)."""
+
+    def __init__(self, fmt: str = "4", models: list[NodeModel] | None = None):
+        self.format = fmt
+        self.nodes: dict[str, NodeModel] = dict(builtins(fmt))
+        self.user: dict[str, NodeModel] = {}
+        for m in models or []:
+            self.add(m)
+
+    def add(self, model: NodeModel) -> None:
+        self.nodes[model.name] = model
+        self.user[model.name] = model
+
+    def get(self, name: str) -> NodeModel | None:
+        return self.nodes.get(name)
+
+    def __contains__(self, name: str) -> bool:
+        return name in self.nodes
+
+    def names(self) -> list[str]:
+        return list(self.nodes)
+
+    def with_models(self, models: list[NodeModel], fmt: str | None = None) -> "Palette":
+        p = Palette(fmt or self.format, list(self.user.values()))
+        for m in models:
+            p.add(m)
+        return p
+
+    @classmethod
+    def from_files(cls, paths, fmt: str = "4") -> "Palette":
+        models = []
+        for path in paths or []:
+            models.extend(load_palette_file(path))
+        return cls(fmt, models)

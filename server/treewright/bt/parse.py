@@ -1,0 +1,271 @@
+"""Safe parsing of BehaviorTree.CPP XML, with exact ranges.
+
+lxml (libxml2) decides well-formedness and builds the tree; it only knows the
+line where a start tag *ends*, so a small scanner over the same text finds the
+offsets of every start tag, its name, each attribute name and value, and the
+matching end tag. The scan runs lazily, the first time a range is asked for,
+so checking a large valid file costs little more than lxml's own parse.
+
+Safety by construction: the parser never loads a DTD, never resolves an
+entity, never touches the network; a DOCTYPE is rejected before lxml sees the
+text; libxml2's depth limit (256, the same as BehaviorTree.CPP's) stays on; a
+size limit is checked before anything else.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from lxml import etree
+
+from .text import Span, TextIndex
+
+MAX_BYTES = 20 * 1024 * 1024
+MAX_DEPTH = 256
+
+_TOKEN = re.compile(
+    r"<!--.*?(?:-->|\Z)"
+    r"|<!\[CDATA\[.*?(?:\]\]>|\Z)"
+    r"|<\?.*?(?:\?>|\Z)"
+    r"|<!(?P<decl>[A-Za-z]+)"
+    r"|</(?P<end>[^\s>]*)\s*>?"
+    r"|<(?P<name>[^\s/>!?<]+)(?P<attrs>(?:[^<>\"']|\"[^\"]*\"?|'[^']*'?)*?)(?P<close>/?)>",
+    re.S,
+)
+_ATTR = re.compile(r"([^\s=/>\"']+)(?:\s*=\s*(?:\"([^\"]*)\"?|'([^']*)'?))?")
+
+
+@dataclass
+class AttrPos:
+    name: str
+    value: str
+    name_span: Span
+    value_span: Span  # inside the quotes
+    span: Span  # name="value", quotes included
+
+
+@dataclass
+class TagPos:
+    """Where one element sits in the text."""
+
+    name: str
+    start: int  # offset of '<'
+    start_tag_end: int  # offset after '>' of the start tag
+    name_span: Span
+    self_closing: bool
+    attrs_text_start: int
+    attrs_text: str
+    end_tag: Span | None = None  # the end tag, when not self-closing
+    parent: int | None = None  # index of the parent tag
+    _attrs: list[AttrPos] | None = field(default=None, repr=False)
+
+    @property
+    def end(self) -> int:
+        return self.end_tag.end if self.end_tag else self.start_tag_end
+
+    @property
+    def span(self) -> Span:
+        return Span(self.start, self.end)
+
+    @property
+    def start_tag(self) -> Span:
+        return Span(self.start, self.start_tag_end)
+
+    @property
+    def attrs(self) -> list[AttrPos]:
+        if self._attrs is None:
+            out = []
+            base = self.attrs_text_start
+            for m in _ATTR.finditer(self.attrs_text):
+                g = 2 if m.group(2) is not None else 3
+                if m.group(g) is None:
+                    vs = ve = base + m.end()
+                    value = ""
+                else:
+                    vs, ve = base + m.start(g), base + m.end(g)
+                    value = m.group(g)
+                out.append(
+                    AttrPos(
+                        m.group(1),
+                        value,
+                        Span(base + m.start(1), base + m.end(1)),
+                        Span(vs, ve),
+                        Span(base + m.start(), base + m.end()),
+                    )
+                )
+            self._attrs = out
+        return self._attrs
+
+    def attr(self, name: str) -> AttrPos | None:
+        for a in self.attrs:
+            if a.name == name:
+                return a
+        return None
+
+
+def scan_tags(text: str) -> list[TagPos]:
+    """Start tags in document order (tolerant: works on broken text too)."""
+    tags: list[TagPos] = []
+    stack: list[int] = []
+    for m in _TOKEN.finditer(text):
+        name = m.group("name")
+        if name is not None:
+            t = TagPos(
+                name=name,
+                start=m.start(),
+                start_tag_end=m.end(),
+                name_span=Span(m.start("name"), m.end("name")),
+                self_closing=bool(m.group("close")),
+                attrs_text_start=m.start("attrs"),
+                attrs_text=m.group("attrs"),
+                parent=stack[-1] if stack else None,
+            )
+            tags.append(t)
+            if not t.self_closing:
+                stack.append(len(tags) - 1)
+            continue
+        end = m.group("end")
+        if end is not None:
+            # close the nearest open tag of that name (tolerant of mismatches)
+            for k in range(len(stack) - 1, -1, -1):
+                if tags[stack[k]].name == end:
+                    tags[stack[k]].end_tag = Span(m.start(), m.end())
+                    del stack[k:]
+                    break
+    return tags
+
+
+@dataclass
+class SyntaxProblem:
+    code: str
+    message: str
+    span: Span
+
+
+class ParsedXml:
+    """The lxml tree of a text plus lazy positions of its elements."""
+
+    def __init__(self, text: str, root, problem: SyntaxProblem | None):
+        self.text = text
+        self.root = root  # lxml element or None
+        self.problem = problem
+        self.index = TextIndex(text)
+        self._tags: list[TagPos] | None = None
+        self._order: dict[int, int] | None = None
+        self._elements: list | None = None
+
+    @property
+    def tags(self) -> list[TagPos]:
+        if self._tags is None:
+            self._tags = scan_tags(self.text)
+        return self._tags
+
+    @property
+    def elements(self) -> list:
+        """All elements in document order (kept alive so identities hold)."""
+        if self._elements is None:
+            self._elements = [] if self.root is None else list(self.root.iter(etree.Element))
+        return self._elements
+
+    def pos(self, el) -> TagPos | None:
+        if self._order is None:
+            self._order = {id(e): i for i, e in enumerate(self.elements)}
+        i = self._order.get(id(el))
+        if i is None:
+            return None
+        tags = self.tags
+        # the root's index in the scan: skip anything before the root (there is nothing: DOCTYPE rejected)
+        return tags[i] if i < len(tags) else None
+
+    def element_span(self, el) -> Span:
+        p = self.pos(el)
+        return p.span if p else Span(0, 0)
+
+    def name_span(self, el) -> Span:
+        p = self.pos(el)
+        return p.name_span if p else Span(0, 0)
+
+    def attr_pos(self, el, name: str) -> AttrPos | None:
+        p = self.pos(el)
+        return p.attr(name) if p else None
+
+
+def _offset_of(text: str, index: TextIndex, line: int, col: int) -> int:
+    return index.offset(max(line - 1, 0), max(col - 1, 0))
+
+
+def parse_xml(text: str, max_bytes: int = MAX_BYTES) -> ParsedXml:
+    """Parse text safely. Never raises on bad input: problems are reported."""
+    size = len(text.encode("utf-8", "surrogatepass")) if len(text) * 4 > max_bytes else len(text)
+    if size > max_bytes:
+        return ParsedXml(
+            text,
+            None,
+            SyntaxProblem(
+                "BT005",
+                f"File is {size / 1e6:.1f} MB; Treewright checks files up to {max_bytes / 1e6:.0f} MB. "
+                "Split it into several files (BehaviorTree.CPP can include them) or raise the limit.",
+                Span(0, 0),
+            ),
+        )
+    if not text.strip():
+        return ParsedXml(
+            text,
+            None,
+            SyntaxProblem("BT001", 'The file is empty: start with <root BTCPP_format="4">.', Span(0, 0)),
+        )
+    if "\x00" in text:
+        i = text.index("\x00")
+        return ParsedXml(
+            text,
+            None,
+            SyntaxProblem("BT001", "The file holds binary data (a NUL character): it is not an XML document.", Span(i, i + 1)),
+        )
+    m = re.search(r"<!DOCTYPE|<!ENTITY", text)
+    if m:
+        return ParsedXml(
+            text,
+            None,
+            SyntaxProblem(
+                "BT002",
+                "DOCTYPE and ENTITY declarations are not allowed in behavior tree files: "
+                "Treewright (like BehaviorTree.CPP) never loads DTDs or expands entities. Remove the declaration.",
+                Span(m.start(), m.end()),
+            ),
+        )
+    parser = etree.XMLParser(
+        resolve_entities=False,
+        load_dtd=False,
+        no_network=True,
+        dtd_validation=False,
+        huge_tree=False,
+        remove_comments=False,
+        collect_ids=False,
+    )
+    try:
+        data = text.encode("utf-8", "surrogatepass")
+        # an XML declaration naming another encoding would confuse lxml: we already decoded
+        decl = re.match(rb"\s*<\?xml[^>]*\?>", data)
+        if decl:  # blank it out in place (keeps offsets and lines)
+            data = re.sub(rb"[^\n]", b" ", decl.group()) + data[decl.end():]
+        root = etree.fromstring(data, parser)
+    except etree.XMLSyntaxError as e:
+        index = TextIndex(text)
+        line, col = e.position if e.position else (1, 1)
+        off = _offset_of(text, index, line, col)
+        msg = e.msg or "XML syntax error"
+        msg = re.sub(r", line \d+, column \d+$", "", msg)
+        code = "BT001"
+        if "Excessive depth" in msg or "depth" in msg.lower() and "exceed" in msg.lower():
+            code = "BT004"
+            msg = (
+                f"The document nests deeper than {MAX_DEPTH} levels, the limit of libxml2 and of "
+                "BehaviorTree.CPP. Flatten the tree, or move parts into SubTrees."
+            )
+        else:
+            msg = f"XML is not well-formed: {msg}."
+        end = off + 1 if off < len(text) else off
+        return ParsedXml(text, None, SyntaxProblem(code, msg, Span(min(off, end), end)))
+    except (ValueError, MemoryError) as e:  # e.g. invalid characters
+        return ParsedXml(text, None, SyntaxProblem("BT001", f"XML could not be read: {e}.", Span(0, 0)))
+    return ParsedXml(text, root, None)
