@@ -1,0 +1,14 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Fallback>
+      <CheckForExplorationComplete/>
+      <RetryUntilSuccessful num_attempts="-1">
+        <Sequence>
+          <GenerateNextDestination/>
+          <MoveToDestination/>
+          <CheckForExplorationComplete/>
+        </Sequence>
+      </RetryUntilSuccessful>
+    </Fallback>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,24 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Action ID="MoveTo">
+      <input_port name="location" type="std::string">one of "Parking", "Station A", "Station B", "Station C", "Station D"</input_port>
+      <description>Drive the mobile manipulator to the named location.</description>
+    </Action>
+    <Action ID="Pick">
+      <input_port name="from" type="std::string">"station" (the station at the current location) or "tray" (the robot tray)</input_port>
+      <input_port name="item" type="std::string">the item to pick, e.g. "Component A", "Component B", "Finished product"</input_port>
+      <description>Grasp the item with the arm. FAILURE when the item is not there or the grasp fails.</description>
+    </Action>
+    <Action ID="Drop">
+      <input_port name="to" type="std::string">"station" (the station at the current location) or "tray" (the robot tray)</input_port>
+      <description>Place the held item. FAILURE when nothing is held.</description>
+    </Action>
+    <Action ID="ActivateProcess">
+      <description>Start the assembly process (at Station D); it assembles the components delivered to Station C into the finished product. SUCCESS when the process has finished.</description>
+    </Action>
+    <Action ID="EmptyTray">
+      <description>Unload everything on the robot tray (and in the gripper) at the current location.</description>
+    </Action>
+  </TreeNodesModel>
+</root>
