@@ -37,6 +37,10 @@ class PortModel:
     type: str | None = None
     default: str | None = None
     description: str = ""
+    #: must be set in the XML. Built-ins: no default. Palette files: required="true"
+    #: on the port element (a Treewright extension Groot2 ignores), since BT.CPP
+    #: leaves optional ports without defaults to the node's code.
+    required: bool = False
 
     @property
     def reads(self) -> bool:
@@ -67,7 +71,10 @@ def _load_builtins(fmt: str) -> dict[str, NodeModel]:
     out = {}
     for name, d in data["nodes"].items():
         ports = {
-            p["name"]: PortModel(p["name"], p["direction"], p.get("type"), p.get("default"), p.get("description", ""))
+            p["name"]: PortModel(
+                p["name"], p["direction"], p.get("type"), p.get("default"), p.get("description", ""),
+                p.get("default") is None and p["direction"] != "output" and not p["name"].startswith("_"),
+            )
             for p in d["ports"]
         }
         lo, hi = d["children"]
@@ -93,7 +100,8 @@ def models_from_tree_nodes_model(tnm, source: str) -> list[NodeModel]:
         for p in el:
             if isinstance(p.tag, str) and p.tag in PORT_TAGS and p.get("name"):
                 ports[p.get("name")] = PortModel(
-                    p.get("name"), PORT_TAGS[p.tag], p.get("type"), p.get("default"), (p.text or "").strip()
+                    p.get("name"), PORT_TAGS[p.tag], p.get("type"), p.get("default"), (p.text or "").strip(),
+                    p.get("required", "").lower() in ("true", "1") and p.get("default") is None,
                 )
         desc = ""
         for d in el:

@@ -1,0 +1,40 @@
+"""The validator: every problem BehaviorTree.CPP would raise (at load, instantiation or tick time), reported at load.
+
+Codes (stable; search them in README): BT00x the XML itself, BT01x root and format,
+BT02x trees and models, BT03x node names, BT04x child counts, BT1xx ports and
+blackboard, BT2xx names, BT3xx SubTrees.
+"""
+from __future__ import annotations
+
+from ..bt.document import Document
+from ..bt.palette import Palette
+from .context import CheckContext
+from .diagnostic import Diagnostic, Fix, Severity
+
+__all__ = ["check_text", "check_document", "Diagnostic", "Fix", "Severity", "error_count"]
+
+
+def check_document(doc: Document) -> list[Diagnostic]:
+    from . import flow, names, nodes, structure
+
+    ctx = CheckContext(doc)
+    if doc.root is None:
+        p = doc.parsed.problem
+        ctx.report(p.code, Severity.ERROR, p.message, p.span)
+        return ctx.diagnostics
+    if structure.check_root(ctx):
+        names.check_models(ctx)
+        collected = nodes.check_nodes(ctx)
+        flow.check_cycles(ctx, collected)
+        flow.check_blackboard(ctx, collected)
+    ctx.diagnostics.sort(key=lambda d: (d.span.start, d.code))
+    return ctx.diagnostics
+
+
+def check_text(text: str, palette: Palette | None = None) -> tuple[Document, list[Diagnostic]]:
+    doc = Document(text, palette)
+    return doc, check_document(doc)
+
+
+def error_count(diagnostics: list[Diagnostic]) -> int:
+    return sum(1 for d in diagnostics if d.severity == Severity.ERROR)

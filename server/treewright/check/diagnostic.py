@@ -31,6 +31,7 @@ class Fix:
     title: str
     edits: list[TextEdit]
     safe: bool = True
+    kind: str = "edit"  # rename | remove | unwrap | insert | migrate | format | edit
 
 
 @dataclass

@@ -1,0 +1,162 @@
+"""`treewright check`, `treewright fix` and `treewright schema`: argv/stdout around the core."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from ..bt.palette import Palette, PaletteError
+from ..bt.text import TextIndex
+
+
+def add_palette_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--palette",
+        action="append",
+        default=[],
+        metavar="FILE",
+        help="TreeNodesModel file (as Groot2 writes) declaring your nodes and ports; repeat for several",
+    )
+    p.add_argument("--task", metavar="ID", help="use the palette of a Treewright task (see tasks/), e.g. t1-navigation")
+
+
+def palette_from_args(args) -> Palette:
+    from ..cli import UsageError
+
+    files = list(args.palette)
+    if getattr(args, "task", None):
+        from ..taskdir import task_palette
+
+        try:
+            files.append(str(task_palette(args.task)))
+        except KeyError as e:
+            raise UsageError(e.args[0]) from e
+    try:
+        return Palette.from_files(files)
+    except PaletteError as e:
+        raise UsageError(str(e)) from e
+
+
+def read_input(path: str) -> str:
+    from ..cli import UsageError
+
+    try:
+        if path == "-":
+            return sys.stdin.read()
+        data = Path(path).read_bytes()
+    except OSError as e:
+        raise UsageError(f"cannot read {path}: {e.strerror or e}") from e
+    return data.decode("utf-8", errors="replace")
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "check",
+        help="report every problem BehaviorTree.CPP would raise, with line and column",
+        description=(
+            "Check BehaviorTree.CPP XML files against BT.CPP 4's rules (v3 files against v3's), the built-in nodes and "
+            "your palettes. Exit 0: no errors; 1: errors found; 2: usage or I/O error. Codes are listed in README.md."
+        ),
+    )
+    add_palette_args(p)
+    p.add_argument("--format", choices=("text", "json"), default="text", help="text (default) or one JSON list")
+    p.add_argument("files", nargs="+", metavar="FILE", help="XML files to check ('-' reads standard input)")
+    p.set_defaults(func=run_check)
+
+    f = sub.add_parser(
+        "fix",
+        help="apply fix-all and print (or write) the result",
+        description=(
+            "Apply the static analyzer's fixes until nothing is left to fix, keeping comments and layout. "
+            "Profiles: safe (default: renames, v3->v4 migration, root attributes), paper (BTGenBot's static analysis: "
+            "drop undeclared ports, unknown nodes, empty controls), aggressive (safe, then paper). "
+            "Exit 0 when no error remains, 1 otherwise, 2 on usage or I/O error."
+        ),
+    )
+    add_palette_args(f)
+    out = f.add_mutually_exclusive_group()
+    out.add_argument("--write", action="store_true", help="rewrite FILE in place")
+    out.add_argument("-o", "--output", metavar="OUT", help="write the result to OUT")
+    f.add_argument("--profile", choices=("safe", "paper", "aggressive"), default="safe", help="which fixes to apply")
+    f.add_argument("--only", metavar="CODES", help="comma-separated diagnostic codes to fix, e.g. BT030,BT100")
+    f.add_argument("file", metavar="FILE")
+    f.set_defaults(func=run_fix)
+
+    s = sub.add_parser(
+        "schema",
+        help="write an XSD for the built-ins and your palettes (for other XML tools)",
+        description="Write an XML Schema of the compact form for the built-in nodes and the given palettes, "
+        "as BehaviorTree.CPP's writeTreeXSD does, so tools like Red Hat's XML extension can validate too.",
+    )
+    add_palette_args(s)
+    s.add_argument("-o", "--output", metavar="FILE.xsd", required=True)
+    s.set_defaults(func=run_schema)
+
+
+def _text_line(file: str, d: dict) -> str:
+    line = f"{file}:{d['line']}:{d['column']}: {d['severity']} {d['code']}: {d['message']}"
+    if d["fixes"]:
+        line += "\n    fix: " + " | ".join(d["fixes"])
+    return line
+
+
+def run_check(args) -> int:
+    from . import Severity, check_text
+
+    palette = palette_from_args(args)
+    texts = [(f, read_input(f)) for f in args.files]  # read all first: I/O errors exit 2 before output
+    all_out = []
+    errors = 0
+    for name, text in texts:
+        doc, diags = check_text(text, palette)
+        for d in diags:
+            errors += d.severity == Severity.ERROR
+            all_out.append(d.to_dict(doc.parsed.index, name))
+    if args.format == "json":
+        json.dump(all_out, sys.stdout, indent=1)
+        sys.stdout.write("\n")
+    else:
+        for d in all_out:
+            print(_text_line(d["file"], d))
+        n = len(all_out)
+        print(f"{len(texts)} file{'s' if len(texts) != 1 else ''}: {errors} error{'s' if errors != 1 else ''}, "
+              f"{n - errors} other finding{'s' if n - errors != 1 else ''}", file=sys.stderr)
+    return 1 if errors else 0
+
+
+def run_fix(args) -> int:
+    from ..fix import fix_all
+
+    palette = palette_from_args(args)
+    text = read_input(args.file)
+    only = [c.strip() for c in args.only.split(",") if c.strip()] if args.only else None
+    result = fix_all(text, palette, profile=args.profile, only=only)
+    target = args.file if args.write else args.output
+    if target:
+        from ..cli import UsageError
+
+        if target == "-":
+            sys.stdout.write(result.text)
+        else:
+            try:
+                Path(target).write_text(result.text, encoding="utf-8")
+            except OSError as e:
+                raise UsageError(f"cannot write {target}: {e.strerror or e}") from e
+    else:
+        sys.stdout.write(result.text)
+    for t in result.applied:
+        print(f"fixed {t}", file=sys.stderr)
+    idx = TextIndex(result.text)
+    for d in result.diagnostics:
+        print("left: " + _text_line(args.file, d.to_dict(idx)), file=sys.stderr)
+    return 1 if result.errors else 0
+
+
+def run_schema(args) -> int:
+    from ..bt.xsd import write_xsd
+
+    palette = palette_from_args(args)
+    Path(args.output).write_text(write_xsd(palette), encoding="utf-8")
+    print(f"wrote {args.output} ({len(palette.nodes)} node types)", file=sys.stderr)
+    return 0

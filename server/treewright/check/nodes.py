@@ -1,0 +1,414 @@
+"""Rules on each node: known names (BT03x), child counts (BT04x), ports (BT1xx), SubTree calls (BT3xx).
+
+One pass over every node of every tree; what needs the whole file (SubTree
+cycles, blackboard flow) is collected here and judged in flow.py.
+"""
+from __future__ import annotations
+
+import re
+
+from lxml import etree
+
+from ..bt.document import EXPLICIT_TAGS
+from ..bt.palette import RESERVED_ATTRS, SCRIPT_ATTRS, NodeModel
+from ..fix import edits as E
+from . import migrate, types
+from .context import CheckContext, confident, did_you_mean, suggest
+from .diagnostic import Fix, Severity
+
+_COMMENT = etree.Comment
+_PI = etree.ProcessingInstruction
+
+
+class Flow:
+    """What the pass collects for the whole-file rules."""
+
+    def __init__(self):
+        self.writes: set[str] = set()
+        self.reads: list[tuple[str, object, str]] = []  # (key, element, attribute)
+        self.key_types: dict[str, list[tuple[str, str, object, str]]] = {}  # key -> [(kind, type, el, attr)]
+        self.calls: list[tuple[str, str, object]] = []  # (caller tree, callee ID, element)
+        self.autoremap_trees: set[str] = set()
+
+
+_ASSIGN = re.compile(r"(@?[A-Za-z_][A-Za-z0-9_]*)\s*(?::=|=(?!=)|\+=|-=|\*=|/=)")
+
+
+def script_writes(code: str) -> list[str]:
+    return [m.group(1).lstrip("@") for m in _ASSIGN.finditer(code)]
+
+
+def check_nodes(ctx: CheckContext) -> Flow:
+    flow = Flow()
+    palette = ctx.palette.nodes
+    v3 = ctx.doc.effective_format == "3"
+    trees = ctx.doc.trees
+    for tree in ctx.doc.tree_elements:
+        tree_id = tree.get("ID") or ""
+        for el in tree.iter():
+            if el is tree:
+                continue
+            tag = el.tag
+            if tag is _COMMENT or tag is _PI or not isinstance(tag, str):
+                continue
+            # -- what is this node? --------------------------------------
+            if tag in EXPLICIT_TAGS and tag != "SubTree":
+                ntype = el.get("ID")
+                if ntype is None:
+                    ctx.report(
+                        "BT031",
+                        Severity.ERROR,
+                        f'<{tag}> without ID: the explicit form needs ID="NodeName" (or write the compact form <NodeName .../>).',
+                        ctx.name_span(el),
+                    )
+                    continue
+            else:
+                ntype = tag
+            model = palette.get(ntype)
+            if model is None:
+                if tag in ("SubTreePlus",) and v3:
+                    model = palette.get("SubTreePlus")
+                else:
+                    _unknown(ctx, el, ntype, tag, trees, v3)
+                    continue
+            if tag in EXPLICIT_TAGS and tag != "SubTree" and model.category != tag and not model.builtin:
+                ctx.report(
+                    "BT033",
+                    Severity.WARNING,
+                    f"{ntype} is registered as {model.category}, but written as <{tag}>: use <{model.category} ID=\"{ntype}\"> or <{ntype}/>.",
+                    ctx.name_span(el),
+                    [Fix(f"Write <{model.category}>", E.rename_tag(ctx.parsed, el, model.category), True, "rename")],
+                )
+            # -- v3 names in a v4 file -----------------------------------
+            if not v3 and model.builtin and ntype in migrate.BLACKBOARD_CHECKS:
+                pass  # BlackboardCheck* is not in the v4 table: handled by _unknown
+            # -- children -------------------------------------------------
+            _children(ctx, el, ntype, model)
+            # -- SubTree calls -------------------------------------------
+            if model.category == "SubTree" and ntype in ("SubTree", "SubTreePlus"):
+                _subtree_call(ctx, el, tree_id, flow, v3)
+                continue
+            # -- ports ---------------------------------------------------
+            _ports(ctx, el, ntype, model, flow, v3)
+    return flow
+
+
+def _unknown(ctx: CheckContext, el, ntype: str, tag: str, trees, v3: bool) -> None:
+    parsed = ctx.parsed
+    span = ctx.attr_value_span(el, "ID") if tag in EXPLICIT_TAGS else ctx.name_span(el)
+    fixes: list[Fix] = []
+    v4name = migrate.MISSPELLINGS.get(ntype)
+    if ntype in migrate.BLACKBOARD_CHECKS and not v3 and tag not in EXPLICIT_TAGS:
+        ctx.report(
+            "BT032",
+            Severity.ERROR,
+            f"{ntype} is a BehaviorTree.CPP 3 node that version 4 removed: use <Precondition if=\"key == value\"> instead.",
+            span,
+            [Fix("Rewrite as <Precondition>", migrate.blackboard_check_edits(parsed, el), True, "migrate")],
+        )
+        return
+    if v4name and v4name in ctx.palette.nodes:
+        old = ntype in migrate.V3_RENAMES
+        ctx.report(
+            "BT032",
+            Severity.ERROR,
+            (f"{ntype} is the BehaviorTree.CPP 3 name; version 4 calls it {v4name}." if old
+             else f"{ntype} is not a BehaviorTree.CPP node; you probably mean {v4name}."),
+            span,
+            [Fix(f"Rename to {v4name}", migrate.rename_node_edits(parsed, el, v4name), True, "rename")],
+        )
+        return
+    if ntype in trees and tag not in EXPLICIT_TAGS:
+        p = parsed.pos(el)
+        from ..bt.text import TextEdit
+
+        ctx.report(
+            "BT034",
+            Severity.ERROR,
+            f'{ntype} is a <BehaviorTree> of this file: call it as <SubTree ID="{ntype}"/>.',
+            span,
+            [Fix(f'Call it as <SubTree ID="{ntype}">', [TextEdit(p.name_span.start, p.name_span.end, f'SubTree ID="{ntype}"')]
+                 + ([TextEdit(p.end_tag.start + 2, p.end_tag.start + 2 + len(p.name), "SubTree")] if p.end_tag else []), True, "rename")],
+        )
+        return
+    opts = suggest(ntype, ctx.palette.nodes)
+    for o in opts:
+        fixes.append(Fix(f"Rename to {o}", migrate.rename_node_edits(parsed, el, o), confident(ntype, o), "rename"))
+    fixes.append(Fix(f"Remove <{ntype}>", [E.remove_element(parsed, el)], False, "remove"))
+    where = f"BehaviorTree.CPP {ctx.doc.effective_format}"
+    n_user = len(ctx.palette.user)
+    ctx.report(
+        "BT030",
+        Severity.ERROR,
+        f"Node not recognized: {ntype or '(empty ID)'}. It is neither a built-in of {where} nor in the palette"
+        f" ({n_user} node{'s' if n_user != 1 else ''} loaded).{did_you_mean(opts)}"
+        + ("" if opts else " Add its model to a palette file (TreeNodesModel) or remove it."),
+        span,
+        fixes,
+    )
+
+
+def _children(ctx: CheckContext, el, ntype: str, model: NodeModel) -> None:
+    kids = [c for c in el if isinstance(c.tag, str)]
+    n = len(kids)
+    lo, hi = model.children
+    if lo <= n and (hi is None or n <= hi):
+        if model.category == "Control" and n == 1 and ntype in ("Fallback", "ReactiveFallback", "AsyncFallback"):
+            ctx.report(
+                "BT047",
+                Severity.HINT,
+                f"This {ntype} has a single child, so it has no alternative to fall back on: it behaves like the child alone.",
+                ctx.name_span(el),
+                [Fix(f"Replace the {ntype} by its child", E.unwrap_element(ctx.parsed, el), True, "unwrap")],
+            )
+        return
+    cat = model.category
+    span = ctx.name_span(el)
+    if cat == "Decorator":
+        fixes = []
+        if n == 0:
+            fixes.append(Fix(f"Remove the empty {ntype}", [E.remove_element(ctx.parsed, el)], False, "remove"))
+        ctx.report(
+            "BT040",
+            Severity.ERROR,
+            f"The decorator {ntype} must have exactly 1 child (it has {n})"
+            + (": wrap the children in a <Sequence>." if n > 1 else ": add the node it decorates."),
+            span,
+            fixes,
+        )
+    elif cat == "Control" and n == 0 and lo == 1:
+        ctx.report(
+            "BT041",
+            Severity.ERROR,
+            f"The control node {ntype} has no children: add children or remove it.",
+            span,
+            [Fix(f"Remove the empty {ntype}", [E.remove_element(ctx.parsed, el)], False, "remove")],
+        )
+    elif cat in ("Action", "Condition", "SubTree"):
+        what = "A SubTree" if cat == "SubTree" else f"The {cat.lower()} {ntype}"
+        ctx.report(
+            "BT302" if cat == "SubTree" else "BT042",
+            Severity.ERROR,
+            f"{what} cannot have children (it has {n}): move them into a control node such as <Sequence>.",
+            span,
+        )
+    else:
+        rng = f"exactly {lo}" if lo == hi else f"{lo} or more" if hi is None else f"{lo} to {hi}"
+        extra = ""
+        if ntype.startswith("Switch"):
+            extra = f" (one per case and a default as the last)"
+        elif ntype in ("IfThenElse", "WhileDoElse"):
+            extra = " (condition, then-branch, optional else-branch)"
+        elif ntype == "TryCatch":
+            extra = " (the try children and a last catch child)"
+        ctx.report("BT043", Severity.ERROR, f"{ntype} needs {rng} children{extra}; it has {n}.", span)
+
+
+def _ports(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow, v3: bool) -> None:
+    ports = model.ports
+    attrib = el.attrib
+    explicit = el.tag in EXPLICIT_TAGS
+    for name, value in attrib.items():
+        if name in RESERVED_ATTRS:
+            if name in SCRIPT_ATTRS:
+                for k in script_writes(value):
+                    flow.writes.add(k)
+            continue
+        port = ports.get(name)
+        if port is None:
+            _undeclared(ctx, el, ntype, model, name, v3)
+            continue
+        _value(ctx, el, ntype, port, name, value, flow)
+    # required ports
+    for pname, port in ports.items():
+        if port.required and pname not in attrib:
+            builtin = model.builtin
+            sev = Severity.ERROR
+            tip = f' (type {port.type})' if port.type else ""
+            ctx.report(
+                "BT101",
+                sev,
+                f"{ntype} needs a value for port {pname}{tip}, which has no default"
+                + (": BehaviorTree.CPP fails when the node is ticked." if builtin else ": its palette marks it required.")
+                + f' Add {pname}="..." or a blackboard key {pname}="{{{pname}}}".',
+                ctx.name_span(el),
+                [Fix(f'Add {pname}=""', [E.insert_attr(ctx.parsed, el, pname, "")], False, "insert")],
+            )
+    if ntype == "Parallel" or ntype == "ParallelAll":
+        _parallel(ctx, el, ntype)
+    if ntype in ("Script", "ScriptCondition") and "code" in attrib:
+        for k in script_writes(attrib["code"]):
+            flow.writes.add(k)
+    if ntype == "SetBlackboard":
+        out = attrib.get("output_key")
+        if out:
+            flow.writes.add(types.blackboard_key(out) or out)
+
+
+def _undeclared(ctx: CheckContext, el, ntype: str, model: NodeModel, name: str, v3: bool) -> None:
+    parsed = ctx.parsed
+    if not v3 and ntype == "Parallel" and name in migrate.PARALLEL_PORTS:
+        new = migrate.PARALLEL_PORTS[name]
+        ctx.report(
+            "BT110",
+            Severity.ERROR,
+            f"Parallel has no port {name}"
+            + (" (the BehaviorTree.CPP 3 name)" if name != "threshold" else "")
+            + f": version 4 calls it {new}.",
+            ctx.attr_name_span(el, name),
+            [Fix(f"Rename to {new}", [E.rename_attr(parsed, el, name, new)], el.get(new) is None, "rename")],
+        )
+        return
+    opts = suggest(name, model.ports)
+    fixes = [Fix(f"Rename to {o}", [E.rename_attr(parsed, el, name, o)], confident(name, o) and el.get(o) is None, "rename") for o in opts]
+    fixes.append(Fix(f"Remove {name}", [E.remove_attr(parsed, el, name)], False, "remove"))
+    declared = ", ".join(model.ports) or "none"
+    ctx.report(
+        "BT100",
+        Severity.ERROR,
+        f"{ntype} has no port named {name} (its ports: {declared}): BehaviorTree.CPP refuses a port that the node's model does not provide."
+        + did_you_mean(opts)
+        + ("" if opts else f" Remove it, or declare it in {ntype}'s model."),
+        ctx.attr_name_span(el, name),
+        fixes,
+    )
+
+
+def _value(ctx: CheckContext, el, ntype: str, port, name: str, value: str, flow: Flow) -> None:
+    bad = types.malformed_key(value)
+    if bad:
+        span = ctx.attr_value_span(el, name)
+        fixes = []
+        v = value.strip()
+        if v.startswith("{") and not v.endswith("}") and "}" not in v:
+            fixes.append(Fix("Add the closing '}'", [E.set_attr_value(ctx.parsed, el, name, v + "}")], True, "edit"))
+        elif v.endswith("}") and not v.startswith("{") and "{" not in v:
+            fixes.append(Fix("Add the opening '{'", [E.set_attr_value(ctx.parsed, el, name, "{" + v)], True, "edit"))
+        elif v.startswith("{") and v.endswith("}") and v[1:-1].strip() and not any(c.isspace() for c in v[1:-1].strip()):
+            fixes.append(Fix("Remove the blanks", [E.set_attr_value(ctx.parsed, el, name, "{" + v[1:-1].strip() + "}")], True, "edit"))
+        ctx.report(
+            "BT103",
+            Severity.ERROR if value.startswith("{") else Severity.WARNING,
+            f"The value {value!r} of port {name} {bad}: a blackboard key is written {{key}}.",
+            span,
+            fixes,
+        )
+        return
+    key = types.blackboard_key(value)
+    kind = types.kind(port.type)
+    if key is not None:
+        if key == "=":
+            key = name
+        if port.writes:
+            flow.writes.add(key)
+        if port.reads and port.direction == "input":
+            flow.reads.append((key, el, name))
+        if kind not in (None, "any", "string"):
+            flow.key_types.setdefault(key, []).append((kind, port.type, el, name))
+        return
+    if port.direction == "output" and value:
+        ctx.report(
+            "BT106",
+            Severity.WARNING,
+            f"Output port {name} of {ntype} is given the literal {value!r}: an output must name a blackboard entry, e.g. {name}=\"{{{value or name}}}\".",
+            ctx.attr_value_span(el, name),
+            [Fix(f"Write {{{value or name}}}", [E.set_attr_value(ctx.parsed, el, name, "{" + (value or name) + "}")], False, "edit")],
+        )
+        return
+    if not types.literal_ok(kind, value):
+        ctx.report(
+            "BT102",
+            Severity.ERROR,
+            f"{value!r} is not a valid {port.type} for port {name} of {ntype}: write {types.EXAMPLES[kind]}, or a blackboard key like {{{name}}}.",
+            ctx.attr_value_span(el, name),
+        )
+
+
+def _int(v):
+    try:
+        return int(v)
+    except (TypeError, ValueError):
+        return None
+
+
+def _parallel(ctx: CheckContext, el, ntype: str) -> None:
+    n = sum(1 for c in el if isinstance(c.tag, str))
+    if n == 0:
+        return
+    if ntype == "Parallel":
+        checks = [("success_count", -1, "succeed"), ("failure_count", 1, "fail")]
+    else:
+        checks = [("max_failures", 1, "fail")]
+    for port, default, verb in checks:
+        raw = el.get(port)
+        v = _int(raw) if raw is not None else default
+        if v is None:
+            continue
+        eff = n + v + 1 if v < 0 else v
+        if eff > n or eff < 0:
+            ctx.report(
+                "BT046",
+                Severity.ERROR,
+                f"{ntype} has {n} children, so {port}={v} can never be reached: it can never {verb} "
+                f"(BehaviorTree.CPP throws when ticked). Use a value from 1 to {n}, or a negative one counting from the total.",
+                ctx.attr_value_span(el, port) if raw is not None else ctx.name_span(el),
+            )
+
+
+def _subtree_call(ctx: CheckContext, el, tree_id: str, flow: Flow, v3: bool) -> None:
+    sid = el.get("ID")
+    if sid is None:
+        ctx.report("BT031", Severity.ERROR, '<SubTree> without ID: add ID="TreeName", the ID of the <BehaviorTree> to run.', ctx.name_span(el))
+        return
+    flow.calls.append((tree_id, sid, el))
+    trees = ctx.doc.trees
+    if sid not in trees:
+        has_include = any(isinstance(c.tag, str) and c.tag == "include" for c in ctx.doc.root)
+        opts = suggest(sid, trees)
+        ctx.report(
+            "BT300",
+            Severity.WARNING if has_include else Severity.ERROR,
+            f"Can't find a tree with name: {sid}. No <BehaviorTree ID=\"{sid}\"> in this file"
+            + (" (it may come from an <include>d file)" if has_include else "")
+            + "." + did_you_mean(opts),
+            ctx.attr_value_span(el, "ID"),
+            [Fix(f"Call {o}", [E.set_attr_value(ctx.parsed, el, "ID", o)], confident(sid, o), "rename") for o in opts],
+        )
+    autoremap = el.get("_autoremap", "false").lower() == "true" or el.get("__shared_blackboard", "false").lower() == "true" or el.get("__autoremap", "false").lower() == "true"
+    if autoremap:
+        flow.autoremap_trees.add(sid)
+    for k, v in el.attrib.items():
+        if k in ("ID", "name") or k.startswith("_"):
+            if not v3 and k in migrate.SUBTREE_PORTS:
+                ctx.report(
+                    "BT110",
+                    Severity.ERROR,
+                    f"{k} is the BehaviorTree.CPP 3 spelling: version 4 writes _autoremap.",
+                    ctx.attr_name_span(el, k),
+                    [Fix("Rename to _autoremap", [E.rename_attr(ctx.parsed, el, k, "_autoremap")], el.get("_autoremap") is None, "rename")],
+                )
+            continue
+        bad = types.malformed_key(v)
+        if bad and v.startswith("{"):
+            ctx.report("BT103", Severity.ERROR, f"The remapping {k}={v!r} {bad}: a blackboard key is written {{key}}.", ctx.attr_value_span(el, k))
+            continue
+        key = types.blackboard_key(v)
+        if key == "=":
+            key = k
+        if key is not None:
+            flow.writes.add(key)  # the subtree may write it; its reads are judged inside the subtree
+        elif v3 and el.tag == "SubTree":
+            flow.writes.add(v)
+        flow.writes.add(k)
+    model = ctx.doc.subtree_models.get(sid)
+    if model and not autoremap:
+        for pname, port in model.ports.items():
+            if port.default is None and pname not in el.attrib:
+                ctx.report(
+                    "BT303",
+                    Severity.ERROR,
+                    f"The SubTree {sid} declares port {pname} without a default, and this call does not remap it: "
+                    f'add {pname}="{{{pname}}}" (or _autoremap="true").',
+                    ctx.name_span(el),
+                    [Fix(f'Add {pname}="{{{pname}}}"', [E.insert_attr(ctx.parsed, el, pname, "{" + pname + "}")], False, "insert")],
+                )
