@@ -18,8 +18,7 @@ COMMAND_MODULES = [
 ]
 
 
-class UsageError(Exception):
-    """Bad arguments or unreadable input: exit code 2."""
+from .errors import UsageError  # noqa: E402  (re-exported: front ends raise treewright.cli.UsageError)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -7,6 +7,12 @@ from .palette import Palette, models_from_tree_nodes_model
 from .parse import ParsedXml, parse_xml
 
 EXPLICIT_TAGS = frozenset(["Action", "Condition", "Control", "Decorator", "SubTree"])
+#: names and attributes that only BehaviorTree.CPP 3 knows: a file without BTCPP_format using them is a v3 file
+V3_NODES = frozenset(
+    ["SequenceStar", "SubTreePlus", "RetryUntilSuccesful", "FallbackStar",
+     "BlackboardCheckInt", "BlackboardCheckDouble", "BlackboardCheckString", "BlackboardCheckBool"]
+)
+V3_ATTRS = frozenset(["__shared_blackboard", "__autoremap", "success_threshold", "failure_threshold"])
 
 
 def is_element(node) -> bool:
@@ -49,6 +55,7 @@ class Document:
                         self.trees[tid] = child
                 elif child.tag == "TreeNodesModel":
                     self.models_elements.append(child)
+        self.v3_evidence = self._v3_evidence() if self.format is None else None
         fmt = self.effective_format
         doc_models = []
         for t in self.models_elements:
@@ -60,9 +67,21 @@ class Document:
     @property
     def effective_format(self) -> str:
         """'3' for v3 files (BTCPP_format="3", or no attribute and v3-only names), else '4'."""
-        if self.format == "3":
+        if self.format == "3" or (self.format is None and self.v3_evidence is not None):
             return "3"
         return "4"
+
+    def _v3_evidence(self):
+        """(element, reason) showing a file without BTCPP_format is written for v3, or None."""
+        for tree in self.tree_elements:
+            for el in tree.iter(etree.Element):
+                t = node_type(el)
+                if t in V3_NODES:
+                    return el, f"it uses {t}"
+                for a in el.attrib:
+                    if a in V3_ATTRS:
+                        return el, f"it uses the v3 attribute {a}"
+        return None
 
     @property
     def ok(self) -> bool:

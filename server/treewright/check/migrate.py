@@ -39,19 +39,6 @@ MISSPELLINGS = {
 BLACKBOARD_CHECKS = {"BlackboardCheckInt": "int", "BlackboardCheckDouble": "double", "BlackboardCheckString": "string", "BlackboardCheckBool": "bool"}
 PARALLEL_PORTS = {"success_threshold": "success_count", "failure_threshold": "failure_count", "threshold": "success_count"}
 SUBTREE_PORTS = {"__shared_blackboard": "_autoremap", "__autoremap": "_autoremap"}
-V3_ONLY_ATTRS = frozenset(["__shared_blackboard", "__autoremap", "success_threshold", "failure_threshold"])
-
-
-def v3_evidence(doc) -> tuple[object, str] | None:
-    """An element showing that a file without BTCPP_format is written for v3."""
-    for el, _tree in doc.nodes():
-        t = node_type(el)
-        if t in V3_RENAMES or t in BLACKBOARD_CHECKS:
-            return el, f"it uses {t}"
-        for a in el.attrib:
-            if a in V3_ONLY_ATTRS:
-                return el, f"it uses the v3 attribute {a}"
-    return None
 
 
 def rename_node_edits(parsed, el, new: str) -> list[TextEdit]:

@@ -29,7 +29,7 @@ def check_root(ctx: CheckContext) -> bool:
         return False
     fmt = root.get("BTCPP_format")
     if fmt is None:
-        ev = migrate.v3_evidence(doc)
+        ev = doc.v3_evidence
         if ev is not None:
             _report_v3(ctx, f"This file has no BTCPP_format and is written for BehaviorTree.CPP 3 ({ev[1]}).")
         else:

@@ -1,0 +1,86 @@
+"""The CLI contract other tools depend on: exit codes, JSON keys, fix output."""
+import json
+import subprocess
+import sys
+
+import pytest
+from lxml import etree
+
+BAD = '<root BTCPP_format="4" main_tree_to_execute="M">\n  <BehaviorTree ID="M">\n    <Sequence>\n      <moveTo x="1" y="2"/>\n    </Sequence>\n  </BehaviorTree>\n</root>\n'
+PALETTE = '<root BTCPP_format="4"><TreeNodesModel><Action ID="MoveTo"><input_port name="x" type="double"/><input_port name="y" type="double"/></Action></TreeNodesModel></root>'
+
+
+def tw(*args, stdin=None):
+    return subprocess.run([sys.executable, "-m", "treewright.cli", *args], capture_output=True, text=True, input=stdin, timeout=120)
+
+
+@pytest.fixture
+def files(tmp_path):
+    bad = tmp_path / "bad.xml"
+    bad.write_text(BAD)
+    pal = tmp_path / "pal.xml"
+    pal.write_text(PALETTE)
+    return bad, pal
+
+
+def test_check_json_contract(files):
+    bad, pal = files
+    r = tw("check", "--palette", str(pal), "--format", "json", str(bad))
+    assert r.returncode == 1
+    items = json.loads(r.stdout)
+    assert items and set(items[0]) == {"file", "line", "column", "end_line", "end_column", "severity", "code", "message", "fixes"}
+    d = items[0]
+    assert (d["file"], d["line"], d["column"], d["end_line"], d["end_column"], d["code"]) == (str(bad), 4, 8, 4, 14, "BT030")
+    assert d["severity"] == "error" and d["fixes"][0] == "Rename to MoveTo"
+
+
+def test_check_exit_codes(files, tmp_path):
+    bad, pal = files
+    good = tmp_path / "good.xml"
+    good.write_text(BAD.replace("moveTo", "MoveTo"))
+    assert tw("check", "--palette", str(pal), str(good)).returncode == 0
+    assert tw("check", "--palette", str(pal), str(good), str(bad)).returncode == 1
+    r = tw("check", str(tmp_path / "missing.xml"))
+    assert r.returncode == 2 and "cannot read" in r.stderr
+    r = tw("check", "--palette", str(tmp_path / "nope.xml"), str(good))
+    assert r.returncode == 2 and "palette" in r.stderr
+    assert tw("check").returncode == 2  # usage
+    r = tw("check", "--format", "text", "-", stdin=BAD)
+    assert r.returncode == 1 and "<stdin>" not in r.stdout and "-:4:8: error BT030" in r.stdout
+
+
+def test_fix_prints_writes_and_outputs(files, tmp_path):
+    bad, pal = files
+    r = tw("fix", "--palette", str(pal), str(bad))
+    assert r.returncode == 0 and r.stdout == BAD.replace("moveTo", "MoveTo")
+    assert "fixed BT030: Rename to MoveTo" in r.stderr
+    out = tmp_path / "out.xml"
+    assert tw("fix", "--palette", str(pal), "-o", str(out), str(bad)).returncode == 0
+    assert out.read_text() == BAD.replace("moveTo", "MoveTo") and bad.read_text() == BAD
+    assert tw("fix", "--palette", str(pal), "--write", str(bad)).returncode == 0
+    assert bad.read_text() == BAD.replace("moveTo", "MoveTo")
+
+
+def test_fix_exit_1_when_errors_remain(files):
+    bad, _pal = files
+    r = tw("fix", str(bad))  # no palette: moveTo is unknown and nothing safe fixes it
+    assert r.returncode == 1 and r.stdout == BAD and "left:" in r.stderr
+
+
+def test_schema_is_a_valid_xsd_that_validates_nav2(tmp_path):
+    out = tmp_path / "nav2.xsd"
+    r = tw("schema", "--palette", "../shared/data/nav2/nav2_tree_nodes.xml", "-o", str(out))
+    assert r.returncode == 0
+    schema = etree.XMLSchema(etree.parse(str(out)))
+    assert schema.validate(etree.parse("../shared/data/nav2/navigate_w_replanning_time.xml"))
+    broken = etree.fromstring(b'<root BTCPP_format="4"><BehaviorTree ID="M"><Inverter><AlwaysSuccess/><AlwaysSuccess/></Inverter></BehaviorTree></root>')
+    assert not schema.validate(broken)
+    unknown_port = etree.fromstring(b'<root BTCPP_format="4"><BehaviorTree ID="M"><Wait wait_duration="1" speed="2"/></BehaviorTree></root>')
+    assert not schema.validate(unknown_port)
+
+
+def test_help_explains_itself():
+    r = tw("--help")
+    assert r.returncode == 0 and "check" in r.stdout and "fix" in r.stdout
+    r = tw("check", "--help")
+    assert "Exit 0" in r.stdout and "--palette" in r.stdout

@@ -1,0 +1,107 @@
+"""Parsing with positions, and bad input handled safely."""
+import time
+import tracemalloc
+
+from treewright.bt.parse import parse_xml, scan_tags
+from treewright.check import check_text
+
+
+def test_positions_of_elements_and_attributes_on_multiline_tags():
+    text = '<root BTCPP_format="4">\n  <!-- <Fake a="1"/> -->\n  <BehaviorTree ID="M">\n    <MoveTo\n      x="1"\n      y=\'2\'/>\n  </BehaviorTree>\n</root>'
+    p = parse_xml(text)
+    assert p.problem is None
+    move = p.root.find("BehaviorTree/MoveTo")
+    pos = p.pos(move)
+    assert text[pos.start : pos.start + 7] == "<MoveTo"
+    assert text[pos.name_span.start : pos.name_span.end] == "MoveTo"
+    ax = p.attr_pos(move, "x")
+    assert text[ax.name_span.start : ax.name_span.end] == "x"
+    assert text[ax.value_span.start : ax.value_span.end] == "1"
+    assert p.index.position(ax.value_span.start) == (4, 9)
+    ay = p.attr_pos(move, "y")
+    assert text[ay.value_span.start : ay.value_span.end] == "2"
+    tree = p.root.find("BehaviorTree")
+    tp = p.pos(tree)
+    assert text[tp.end_tag.start : tp.end_tag.end] == "</BehaviorTree>"
+
+
+def test_cdata_and_processing_instructions_do_not_shift_the_mapping():
+    text = '<?xml version="1.0" encoding="ISO-8859-1"?>\n<root><?pi <x/> ?><BehaviorTree ID="a"><Script code="a &lt; b &amp;&amp; c > d"/></BehaviorTree><![CDATA[<Fake/>]]><TreeNodesModel/></root>'
+    p = parse_xml(text)
+    assert p.problem is None
+    tnm = p.root.find("TreeNodesModel")
+    assert text[p.pos(tnm).name_span.start :].startswith("TreeNodesModel")
+
+
+def test_syntax_error_has_a_position():
+    text = '<root BTCPP_format="4">\n  <BehaviorTree ID="M">\n    <Sequence>\n  </BehaviorTree>\n</root>'
+    _doc, diags = check_text(text)
+    assert [d.code for d in diags] == ["BT001"]
+    assert "mismatch" in diags[0].message
+    assert _doc.parsed.index.position(diags[0].span.start)[0] == 3
+
+
+def test_scanner_tolerates_broken_text():
+    tags = scan_tags('<root><BehaviorTree ID="x"><Seq')
+    assert [t.name for t in tags] == ["root", "BehaviorTree"]
+    tags = scan_tags('<root><A x="1" y="unterminated></root>')
+    assert tags[0].name == "root"
+
+
+def _only(text):
+    doc, diags = check_text(text)
+    assert len(diags) == 1, [d.message for d in diags]
+    return diags[0]
+
+
+def test_empty_and_blank_files():
+    for t in ("", "   \n\t"):
+        d = _only(t)
+        assert d.code == "BT001" and "empty" in d.message
+
+
+def test_binary_garbage():
+    d = _only(bytes(range(256)).decode("latin-1") * 10)
+    assert d.code == "BT001"
+
+
+def test_fifty_megabytes_is_refused_quickly_and_cheaply():
+    big = '<root BTCPP_format="4">' + "<!-- padding -->" * (50 * 1024 * 1024 // 16) + "</root>"
+    tracemalloc.start()
+    t0 = time.perf_counter()
+    d = _only(big)
+    elapsed = time.perf_counter() - t0
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert d.code == "BT005" and "MB" in d.message
+    assert elapsed < 5 and peak < 200 * 1024 * 1024  # bounds, not a benchmark: it never parses the file
+
+
+def test_nesting_100000_deep():
+    deep = '<root BTCPP_format="4"><BehaviorTree ID="M">' + "<Inverter>" * 100_000 + "<AlwaysSuccess/>" + "</Inverter>" * 100_000 + "</BehaviorTree></root>"
+    d = _only(deep)
+    assert d.code == "BT004" and "256" in d.message
+
+
+def test_billion_laughs_is_refused_without_expansion():
+    lol = '<?xml version="1.0"?>\n<!DOCTYPE lolz [<!ENTITY lol "lol">' + "".join(
+        f'<!ENTITY lol{i} "{("&lol" + (str(i - 1) if i > 1 else "") + ";") * 10}">' for i in range(1, 10)
+    ) + ']>\n<root BTCPP_format="4"><BehaviorTree ID="M"><Script code="&lol9;"/></BehaviorTree></root>'
+    t0 = time.perf_counter()
+    d = _only(lol)
+    assert time.perf_counter() - t0 < 2
+    assert d.code == "BT002" and "DOCTYPE" in d.message
+
+
+def test_external_entity_is_never_read(tmp_path):
+    secret = tmp_path / "secret.txt"
+    secret.write_text("TOP-SECRET")
+    text = f'<!DOCTYPE root [<!ENTITY x SYSTEM "file://{secret}">]><root BTCPP_format="4"><BehaviorTree ID="M"><Script code="&x;"/></BehaviorTree></root>'
+    doc, diags = check_text(text)
+    assert [d.code for d in diags] == ["BT002"]
+    assert "TOP-SECRET" not in repr(diags) and doc.root is None
+
+
+def test_undefined_entity_reference_is_a_syntax_error_not_a_lookup():
+    d = _only('<root BTCPP_format="4"><BehaviorTree ID="M"><Script code="&ext;"/></BehaviorTree></root>')
+    assert d.code == "BT001" and "ext" in d.message

@@ -1,0 +1,51 @@
+"""Property: on mutated real trees, fix-all never breaks well-formedness and never raises the error count."""
+import glob
+import random
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from lxml import etree
+
+from treewright.bt.palette import Palette
+from treewright.check import check_text, error_count
+from treewright.fix import fix_all
+
+NAV2 = sorted(f for f in glob.glob("../shared/data/nav2/*.xml") if "tree_nodes" not in f)
+PALETTE = Palette.from_files(["../shared/data/nav2/nav2_tree_nodes.xml"])
+SEEDS = [open(f).read() for f in NAV2]
+NAMES = ["moveTo", "Sequence", "SequenceStar", "Fallback", "Inverter", "Teleport", "RetryUntilSuccesful", "IfThenElse", "ComputePathToPose", "Parallel"]
+ATTRS = ["goal", "num_attempts", "success_threshold", "x", "__shared_blackboard", "ID", "BTCPP_format"]
+
+
+def mutate(text: str, rnd: random.Random) -> str:
+    root = etree.fromstring(text.encode())
+    nodes = [e for e in root.iter(etree.Element) if e is not root]
+    for _ in range(rnd.randint(1, 4)):
+        el = rnd.choice(nodes)
+        op = rnd.randrange(6)
+        if op == 0:
+            el.tag = rnd.choice(NAMES)
+        elif op == 1:
+            el.set(rnd.choice(ATTRS), rnd.choice(["3", "{x}", "{bad", "true", "-9", ""]))
+        elif op == 2 and el.getparent() is not None and el.getparent() is not root:
+            el.getparent().remove(el)
+            nodes = [e for e in root.iter(etree.Element) if e is not root]
+        elif op == 3:
+            etree.SubElement(el, rnd.choice(NAMES))
+        elif op == 4 and el.attrib:
+            del el.attrib[rnd.choice(list(el.attrib))]
+        elif op == 5:
+            el.insert(0, etree.Comment(" note "))
+    return etree.tostring(root, encoding="unicode")
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, len(SEEDS) - 1), st.randoms(use_true_random=False), st.sampled_from(["safe", "paper", "aggressive"]))
+def test_fix_all_keeps_xml_well_formed_and_never_adds_errors(i, rnd, profile):
+    text = mutate(SEEDS[i], rnd)
+    _doc, before = check_text(text, PALETTE)
+    r = fix_all(text, PALETTE, profile=profile)
+    etree.fromstring(r.text.encode())  # still well-formed
+    assert r.errors <= error_count(before)
+    if profile == "safe":  # safe fixes never delete nodes, so every comment survives
+        assert r.text.count("<!--") == text.count("<!--")
