@@ -1,0 +1,685 @@
+"""BehaviorTree.CPP 4 scripting language: tokenizer, Pratt parser, interpreter.
+
+Follows BT.CPP 4.10 (src/script_tokenizer.cpp, src/script_parser.cpp,
+include/behaviortree_cpp/scripting/operators.hpp):
+
+- statements separated by ``;``; the value of a script is its last statement;
+- literals: integers (decimal, ``0x`` hex; int64), reals (``1.5``, ``1e3``),
+  ``true``/``false`` (the number 1.0 / 0.0), ``'strings'`` (single quotes);
+- names are blackboard keys (``@key`` = root blackboard) or enums;
+- operators by binding power, loosest first: assignment ``:= = += -= *= /=``
+  (non-associative), ternary ``? :``, ``||``, ``&&``, comparisons
+  ``== != < > <= >=`` (chainable: ``1 < x < 3``), ``| ^``, ``&``,
+  ``+ - ..``, ``* /``, prefix ``- ~ !``;
+- arithmetic on numbers gives a double; ``+`` on two strings and ``..`` on
+  strings/numbers concatenate; ``&& ||`` evaluate both sides (no
+  short-circuit) and give 1.0/0.0; bitwise operators need integral values;
+- comparing a string with a number converts the string to a number;
+- ``:=`` creates an entry, ``=`` requires an existing one; assigning to a
+  typed entry converts the value (a string through the entry's type).
+
+Values are Python ``int`` (int64), ``float`` (double), ``bool`` and ``str``;
+anything else a leaf put on the blackboard is passed through untouched.
+
+Public API: ``parse_script(text) -> Script`` (raises ``ScriptSyntaxError``),
+``Script.evaluate(env)`` (raises ``ScriptError``), ``validate_script(text)``,
+``to_bool(value)``, ``format_value(value)``. ``env`` is anything with the
+small blackboard protocol used here: ``get_entry(key)``, ``create_entry(key)``
+returning an object with ``value`` and ``type`` attributes and a ``touch()``
+(or a ``treewright.sim.executor.Blackboard``), plus an optional ``enums``
+mapping name -> int.
+"""
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+
+__all__ = [
+    "ScriptError",
+    "ScriptSyntaxError",
+    "Script",
+    "parse_script",
+    "validate_script",
+    "to_bool",
+    "format_value",
+    "is_number",
+]
+
+_EPS = 1.1920928955078125e-07  # std::numeric_limits<float>::epsilon()
+
+
+class ScriptError(Exception):
+    """A script failed at run time (unknown variable, type mismatch, ...)."""
+
+
+class ScriptSyntaxError(ScriptError):
+    """A script could not be parsed; ``pos`` is the character offset in the script."""
+
+    def __init__(self, message: str, pos: int = 0):
+        super().__init__(message)
+        self.pos = pos
+
+
+# ---------------------------------------------------------------------------
+# tokenizer
+
+_TWO = {"..", "&&", "||", "==", "!=", "<=", ">=", ":=", "+=", "-=", "*=", "/="}
+_ONE = set("+-*/&|^~!<>=?:();")
+_IDENT_START = re.compile(r"[A-Za-z_@]")
+_HEX = re.compile(r"0[xX]([0-9A-Fa-f]*)")
+_DEC = re.compile(r"\d+")
+
+
+@dataclass(frozen=True)
+class Token:
+    kind: str  # int real str bool ident op end error
+    text: str
+    pos: int
+
+
+def tokenize(src: str) -> list[Token]:
+    out: list[Token] = []
+    i, n = 0, len(src)
+    while i < n:
+        c = src[i]
+        if c in " \t\n\r":
+            i += 1
+            continue
+        start = i
+        if c == "'":
+            j = src.find("'", i + 1)
+            if j < 0:
+                out.append(Token("error", src[i:], start))
+                i = n
+            else:
+                out.append(Token("str", src[i + 1 : j], start))
+                i = j + 1
+            continue
+        if c.isdigit() and c.isascii():
+            m = _HEX.match(src, i)
+            if m:
+                i = m.end()
+                err = not m.group(1)
+                if i < n and (src[i] == "." or src[i].isalnum() or src[i] == "_"):
+                    err = True
+                    while i < n and (src[i].isalnum() or src[i] in "_."):
+                        i += 1
+                out.append(Token("error" if err else "int", src[start:i], start))
+                continue
+            i = _DEC.match(src, i).end()
+            real = err = False
+            if i < n and src[i] == ".":
+                if i + 1 < n and src[i + 1] == ".":
+                    pass  # "65.." = 65 then ..
+                elif i + 1 < n and src[i + 1].isdigit():
+                    real = True
+                    i = _DEC.match(src, i + 1).end()
+                else:
+                    err = True
+                    i += 1
+                    while i < n and (src[i].isalnum() or src[i] in "_."):
+                        i += 1
+            if not err and i < n and src[i] in "eE":
+                real = True
+                i += 1
+                if i < n and src[i] in "+-":
+                    i += 1
+                if i < n and src[i].isdigit():
+                    i = _DEC.match(src, i).end()
+                else:
+                    err = True
+            if not err and i < n and _IDENT_START.match(src[i]):
+                err = True
+                while i < n and (src[i].isalnum() or src[i] == "_"):
+                    i += 1
+            kind = "error" if err else ("real" if real else "int")
+            out.append(Token(kind, src[start:i], start))
+            continue
+        if _IDENT_START.match(c):
+            i += 1
+            while i < n and (src[i].isalnum() or src[i] == "_") and src[i].isascii():
+                i += 1
+            text = src[start:i]
+            out.append(Token("bool" if text in ("true", "false") else "ident", text, start))
+            continue
+        two = src[i : i + 2]
+        if two in _TWO:
+            out.append(Token("op", two, start))
+            i += 2
+            continue
+        if c in _ONE:
+            out.append(Token("op", c, start))
+            i += 1
+            continue
+        out.append(Token("error", c, start))
+        i += 1
+    out.append(Token("end", "", n))
+    return out
+
+
+# ---------------------------------------------------------------------------
+# values
+
+def is_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, str)
+
+
+def format_value(v) -> str:
+    """A value as BT.CPP's Any would print it as std::string."""
+    if isinstance(v, str):
+        return v
+    if isinstance(v, bool):
+        return "1" if v else "0"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if math.isnan(v) or math.isinf(v):
+            return str(v)
+        return "%f" % v
+    if hasattr(v, "value") and hasattr(v, "name"):  # an Enum such as Status
+        return str(v.value)
+    return str(v)
+
+
+def _num(v) -> float:
+    return float(v)
+
+
+_NUM_STR = re.compile(r"\s*[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?\s*$")
+
+
+def string_to_double(s: str, enums=None) -> float:
+    if s == "true":
+        return 1.0
+    if s == "false":
+        return 0.0
+    if enums and s in enums:
+        return float(enums[s])
+    if _NUM_STR.match(s):
+        return float(s)
+    raise ScriptError(f"can't convert the string '{s}' to a number")
+
+
+def to_bool(v) -> bool:
+    """Any value as a condition (ScriptCondition, _skipIf, ...)."""
+    if isinstance(v, str):
+        if v in ("true", "True", "TRUE", "1"):
+            return True
+        if v in ("false", "False", "FALSE", "0"):
+            return False
+        raise ScriptError(f"can't convert the string '{v}' to bool")
+    if is_number(v):
+        return v != 0
+    if v is None:
+        raise ScriptError("the value is not initialized")
+    return bool(v)
+
+
+def _to_int64(v) -> int:
+    if isinstance(v, bool):
+        return int(v)
+    if isinstance(v, int):
+        return v
+    if isinstance(v, float) and v.is_integer():
+        return int(v)
+    raise ScriptError("Binary operators are not allowed if one of the operands is not an integer")
+
+
+# ---------------------------------------------------------------------------
+# AST
+
+class Expr:
+    __slots__ = ()
+
+    def evaluate(self, env):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+
+class Literal(Expr):
+    __slots__ = ("value",)
+
+    def __init__(self, value):
+        self.value = value
+
+    def evaluate(self, env):
+        return self.value
+
+
+class Name(Expr):
+    __slots__ = ("name",)
+
+    def __init__(self, name):
+        self.name = name
+
+    def evaluate(self, env):
+        enums = getattr(env, "enums", None)
+        if enums and self.name in enums:
+            return float(enums[self.name])
+        entry = env.get_entry(self.name)
+        if entry is None or entry.value is None:
+            raise ScriptError(f"Variable not found: {self.name}")
+        return entry.value
+
+
+class Unary(Expr):
+    __slots__ = ("op", "rhs")
+
+    def __init__(self, op, rhs):
+        self.op, self.rhs = op, rhs
+
+    def evaluate(self, env):
+        v = self.rhs.evaluate(env)
+        if is_number(v):
+            if self.op == "-":
+                return -float(v)
+            if self.op == "~":
+                return float(~_to_int64(v))
+            return float(not v)
+        if isinstance(v, str):
+            raise ScriptError(f"Invalid operator [{self.op}] for std::string")
+        raise ScriptError(f"operator [{self.op}] not supported for this operand")
+
+
+class Binary(Expr):
+    __slots__ = ("op", "lhs", "rhs")
+
+    def __init__(self, op, lhs, rhs):
+        self.op, self.lhs, self.rhs = op, lhs, rhs
+
+    def evaluate(self, env):
+        op = self.op
+        lv = self.lhs.evaluate(env)
+        rv = self.rhs.evaluate(env)
+        if lv is None:
+            raise ScriptError(f"The left operand of the operator [{op}] is not initialized")
+        if rv is None:
+            raise ScriptError(f"The right operand of the operator [{op}] is not initialized")
+        ln, rn = is_number(lv), is_number(rv)
+        if ln and rn:
+            if op == "+":
+                return float(lv) + float(rv)
+            if op == "-":
+                return float(lv) - float(rv)
+            if op == "*":
+                return float(lv) * float(rv)
+            if op == "/":
+                d = float(rv)
+                if d == 0.0:
+                    n = float(lv)
+                    return math.nan if n == 0 else math.copysign(math.inf, n) * math.copysign(1.0, d)
+                return float(lv) / d
+            if op in ("&", "|", "^"):
+                a, b = _to_int64(lv), _to_int64(rv)
+                return float(a & b if op == "&" else a | b if op == "|" else a ^ b)
+            if op == "&&":
+                return float(bool(lv) and bool(rv))
+            if op == "||":
+                return float(bool(lv) or bool(rv))
+        ls, rs = isinstance(lv, str), isinstance(rv, str)
+        if ls and rs and op == "+":
+            return lv + rv
+        if op == ".." and ((ls and rs) or (ls and rn) or (ln and rs)):
+            return format_value(lv) + format_value(rv)
+        raise ScriptError(
+            f"Operation [{op}] not permitted between {type_name(lv)} and {type_name(rv)}"
+        )
+
+
+def type_name(v) -> str:
+    if isinstance(v, str):
+        return "std::string"
+    if isinstance(v, bool):
+        return "bool"
+    if isinstance(v, int):
+        return "int64"
+    if isinstance(v, float):
+        return "double"
+    return type(v).__name__
+
+
+def _same(a, b) -> bool:
+    if isinstance(a, float) or isinstance(b, float):
+        return abs(a - b) <= _EPS
+    return a == b
+
+
+def _cmp(op, a, b) -> bool:
+    if op == "==":
+        return _same(a, b)
+    if op == "!=":
+        return not _same(a, b)
+    if op == "<":
+        return a < b
+    if op == ">":
+        return a > b
+    if op == "<=":
+        return a <= b
+    return a >= b
+
+
+class Comparison(Expr):
+    __slots__ = ("ops", "operands")
+
+    def __init__(self, ops, operands):
+        self.ops, self.operands = ops, operands
+
+    def evaluate(self, env):
+        enums = getattr(env, "enums", None)
+        lv = self.operands[0].evaluate(env)
+        for op, rexpr in zip(self.ops, self.operands[1:]):
+            rv = rexpr.evaluate(env)
+            if lv is None:
+                raise ScriptError(f"The left operand of the operator [{op}] is not initialized")
+            if rv is None:
+                raise ScriptError(f"The right operand of the operator [{op}] is not initialized")
+            ln, rn = is_number(lv), is_number(rv)
+            if ln and rn:
+                ok = _cmp(op, float(lv), float(rv))
+            elif isinstance(lv, str) and isinstance(rv, str):
+                ok = _cmp(op, lv, rv)
+            elif isinstance(lv, str) and rn:
+                ok = _cmp(op, string_to_double(lv, enums), float(rv))
+            elif ln and isinstance(rv, str):
+                ok = _cmp(op, float(lv), string_to_double(rv, enums))
+            elif op in ("==", "!=") and type(lv) is type(rv):
+                ok = (lv == rv) == (op == "==")
+            else:
+                raise ScriptError(
+                    f"Can't mix different types in Comparison. Left operand [{type_name(lv)}] "
+                    f"right operand [{type_name(rv)}]"
+                )
+            if not ok:
+                return 0.0
+            lv = rv
+        return 1.0
+
+
+class Ternary(Expr):
+    __slots__ = ("cond", "then", "other")
+
+    def __init__(self, cond, then, other):
+        self.cond, self.then, self.other = cond, then, other
+
+    def evaluate(self, env):
+        v = self.cond.evaluate(env)
+        if isinstance(v, str):
+            valid = len(v) > 0
+        elif v is None:
+            raise ScriptError("The condition of the operator [?] is not initialized")
+        else:
+            valid = float(v) != 0.0 if is_number(v) else bool(v)
+        return self.then.evaluate(env) if valid else self.other.evaluate(env)
+
+
+class Assignment(Expr):
+    __slots__ = ("op", "target", "rhs")
+
+    def __init__(self, op, target, rhs):
+        self.op, self.target, self.rhs = op, target, rhs
+
+    def evaluate(self, env):
+        if not isinstance(self.target, Name):
+            raise ScriptError("Assignment left operand not a blackboard entry")
+        key = self.target.name
+        op = self.op
+        entry = env.get_entry(key)
+        if entry is None:
+            if op == ":=":
+                entry = env.create_entry(key)
+            else:
+                raise ScriptError(
+                    f"The blackboard entry [{key}] doesn't exist, yet. If you want to create a "
+                    f"new one, use the operator [:=] instead of [=]"
+                )
+        value = self.rhs.evaluate(env)
+        if value is None:
+            raise ScriptError(f"The right operand of the operator [{op}] is not initialized")
+        if op in (":=", "="):
+            new = assign_value(entry, value, key, getattr(env, "enums", None))
+        else:
+            cur = entry.value
+            if cur is None:
+                raise ScriptError(f"The left operand of the operator [{op}] is not initialized")
+            if is_number(value):
+                if not is_number(cur):
+                    raise ScriptError("This Assignment operator can't be used with a non-numeric type")
+                a, b = float(cur), float(value)
+                tmp = a + b if op == "+=" else a - b if op == "-=" else a * b if op == "*=" else (
+                    a / b if b != 0 else (math.nan if a == 0 else math.copysign(math.inf, a))
+                )
+            elif isinstance(value, str):
+                if op != "+=":
+                    raise ScriptError("Operator not supported for strings")
+                tmp = format_value(cur) + value
+            else:
+                raise ScriptError(f"operator [{op}] not supported for {type_name(value)}")
+            new = coerce_like(cur, tmp, key)
+        entry.value = new
+        entry.touch()
+        return new
+
+
+def coerce_like(cur, value, key):
+    """Any::copyInto: keep the destination's type."""
+    if isinstance(cur, bool):
+        if is_number(value) and float(value) in (0.0, 1.0):
+            return bool(value)
+        raise ScriptError(f"Error assigning a value to entry [{key}] with type [bool]")
+    if isinstance(cur, int):
+        if isinstance(value, (int, bool)):
+            return int(value)
+        if isinstance(value, float) and value.is_integer():
+            return int(value)
+        raise ScriptError(
+            f"Error assigning a value to entry [{key}] with type [int64]: "
+            f"Invalid floating point to integer conversion ({format_value(value)})"
+        )
+    if isinstance(cur, float):
+        if is_number(value):
+            return float(value)
+        raise ScriptError(f"Error assigning a value to entry [{key}] with type [double]")
+    if isinstance(cur, str):
+        if isinstance(value, str):
+            return value
+        raise ScriptError(
+            f"Error assigning a value to entry [{key}] with type [std::string]. The right "
+            f"operand has type [{type_name(value)}] and can't be converted to [std::string]"
+        )
+    return value
+
+
+def assign_value(entry, value, key, enums=None):
+    """The value ``:=``/``=`` stores into ``entry`` (BT.CPP's typing rules)."""
+    cur = entry.value
+    etype = getattr(entry, "type", None)
+    if cur is None and not etype:
+        return value
+    if isinstance(value, str) and not isinstance(cur, str):
+        if etype and etype not in STRING_TYPES:
+            from .executor import convert_from_string  # local: avoid a cycle at import
+
+            try:
+                return convert_from_string(value, etype)
+            except ValueError as e:
+                raise ScriptError(f"Error assigning a value to entry [{key}] with type [{etype}]: {e}")
+        if is_number(cur):
+            return coerce_like(cur, string_to_double(value, enums), key)
+        if cur is None:
+            return value
+        raise ScriptError(
+            f"Error assigning a value to entry [{key}]: the right operand is a string, "
+            f"can't convert to {type_name(cur)}"
+        )
+    if cur is None:
+        from .executor import convert_value
+
+        try:
+            return convert_value(value, etype)
+        except ValueError as e:
+            raise ScriptError(f"Error assigning a value to entry [{key}] with type [{etype}]: {e}")
+    return coerce_like(cur, value, key)
+
+
+STRING_TYPES = frozenset(["std::string", "string", "str", "BT::Any", "Any", "AnyTypeAllowed"])
+
+
+# ---------------------------------------------------------------------------
+# parser (Pratt, binding powers as BT.CPP 4.10)
+
+_ASSIGN = {":=", "=", "+=", "-=", "*=", "/="}
+_COMPARE = {"==", "!=", "<", ">", "<=", ">="}
+_LBP = {
+    ":=": 2, "=": 2, "+=": 2, "-=": 2, "*=": 2, "/=": 2,
+    "?": 4, "||": 6, "&&": 8,
+    "==": 10, "!=": 10, "<": 10, ">": 10, "<=": 10, ">=": 10,
+    "|": 12, "^": 12, "&": 14, "+": 16, "-": 16, "..": 16, "*": 18, "/": 18,
+}
+_PREFIX_BP = 20
+
+
+class _Parser:
+    def __init__(self, src: str):
+        self.src = src
+        self.toks = tokenize(src)
+        self.i = 0
+
+    def peek(self) -> Token:
+        return self.toks[self.i]
+
+    def advance(self) -> Token:
+        t = self.toks[self.i]
+        if t.kind != "end":
+            self.i += 1
+        return t
+
+    def error(self, msg: str, tok: Token):
+        got = tok.text if tok.kind != "end" else "end of script"
+        raise ScriptSyntaxError(f"{msg} at position {tok.pos} (got '{got}')", tok.pos)
+
+    def parse_all(self) -> list[Expr]:
+        stmts = []
+        while self.peek().kind != "end":
+            if self.peek().kind == "op" and self.peek().text == ";":
+                self.advance()
+                continue
+            before = self.i
+            stmts.append(self.expr(0))
+            if self.i == before:  # pragma: no cover - prefix() always consumes or raises
+                self.error("Unexpected token", self.peek())
+        return stmts
+
+    def prefix(self) -> Expr:
+        t = self.peek()
+        if t.kind == "op":
+            if t.text in ("-", "~", "!"):
+                self.advance()
+                return Unary(t.text, self.expr(_PREFIX_BP))
+            if t.text == "(":
+                self.advance()
+                e = self.expr(0)
+                r = self.peek()
+                if not (r.kind == "op" and r.text == ")"):
+                    self.error("expected ')'", r)
+                self.advance()
+                return e
+        elif t.kind == "bool":
+            self.advance()
+            return Literal(1.0 if t.text == "true" else 0.0)
+        elif t.kind == "int":
+            self.advance()
+            v = int(t.text[2:], 16) if t.text[:2] in ("0x", "0X") else int(t.text)
+            return Literal(v)
+        elif t.kind == "real":
+            self.advance()
+            return Literal(float(t.text))
+        elif t.kind == "str":
+            self.advance()
+            return Literal(t.text)
+        elif t.kind == "ident":
+            self.advance()
+            return Name(t.text)
+        elif t.kind == "error":
+            raise ScriptSyntaxError(f"Invalid token '{t.text}' at position {t.pos}", t.pos)
+        self.error("Expected operand", t)
+
+    def expr(self, min_bp: int) -> Expr:
+        left = self.prefix()
+        while True:
+            t = self.peek()
+            if t.kind != "op":
+                break
+            lbp = _LBP.get(t.text, -1)
+            if lbp < 0 or lbp < min_bp:
+                break
+            op = t.text
+            if op in _ASSIGN:
+                self.advance()
+                if not isinstance(left, Name):
+                    raise ScriptSyntaxError(
+                        f"the left side of [{op}] at position {t.pos} must be a blackboard entry", t.pos
+                    )
+                left = Assignment(op, left, self.expr(0))
+                break
+            if op == "?":
+                self.advance()
+                then = self.expr(0)
+                c = self.peek()
+                if not (c.kind == "op" and c.text == ":"):
+                    self.error("expected ':' in ternary expression", c)
+                self.advance()
+                left = Ternary(left, then, self.expr(4))
+                break
+            if op in _COMPARE:
+                ops, operands = [], [left]
+                while self.peek().kind == "op" and self.peek().text in _COMPARE:
+                    ops.append(self.advance().text)
+                    operands.append(self.expr(11))
+                left = Comparison(ops, operands)
+                continue
+            self.advance()
+            left = Binary(op, left, self.expr(lbp + 1))
+        return left
+
+
+class Script:
+    """A parsed script; ``evaluate(env)`` runs its statements and returns the last value."""
+
+    __slots__ = ("source", "statements")
+
+    def __init__(self, source: str, statements: list[Expr]):
+        self.source = source
+        self.statements = statements
+
+    def evaluate(self, env):
+        result = None
+        try:
+            for s in self.statements:
+                result = s.evaluate(env)
+        except ScriptError as e:
+            raise ScriptError(f"Error in script [{self.source}]: {e}") from None
+        except (TypeError, ValueError, OverflowError) as e:
+            raise ScriptError(f"Error in script [{self.source}]: {e}") from None
+        return result
+
+    def __repr__(self):
+        return f"Script({self.source!r})"
+
+
+@lru_cache(maxsize=1024)
+def parse_script(source: str) -> Script:
+    """Parse a script; raises ScriptSyntaxError (with .pos) when it is not valid."""
+    stmts = _Parser(source).parse_all()
+    if not stmts:
+        raise ScriptSyntaxError("Empty Script", 0)
+    return Script(source, stmts)
+
+
+def validate_script(source: str) -> str | None:
+    """None when the script parses, else the error message."""
+    try:
+        parse_script(source)
+    except ScriptSyntaxError as e:
+        return str(e)
+    return None

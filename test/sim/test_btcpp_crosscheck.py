@@ -1,0 +1,294 @@
+"""Cross-check the executor against real BehaviorTree.CPP (behaviortreepy, BT.CPP 4.8).
+
+Random port-less trees (controls, decorators with built-in ports, scripted leaves,
+Script nodes and pre/post-condition scripts on blackboard counters) are ticked N
+times by both engines; the root status of every tick, the ordered log of leaf
+callbacks (start / running / halted) and the final blackboard counters must agree.
+A tree that BT.CPP refuses to load or that throws while ticking must make the
+executor raise too.
+"""
+from __future__ import annotations
+
+import random
+
+import behaviortreepy as bt
+import pytest
+
+from treewright.bt.document import Document
+from treewright.sim.executor import Executor, ExecutorError, Leaf, Status
+
+N_TREES = 300
+N_TICKS = 14
+COUNTERS = ("c0", "c1", "c2", "c3")
+
+_BT = {
+    "SUCCESS": bt.NodeStatus.SUCCESS,
+    "FAILURE": bt.NodeStatus.FAILURE,
+    "RUNNING": bt.NodeStatus.RUNNING,
+}
+
+
+def initial() -> dict:
+    return {**{c: 0 for c in COUNTERS}, "sw": "1"}
+
+
+def esc(s: str) -> str:
+    return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+
+
+class Gen:
+    """A seeded generator of random BT.CPP 4 XML trees without user ports."""
+
+    CONTROLS = ["Sequence", "AsyncSequence", "SequenceWithMemory", "Fallback", "AsyncFallback",
+                "ReactiveSequence", "ReactiveFallback", "IfThenElse", "WhileDoElse", "Parallel",
+                "ParallelAll", "Switch2"]
+    DECORATORS = ["Inverter", "ForceSuccess", "ForceFailure", "KeepRunningUntilFailure", "Repeat",
+                  "RetryUntilSuccessful", "RunOnce", "Precondition"]
+
+    def __init__(self, seed: int):
+        self.r = random.Random(seed)
+        self.leaves: dict[str, tuple[bool, list[str]]] = {}  # name -> (sync, statuses)
+
+    def cond(self) -> str:
+        c = self.r.choice(COUNTERS)
+        op = self.r.choice(["<", ">=", "==", "!="])
+        return esc(f"{c} {op} {self.r.randint(0, 4)}")
+
+    def effect(self) -> str:
+        c = self.r.choice(COUNTERS)
+        if self.r.random() < 0.15:
+            return f"sw := '{self.r.randint(0, 2)}'"
+        return esc(self.r.choice([f"{c} += 1", f"{c} := {c} + 1", f"{c} = ({c} > 2) ? 0 : {c} + 1"]))
+
+    def prepost(self) -> str:
+        r = self.r
+        out = []
+        if r.random() < 0.12:
+            out.append(f'_skipIf="{self.cond()}"')
+        if r.random() < 0.06:
+            out.append(f'_successIf="{self.cond()}"')
+        if r.random() < 0.06:
+            out.append(f'_failureIf="{self.cond()}"')
+        if r.random() < 0.06:
+            out.append(f'_while="{self.cond()}"')
+        for a in ("_onSuccess", "_onFailure", "_post", "_onHalted"):
+            if r.random() < 0.07:
+                out.append(f'{a}="{self.effect()}"')
+        return (" " + " ".join(out)) if out else ""
+
+    def leaf(self) -> str:
+        r = self.r
+        k = r.random()
+        if k < 0.08:
+            return f"<AlwaysSuccess{self.prepost()}/>"
+        if k < 0.13:
+            return f"<AlwaysFailure{self.prepost()}/>"
+        if k < 0.2:
+            return f'<Script code="{self.effect()}"{self.prepost()}/>'
+        if k < 0.25:
+            return f'<ScriptCondition code="{self.cond()}"{self.prepost()}/>'
+        name = f"L{len(self.leaves)}"
+        sync = r.random() < 0.3
+        choices = ["SUCCESS", "FAILURE"] if sync else ["SUCCESS", "FAILURE", "RUNNING", "RUNNING"]
+        self.leaves[name] = (sync, [r.choice(choices) for _ in range(r.randint(1, 5))])
+        return f"<{name}{self.prepost()}/>"
+
+    def node(self, depth: int) -> str:
+        r = self.r
+        if depth <= 0 or r.random() < 0.3:
+            return self.leaf()
+        if r.random() < 0.35:
+            d = r.choice(self.DECORATORS)
+            attrs = ""
+            if d == "Repeat":
+                attrs = f' num_cycles="{r.choice([1, 2, 3, -1])}"'
+            elif d == "RetryUntilSuccessful":
+                attrs = f' num_attempts="{r.choice([1, 2, 3, -1])}"'
+            elif d == "RunOnce":
+                attrs = f' then_skip="{r.choice(["true", "false"])}"'
+            elif d == "Precondition":
+                attrs = f' if="{self.cond()}" else="{r.choice(["FAILURE", "SUCCESS", "SKIPPED"])}"'
+            return f"<{d}{attrs}{self.prepost()}>{self.node(depth - 1)}</{d}>"
+        c = r.choice(self.CONTROLS)
+        if c in ("IfThenElse", "WhileDoElse"):
+            n = r.choice([2, 3])
+        elif c == "Switch2":
+            n = 3
+        else:
+            n = r.randint(1, 4)
+        kids = "".join(self.node(depth - 1) for _ in range(n))
+        attrs = ""
+        if c == "Parallel":
+            attrs = f' success_count="{r.choice([-1, 1, 2, -2])}" failure_count="{r.choice([1, 2, -1])}"'
+        elif c == "ParallelAll":
+            attrs = f' max_failures="{r.choice([1, 2, -1, 0])}"'
+        elif c == "Switch2":
+            attrs = f' variable="{{sw}}" case_1="{r.randint(0, 2)}" case_2="{r.randint(0, 3)}"'
+        return f"<{c}{attrs}{self.prepost()}>{kids}</{c}>"
+
+    def tree(self) -> str:
+        body = self.node(self.r.randint(1, 4))
+        return f'<root BTCPP_format="4"><BehaviorTree ID="Main">{body}</BehaviorTree></root>'
+
+
+def run_btcpp(xml: str, leaves, init: dict, ticks: int):
+    log: list[tuple] = []
+    pos = {name: 0 for name in leaves}
+    f = bt.BehaviorTreeFactory()
+
+    def nxt(name):
+        sts = leaves[name][1]
+        s = sts[pos[name] % len(sts)]
+        pos[name] += 1
+        return _BT[s]
+
+    for name, (sync, _sts) in leaves.items():
+        if sync:
+            def tick(node, name=name):
+                log.append((name, "tick"))
+                return nxt(name)
+
+            f.register_simple_action(name, tick)
+        else:
+            def start(node, name=name):
+                log.append((name, "start"))
+                return nxt(name)
+
+            def running(node, name=name):
+                log.append((name, "running"))
+                return nxt(name)
+
+            def halted(node, name=name):
+                log.append((name, "halted"))
+
+            f.register_simple_stateful_action(name, start, running, halted)
+    bb = bt.Blackboard.create()
+    for k, v in init.items():
+        if isinstance(v, str):
+            bb.set_string(k, v)
+        else:
+            bb.set_int(k, v)
+    try:
+        tree = f.create_tree_from_text(xml, bb)
+    except Exception as e:  # BT.CPP refused the tree at load
+        return ("load-error", str(e)), [], log, {}
+    statuses = []
+    for _ in range(ticks):
+        try:
+            statuses.append(tree.tick_exactly_once().name)
+        except Exception as e:
+            statuses.append("error")
+            break
+    rb = tree.root_blackboard()
+    counters = {}
+    for k in init:
+        try:
+            counters[k] = rb.get_string(k) if isinstance(init[k], str) else rb.get_double(k)
+        except Exception:
+            counters[k] = None
+    if "error" not in statuses:
+        tree.halt_tree()
+        log.append(("tree", "halted"))
+    return None, statuses, list(log), counters
+
+
+class LogLeaf(Leaf):
+    def __init__(self, info, ctx, name, spec, log, pos):
+        super().__init__(info, ctx)
+        self.name, self.spec, self.log, self.pos = name, spec, log, pos
+        self.sync = spec[0]
+
+    def _next(self):
+        sts = self.spec[1]
+        s = sts[self.pos[self.name] % len(sts)]
+        self.pos[self.name] += 1
+        return Status(s)
+
+    def on_start(self):
+        self.log.append((self.name, "tick" if self.sync else "start"))
+        return self._next()
+
+    def on_running(self):
+        self.log.append((self.name, "running"))
+        return self._next()
+
+    def on_halted(self):
+        self.log.append((self.name, "halted"))
+
+
+def run_ours(xml: str, leaves, init: dict, ticks: int):
+    log: list[tuple] = []
+    pos = {name: 0 for name in leaves}
+    factories = {
+        name: (lambda info, ctx, name=name, spec=spec: LogLeaf(info, ctx, name, spec, log, pos))
+        for name, spec in leaves.items()
+    }
+    try:
+        ex = Executor(Document(xml), factories, blackboard=dict(init))
+    except ExecutorError as e:
+        return ("load-error", str(e)), [], log, {}
+    statuses = []
+    for _ in range(ticks):
+        try:
+            statuses.append(ex.tick_once().value)
+        except ExecutorError:
+            statuses.append("error")
+            break
+    counters = {}
+    for k in init:
+        v = ex.root_blackboard.get(k)
+        counters[k] = None if v is None else (v if isinstance(v, str) else float(v))
+    if "error" not in statuses:
+        ex.halt()
+        log.append(("tree", "halted"))
+    return None, statuses, list(log), counters
+
+
+@pytest.mark.parametrize("chunk", range(6))
+def test_random_trees_match_btcpp(chunk):
+    per = N_TREES // 6
+    compared = loaded = 0
+    for seed in range(chunk * per, (chunk + 1) * per):
+        g = Gen(seed)
+        xml = g.tree()
+        init = initial()
+        ref = run_btcpp(xml, g.leaves, init, N_TICKS)
+        got = run_ours(xml, g.leaves, init, N_TICKS)
+        assert (ref[0] is None) == (got[0] is None), f"seed {seed}: load differs\n{xml}\nBT.CPP: {ref[0]}\nours: {got[0]}"
+        if ref[0] is not None:
+            continue
+        loaded += 1
+        assert got[1] == ref[1], f"seed {seed}: root statuses differ\n{xml}\nleaves {g.leaves}\nBT.CPP {ref[1]}\nours   {got[1]}"
+        assert got[2] == ref[2], f"seed {seed}: leaf calls differ\n{xml}\nleaves {g.leaves}\nBT.CPP {ref[2]}\nours   {got[2]}"
+        if "error" not in ref[1]:
+            assert got[3] == ref[3], f"seed {seed}: counters differ\n{xml}\nBT.CPP {ref[3]}\nours {got[3]}"
+        compared += 1
+    # the generator must produce mostly loadable, non-trivial trees
+    assert loaded >= per * 0.8
+    assert compared >= per * 0.8
+
+
+def test_generator_covers_the_interesting_cases():
+    """The random set really contains RUNNING leaves, halts, skips and each control."""
+    seen = set()
+    halts = skips = 0
+    for seed in range(N_TREES):
+        g = Gen(seed)
+        xml = g.tree()
+        for c in Gen.CONTROLS + Gen.DECORATORS:
+            if f"<{c}" in xml:
+                seen.add(c)
+        _, statuses, log, _ = run_ours(xml, g.leaves, initial(), N_TICKS)
+        halts += sum(1 for e in log if e[1] == "halted")
+        skips += statuses.count("SKIPPED")
+    assert seen == set(Gen.CONTROLS + Gen.DECORATORS)
+    assert halts > 50
+    assert skips > 5
+
+
+def test_wall_clock_free_sleep_against_btcpp_zero():
+    """Sleep msec=0 succeeds at once in both engines (the only Sleep BT.CPP runs without wall time)."""
+    xml = '<root BTCPP_format="4"><BehaviorTree ID="M"><Sequence><Sleep msec="0"/><AlwaysFailure/></Sequence></BehaviorTree></root>'
+    ref = run_btcpp(xml, {}, {}, 1)
+    got = run_ours(xml, {}, {}, 1)
+    assert ref[1] == got[1] == ["FAILURE"]
