@@ -1,0 +1,139 @@
+"""treewright.sim.api.simulate: validate a tree against a task's palette, then run it in the task's
+PyBullet world under each seed and judge the whole job. The CLI (`treewright simulate`) and the
+language server ("Treewright: Simulate tree") both call this."""
+from __future__ import annotations
+
+import threading
+import time
+from pathlib import Path
+from typing import Callable
+
+from ..bt.palette import Palette, PaletteError
+from ..cancel import Cancelled
+from ..check import check_text
+from ..check.diagnostic import Severity
+from .executor import Clock, Executor, ExecutorError
+from .report import SeedResult, SimulationReport, plot_path, write_report
+from .rules import Outcome, judge
+from .tasks import Task, TaskError, load_task
+
+#: simulated seconds between two ticks of the tree (physics runs at 60 Hz in between)
+TICK_DT = 0.1
+
+Progress = Callable[[str, "float | None"], None]
+
+
+class SimulationError(Exception):
+    """The simulation could not be set up (unknown task, unreadable palette)."""
+
+
+def task_palette(task: Task) -> Palette:
+    try:
+        return Palette.from_files([task.palette_path])
+    except PaletteError as e:
+        raise SimulationError(str(e)) from None
+
+
+def validate(text: str, task: Task):
+    """(Document, error diagnostics as dicts) for the text against the task's palette."""
+    doc, diags = check_text(text, task_palette(task))
+    errors = [d for d in diags if d.severity == Severity.ERROR]
+    return doc, [d.to_dict(doc.parsed.index) for d in errors]
+
+
+def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
+             image_dir: Path | None = None, time_budget_s: float | None = None) -> SeedResult:
+    """One seeded run: build the world, tick the tree with physics in between, judge the result."""
+    budget = float(time_budget_s if time_budget_s is not None else task.time_budget_s)
+    t0 = time.perf_counter()
+    world = task.make_world(seed)
+    try:
+        error = None
+        try:
+            ex = Executor(doc, world.leaves(), clock=Clock())
+        except ExecutorError as e:
+            return SeedResult(seed, False, f"the tree cannot run: {e}", [], "IDLE", False, 0.0,
+                              time.perf_counter() - t0, 0, world.scenario, error=str(e))
+        try:
+            res = ex.run(step=world.step, dt=TICK_DT, max_time=budget, cancel=cancel)
+            outcome = Outcome(res.status.value, res.time, res.timed_out, res.ticks)
+        except ExecutorError as e:  # BT.CPP would throw at tick time (missing port, script error)
+            error = str(e)
+            outcome = Outcome("FAILURE", world.time, False, ex.ticks)
+        task_spec = dict(task.spec)
+        task_spec["time_budget_s"] = budget
+        verdict = judge(task_spec, world, outcome)
+        reason = verdict.reason if error is None else f"the tree stopped with an error: {error}"
+        passed = verdict.passed and error is None
+        failed = [
+            {"line": e.data.get("line"), "node": e.data.get("node"), "type": e.data.get("type"),
+             "reason": e.data.get("reason"), "t": round(e.t, 3)}
+            for e in world.events if e.kind == "leaf" and e.data.get("status") == "FAILURE"
+        ]
+        result = SeedResult(
+            seed, passed, reason, verdict.checks, outcome.status, outcome.timed_out, world.time,
+            time.perf_counter() - t0, outcome.ticks, world.scenario,
+            trace=[_trace(e) for e in ex.trace], events=[e.to_dict() for e in world.events if e.kind != "leaf"],
+            final_state=world.final_state(), failed_nodes=failed, path=[list(p) for p in world.path], error=error,
+        )
+        if image_dir is not None:
+            image_dir.mkdir(parents=True, exist_ok=True)
+            pp = image_dir / f"seed-{seed}-path.png"
+            cp = image_dir / f"seed-{seed}-camera.png"
+            plot_path(world, pp, f"{task.id} seed {seed}: {'pass' if passed else 'FAIL'}")
+            world.snapshot(cp)
+            result.images = {"path": pp.name, "camera": cp.name}
+        result.wall_time = time.perf_counter() - t0
+        return result
+    finally:
+        world.close()
+
+
+def _trace(e) -> dict:
+    d = e.to_dict()
+    d["start"] = round(d["start"], 3)
+    if d["end"] is not None:
+        d["end"] = round(d["end"], 3)
+    return d
+
+
+def simulate(text: str, task_id: str, seeds: list[int] | None = None, progress: Progress | None = None,
+             cancel: threading.Event | None = None, report_dir: Path | str | None = None,
+             time_budget_s: float | None = None) -> SimulationReport:
+    """Run the tree under every seed (default: the task's fixed set). passed = all seeds passed.
+    An invalid tree is not simulated: the report has invalid=True and the validator's errors.
+    Raises SimulationError (unknown task) and treewright.cancel.Cancelled."""
+    try:
+        task = load_task(task_id)
+    except TaskError as e:
+        raise SimulationError(str(e)) from None
+    seeds = list(seeds) if seeds else task.seeds
+    budget = float(time_budget_s if time_budget_s is not None else task.time_budget_s)
+    doc, errors = validate(text, task)
+    if errors:
+        rep = SimulationReport(task.id, task.name, False, [], budget, diagnostics=errors, invalid=True)
+        if report_dir is not None:
+            write_report(rep, Path(report_dir))
+        return rep
+    results: list[SeedResult] = []
+    img_dir = Path(report_dir) if report_dir is not None else None
+    for i, seed in enumerate(seeds):
+        if cancel is not None and cancel.is_set():
+            raise Cancelled("simulation cancelled")
+        if progress:
+            progress(f"{task.id}: seed {seed} ({i + 1}/{len(seeds)})", i / len(seeds))
+        results.append(run_seed(doc, task, seed, cancel=cancel, image_dir=img_dir, time_budget_s=budget))
+    if progress:
+        progress(f"{task.id}: done", 1.0)
+    rep = SimulationReport(task.id, task.name, all(r.passed for r in results), results, budget)
+    if img_dir is not None:
+        head = next((r for r in results if not r.passed), results[0] if results else None)
+        imgs = {}
+        if head is not None and head.images:
+            imgs = {"path.png": img_dir / head.images["path"], "camera.png": img_dir / head.images["camera"]}
+        write_report(rep, img_dir, imgs)
+    return rep
+
+
+def simulate_file(path: str | Path, task_id: str, **kw) -> SimulationReport:
+    return simulate(Path(path).read_text(encoding="utf-8"), task_id, **kw)

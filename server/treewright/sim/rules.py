@@ -1,0 +1,298 @@
+"""Success rules: did the robot do the whole job? Each rule reads the world's event log and final
+state after one seeded run and returns a verdict with the reason. A tree that never ends fails on
+the time budget; a failure the tree caused itself (a precondition it broke) is never a recovery."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+
+@dataclass
+class Outcome:
+    """How the tree's run ended."""
+
+    status: str  # SUCCESS | FAILURE | RUNNING
+    time: float
+    timed_out: bool
+    ticks: int = 0
+
+
+@dataclass
+class Verdict:
+    passed: bool
+    reason: str
+    checks: list[str] = field(default_factory=list)  # what was verified, in words
+
+    def to_dict(self) -> dict:
+        return {"passed": self.passed, "reason": self.reason, "checks": self.checks}
+
+
+def fmt(p) -> str:
+    return "(" + ", ".join(f"{float(v):g}" for v in p) + ")"
+
+
+def _match(goal, locations, tol=0.05):
+    for i, loc in enumerate(locations):
+        if math.hypot(goal[0] - loc[0], goal[1] - loc[1]) <= tol:
+            return i
+    return None
+
+
+def _arrivals(world):
+    return [tuple(e.data["goal"]) for e in world.events_of("arrived")]
+
+
+def _failure_note(world) -> str:
+    fails = world.events_of("move_failed")
+    return f" (last failure: {fails[-1].data['reason']})" if fails else ""
+
+
+def _visit_problems(world, locations, allowed_missing=()) -> tuple[list[int] | None, str]:
+    """Task-location indexes in visiting order, or None and the reason why the visits are wrong."""
+    order = []
+    for g in _arrivals(world):
+        i = _match(g, locations)
+        if i is None:
+            return None, f"visited {fmt(g)}, which is not one of the task's locations"
+        if i in order:
+            return None, f"visited {fmt(locations[i])} more than once"
+        order.append(i)
+    missing = [i for i in range(len(locations)) if i not in order and i not in allowed_missing]
+    if missing:
+        return None, "never reached " + ", ".join(fmt(locations[i]) for i in missing) + _failure_note(world)
+    return order, ""
+
+
+def _tree_ended(outcome: Outcome, budget: float) -> str:
+    if outcome.timed_out:
+        return (f"the tree did not finish within the time budget of {budget:g} s of simulated time "
+                f"(still RUNNING after {outcome.ticks} ticks)")
+    return ""
+
+
+def rule_ordered_visits(task, world, outcome) -> Verdict:
+    locs = [tuple(map(float, p)) for p in task["rule"]["locations"]]
+    checks = ["visits every location once", "in the given order", "tree ends with SUCCESS"]
+    order, why = _visit_problems(world, locs)
+    if order is None:
+        return Verdict(False, why, checks)
+    for a, b in zip(order, order[1:]):
+        if a > b:
+            return Verdict(False, f"wrong order: visited {fmt(locs[a])} before {fmt(locs[b])}", checks)
+    if outcome.status != "SUCCESS":
+        return Verdict(False, f"all locations visited but the tree ended with {outcome.status}", checks)
+    return Verdict(True, "visited " + " -> ".join(fmt(locs[i]) for i in order), checks)
+
+
+def rule_priority_visits(task, world, outcome) -> Verdict:
+    r = task["rule"]
+    locs = [tuple(map(float, p)) for p in r["locations"]]
+    readings, thr = r["readings"], r["threshold"]
+    checks = [f"locations reading above {thr:g} visited before all others", "each location once",
+              "tree ends with SUCCESS"]
+    order, why = _visit_problems(world, locs)
+    if order is None:
+        return Verdict(False, why, checks)
+    seen_low = None
+    for i in order:
+        if readings[i] > thr:
+            if seen_low is not None:
+                return Verdict(False, f"wrong order: {fmt(locs[seen_low])} (reading {readings[seen_low]}) visited "
+                                      f"before {fmt(locs[i])} (reading {readings[i]} > {thr:g})", checks)
+        elif seen_low is None:
+            seen_low = i
+    if outcome.status != "SUCCESS":
+        return Verdict(False, f"all locations visited but the tree ended with {outcome.status}", checks)
+    return Verdict(True, "visited " + " -> ".join(f"{fmt(locs[i])}[{readings[i]}]" for i in order), checks)
+
+
+def rule_skip_unreachable(task, world, outcome) -> Verdict:
+    locs = [tuple(map(float, p)) for p in task["rule"]["locations"]]
+    blocked = world.blocked_index if world.blocker is not None else None
+    checks = ["every reachable location visited once, in order", "an unreachable location is skipped",
+              "tree ends with SUCCESS"]
+    order, why = _visit_problems(world, locs, allowed_missing=() if blocked is None else (blocked,))
+    if order is None:
+        return Verdict(False, why, checks)
+    for a, b in zip(order, order[1:]):
+        if a > b:
+            return Verdict(False, f"wrong order: visited {fmt(locs[a])} before {fmt(locs[b])}", checks)
+    if outcome.status != "SUCCESS":
+        if blocked is not None:
+            return Verdict(False, f"{fmt(locs[blocked])} became unreachable and the tree ended with "
+                                  f"{outcome.status} instead of skipping it{_failure_note(world)}", checks)
+        return Verdict(False, f"the tree ended with {outcome.status}", checks)
+    note = f"; skipped unreachable {fmt(locs[blocked])}" if blocked is not None else "; nothing was blocked"
+    return Verdict(True, "visited " + " -> ".join(fmt(locs[i]) for i in order) + note, checks)
+
+
+def rule_visits_with_arm(task, world, outcome) -> Verdict:
+    locs = [tuple(map(float, p)) for p in task["rule"]["locations"]]
+    checks = ["visits every location once, in order", "activates the arm once after reaching each location",
+              "tree ends with SUCCESS"]
+    v = rule_ordered_visits(task, world, Outcome("SUCCESS", outcome.time, False))
+    if not v.passed:
+        return Verdict(False, v.reason, checks)
+    at = []
+    for e in world.events_of("arm_activated"):
+        i = _match(e.data["pos"], locs, tol=0.6)
+        if i is None:
+            return Verdict(False, f"activated the arm at {fmt(e.data['pos'])}, not at a task location", checks)
+        at.append(i)
+    for i in range(len(locs)):
+        n = at.count(i)
+        if n == 0:
+            return Verdict(False, f"the arm was not activated at {fmt(locs[i])}", checks)
+        if n > 1:
+            return Verdict(False, f"the arm was activated {n} times at {fmt(locs[i])} (once expected)", checks)
+    if at != sorted(at):
+        return Verdict(False, "arm activations out of order", checks)
+    if outcome.status != "SUCCESS":
+        return Verdict(False, f"job done but the tree ended with {outcome.status}", checks)
+    return Verdict(True, "visited every location in order and activated the arm at each", checks)
+
+
+def rule_exploration(task, world, outcome) -> Verdict:
+    need = float(task["rule"].get("complete_fraction", 0.9))
+    cov = world.coverage()
+    checks = [f"at least {need:.0%} of the free area mapped", "tree ends with SUCCESS"]
+    if cov < need:
+        return Verdict(False, f"exploration incomplete: {cov:.0%} of the free area mapped (needs {need:.0%}); "
+                              f"the tree ended with {outcome.status}", checks)
+    if outcome.status != "SUCCESS":
+        return Verdict(False, f"area explored ({cov:.0%}) but the tree ended with {outcome.status}", checks)
+    return Verdict(True, f"explored {cov:.0%} of the free area with {len(world.events_of('destination'))} destinations",
+                   checks)
+
+
+def rule_find_and_approach(task, world, outcome) -> Verdict:
+    tol = float(task["rule"].get("approach_tolerance_m", 0.05))
+    checks = ["the target is found with the camera", "the gripper ends just above the target", "tree ends with SUCCESS"]
+    if not world.events_of("target_seen"):
+        return Verdict(False, f"the target was never seen by the camera "
+                              f"({len(world.events_of('configuration'))} configurations tried)", checks)
+    d, h = world.approach_error()
+    if d > tol or not (0.0 <= h <= 0.2):
+        return Verdict(False, f"the arm did not approach the target: gripper {d:.2f} m from it horizontally, "
+                              f"{h:.2f} m above", checks)
+    if outcome.status != "SUCCESS":
+        return Verdict(False, f"target approached but the tree ended with {outcome.status}", checks)
+    return Verdict(True, f"found the target after {len(world.events_of('configuration'))} configurations and "
+                         f"approached it to {d * 100:.1f} cm", checks)
+
+
+def rule_pick_and_place(task, world, outcome) -> Verdict:
+    max_obs = int(task["rule"].get("max_observations", 5))
+    n_obs = len(world.events_of("observation"))
+    solvable = world.grasp_at is not None and world.grasp_at <= max_obs
+    checks = [f"at most {max_obs} observations", "item picked and dropped in the tray, then the arm rests",
+              f"without a grasp after {max_obs} observations: FAILURE with the arm at rest"]
+    if n_obs > max_obs:
+        return Verdict(False, f"observed {n_obs} times (the task allows {max_obs})", checks)
+    if not solvable:
+        if world.events_of("picked"):
+            return Verdict(False, "picked the item without a grasp estimate", checks)
+        if n_obs < max_obs:
+            return Verdict(False, f"gave up after {n_obs} observations (the task says {max_obs})", checks)
+        if not world.arm_at_rest():
+            return Verdict(False, f"no grasp after {max_obs} observations but the arm did not return to rest", checks)
+        if outcome.status != "FAILURE":
+            return Verdict(False, f"no grasp could be estimated but the tree ended with {outcome.status} "
+                                  "(the task says the action fails)", checks)
+        return Verdict(True, f"no grasp in {max_obs} observations: failed and rested as required", checks)
+    if not world.item_in_tray():
+        if n_obs < world.grasp_at:
+            return Verdict(False, f"stopped observing after {n_obs} observations; a grasp needed {world.grasp_at}", checks)
+        return Verdict(False, "the item did not end in the drop tray " + world.item_note(), checks)
+    if not world.arm_at_rest():
+        return Verdict(False, "item dropped but the arm did not move to its resting position", checks)
+    if outcome.status != "SUCCESS":
+        return Verdict(False, f"item placed but the tree ended with {outcome.status}", checks)
+    return Verdict(True, f"grasp found at observation {n_obs}; item placed in the tray; arm at rest", checks)
+
+
+def rule_button_sequence(task, world, outcome) -> Verdict:
+    seq = list(task["rule"]["sequence"])
+    presses = [e.data["label"] for e in world.events_of("press")]
+    checks = [" -> ".join(seq) + ", each once", f"{seq[-1]} only after processing is complete",
+              "processing evaluated before completing", "tree ends with SUCCESS"]
+    for lab in presses:
+        if lab not in seq:
+            return Verdict(False, f"pressed {lab!r}, which is not part of the job", checks)
+    for lab in seq:
+        if presses.count(lab) > 1:
+            return Verdict(False, f"pressed {lab!r} {presses.count(lab)} times (once expected)", checks)
+    missing = [lab for lab in seq if lab not in presses]
+    if missing:
+        return Verdict(False, "never pressed " + ", ".join(repr(m) for m in missing), checks)
+    if presses != seq:
+        return Verdict(False, "wrong order: pressed " + " -> ".join(presses), checks)
+    ruined = world.events_of("batch_ruined")
+    if ruined:
+        return Verdict(False, ruined[0].data["reason"], checks)
+    t_complete = world.events_of("press")[-1].t
+    evals = [e for e in world.events_of("evaluation") if e.t <= t_complete and e.data["complete"]]
+    if not evals:
+        return Verdict(False, f"pressed {seq[-1]!r} without evaluating that processing was complete", checks)
+    if outcome.status != "SUCCESS":
+        return Verdict(False, f"buttons pressed correctly but the tree ended with {outcome.status}", checks)
+    n_eval = len(world.events_of("evaluation"))
+    return Verdict(True, f"pressed {' -> '.join(seq)}; processing took {world.processing_s:g} s; "
+                         f"{n_eval} evaluations", checks)
+
+
+def rule_assembly(task, world, outcome) -> Verdict:
+    checks = ["no action the tree made fail by itself (wrong place, wrong item, empty gripper)",
+              "without failures: finished product delivered to Parking, tree ends with SUCCESS",
+              "after an injected failure: robot at Parking with an empty tray and gripper"]
+    faults = world.events_of("fault")
+    if faults:
+        f = faults[0].data
+        return Verdict(False, f"the tree's own fault: {f['reason']}", checks)
+    st = world.final_state()
+    injected = world.events_of("injected_failure")
+    if injected:
+        why = injected[0].data["reason"]
+        if st["robot"]["at"] != "Parking":
+            return Verdict(False, f"after the failure ({why}) the robot ended at {st['robot']['at'] or 'no station'}, "
+                                  "not at Parking", checks)
+        if st["tray"]:
+            return Verdict(False, f"after the failure ({why}) the tray still holds {', '.join(st['tray'])}", checks)
+        if st["gripper"]:
+            return Verdict(False, f"after the failure ({why}) the gripper still holds {st['gripper']}", checks)
+        return Verdict(True, f"recovered from the injected failure ({why}): back at Parking, tray emptied", checks)
+    product = st["items"].get("Finished product")
+    if product is None:
+        return Verdict(False, "the finished product was never assembled " + world.progress_note(), checks)
+    if product != "Parking" and product != "tray@Parking":
+        return Verdict(False, f"the finished product ended at {product}, not delivered to Parking", checks)
+    if outcome.status != "SUCCESS":
+        return Verdict(False, f"product delivered but the tree ended with {outcome.status}", checks)
+    return Verdict(True, "assembled the product and delivered it to Parking", checks)
+
+
+RULES = {
+    "ordered_visits": rule_ordered_visits,
+    "priority_visits": rule_priority_visits,
+    "skip_unreachable": rule_skip_unreachable,
+    "visits_with_arm": rule_visits_with_arm,
+    "exploration": rule_exploration,
+    "find_and_approach": rule_find_and_approach,
+    "pick_and_place": rule_pick_and_place,
+    "button_sequence": rule_button_sequence,
+    "assembly": rule_assembly,
+}
+
+
+def judge(task: dict, world, outcome: Outcome) -> Verdict:
+    kind = task.get("rule", {}).get("kind")
+    rule = RULES.get(kind)
+    if rule is None:
+        raise KeyError(f"task {task.get('id')}: unknown rule kind {kind!r}")
+    budget = float(task.get("time_budget_s", 120))
+    ended = _tree_ended(outcome, budget)
+    v = rule(task, world, outcome)
+    if ended:
+        # never ending is a failure by itself; say what the world looked like when it was stopped
+        return Verdict(False, ended + ("" if not v.reason else f"; at that point: {v.reason}"), v.checks)
+    return v
