@@ -1,0 +1,28 @@
+"""`treewright serve --stdio`: the language server for editors."""
+from __future__ import annotations
+
+import logging
+import sys
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "serve", help="run the language server (LSP over stdio) for VS Code, Neovim and other editors",
+        description="Run the Treewright language server. Editors start it as `treewright serve --stdio` "
+                    "(or `python -m treewright serve --stdio`).")
+    p.add_argument("--stdio", action="store_true", help="talk LSP over stdin/stdout (the default and only transport)")
+    p.add_argument("--debounce-ms", type=float, default=10.0,
+                   help="wait this long after an edit before checking, to take a burst of edits at once (default 10)")
+    p.add_argument("--log-level", default="WARNING", choices=["DEBUG", "INFO", "WARNING", "ERROR"],
+                   help="log level of messages written to stderr (the editor's output channel)")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    logging.basicConfig(stream=sys.stderr, level=getattr(logging, args.log_level),
+                        format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    from .handlers import create_server
+
+    server = create_server(debounce=max(0.0, args.debounce_ms) / 1000.0)
+    server.start_io()
+    return 0

@@ -1,0 +1,285 @@
+"""LSP features of the Treewright server: each handler converts, calls the core, converts back."""
+from __future__ import annotations
+
+import asyncio
+import logging
+from typing import Any
+
+from lsprotocol import types as lsp
+
+from .. import ide
+from ..ide.insert import failed_node_spans, insertion
+from ..fix import fix_all
+from .server import (CMD_FIX_ALL, CMD_GENERATE, CMD_SIMULATE, CMD_TASKS, CMD_TREE_GRAPH, FIX_ALL_KIND, SOURCE,
+                     _COMPLETION_KIND, _SYMBOL_KIND, TreewrightServer, make_edit, minimal_edit, module_available)
+
+log = logging.getLogger("treewright.lsp")
+
+
+def _arg(params: Any, name: str, default=None):
+    if isinstance(params, dict):
+        return params.get(name, default)
+    return getattr(params, name, default)
+
+
+def _overlaps(a: lsp.Range, b: lsp.Range) -> bool:
+    return (a.start.line, a.start.character) <= (b.end.line, b.end.character) and \
+        (b.start.line, b.start.character) <= (a.end.line, a.end.character)
+
+
+def create_server(debounce: float = 0.01) -> TreewrightServer:
+    server = TreewrightServer(debounce=debounce)
+
+    # ---- lifecycle and settings --------------------------------------------------------------
+    @server.feature(lsp.INITIALIZED)
+    async def initialized(ls: TreewrightServer, params: lsp.InitializedParams):
+        opts = ls.protocol.initialization_options if hasattr(ls.protocol, "initialization_options") else None
+        if isinstance(opts, dict) and isinstance(opts.get("settings"), dict):
+            ls.settings = opts["settings"]
+        await ls.load_settings()
+        ls.recheck_all()
+
+    @server.feature(lsp.WORKSPACE_DID_CHANGE_CONFIGURATION)
+    async def did_change_configuration(ls: TreewrightServer, params: lsp.DidChangeConfigurationParams):
+        s = params.settings
+        if isinstance(s, dict) and isinstance(s.get("treewright"), dict):
+            ls.settings = s["treewright"]
+        await ls.load_settings()
+        ls.recheck_all()
+
+    # ---- document sync ----------------------------------------------------------------------
+    @server.feature(lsp.TEXT_DOCUMENT_DID_OPEN)
+    def did_open(ls: TreewrightServer, params: lsp.DidOpenTextDocumentParams):
+        ls.schedule(params.text_document.uri)
+
+    @server.feature(lsp.TEXT_DOCUMENT_DID_CHANGE)
+    def did_change(ls: TreewrightServer, params: lsp.DidChangeTextDocumentParams):
+        ls.schedule(params.text_document.uri)
+
+    @server.feature(lsp.TEXT_DOCUMENT_DID_CLOSE)
+    def did_close(ls: TreewrightServer, params: lsp.DidCloseTextDocumentParams):
+        uri = params.text_document.uri
+        st = ls.docs.pop(uri, None)
+        if st is not None:
+            if st.worker is not None and not st.worker.done():
+                st.worker.cancel()
+            if st.published:
+                ls.text_document_publish_diagnostics(lsp.PublishDiagnosticsParams(uri, []))
+
+    def snapshot(ls: TreewrightServer, uri: str):
+        doc = ls.workspace.get_text_document(uri)
+        if not ls.is_ours(uri, doc.source):
+            return None, None
+        snap = ide.Snapshot(doc.source, ls.palette_for(uri, doc.source))
+        return snap, ls.positions(uri, doc.source, snap.index)
+
+    # ---- code actions -------------------------------------------------------------------------
+    @server.feature(lsp.TEXT_DOCUMENT_CODE_ACTION, lsp.CodeActionOptions(
+        code_action_kinds=[lsp.CodeActionKind.QuickFix, lsp.CodeActionKind.SourceFixAll, FIX_ALL_KIND]))
+    async def code_action(ls: TreewrightServer, params: lsp.CodeActionParams):
+        uri = params.text_document.uri
+        doc = ls.workspace.get_text_document(uri)
+        if not ls.is_ours(uri, doc.source):
+            return None
+        only = params.context.only
+        want_quick = not only or any(lsp.CodeActionKind.QuickFix.value.startswith(k) or k == lsp.CodeActionKind.QuickFix for k in only)
+        want_all = not only or any(FIX_ALL_KIND.startswith(str(k)) for k in only)
+        text, core = await ls.current_result(uri)
+        if text != ls.workspace.get_text_document(uri).source:
+            return None  # the document moved on while we checked; the client will ask again
+        pos = ls.positions(uri, text)
+        actions: list[lsp.CodeAction] = []
+        if want_quick:
+            for d in core:
+                if not d.fixes:
+                    continue
+                rng = pos.range(d.span)
+                if not _overlaps(rng, params.range):
+                    continue
+                ldiag = next((x for x in params.context.diagnostics
+                              if x.code == d.code and x.range == rng), None)
+                for k, f in enumerate(d.fixes):
+                    actions.append(lsp.CodeAction(
+                        title=f.title, kind=lsp.CodeActionKind.QuickFix,
+                        diagnostics=[ldiag] if ldiag else None,
+                        is_preferred=(k == 0 and f.safe) or None,
+                        edit=make_edit(uri, pos, f.edits)))
+        if want_all and any(d.fixes for d in core):
+            palette = ls.palette_for(uri, text)
+            res = await asyncio.get_running_loop().run_in_executor(ls.check_pool, lambda: fix_all(text, palette))
+            e = minimal_edit(text, res.text)
+            if e is not None:
+                actions.append(lsp.CodeAction(
+                    title=f"Fix all Treewright problems ({len(res.applied)} fixes)", kind=FIX_ALL_KIND,
+                    edit=make_edit(uri, pos, [e])))
+        return actions
+
+    # ---- completion, hover, symbols, definition ----------------------------------------------
+    @server.feature(lsp.TEXT_DOCUMENT_COMPLETION, lsp.CompletionOptions(trigger_characters=["<", " ", '"', "{"]))
+    def completion(ls: TreewrightServer, params: lsp.CompletionParams):
+        snap, pos = snapshot(ls, params.text_document.uri)
+        if snap is None:
+            return None
+        items = []
+        for c in ide.complete(snap, pos.offset(params.position)):
+            items.append(lsp.CompletionItem(
+                label=c.label, kind=_COMPLETION_KIND.get(c.kind), detail=c.detail,
+                documentation=lsp.MarkupContent(lsp.MarkupKind.Markdown, c.documentation) if c.documentation else None,
+                sort_text=c.sort or None, filter_text=c.filter_text,
+                insert_text_format=lsp.InsertTextFormat.Snippet if c.snippet else lsp.InsertTextFormat.PlainText,
+                text_edit=lsp.TextEdit(pos.range(c.replace), c.insert_text)))
+        return lsp.CompletionList(is_incomplete=False, items=items)
+
+    @server.feature(lsp.TEXT_DOCUMENT_HOVER)
+    def hover(ls: TreewrightServer, params: lsp.HoverParams):
+        snap, pos = snapshot(ls, params.text_document.uri)
+        if snap is None:
+            return None
+        h = ide.hover(snap, pos.offset(params.position))
+        if h is None:
+            return None
+        md, span = h
+        return lsp.Hover(lsp.MarkupContent(lsp.MarkupKind.Markdown, md), pos.range(span))
+
+    def to_symbol(pos, s: ide.Symbol) -> lsp.DocumentSymbol:
+        return lsp.DocumentSymbol(
+            name=s.name or "?", kind=_SYMBOL_KIND.get(s.kind, lsp.SymbolKind.Object), range=pos.range(s.span),
+            selection_range=pos.range(s.selection), detail=s.detail or None,
+            children=[to_symbol(pos, c) for c in s.children])
+
+    @server.feature(lsp.TEXT_DOCUMENT_DOCUMENT_SYMBOL)
+    def document_symbol(ls: TreewrightServer, params: lsp.DocumentSymbolParams):
+        snap, pos = snapshot(ls, params.text_document.uri)
+        if snap is None:
+            return None
+        return [to_symbol(pos, s) for s in ide.symbols(snap)]
+
+    @server.feature(lsp.TEXT_DOCUMENT_DEFINITION)
+    def definition(ls: TreewrightServer, params: lsp.DefinitionParams):
+        snap, pos = snapshot(ls, params.text_document.uri)
+        if snap is None:
+            return None
+        spans = ide.definition(snap, pos.offset(params.position))
+        return [lsp.Location(params.text_document.uri, pos.range(s)) for s in spans] or None
+
+    # ---- commands -------------------------------------------------------------------------------
+    @server.command(CMD_TREE_GRAPH)
+    def tree_graph(ls: TreewrightServer, args: Any = None):
+        uri = _arg(args, "uri") if not isinstance(args, str) else args
+        if not uri:
+            raise ValueError("treeGraph needs {uri}")
+        snap, pos = snapshot(ls, uri)
+        if snap is None:
+            return {"trees": [], "main": None, "wellFormed": False, "notBehaviorTree": True}
+        g = ide.tree_graph(snap)
+
+        def conv(node):
+            s, e = node.pop("span")
+            node["range"] = _range_json(pos.range((s, e)))
+            for c in node.get("children", []):
+                conv(c)
+
+        for t in g["trees"]:
+            conv(t)
+        g["version"] = ls.workspace.get_text_document(uri).version
+        return g
+
+    @server.command(CMD_FIX_ALL)
+    async def fix_all_command(ls: TreewrightServer, args: Any = None):
+        uri = _arg(args, "uri") if not isinstance(args, str) else args
+        doc = ls.workspace.get_text_document(uri)
+        if not ls.is_ours(uri, doc.source):
+            return {"applied": [], "remaining": 0, "message": "Not a BehaviorTree.CPP file."}
+        text = doc.source
+        palette = ls.palette_for(uri, text)
+        res = await asyncio.get_running_loop().run_in_executor(ls.check_pool, lambda: fix_all(text, palette))
+        e = minimal_edit(text, res.text)
+        if e is not None:
+            if ls.workspace.get_text_document(uri).source != text:
+                raise RuntimeError("the document changed while fixing; run Fix all again")
+            r = await ls.workspace_apply_edit_async(lsp.ApplyWorkspaceEditParams(
+                edit=make_edit(uri, ls.positions(uri, text), [e]), label="Treewright: fix all problems"))
+            if not r.applied:
+                raise RuntimeError(f"the editor refused the edit: {r.failure_reason or 'no reason given'}")
+        return {"applied": list(res.applied), "remaining": len(res.diagnostics)}
+
+    @server.command(CMD_TASKS)
+    def tasks(ls: TreewrightServer, args: Any = None):
+        from ..taskdir import task_ids
+
+        return task_ids()
+
+    @server.command(CMD_GENERATE)
+    async def generate(ls: TreewrightServer, args: Any = None):
+        if not module_available("treewright.gen.api", "generate"):
+            raise RuntimeError("Generation is not available in this build (treewright.gen.api.generate is missing).")
+        uri = _arg(args, "uri")
+        doc = ls.workspace.get_text_document(uri)
+        text = doc.source
+        pos = ls.positions(uri, text)
+        position = _arg(args, "position")
+        offset = pos.offset(lsp.Position(position["line"], position["character"])) if position else len(text)
+        description = (_arg(args, "description") or "").strip()
+        insert_at = offset
+        if not description:
+            found = ide.generate_comment(text, offset)
+            if found:
+                description, insert_at = found
+        sel = _arg(args, "selection")
+        if not description and sel:
+            s = pos.offset(lsp.Position(sel["start"]["line"], sel["start"]["character"]))
+            e = pos.offset(lsp.Position(sel["end"]["line"], sel["end"]["character"]))
+            description = text[s:e].strip()
+            nl = text.find("\n", e)
+            insert_at = len(text) if nl < 0 else nl + 1
+        if not description:
+            return {"needDescription": True}
+        palette_files = ls.palette_files(uri)
+        task = ide.task_comment(text)
+        result = await ls.run_long("Treewright: generating a tree", "treewright.lsp.longwork", "generate_job",
+                                   (description, palette_files, task, _arg(args, "options") or {}), {},
+                                   timeout=float(ls.settings.get("generateTimeout") or 900))
+        new_text = insertion(text, insert_at, result["xml"])
+        if ls.workspace.get_text_document(uri).source != text:
+            raise RuntimeError("the document changed during generation; the tree was not inserted")
+        e = minimal_edit(text, new_text)
+        if e is not None:
+            r = await ls.workspace_apply_edit_async(lsp.ApplyWorkspaceEditParams(
+                edit=make_edit(uri, pos, [e]), label="Treewright: generated tree"))
+            if not r.applied:
+                raise RuntimeError(f"the editor refused the edit: {r.failure_reason or 'no reason given'}")
+        return {k: v for k, v in result.items() if k != "raw"} | {"description": description}
+
+    @server.command(CMD_SIMULATE)
+    async def simulate(ls: TreewrightServer, args: Any = None):
+        if not module_available("treewright.sim.api", "simulate"):
+            raise RuntimeError("Simulation is not available in this build (treewright.sim.api.simulate is missing).")
+        uri = _arg(args, "uri")
+        doc = ls.workspace.get_text_document(uri)
+        text, version = doc.source, doc.version
+        task = _arg(args, "task") or ide.task_comment(text)
+        if not task:
+            from ..taskdir import task_ids
+
+            return {"needTask": True, "tasks": task_ids()}
+        seeds = _arg(args, "seeds")
+        report_dir = _arg(args, "reportDir")
+        report = await ls.run_long(f"Treewright: simulating {task}", "treewright.lsp.longwork", "simulate_job",
+                                   (text, task, seeds, report_dir), {},
+                                   timeout=float(ls.settings.get("simulateTimeout") or 900))
+        st = ls.docs.get(uri)
+        cur = ls.workspace.get_text_document(uri)
+        if st is not None and cur.version == version and st.result_version == version:
+            pos = ls.positions(uri, text)
+            st.extra = [lsp.Diagnostic(pos.range((s, e)), msg, lsp.DiagnosticSeverity.Information,
+                                       code="simulation", source=SOURCE)
+                        for (s, e, msg) in failed_node_spans(text, report)]
+            ls.publish(uri, st)
+        return report
+
+    return server
+
+
+def _range_json(r: lsp.Range) -> dict:
+    return {"start": {"line": r.start.line, "character": r.start.character},
+            "end": {"line": r.end.line, "character": r.end.character}}

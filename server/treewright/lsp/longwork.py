@@ -1,0 +1,87 @@
+"""The long requests as child-process entry points (see jobs.run_job): thin adapters from the
+server's plain arguments to treewright.gen.api.generate and treewright.sim.api.simulate."""
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+from typing import Any
+
+
+
+def _fields(cls) -> set[str]:
+    if dataclasses.is_dataclass(cls):
+        return {f.name for f in dataclasses.fields(cls)}
+    import inspect
+
+    return set(inspect.signature(cls).parameters)
+
+
+def _jsonable(obj: Any) -> Any:
+    if hasattr(obj, "to_dict"):
+        return obj.to_dict()
+    if dataclasses.is_dataclass(obj):
+        return {k: _jsonable(v) for k, v in dataclasses.asdict(obj).items()}
+    if isinstance(obj, dict):
+        return {str(k): _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_jsonable(v) for v in obj]
+    if isinstance(obj, Path):
+        return str(obj)
+    if isinstance(obj, (str, int, float, bool)) or obj is None:
+        return obj
+    return str(obj)
+
+
+def generate_job(description: str, palette_files: list[str], task: str | None, options: dict, progress=None, cancel=None):
+    from ..bt.palette import Palette
+    from ..gen import api
+
+    fields = _fields(api.GenerationRequest)
+    kw: dict[str, Any] = {}
+    if "description" in fields:
+        kw["description"] = description
+    files = list(palette_files)
+    if task:
+        from ..taskdir import task_palette
+
+        try:
+            files.append(str(task_palette(task)))
+        except KeyError:
+            pass
+        for name in ("task_id", "task"):
+            if name in fields:
+                kw[name] = task
+                break
+    if "palette" in fields:
+        kw["palette"] = Palette.from_files(files)
+    for name in ("palette_files", "palette_paths", "palettes"):
+        if name in fields:
+            kw[name] = files
+    for k, v in (options or {}).items():
+        if k in fields:
+            kw[k] = v
+    result = api.generate(api.GenerationRequest(**kw), progress=progress, cancel=cancel)
+    out = _jsonable(result)
+    if not isinstance(out, dict):
+        out = {"value": out}
+    xml = None
+    for name in ("xml", "text", "tree", "tree_xml"):
+        v = getattr(result, name, None)
+        if isinstance(v, str) and v.strip():
+            xml = v
+            break
+    if xml is None:
+        raise RuntimeError("the generator returned no tree")
+    out["xml"] = xml
+    return out
+
+
+def simulate_job(text: str, task: str, seeds, report_dir, progress=None, cancel=None):
+    from ..sim import api
+
+    report = api.simulate(text, task, seeds=seeds, progress=progress, cancel=cancel,
+                          report_dir=Path(report_dir) if report_dir else None)
+    out = _jsonable(report)
+    if isinstance(out, dict) and "passed" not in out:
+        out["passed"] = bool(getattr(report, "passed", False))
+    return out
