@@ -1,0 +1,159 @@
+"""CLI: `treewright generate` and `treewright train`."""
+from __future__ import annotations
+
+import json
+import sys
+import threading
+from pathlib import Path
+
+
+def register(sub) -> None:
+    g = sub.add_parser(
+        "generate", help="generate a behavior tree from a description with a local model",
+        description="Generate a BehaviorTree.CPP v4 tree from a task description with a local model "
+                    "(default: the embedded Gemma 3 270M + the project's adapter), constrained by a grammar "
+                    "built from the palette, then checked, fixed and repaired.",
+    )
+    src = g.add_mutually_exclusive_group(required=True)
+    src.add_argument("--task", metavar="ID", help="a task under tasks/ (its text, palette and one-shot example)")
+    src.add_argument("--description", metavar="TEXT", help="what the tree should do")
+    g.add_argument("--palette", metavar="FILE", action="append", default=[],
+                   help="TreeNodesModel file with the available nodes (repeatable)")
+    g.add_argument("--actions", metavar="A,B", help="only these palette nodes (comma-separated); "
+                   "nodes not in any palette are declared as port-less actions")
+    g.add_argument("--model", metavar="NAME|PATH", default="embedded",
+                   help="a config in models/ (embedded, btgenbot-llamachat-7b, btgenbot-codellama-7b) or a local folder")
+    g.add_argument("--adapter", metavar="PATH", help="LoRA adapter folder ('none': base model alone)")
+    g.add_argument("--shots", type=int, choices=(0, 1), default=None,
+                   help="0: zero-shot; 1: one-shot with the task's example (default: 1 with --task, else 0)")
+    g.add_argument("--example", metavar="FILE", help="one-shot example tree (with --example-description)")
+    g.add_argument("--example-description", metavar="TEXT")
+    g.add_argument("--no-constrain", action="store_true", help="no grammar (the paper's unconstrained decoding)")
+    g.add_argument("--repair", type=int, default=2, metavar="N", help="re-prompt with the diagnostics up to N times (default 2)")
+    g.add_argument("--samples", type=int, default=1, metavar="K",
+                   help="with --task: sample up to K trees and keep the first the simulator passes")
+    g.add_argument("--max-new-tokens", type=int, default=768)
+    g.add_argument("--temperature", type=float, default=0.0, help="0: greedy (default)")
+    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--device", default="auto", help="cpu, cuda, cuda:N (default: cuda if present)")
+    g.add_argument("--dtype", default="auto", help="float32, bfloat16, float16, 8bit (default: fp32 on CPU, bf16 on CUDA)")
+    g.add_argument("--time-budget", type=float, default=None, metavar="S", help="stop after S seconds")
+    g.add_argument("-o", "--output", metavar="OUT", help="write the tree here instead of stdout")
+    g.add_argument("--json", action="store_true", help="print a JSON record: tree, prompt, timing, tokens, attempts, diagnostics")
+    g.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
+    g.set_defaults(func=run_generate)
+
+    t = sub.add_parser(
+        "train", help="fine-tune a LoRA adapter on description/tree pairs",
+        description="LoRA fine-tuning with peft. Defaults are the BTGenBot paper's: r=8, alpha=16, dropout 0.05, "
+                    "q,k,v,o,gate,up,down projections, lr 3e-4, batch 256 from micro-batches of 4, 5%% validation.",
+    )
+    t.add_argument("--model", default="embedded", metavar="NAME|PATH")
+    t.add_argument("--data", metavar="FILE.jsonl", action="append", default=[],
+                   help="training pairs {description, palette?, tree} (repeatable); default: build them")
+    t.add_argument("--synthetic", type=int, default=2000, metavar="N", help="when building: N palette-driven pairs")
+    t.add_argument("--no-btgenbot", action="store_true", help="when building: leave out the BTGenBot set")
+    t.add_argument("--out", required=True, metavar="DIR", help="run folder: checkpoints, best/, log, record")
+    t.add_argument("--resume", action="store_true", help="continue from the newest checkpoint in --out")
+    t.add_argument("--r", type=int, default=8)
+    t.add_argument("--alpha", type=int, default=16)
+    t.add_argument("--dropout", type=float, default=0.05)
+    t.add_argument("--targets", default="q_proj,k_proj,v_proj,o_proj,gate_proj,up_proj,down_proj")
+    t.add_argument("--lr", type=float, default=3e-4)
+    t.add_argument("--batch-size", type=int, default=256, help="effective batch (default 256, the paper's)")
+    t.add_argument("--micro-batch", type=int, default=4)
+    t.add_argument("--epochs", type=float, default=3.0)
+    t.add_argument("--max-steps", type=int, default=None)
+    t.add_argument("--max-len", type=int, default=512, help="drop examples longer than this many tokens")
+    t.add_argument("--val-fraction", type=float, default=0.05)
+    t.add_argument("--save-every", type=float, default=300.0, metavar="S", help="checkpoint every S seconds")
+    t.add_argument("--time-budget", type=float, default=None, metavar="S", help="stop (with a checkpoint) after S seconds")
+    t.add_argument("--threads", type=int, default=None, help="torch CPU threads")
+    t.add_argument("--device", default="auto")
+    t.add_argument("--dtype", default="auto")
+    t.add_argument("--seed", type=int, default=42)
+    t.add_argument("--note", default="", help="free text stored in the run record (e.g. why the batch differs)")
+    t.set_defaults(func=run_train)
+
+
+def _progress(quiet: bool):
+    if quiet:
+        return None
+
+    def p(msg, frac=None):
+        print(f"[treewright] {msg}", file=sys.stderr, flush=True)
+
+    return p
+
+
+def run_generate(args) -> int:
+    from ..cli import UsageError
+    from . import api
+
+    try:
+        req = api.request_from_args(args)
+    except (api.GenerationError, OSError) as e:
+        raise UsageError(str(e)) from e
+    cancel = threading.Event()
+    try:
+        res = api.generate(req, progress=_progress(args.quiet), cancel=cancel)
+    except api.GenerationError as e:
+        raise UsageError(str(e)) from e
+    if args.output:
+        try:
+            Path(args.output).write_text(res.text + ("\n" if not res.text.endswith("\n") else ""), encoding="utf-8")
+        except OSError as e:
+            raise UsageError(f"cannot write {args.output}: {e.strerror or e}") from e
+    if args.json:
+        print(json.dumps(res.to_dict(), indent=2))
+    elif not args.output:
+        print(res.text)
+    return 0 if res.ok else 1
+
+
+def run_train(args) -> int:
+    from ..cli import UsageError
+    from . import data as D
+    from .backend import ModelError, get_model
+    from .train import TrainConfig, train, write_record
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    data_file = out / "data.jsonl"
+    stats = {}
+    if args.data:
+        exs = []
+        for f in args.data:
+            try:
+                exs += D.read_jsonl(Path(f))
+            except (OSError, ValueError) as e:
+                raise UsageError(str(e)) from e
+        guard = D.LeakGuard()
+        n0 = len(exs)
+        exs = [e for e in exs if not guard.leaks(e)]
+        stats = {"files": args.data, "removed_as_eval_leak": n0 - len(exs), "total": len(exs)}
+        D.write_jsonl(exs, data_file)
+    elif args.resume and data_file.is_file():
+        exs = D.read_jsonl(data_file)
+        stats = json.loads((out / "data_stats.json").read_text()) if (out / "data_stats.json").is_file() else {}
+    else:
+        exs, stats = D.build_dataset(args.synthetic, seed=args.seed, btgenbot=not args.no_btgenbot)
+        D.write_jsonl(exs, data_file)
+    stats["sha256"] = D.data_hash(exs)
+    (out / "data_stats.json").write_text(json.dumps(stats, indent=2))
+    print(f"[treewright] {len(exs)} examples, data sha256 {stats['sha256'][:16]}...", file=sys.stderr)
+    try:
+        lm = get_model(args.model, adapter="none", device=args.device, dtype=args.dtype, progress=_progress(False))
+    except ModelError as e:
+        raise UsageError(str(e)) from e
+    cfg = TrainConfig(
+        r=args.r, alpha=args.alpha, dropout=args.dropout, target_modules=tuple(args.targets.split(",")),
+        lr=args.lr, batch_size=args.batch_size, micro_batch=args.micro_batch, epochs=args.epochs,
+        max_steps=args.max_steps, val_fraction=args.val_fraction, max_len=args.max_len, save_every_s=args.save_every,
+        time_budget_s=args.time_budget, seed=args.seed, threads=args.threads, device=lm.device,
+    )
+    extra = {"model": args.model, "data_sha256": stats["sha256"], "data_stats": stats, "note": args.note}
+    res = train(exs, lm, out, cfg, resume=args.resume, extra_record=extra)
+    write_record(out)
+    print(json.dumps(res, indent=2))
+    return 0
