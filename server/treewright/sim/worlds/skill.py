@@ -116,22 +116,24 @@ class Chain(Motion):
         super().__init__(name)
         self.parts = list(parts)
         self.current: Motion | None = None
-        self.on_done: Callable[[bool, str], None] | None = None
+        self.last_reason = "done"
 
     def update(self, world: World) -> None:
         while True:
             if self.current is None:
                 if not self.parts:
-                    self.finish(True, self.reason or "done")
+                    self.finish(True, self.last_reason)
                     return
                 nxt = self.parts.pop(0)
                 if callable(nxt) and not isinstance(nxt, Motion):
                     res = nxt()  # an instant step: returns None (ok), a Motion, or (ok, reason)
                     if isinstance(res, Motion):
                         self.current = res
-                    elif isinstance(res, tuple) and not res[0]:
-                        self.finish(False, res[1])
-                        return
+                    elif isinstance(res, tuple):
+                        if not res[0]:
+                            self.finish(False, res[1])
+                            return
+                        self.last_reason = res[1]
                     continue
                 self.current = nxt
             self.current.update(world)
@@ -140,6 +142,7 @@ class Chain(Motion):
             if self.current.status == "FAILURE":
                 self.finish(False, self.current.reason)
                 return
+            self.last_reason = self.current.reason
             self.current = None
 
     def cancel(self, world: World) -> None:
