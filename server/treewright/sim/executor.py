@@ -1829,13 +1829,10 @@ class _SetBlackboardLeaf(Leaf):
 
     def on_start(self):
         node = self.ctx._node
-        key = node.raw.get("output_key")
-        if key is None:
+        key = node.get_input("output_key", required=False, type_name="std::string")
+        if key is _MISSING:  # BT.CPP reads output_key with getInput: "{k}" means the key named by k
             raise node.error("missing port [output_key]")
-        if _is_pointer(key):
-            key = _strip_pointer(key)
-        elif key in ("{=}", "="):
-            key = "output_key"
+        key = format_value(key)
         value_raw = node.raw.get("value")
         if value_raw is None:
             raise node.error("missing port [value]")
