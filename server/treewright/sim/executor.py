@@ -435,7 +435,7 @@ class NodeInfo:
     category: str = "Action"
 
 
-@dataclass
+@dataclass(slots=True)
 class TraceEvent:
     uid: int
     path: str
