@@ -1,0 +1,268 @@
+// End-to-end test of the packaged Treewright extension in a real VS Code (code-server 4.139.1),
+// driven by Debian's Chromium through playwright-core. Run by scripts/e2e, which installs the tools.
+//
+//   node test/e2e/run.mjs --vsix X.vsix --out DIR --python PY
+//
+// Prints one line per check and closes with "N passed, N failed"; exits 1 on any failure.
+// Screenshots of each step land in DIR for people to look at.
+import { execFileSync, spawn } from "node:child_process";
+import fs from "node:fs";
+import net from "node:net";
+import os from "node:os";
+import path from "node:path";
+import { createRequire } from "node:module";
+import { fileURLToPath } from "node:url";
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const repo = path.resolve(here, "..", "..");
+const args = Object.fromEntries(
+  process.argv.slice(2).reduce((acc, a, i, all) => (a.startsWith("--") ? [...acc, [a.slice(2), all[i + 1]]] : acc), []),
+);
+const tools = process.env.TREEWRIGHT_E2E_TOOLS ?? path.join(process.env.TREEWRIGHT_CACHE ?? path.join(os.homedir(), ".cache", "treewright"), "e2e-tools");
+const require = createRequire(path.join(tools, "package.json"));
+const { chromium } = require("playwright-core");
+const codeServer = path.join(tools, "node_modules", ".bin", "code-server");
+const out = path.resolve(args.out ?? path.join(repo, "build", "e2e"));
+const python = args.python ?? path.join(repo, ".venv", "bin", "python");
+const vsix = args.vsix;
+const chromiumPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
+
+const results = [];
+let shot = 0;
+function record(name, ok, detail = "") {
+  results.push({ name, ok, detail });
+  console.log(`${ok ? "PASS" : "FAIL"} ${name}${detail ? `: ${detail}` : ""}`);
+}
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = net.createServer();
+    s.listen(0, "127.0.0.1", () => {
+      const { port } = s.address();
+      s.close(() => resolve(port));
+    });
+    s.on("error", reject);
+  });
+}
+
+async function waitHealthy(port, ms) {
+  const end = Date.now() + ms;
+  while (Date.now() < end) {
+    try {
+      const r = await fetch(`http://127.0.0.1:${port}/healthz`);
+      if (r.ok) return true;
+    } catch {
+      /* not up yet */
+    }
+    await new Promise((r) => setTimeout(r, 250));
+  }
+  return false;
+}
+
+/** What the Python checker says about the fixture: the counts the Problems item must show. */
+function expectedCounts(ws) {
+  const code = `
+import json, sys, glob
+from treewright.bt.palette import Palette
+from treewright.check import check_text
+from treewright.check.diagnostic import Severity
+pal = Palette.from_files(sorted(glob.glob(sys.argv[2])))
+_, ds = check_text(open(sys.argv[1]).read(), pal)
+print(json.dumps({"errors": sum(d.severity == Severity.ERROR for d in ds), "warnings": sum(d.severity == Severity.WARNING for d in ds),
+  "codes": [d.code for d in ds]}))`;
+  return JSON.parse(execFileSync(python, ["-c", code, path.join(ws, "broken.xml"), path.join(ws, "palettes", "*.xml")]).toString());
+}
+
+async function main() {
+  if (!vsix || !fs.existsSync(vsix)) throw new Error(`no .vsix at ${vsix}`);
+  fs.mkdirSync(out, { recursive: true });
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), "treewright-e2e-"));
+  const ws = path.join(tmp, "workspace");
+  fs.cpSync(path.join(here, "workspace"), ws, { recursive: true });
+  const settingsFile = path.join(ws, ".vscode", "settings.json");
+  const settings = JSON.parse(fs.readFileSync(settingsFile, "utf8"));
+  settings["treewright.python"] = python;
+  fs.writeFileSync(settingsFile, JSON.stringify(settings, null, 2));
+  const userData = path.join(tmp, "user-data");
+  const extDir = path.join(tmp, "extensions");
+  const env = {
+    ...process.env,
+    XDG_CONFIG_HOME: path.join(tmp, "xdg-config"),
+    XDG_DATA_HOME: path.join(tmp, "xdg-data"),
+    XDG_CACHE_HOME: path.join(tmp, "xdg-cache"),
+  };
+  const userSettings = path.join(userData, "User");
+  fs.mkdirSync(userSettings, { recursive: true });
+  fs.writeFileSync(path.join(userSettings, "settings.json"), JSON.stringify({ "workbench.colorTheme": "Default Dark Modern", "telemetry.telemetryLevel": "off" }));
+  const expected = expectedCounts(ws);
+  console.log(`fixture: ${JSON.stringify(expected)}`);
+
+  execFileSync(codeServer, ["--user-data-dir", userData, "--extensions-dir", extDir, "--install-extension", vsix], { env, stdio: "inherit" });
+  const installed = fs.readdirSync(extDir).some((d) => d.startsWith("treewright.treewright"));
+  record("vsix installs into code-server", installed, fs.readdirSync(extDir).join(", "));
+
+  const port = await freePort();
+  const cfg = path.join(tmp, "config.yaml");
+  fs.writeFileSync(cfg, "auth: none\n");
+  const logFile = fs.openSync(path.join(out, "code-server.log"), "w");
+  const server = spawn(
+    codeServer,
+    ["--bind-addr", `127.0.0.1:${port}`, "--auth", "none", "--disable-telemetry", "--disable-update-check",
+     "--disable-workspace-trust", "--user-data-dir", userData, "--extensions-dir", extDir, "--config", cfg, ws],
+    { env, detached: true, stdio: ["ignore", logFile, logFile] },
+  );
+  let browser;
+  try {
+    if (!(await waitHealthy(port, 60_000))) throw new Error("code-server did not become healthy in 60 s");
+    browser = await chromium.launchPersistentContext(path.join(tmp, "chromium"), {
+      executablePath: chromiumPath,
+      headless: true,
+      viewport: { width: 1400, height: 900 },
+      args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+             "--disable-component-update", "--disable-sync"],
+    });
+    const page = browser.pages()[0] ?? (await browser.newPage());
+    const snap = async (name) => page.screenshot({ path: path.join(out, `${String(++shot).padStart(2, "0")}-${name}.png`) }).catch(() => {});
+    await page.goto(`http://127.0.0.1:${port}/?folder=${encodeURIComponent(ws)}`);
+    await page.locator(".monaco-workbench").waitFor({ timeout: 60_000 });
+    await page.locator(".explorer-folders-view .monaco-list-row", { hasText: "broken.xml" }).first().click({ timeout: 60_000 });
+    const editor = page.locator(".part.editor .monaco-editor").first();
+    await editor.waitFor({ timeout: 30_000 });
+
+    // 1. squiggles and the Problems count
+    const squiggle = page.locator(".part.editor .squiggly-error");
+    let ok = await squiggle.first().waitFor({ timeout: 90_000 }).then(() => true, () => false);
+    await snap("squiggles");
+    record("error squiggle appears", ok);
+    const problems = page.locator("#status\\.problems");
+    const label = async () => (await problems.getAttribute("aria-label").catch(() => "")) ?? "";
+    const errorsIn = (s) => Number((/Errors?: (\d+)/.exec(s) ?? [0, 0])[1]);
+    let lab = "";
+    for (let i = 0; i < 100 && errorsIn(lab) !== expected.errors; i++) {
+      lab = await label();
+      await page.waitForTimeout(200);
+    }
+    record("Problems count matches the checker", errorsIn(lab) === expected.errors, `status bar "${lab}", expected ${expected.errors} errors`);
+    const statusItem = page.locator('[id$="treewright.status"]');
+    const statusText = (await statusItem.innerText().catch(() => "")) ?? "";
+    record("status bar shows the server state", /Treewright/.test(statusText), statusText.trim());
+
+    // 2. quick fix: the rename fixes the text and its squiggle goes
+    await editor.click();
+    await page.keyboard.press("Control+G");
+    await page.keyboard.type("4:10");
+    await page.keyboard.press("Enter");
+    await page.waitForTimeout(300);
+    await page.keyboard.press("Control+.");
+    const fixItem = page.locator(".action-widget .monaco-list-row", { hasText: "Rename to RetryUntilSuccessful" }).first();
+    ok = await fixItem.waitFor({ timeout: 20_000 }).then(() => true, () => false);
+    await snap("quick-fix-menu");
+    record("quick fix offered at the squiggle", ok);
+    if (ok) await fixItem.click();
+    const viewText = async () => (await page.locator(".part.editor .view-lines").first().innerText()).replace(/\u00a0/g, " ");
+    let text = "";
+    for (let i = 0; i < 50 && !/RetryUntilSuccessful num_attempts/.test(text); i++) {
+      text = await viewText();
+      await page.waitForTimeout(200);
+    }
+    record("quick fix changes the text", /RetryUntilSuccessful num_attempts/.test(text) && !/RetryUntilSuccesful /.test(text));
+    for (let i = 0; i < 100 && errorsIn(lab) !== expected.errors - 1; i++) {
+      lab = await label();
+      await page.waitForTimeout(200);
+    }
+    await snap("after-quick-fix");
+    record("its squiggle goes (one error fewer)", errorsIn(lab) === expected.errors - 1, `"${lab}"`);
+
+    // 3. completion lists palette nodes where a child may go (the blank line 8)
+    await page.keyboard.press("Control+G");
+    await page.keyboard.type("8:7");
+    await page.keyboard.press("Enter");
+    await page.waitForTimeout(300);
+    await page.keyboard.type("<");
+    const suggest = page.locator(".part.editor .suggest-widget .monaco-list-row");
+    ok = await suggest.first().waitFor({ timeout: 20_000 }).then(() => true, () => false);
+    if (!ok) {
+      await page.keyboard.press("Control+Space");
+      ok = await suggest.first().waitFor({ timeout: 20_000 }).then(() => true, () => false);
+    }
+    await page.keyboard.type("Hov");
+    const hover = page.locator(".part.editor .suggest-widget .monaco-list-row", { hasText: "HoverInPlace" });
+    const hasPalette = await hover.first().waitFor({ timeout: 10_000 }).then(() => true, () => false);
+    await snap("completion");
+    record("completion shows palette nodes", ok && hasPalette);
+    if (hasPalette) {
+      await page.keyboard.press("Enter");
+      for (let i = 0; i < 30 && !/<HoverInPlace seconds=""/.test(text); i++) {
+        text = await viewText();
+        await page.waitForTimeout(200);
+      }
+      record("accepting it inserts the node with its required port", /<HoverInPlace seconds=""\/>/.test(text), text.split("\n").find((l) => l.includes("HoverInPlace")) ?? "");
+    } else {
+      await page.keyboard.press("Escape");
+    }
+
+    // 4. the tree view
+    await page.keyboard.press("Escape");
+    await page.keyboard.press("F1");
+    await page.keyboard.type("Treewright: Show tree");
+    await page.waitForTimeout(500);
+    await page.keyboard.press("Enter");
+    const tab = page.locator(".tab", { hasText: "Tree: broken.xml" });
+    ok = await tab.first().waitFor({ timeout: 20_000 }).then(() => true, () => false);
+    let nodes = 0;
+    let types = [];
+    for (let i = 0; i < 100 && nodes === 0; i++) {
+      for (const f of page.frames()) {
+        try {
+          const n = await f.locator("svg.graph g.node").count();
+          if (n > 0) {
+            nodes = n;
+            types = await f.locator("svg.graph g.node").evaluateAll((els) => els.map((e) => e.dataset.type));
+          }
+        } catch {
+          /* frame gone */
+        }
+      }
+      if (!nodes) await page.waitForTimeout(200);
+    }
+    await snap("tree-view");
+    record("tree view opens and draws the nodes", ok && nodes > 0 && types.includes("RetryUntilSuccessful"), `${nodes} nodes: ${types.join(", ")}`);
+
+    // 5. Fix all problems from the command palette
+    await page.locator(".part.editor .monaco-editor").first().click();
+    await page.keyboard.press("F1");
+    await page.keyboard.type("Treewright: Fix all problems");
+    await page.waitForTimeout(500);
+    await page.keyboard.press("Enter");
+    const toast = page.locator(".notifications-toasts", { hasText: /Treewright: applied \d+ fix/ });
+    ok = await toast.first().waitFor({ timeout: 20_000 }).then(() => true, () => false);
+    await snap("fix-all");
+    record("Fix all problems runs and reports", ok, ok ? (await toast.first().innerText()).split("\n")[0] : "");
+  } finally {
+    if (browser) await browser.close().catch(() => {});
+    try {
+      process.kill(-server.pid, "SIGTERM");
+    } catch {
+      /* gone */
+    }
+    await new Promise((r) => setTimeout(r, 1500));
+    try {
+      process.kill(-server.pid, "SIGKILL");
+    } catch {
+      /* gone */
+    }
+    fs.rmSync(tmp, { recursive: true, force: true, maxRetries: 3 });
+  }
+}
+
+let crashed = null;
+try {
+  await main();
+} catch (e) {
+  crashed = e;
+  record("e2e run completed", false, String(e?.stack ?? e));
+}
+const passed = results.filter((r) => r.ok).length;
+const failed = results.length - passed;
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed || crashed ? 1 : 0);
