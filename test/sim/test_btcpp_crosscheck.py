@@ -43,7 +43,9 @@ class Gen:
                 "ReactiveSequence", "ReactiveFallback", "IfThenElse", "WhileDoElse", "Parallel",
                 "ParallelAll", "Switch2"]
     DECORATORS = ["Inverter", "ForceSuccess", "ForceFailure", "KeepRunningUntilFailure", "Repeat",
-                  "RetryUntilSuccessful", "RunOnce", "Precondition"]
+                  "RetryUntilSuccessful", "RunOnce", "Precondition", "Timeout", "LoopInt"]
+    # not here: SkipUnlessUpdated / WaitValueUpdate. BT.CPP 4.8's EntryUpdatedDecorator::halt()
+    # does not halt its child (fixed in 4.10, which the executor follows); test_executor covers them.
 
     def __init__(self, seed: int):
         self.r = random.Random(seed)
@@ -87,6 +89,10 @@ class Gen:
             return f'<Script code="{self.effect()}"{self.prepost()}/>'
         if k < 0.25:
             return f'<ScriptCondition code="{self.cond()}"{self.prepost()}/>'
+        if k < 0.27:
+            return f'<WasEntryUpdated entry="{{{r.choice(COUNTERS)}}}"{self.prepost()}/>'
+        if k < 0.29:
+            return f'<SetBlackboard value="{r.randint(0, 3)}" output_key="{r.choice(COUNTERS)}"{self.prepost()}/>'
         name = f"L{len(self.leaves)}"
         sync = r.random() < 0.3
         choices = ["SUCCESS", "FAILURE"] if sync else ["SUCCESS", "FAILURE", "RUNNING", "RUNNING"]
@@ -106,6 +112,13 @@ class Gen:
                 attrs = f' num_attempts="{r.choice([1, 2, 3, -1])}"'
             elif d == "RunOnce":
                 attrs = f' then_skip="{r.choice(["true", "false"])}"'
+            elif d == "Timeout":
+                attrs = ' msec="600000"'  # never fires: BT.CPP's timer runs on wall time
+            elif d == "LoopInt":
+                q = ";".join(str(r.randint(0, 9)) for _ in range(r.randint(1, 3)))
+                attrs = f' queue="{q}" value="{{lv}}" if_empty="{r.choice(["SUCCESS", "FAILURE", "SKIPPED"])}"'
+            elif d in ("SkipUnlessUpdated", "WaitValueUpdate"):
+                attrs = f' entry="{{{r.choice(COUNTERS)}}}"'
             elif d == "Precondition":
                 attrs = f' if="{self.cond()}" else="{r.choice(["FAILURE", "SUCCESS", "SKIPPED"])}"'
             return f"<{d}{attrs}{self.prepost()}>{self.node(depth - 1)}</{d}>"

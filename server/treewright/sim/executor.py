@@ -1549,9 +1549,14 @@ class DelayNode(DecoratorNode):
         msec = self.required("delay_msec", "DelayNode")
         now = self.ex.clock.now
         if not self.started:
+            # BT.CPP starts a timer and returns RUNNING: even delay_msec=0 completes on a later
+            # tick (the timer thread fires after this tick; it wakes the tree up)
             self.started = True
             self.set_status(RUNNING)
             self.due = now + msec / 1000.0
+            if msec <= 0:
+                self.wake_up()
+            return RUNNING
         if now + _TIME_EPS >= self.due:
             st = self.child.execute_tick()
             if st is SUCCESS or st is FAILURE:
