@@ -192,6 +192,9 @@ def run_btcpp(xml: str, leaves, init: dict, ticks: int):
         except Exception as e:
             statuses.append("error")
             break
+    if "error" not in statuses:
+        tree.halt_tree()  # every _onHalted runs here too: the counters below include them
+        log.append(("tree", "halted"))
     rb = tree.root_blackboard()
     counters = {}
     for k in init:
@@ -199,9 +202,6 @@ def run_btcpp(xml: str, leaves, init: dict, ticks: int):
             counters[k] = rb.get_string(k) if isinstance(init[k], str) else rb.get_double(k)
         except Exception:
             counters[k] = None
-    if "error" not in statuses:
-        tree.halt_tree()
-        log.append(("tree", "halted"))
     return None, statuses, list(log), counters
 
 
@@ -247,13 +247,13 @@ def run_ours(xml: str, leaves, init: dict, ticks: int):
         except ExecutorError:
             statuses.append("error")
             break
+    if "error" not in statuses:
+        ex.halt()
+        log.append(("tree", "halted"))
     counters = {}
     for k in init:
         v = ex.root_blackboard.get(k)
         counters[k] = None if v is None else (v if isinstance(v, str) else float(v))
-    if "error" not in statuses:
-        ex.halt()
-        log.append(("tree", "halted"))
     return None, statuses, list(log), counters
 
 

@@ -601,3 +601,74 @@ def test_leaf_factories_accept_status_and_callables():
         make("<A/>", {"A": lambda info, ctx: 42})
     with pytest.raises(ExecutorError, match="must never return RUNNING"):
         make("<A/>", {"A": function_leaf(lambda ctx: Status.RUNNING)}).tick_once()
+
+
+# ---------------------------------------------------------------- details
+
+def test_delay_zero_still_yields_once():
+    ex = make('<Delay delay_msec="0"><AlwaysSuccess/></Delay>')
+    assert ticks(ex, 2) == [R, S]
+    r = make('<Delay delay_msec="0"><AlwaysSuccess/></Delay>').run(dt=1.0)
+    assert r.status == S and r.time == 0.0  # the wake-up re-ticks at once
+
+
+def test_scripting_enums_in_scripts_and_switch():
+    ex = make('<Sequence><Script code="c := RED"/><ScriptCondition code="c == 2"/></Sequence>', enums={"RED": 2})
+    assert ex.tick_once() == S
+    log = Log(A=[S], B=[S], D=[S])
+    make('<Switch2 variable="{v}" case_1="GREEN" case_2="RED"><A/><B/><D/></Switch2>', log.factories(),
+         blackboard={"v": "2"}, enums={"RED": 2, "GREEN": 1}).tick_once()
+    assert log.names() == ["B"]
+    with pytest.raises(ExecutorError, match="Variable not found: RED"):
+        make('<Script code="c := RED"/>').tick_once()
+
+
+def test_all_skipped_control_closes_its_trace_event_as_skipped():
+    ex = make('<Sequence><AlwaysSuccess _skipIf="1"/></Sequence>')
+    assert ex.tick_once() == K
+    seq = [e for e in ex.trace if e.type == "Sequence"]
+    assert len(seq) == 1 and seq[0].status == K and seq[0].end == 0.0
+
+
+def test_loop_copies_a_vector_but_consumes_a_shared_queue():
+    vec = [1, 2]
+    ex = make('<LoopInt queue="{q}" value="{n}"><AlwaysSuccess/></LoopInt>', blackboard={"q": vec})
+    assert ticks(ex, 3) == [R, R, S]
+    assert vec == [1, 2] and ex.root_blackboard["n"] == 2
+
+
+def test_precondition_script_errors_at_load():
+    with pytest.raises(ExecutorError, match="if:"):
+        make('<Precondition if="x ==" else="FAILURE"><AlwaysSuccess/></Precondition>')
+    with pytest.raises(ExecutorError, match="code:"):
+        make('<Script code="a := (1"/>')
+
+
+def test_halt_tree_runs_every_on_halted_script():
+    ex = make('<Sequence><AlwaysSuccess _onHalted="n += 1"/><AlwaysSuccess _onHalted="n += 1"/></Sequence>',
+              blackboard={"n": 0})
+    ex.tick_once()
+    ex.halt()  # BT.CPP's haltTree visits every node with haltNode()
+    assert ex.root_blackboard["n"] == 2
+
+
+def test_try_catch_all_skipped_and_catch_child_skipped_try():
+    assert make('<TryCatch><AlwaysFailure _skipIf="1"/><AlwaysSuccess/></TryCatch>').tick_once() == K
+    with pytest.raises(ExecutorError, match="at least 2"):
+        make("<TryCatch><AlwaysSuccess/></TryCatch>").tick_once()
+
+
+def test_blackboard_api_for_leaves():
+    class Writer(Leaf):
+        def on_start(self):
+            bb = self.ctx.blackboard
+            bb["seen"] = bb.get("start", 0) + 1
+            return Status.SUCCESS
+
+    ex = make("<W/>", {"W": Writer}, blackboard={"start": 41})
+    assert ex.tick_once() == S
+    assert ex.root_blackboard.to_dict() == {"start": 41, "seen": 42}
+    ex.root_blackboard.set("start", "7")  # an int entry converts strings like BT.CPP
+    assert ex.root_blackboard["start"] == 7
+    with pytest.raises(PortError, match="int"):
+        ex.root_blackboard.set("start", "seven")

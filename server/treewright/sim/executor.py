@@ -320,8 +320,10 @@ class Blackboard:
     blackboards remap keys to their parent, or share all (``_autoremap``);
     ``@key`` always means the root blackboard; keys starting with ``_`` are private."""
 
-    def __init__(self, parent: "Blackboard | None" = None, values: dict | None = None, clock=None):
+    def __init__(self, parent: "Blackboard | None" = None, values: dict | None = None, clock=None,
+                 enums: dict[str, int] | None = None):
         self.parent = parent
+        self._enums = dict(enums) if enums else None
         self.entries: dict[str, Entry] = {}
         self.remap: dict[str, str] = {}
         self.autoremap = False
@@ -331,6 +333,15 @@ class Blackboard:
 
     def _now(self) -> float:
         return self.clock.now if self.clock is not None else 0.0
+
+    @property
+    def enums(self) -> dict[str, int] | None:
+        """Scripting enums (BT.CPP's registerScriptingEnum), shared by the whole tree."""
+        return self.root._enums
+
+    @enums.setter
+    def enums(self, value):
+        self.root._enums = dict(value) if value else None
 
     @property
     def root(self) -> "Blackboard":
@@ -639,8 +650,14 @@ class Node:
             ex = self.ex
             if ex.record:
                 now = ex.clock.now
-                ex.trace.append(TraceEvent(self.uid, self.info.path, self.info.type, self.info.name,
-                                           self.info.line, now, now, SKIPPED, False, self.info.tree_id))
+                ev = self._ev
+                if ev is not None:  # a control that set itself RUNNING, then found all children skipped
+                    ev.end = now
+                    ev.status = SKIPPED
+                    self._ev = None
+                else:
+                    ex.trace.append(TraceEvent(self.uid, self.info.path, self.info.type, self.info.name,
+                                               self.info.line, now, now, SKIPPED, False, self.info.tree_id))
         else:
             self.set_status(new)
         return new
@@ -1296,14 +1313,22 @@ class TryCatchNode(ControlNode):
         return SKIPPED if all_skipped else SUCCESS
 
 
-def _switch_equal(v1: str, v2: str) -> bool:
-    """BT::details::CheckStringEquality: as strings, then as ints, then as reals."""
+def _switch_equal(v1: str, v2: str, enums=None) -> bool:
+    """BT::details::CheckStringEquality: as strings, then as ints (or enums), then as reals."""
     if v1 == v2:
         return True
-    if _INT_RE.match(v1) and _INT_RE.match(v2) and int(v1) == int(v2):
+
+    def as_int(s):
+        if enums and s in enums:
+            return int(enums[s])
+        return int(s) if _INT_RE.match(s) else None
+
+    i1, i2 = as_int(v1), as_int(v2)
+    if i1 is not None and i2 is not None and i1 == i2:
         return True
     try:
-        a, b = float(v1), float(v2)
+        a = float(enums[v1]) if enums and v1 in enums else float(v1)
+        b = float(enums[v2]) if enums and v2 in enums else float(v2)
     except ValueError:
         return False
     if not (math.isfinite(a) and math.isfinite(b)):
@@ -1330,7 +1355,7 @@ class SwitchNode(ControlNode):
             var = format_value(var)
             for i in range(self.cases):
                 val = self.get_input(f"case_{i + 1}", required=False, type_name="std::string")
-                if val is not _MISSING and _switch_equal(var, format_value(val)):
+                if val is not _MISSING and _switch_equal(var, format_value(val), self.bb.enums):
                     match = i
                     break
         if self.running_child != -1 and self.running_child != match:
@@ -1592,6 +1617,13 @@ class PreconditionNode(DecoratorNode):
         self.children_running = False
         self._script = None
         self._src = None
+        src = self.raw.get("if")
+        if src is not None and not _is_pointer(src):
+            try:
+                self._script = parse_script(src)
+            except ScriptSyntaxError as e:
+                raise self.error(f"if: {e}") from None
+            self._src = src
 
     def tick(self):
         src = self.required("if", "Precondition")
@@ -1649,22 +1681,20 @@ class LoopNode(DecoratorNode):
                 if e is not None and e.value is not None:
                     v = e.value
                     if isinstance(v, deque):
-                        self.current = v
-                    elif isinstance(v, list):
-                        self.current = v  # popped in place, like the shared queue of BT.CPP
+                        self.current = v  # a shared queue: popped in place, as in BT.CPP
                     elif self.current is None:
-                        if isinstance(v, str):
+                        if isinstance(v, (list, tuple)):
+                            self.current = deque(v)  # a vector is copied (BT.CPP 4.10)
+                        elif isinstance(v, str):
                             try:
                                 self.current = self._parse(v)
                             except ValueError as err:
                                 raise self.error(f"queue: {err}") from None
-                        elif isinstance(v, tuple):
-                            self.current = deque(v)
                         else:
                             raise self.error("port 'queue' must contain a queue, a list, or a string")
             cur = self.current
             if cur:
-                value = cur.popleft() if isinstance(cur, deque) else cur.pop(0)
+                value = cur.popleft()
                 popped = True
                 if self.raw.get("value") is not None:
                     self.set_output("value", value)
@@ -1982,7 +2012,7 @@ class Executor:
     def __init__(self, document: Document, leaves: dict[str, Any] | None = None,
                  clock: Clock | None = None, tree_id: str | None = None,
                  blackboard: dict | Blackboard | None = None, record: bool = True,
-                 max_wakeups: int = 1000):
+                 max_wakeups: int = 1000, enums: dict[str, int] | None = None):
         if not isinstance(document, Document):
             raise TypeError("Executor needs a treewright.bt.document.Document")
         if document.root is None:
@@ -2008,6 +2038,8 @@ class Executor:
                 e = self.root_blackboard.create_entry(k, python_type_name(v))
                 e.value = v
                 e.touch()
+        if enums:
+            self.root_blackboard.enums = {**(self.root_blackboard.enums or {}), **enums}
         tid = tree_id or document.main_tree_id
         if not tid:
             if document.tree_elements:
