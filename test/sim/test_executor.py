@@ -672,3 +672,14 @@ def test_blackboard_api_for_leaves():
     assert ex.root_blackboard["start"] == 7
     with pytest.raises(PortError, match="int"):
         ex.root_blackboard.set("start", "seven")
+
+
+def test_an_exception_in_a_leaf_names_the_node():
+    class Broken(Leaf):
+        def on_start(self):
+            raise ZeroDivisionError("boom")
+
+    ex = make("<Sequence>\n<Broken/></Sequence>", {"Broken": Broken})
+    with pytest.raises(ExecutorError, match=r"Broken.*line 2.*ZeroDivisionError: boom") as e:
+        ex.tick_once()
+    assert e.value.line == 2 and e.value.path == "Main/Sequence[0]/Broken[0]"

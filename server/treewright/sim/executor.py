@@ -58,12 +58,12 @@ import math
 import re
 import threading
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from enum import Enum
-from typing import Any, Callable, Iterable
+from typing import Any, Callable
 
 from ..bt.document import Document, element_children, node_type
-from ..bt.palette import NodeModel, PortModel, RESERVED_ATTRS
+from ..bt.palette import RESERVED_ATTRS, NodeModel
 from ..cancel import Cancelled
 from .script import (
     STRING_TYPES,
@@ -112,7 +112,6 @@ class Status(str, Enum):
 IDLE, RUNNING, SUCCESS, FAILURE, SKIPPED = (
     Status.IDLE, Status.RUNNING, Status.SUCCESS, Status.FAILURE, Status.SKIPPED
 )
-_COMPLETED = frozenset([SUCCESS, FAILURE])
 _TIME_EPS = 1e-9
 
 
@@ -665,10 +664,12 @@ class Node:
     def _tick(self) -> Status:
         try:
             return self.tick()
-        except ExecutorError:
+        except (ExecutorError, Cancelled):
             raise
         except ScriptError as e:
             raise self.error(str(e)) from None
+        except Exception as e:  # a bug in a leaf: say which node (BT.CPP's NodeExecutionError)
+            raise self.error(f"{type(e).__name__}: {e}") from e
 
     def tick(self) -> Status:  # pragma: no cover - abstract
         raise NotImplementedError
