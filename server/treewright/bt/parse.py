@@ -24,14 +24,20 @@ MAX_BYTES = 20 * 1024 * 1024
 MAX_DEPTH = 256
 
 _TOKEN = re.compile(
-    r"<!--.*?(?:-->|\Z)"
-    r"|<!\[CDATA\[.*?(?:\]\]>|\Z)"
-    r"|<\?.*?(?:\?>|\Z)"
-    r"|<!(?P<decl>[A-Za-z]+)"
-    r"|</(?P<end>[^\s>]*)\s*>?"
-    r"|<(?P<name>[^\s/>!?<]+)(?P<attrs>(?:[^<>\"']|\"[^\"]*\"?|'[^']*'?)*?)(?P<close>/?)>",
+    r"<(?:"
+    r"(?P<name>[^\s/>!?<]+)(?P<attrs>(?:[^<>\"'/]+|\"[^\"]*\"?|'[^']*'?|/(?!>))*)(?P<close>/?)>"
+    r"|/(?P<end>[^\s>]*)\s*>?"
+    r"|!--.*?(?:-->|\Z)"
+    r"|!\[CDATA\[.*?(?:\]\]>|\Z)"
+    r"|\?.*?(?:\?>|\Z)"
+    r"|!(?P<decl>[A-Za-z]+)"
+    r")",
     re.S,
 )
+_BLANK = re.compile(r"<!--.*?-->|<!\[CDATA\[.*?\]\]>|<\?.*?\?>", re.S)
+_TAG_OPEN = re.compile(r"<(?![/!?])")
+_START_TAG = re.compile(r"<(?P<name>[^\s/>!?<]+)(?P<attrs>(?:[^<>\"'/]+|\"[^\"]*\"|'[^']*'|/(?!>))*)(?P<close>/?)>")
+_END_TAG = re.compile(r"</(?P<end>[^\s>]*)\s*>")
 _ATTR = re.compile(r"([^\s=/>\"']+)(?:\s*=\s*(?:\"([^\"]*)\"?|'([^']*)'?))?")
 
 
@@ -103,36 +109,64 @@ class TagPos:
         return None
 
 
-def scan_tags(text: str) -> list[TagPos]:
-    """Start tags in document order (tolerant: works on broken text too)."""
-    tags: list[TagPos] = []
-    stack: list[int] = []
-    for m in _TOKEN.finditer(text):
-        name = m.group("name")
-        if name is not None:
+class TagTable:
+    """Start tags of a text in document order, built in one regex pass; TagPos objects are made on demand."""
+
+    def __init__(self, text: str):
+        self.matches: list[re.Match] = []
+        self.parents: list[int | None] = []
+        self.end_tags: dict[int, tuple[int, int]] = {}
+        matches, parents, end_tags = self.matches, self.parents, self.end_tags
+        stack: list[int] = []
+        names: list[str] = []
+        for m in _TOKEN.finditer(text):
+            g = m.lastgroup
+            if g == "close":
+                parents.append(stack[-1] if stack else None)
+                matches.append(m)
+                if m.end("close") == m.start("close"):  # not self-closing
+                    stack.append(len(matches) - 1)
+                    names.append(m.group("name"))
+            elif g == "end":
+                end = m.group("end")
+                # close the nearest open tag of that name (tolerant of mismatches)
+                for k in range(len(stack) - 1, -1, -1):
+                    if names[k] == end:
+                        end_tags[stack[k]] = m.span()
+                        del stack[k:]
+                        del names[k:]
+                        break
+        self._cache: dict[int, TagPos] = {}
+
+    def __len__(self) -> int:
+        return len(self.matches)
+
+    def get(self, i: int) -> TagPos:
+        t = self._cache.get(i)
+        if t is None:
+            m = self.matches[i]
+            et = self.end_tags.get(i)
             t = TagPos(
-                name=name,
+                name=m.group("name"),
                 start=m.start(),
                 start_tag_end=m.end(),
                 name_span=Span(m.start("name"), m.end("name")),
-                self_closing=bool(m.group("close")),
+                self_closing=m.end("close") > m.start("close"),
                 attrs_text_start=m.start("attrs"),
                 attrs_text=m.group("attrs"),
-                parent=stack[-1] if stack else None,
+                end_tag=Span(*et) if et else None,
+                parent=self.parents[i],
             )
-            tags.append(t)
-            if not t.self_closing:
-                stack.append(len(tags) - 1)
-            continue
-        end = m.group("end")
-        if end is not None:
-            # close the nearest open tag of that name (tolerant of mismatches)
-            for k in range(len(stack) - 1, -1, -1):
-                if tags[stack[k]].name == end:
-                    tags[stack[k]].end_tag = Span(m.start(), m.end())
-                    del stack[k:]
-                    break
-    return tags
+            self._cache[i] = t
+        return t
+
+    def all(self) -> list[TagPos]:
+        return [self.get(i) for i in range(len(self.matches))]
+
+
+def scan_tags(text: str) -> list[TagPos]:
+    """Start tags in document order (tolerant: works on broken text too)."""
+    return TagTable(text).all()
 
 
 @dataclass
@@ -150,15 +184,21 @@ class ParsedXml:
         self.root = root  # lxml element or None
         self.problem = problem
         self.index = TextIndex(text)
-        self._tags: list[TagPos] | None = None
+        self._table: TagTable | None = None
         self._order: dict[int, int] | None = None
+        self._pos_cache: dict[int, TagPos] = {}
         self._elements: list | None = None
 
     @property
+    def table(self) -> TagTable:
+        if self._table is None:
+            self._table = TagTable(self.text)
+        return self._table
+
+    @property
     def tags(self) -> list[TagPos]:
-        if self._tags is None:
-            self._tags = scan_tags(self.text)
-        return self._tags
+        """Every start tag as TagPos (fine for editor-sized documents; the checker uses pos())."""
+        return self.table.all()
 
     @property
     def elements(self) -> list:
@@ -168,14 +208,49 @@ class ParsedXml:
         return self._elements
 
     def pos(self, el) -> TagPos | None:
-        if self._order is None:
-            self._order = {id(e): i for i, e in enumerate(self.elements)}
-        i = self._order.get(id(el))
-        if i is None:
+        """Where an element of the parsed tree sits: found on demand, cached.
+
+        Comments, CDATA and processing instructions are blanked out (same length),
+        so every remaining '<' not followed by '/' opens a start tag, in lxml's
+        document order; an element's end tag is the first '</' after its last child.
+        """
+        if self.root is None:
             return None
-        tags = self.tags
-        # the root's index in the scan: skip anything before the root (there is nothing: DOCTYPE rejected)
-        return tags[i] if i < len(tags) else None
+        cached = self._pos_cache.get(id(el))
+        if cached is not None:
+            return cached
+        if self._order is None:
+            els = self.elements
+            self._order = dict(zip(map(id, els), range(len(els))))
+            self._clean = _BLANK.sub(lambda m: " " * (m.end() - m.start()), self.text)
+            self._starts = [m.start() for m in _TAG_OPEN.finditer(self._clean)]
+        i = self._order.get(id(el))
+        if i is None or i >= len(self._starts):
+            return None
+        m = _START_TAG.match(self.text, self._starts[i])
+        if m is None:
+            return None
+        self_closing = m.end("close") > m.start("close")
+        end_tag = None
+        if not self_closing:
+            kids = [c for c in el if isinstance(c.tag, str)]
+            search = self.pos(kids[-1]).end if kids else m.end()
+            k = self._clean.find("</", search)
+            em = _END_TAG.match(self.text, k) if k >= 0 else None
+            if em:
+                end_tag = Span(em.start(), em.end())
+        t = TagPos(
+            name=m.group("name"),
+            start=m.start(),
+            start_tag_end=m.end(),
+            name_span=Span(m.start("name"), m.end("name")),
+            self_closing=self_closing,
+            attrs_text_start=m.start("attrs"),
+            attrs_text=m.group("attrs"),
+            end_tag=end_tag,
+        )
+        self._pos_cache[id(el)] = t
+        return t
 
     def element_span(self, el) -> Span:
         p = self.pos(el)

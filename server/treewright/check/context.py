@@ -14,12 +14,29 @@ class CheckContext:
         self.parsed = doc.parsed
         self.palette = doc.palette
         self.diagnostics: list[Diagnostic] = []
+        self._suggestions: dict[tuple[str, int], list[str]] = {}
+        self._confident: dict[tuple[str, str], bool] = {}
 
     # -- reporting ---------------------------------------------------------
     def report(self, code: str, severity: Severity, message: str, span: Span, fixes: list[Fix] | None = None):
         d = Diagnostic(code, severity, message, span, fixes or [])
         self.diagnostics.append(d)
         return d
+
+    def suggest(self, name: str, candidates) -> list[str]:
+        """suggest(), memoised per document (big files repeat the same unknown names)."""
+        key = (name, id(candidates))
+        hit = self._suggestions.get(key)
+        if hit is None:
+            hit = self._suggestions[key] = suggest(name, candidates)
+        return hit
+
+    def confident(self, name: str, suggestion: str) -> bool:
+        key = (name, suggestion)
+        hit = self._confident.get(key)
+        if hit is None:
+            hit = self._confident[key] = confident(name, suggestion)
+        return hit
 
     # -- ranges ------------------------------------------------------------
     def name_span(self, el) -> Span:

@@ -131,9 +131,9 @@ def _unknown(ctx: CheckContext, el, ntype: str, tag: str, trees, v3: bool) -> No
                  + ([TextEdit(p.end_tag.start + 2, p.end_tag.start + 2 + len(p.name), "SubTree")] if p.end_tag else []), True, "rename")],
         )
         return
-    opts = suggest(ntype, ctx.palette.nodes)
+    opts = ctx.suggest(ntype, ctx.palette.nodes)
     for o in opts:
-        fixes.append(Fix(f"Rename to {o}", migrate.rename_node_edits(parsed, el, o), confident(ntype, o), "rename"))
+        fixes.append(Fix(f"Rename to {o}", migrate.rename_node_edits(parsed, el, o), ctx.confident(ntype, o), "rename"))
     fixes.append(Fix(f"Remove <{ntype}>", [E.remove_element(parsed, el)], False, "remove"))
     where = f"BehaviorTree.CPP {ctx.doc.effective_format}"
     n_user = len(ctx.palette.user)
@@ -149,9 +149,10 @@ def _unknown(ctx: CheckContext, el, ntype: str, tag: str, trees, v3: bool) -> No
 
 
 def _children(ctx: CheckContext, el, ntype: str, model: NodeModel) -> None:
-    kids = [c for c in el if isinstance(c.tag, str)]
-    n = len(kids)
     lo, hi = model.children
+    if hi == 0 and len(el) == 0:  # a leaf, as it should be
+        return
+    n = sum(1 for c in el if isinstance(c.tag, str))
     if lo <= n and (hi is None or n <= hi):
         if model.category == "Control" and n == 1 and ntype in ("Fallback", "ReactiveFallback", "AsyncFallback"):
             ctx.report(
@@ -220,8 +221,8 @@ def _ports(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow, v3: 
             continue
         _value(ctx, el, ntype, port, name, value, flow)
     # required ports
-    for pname, port in ports.items():
-        if port.required and pname not in attrib:
+    for pname, port in _required(model):
+        if pname not in attrib:
             builtin = model.builtin
             sev = Severity.ERROR
             tip = f' (type {port.type})' if port.type else ""
@@ -245,6 +246,19 @@ def _ports(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow, v3: 
             flow.writes.add(types.blackboard_key(out) or out)
 
 
+_REQUIRED: dict[int, list] = {}
+
+
+def _required(model: NodeModel) -> list:
+    key = id(model.ports)
+    hit = _REQUIRED.get(key)
+    if hit is None or hit[0] is not model.ports:
+        hit = _REQUIRED[key] = (model.ports, [(n, p) for n, p in model.ports.items() if p.required])
+        if len(_REQUIRED) > 10000:
+            _REQUIRED.clear()
+    return hit[1]
+
+
 def _undeclared(ctx: CheckContext, el, ntype: str, model: NodeModel, name: str, v3: bool) -> None:
     parsed = ctx.parsed
     if not v3 and ntype == "Parallel" and name in migrate.PARALLEL_PORTS:
@@ -259,8 +273,8 @@ def _undeclared(ctx: CheckContext, el, ntype: str, model: NodeModel, name: str, 
             [Fix(f"Rename to {new}", [E.rename_attr(parsed, el, name, new)], el.get(new) is None, "rename")],
         )
         return
-    opts = suggest(name, model.ports)
-    fixes = [Fix(f"Rename to {o}", [E.rename_attr(parsed, el, name, o)], confident(name, o) and el.get(o) is None, "rename") for o in opts]
+    opts = ctx.suggest(name, model.ports)
+    fixes = [Fix(f"Rename to {o}", [E.rename_attr(parsed, el, name, o)], ctx.confident(name, o) and el.get(o) is None, "rename") for o in opts]
     fixes.append(Fix(f"Remove {name}", [E.remove_attr(parsed, el, name)], False, "remove"))
     declared = ", ".join(model.ports) or "none"
     ctx.report(
@@ -275,6 +289,15 @@ def _undeclared(ctx: CheckContext, el, ntype: str, model: NodeModel, name: str, 
 
 
 def _value(ctx: CheckContext, el, ntype: str, port, name: str, value: str, flow: Flow) -> None:
+    if "{" not in value and "}" not in value:  # the common case: a literal
+        if port.direction == "output":
+            if value:
+                _literal_output(ctx, el, ntype, name, value)
+            return
+        kind = types.kind(port.type)
+        if kind not in (None, "string", "any") and not types.literal_ok(kind, value):
+            _bad_literal(ctx, el, ntype, port, name, value, kind)
+        return
     bad = types.malformed_key(value)
     if bad:
         span = ctx.attr_value_span(el, name)
@@ -307,21 +330,29 @@ def _value(ctx: CheckContext, el, ntype: str, port, name: str, value: str, flow:
             flow.key_types.setdefault(key, []).append((kind, port.type, el, name))
         return
     if port.direction == "output" and value:
-        ctx.report(
-            "BT106",
-            Severity.WARNING,
-            f"Output port {name} of {ntype} is given the literal {value!r}: an output must name a blackboard entry, e.g. {name}=\"{{{value or name}}}\".",
-            ctx.attr_value_span(el, name),
-            [Fix(f"Write {{{value or name}}}", [E.set_attr_value(ctx.parsed, el, name, "{" + (value or name) + "}")], False, "edit")],
-        )
+        _literal_output(ctx, el, ntype, name, value)
         return
     if not types.literal_ok(kind, value):
-        ctx.report(
-            "BT102",
-            Severity.ERROR,
-            f"{value!r} is not a valid {port.type} for port {name} of {ntype}: write {types.EXAMPLES[kind]}, or a blackboard key like {{{name}}}.",
-            ctx.attr_value_span(el, name),
-        )
+        _bad_literal(ctx, el, ntype, port, name, value, kind)
+
+
+def _literal_output(ctx: CheckContext, el, ntype: str, name: str, value: str) -> None:
+    ctx.report(
+        "BT106",
+        Severity.WARNING,
+        f"Output port {name} of {ntype} is given the literal {value!r}: an output must name a blackboard entry, e.g. {name}=\"{{{value}}}\".",
+        ctx.attr_value_span(el, name),
+        [Fix(f"Write {{{value}}}", [E.set_attr_value(ctx.parsed, el, name, "{" + value + "}")], False, "edit")],
+    )
+
+
+def _bad_literal(ctx: CheckContext, el, ntype: str, port, name: str, value: str, kind: str) -> None:
+    ctx.report(
+        "BT102",
+        Severity.ERROR,
+        f"{value!r} is not a valid {port.type} for port {name} of {ntype}: write {types.EXAMPLES[kind]}, or a blackboard key like {{{name}}}.",
+        ctx.attr_value_span(el, name),
+    )
 
 
 def _int(v):

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 
 _INT = re.compile(r"[+-]?\d+")
 _UINT = re.compile(r"\+?\d+")
@@ -33,6 +34,7 @@ EXAMPLES = {
 }
 
 
+@lru_cache(maxsize=4096)
 def kind(type_name: str | None) -> str | None:
     """int | uint | double | bool | string | status | any | None (unknown/custom type)."""
     if not type_name:
@@ -41,6 +43,7 @@ def kind(type_name: str | None) -> str | None:
     return _KINDS.get(t)
 
 
+@lru_cache(maxsize=65536)
 def literal_ok(kind_: str | None, value: str) -> bool:
     if kind_ in (None, "string", "any"):
         return True

@@ -1,0 +1,106 @@
+"""Benchmark: checking a 100-node tree and a 100,000-node file, against a bare lxml parse of the same bytes.
+
+Run: .venv/bin/python test/bench/bench_check.py   (prints medians and ratios; targets: 100 nodes < 5 ms,
+100,000 nodes <= 5x a bare lxml parse). A benchmark, not a test: nothing here fails on time.
+"""
+from __future__ import annotations
+
+import random
+import statistics
+import sys
+import time
+
+from lxml import etree
+
+from treewright.bt.palette import NodeModel, Palette, PortModel
+from treewright.check import check_text
+
+PALETTE = Palette("4", [
+    NodeModel("MoveTo", "Action", {"x": PortModel("x", "input", "double"), "y": PortModel("y", "input", "double")}),
+    NodeModel("IsBatteryOk", "Condition", {}),
+    NodeModel("Pick", "Action", {"item": PortModel("item", "input", "std::string"), "grasp": PortModel("grasp", "output", "std::string")}),
+])
+
+
+def make_tree(n_nodes: int, seed: int = 1, trees: int = 1) -> str:
+    rnd = random.Random(seed)
+    out = ['<root BTCPP_format="4" main_tree_to_execute="T0">']
+    per = n_nodes // trees
+    for t in range(trees):
+        out.append(f'  <BehaviorTree ID="T{t}">')
+        count = 0
+        depth = 2
+
+        def node(d):
+            nonlocal count
+            count += 1
+            if count >= per or d > 8 or (d > 1 and rnd.random() < 0.45):
+                leaf = rnd.randrange(3)
+                return (f'<MoveTo x="{rnd.randint(0, 9)}" y="{rnd.randint(0, 9)}"/>', '<IsBatteryOk/>', '<Pick item="cube" grasp="{g}"/>')[leaf]
+            kind = rnd.choice(["Sequence", "Fallback", "ReactiveSequence", "RetryUntilSuccessful"])
+            if kind == "RetryUntilSuccessful":
+                return f'<RetryUntilSuccessful num_attempts="3">{node(d + 1)}</RetryUntilSuccessful>'
+            kids = []
+            for _ in range(rnd.randint(2, 4)):
+                if count >= per:
+                    break
+                kids.append("\n" + "  " * (d + depth) + node(d + 1))
+            return f"<{kind}>{''.join(kids)}\n{'  ' * (d + depth - 1)}</{kind}>"
+
+        body = [node(1)]
+        while count < per:
+            body.append(node(2))
+        out.append("    <Sequence>\n      " + "\n      ".join(body) + "\n    </Sequence>")
+        out.append("  </BehaviorTree>")
+    out.append("</root>\n")
+    return "\n".join(out)
+
+
+def median_time(fn, repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def interleaved(baseline, subject, repeat: int) -> tuple[float, float, float]:
+    """Alternate baseline and subject runs (the machine's noise hits both); medians and median ratio."""
+    b, s, r = [], [], []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        baseline()
+        t1 = time.perf_counter()
+        subject()
+        t2 = time.perf_counter()
+        b.append(t1 - t0)
+        s.append(t2 - t1)
+        r.append((t2 - t1) / (t1 - t0))
+    return statistics.median(b), statistics.median(s), statistics.median(r)
+
+
+def main() -> None:
+    small = make_tree(100)
+    big = make_tree(100_000, trees=50)
+    n_small = small.count("<") - small.count("</") - 1
+    n_big = big.count("<") - big.count("</") - 1
+    parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False)
+    for label, text, repeat in (("100-node tree", small, 300), ("100,000-node file", big, 9)):
+        data = text.encode()
+        bare, ours, ratio = interleaved(lambda: etree.fromstring(data, parser), lambda: check_text(text, PALETTE), repeat)
+        _doc, diags = check_text(text, PALETTE)
+        nodes = n_small if text is small else n_big
+        print(f"{label}: {nodes} elements, {len(data) / 1e6:.2f} MB, {len(diags)} findings | "
+              f"check median {ours * 1e3:.2f} ms | bare lxml parse {bare * 1e3:.2f} ms | ratio {ratio:.1f}x (median of paired runs)")
+    # a big file with problems: every range computed
+    noisy = big.replace("<IsBatteryOk/>", "<IsBateryOk/>")
+    nd = noisy.encode()
+    bare, ours, ratio = interleaved(lambda: etree.fromstring(nd, parser), lambda: check_text(noisy, PALETTE), 5)
+    _doc, diags = check_text(noisy, PALETTE)
+    print(f"100,000-node file with {len(diags)} findings (ranges and fixes for all): check median {ours * 1e3:.0f} ms | ratio {ratio:.1f}x")
+    print(f"python {sys.version.split()[0]}, lxml {etree.__version__}")
+
+
+if __name__ == "__main__":
+    main()
