@@ -305,3 +305,28 @@ def test_wall_clock_free_sleep_against_btcpp_zero():
     ref = run_btcpp(xml, {}, {}, 1)
     got = run_ours(xml, {}, {}, 1)
     assert ref[1] == got[1] == ["FAILURE"]
+
+
+LOAD_CASES = [
+    "<ReactiveSequence><AsyncSequence><AlwaysSuccess/></AsyncSequence><AsyncSequence><AlwaysSuccess/></AsyncSequence></ReactiveSequence>",
+    "<ReactiveSequence><AsyncSequence><AlwaysSuccess/></AsyncSequence><L0/></ReactiveSequence>",
+    "<Inverter><AlwaysSuccess/><AlwaysSuccess/></Inverter>",
+    "<Sequence></Sequence>",
+    "<Sequence><FlyTo/></Sequence>",
+    '<SubTree ID="Nowhere"/>',
+    "<AlwaysSuccess><AlwaysSuccess/></AlwaysSuccess>",
+    '<Script code="x := (1"/>',
+    '<AlwaysSuccess _skipIf="1 +"/>',
+    '<Repeat num_cycles="2" bogus="1"><AlwaysSuccess/></Repeat>',
+    '<Sequence><Script code="k := 1"/><L0/></Sequence>',
+]
+
+
+@pytest.mark.parametrize("body", LOAD_CASES)
+def test_load_time_verdicts_match_btcpp(body):
+    xml = f'<root BTCPP_format="4"><BehaviorTree ID="Main">{body}</BehaviorTree></root>'
+    leaves = {"L0": (True, ["SUCCESS"])}
+    ref = run_btcpp(xml, leaves, {}, 1)
+    got = run_ours(xml, leaves, {}, 1)
+    assert (ref[0] is None) == (got[0] is None), f"BT.CPP: {ref[0]}\nours: {got[0]}"
+    assert got[1] == ref[1]

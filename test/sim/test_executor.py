@@ -683,3 +683,17 @@ def test_an_exception_in_a_leaf_names_the_node():
     with pytest.raises(ExecutorError, match=r"Broken.*line 2.*ZeroDivisionError: boom") as e:
         ex.tick_once()
     assert e.value.line == 2 and e.value.path == "Main/Sequence[0]/Broken[0]"
+
+
+def test_root_blackboard_pointer_in_ports_inside_a_subtree():
+    Move.seen = []
+    sub = '<BehaviorTree ID="Go"><Move x="{@gx}" out="{@result}"/></BehaviorTree>'
+    ex = make('<SubTree ID="Go"/>', {"Move": Move}, extra=sub, palette=PAL, blackboard={"gx": 2.5})
+    assert ex.tick_once() == S
+    assert Move.seen == [(2.5, 3, None, "none")]
+    assert "result" not in ex.root_blackboard  # no label: Move wrote nothing
+
+
+def test_from_text_convenience():
+    ex = Executor.from_text(tree("<AlwaysFailure/>"))
+    assert ex.tick_once() == F

@@ -1,9 +1,12 @@
 """A tick-exact BehaviorTree.CPP 4 executor.
 
-Runs a ``treewright.bt.document.Document`` with BT.CPP 4.x semantics (read from
-BT.CPP 4.10 sources and cross-checked tick by tick against behaviortreepy, the
-real BT.CPP 4.8 library, in test/sim/test_btcpp_crosscheck.py). Time is a
-simulated ``Clock``: Timeout, Delay and Sleep never look at wall time.
+Runs a ``treewright.bt.document.Document`` with BT.CPP 4.x semantics, read from
+the BT.CPP 4.10 sources and cross-checked tick by tick against behaviortreepy 0.1.4
+(the real BT.CPP 4.8.2 library) in test/sim/test_btcpp_crosscheck.py. Where 4.8
+and 4.10 differ the executor follows 4.10: script operator precedence (``10-4-3``
+is 3; ``&&`` binds tighter than ``||``), EntryUpdatedDecorator (SkipUnlessUpdated,
+WaitValueUpdate) halting its child, TryCatch (new in 4.10). Time is a simulated
+``Clock``: Timeout, Delay and Sleep never look at wall time.
 
 Interface (stable; the PyBullet worlds build on it)::
 
@@ -17,7 +20,8 @@ Interface (stable; the PyBullet worlds build on it)::
         def on_halted(self) -> None
     class LeafContext: get_input(port), set_output(port, value), now, blackboard, info
     class Clock: now; advance(dt)
-    class Executor(document, leaves, clock=None, tree_id=None, blackboard=None, record=True)
+    class Executor(document, leaves, clock=None, tree_id=None, blackboard=None, record=True,
+                   max_wakeups=1000, enums=None);  Executor.from_text(text, leaves, palette=None, **kw)
         tick_once() -> Status; halt(); run(step=None, dt=0.1, max_time=600.0, cancel=None) -> RunResult
         trace: list[TraceEvent]; status_changes: list[(time, uid, prev, new)]
         nodes: list[Node] (uid order); root_blackboard: Blackboard
@@ -2057,6 +2061,11 @@ class Executor:
             tree_el = document.trees[tid]
         self.tree_id = tid
         self.root = self._build_tree(tree_el, tid, self.root_blackboard, tid or "BehaviorTree", [tid])
+
+    @classmethod
+    def from_text(cls, text: str, leaves: dict[str, Any] | None = None, palette=None, **kw) -> "Executor":
+        """Parse ``text`` (with an optional ``treewright.bt.palette.Palette``) and build the executor."""
+        return cls(Document(text, palette), leaves, **kw)
 
     # -- construction -------------------------------------------------------------
     def _line(self, el) -> int:
