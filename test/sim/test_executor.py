@@ -697,3 +697,12 @@ def test_root_blackboard_pointer_in_ports_inside_a_subtree():
 def test_from_text_convenience():
     ex = Executor.from_text(tree("<AlwaysFailure/>"))
     assert ex.tick_once() == F
+
+
+def test_single_tree_without_id_and_no_tree():
+    ex = Executor(Document('<root BTCPP_format="4"><BehaviorTree><AlwaysSuccess/></BehaviorTree></root>'), {})
+    assert ex.tick_once() == S and ex.nodes[0].info.path == "BehaviorTree/AlwaysSuccess[0]"
+    with pytest.raises(ExecutorError, match="no <BehaviorTree>"):
+        Executor(Document('<root BTCPP_format="4"><TreeNodesModel/></root>'), {})
+    with pytest.raises(ExecutorError, match="Can't find a tree with name: X"):
+        Executor(Document(tree("<AlwaysSuccess/>")), {}, tree_id="X")

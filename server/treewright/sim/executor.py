@@ -2045,22 +2045,23 @@ class Executor:
                 e.touch()
         if enums:
             self.root_blackboard.enums = {**(self.root_blackboard.enums or {}), **enums}
-        tid = tree_id or document.main_tree_id
-        if not tid:
+        tid = tree_id if tree_id is not None else document.main_tree_id
+        if tid is None:
             if document.tree_elements:
                 raise ExecutorError(
                     "the file has several <BehaviorTree> and no main_tree_to_execute: say which tree to run"
                 )
             raise ExecutorError("the file has no <BehaviorTree>")
-        if tid not in document.trees:
-            if len(document.tree_elements) == 1 and not document.trees and tid == "":
-                tree_el = document.tree_elements[0]
-            else:
-                raise ExecutorError(f"Can't find a tree with name: {tid}")
-        else:
+        if tid in document.trees:
             tree_el = document.trees[tid]
+        elif tid == "" and len(document.tree_elements) == 1:  # a single tree without ID
+            tree_el = document.tree_elements[0]
+        elif not document.tree_elements:
+            raise ExecutorError("the file has no <BehaviorTree>")
+        else:
+            raise ExecutorError(f"Can't find a tree with name: {tid}")
         self.tree_id = tid
-        self.root = self._build_tree(tree_el, tid, self.root_blackboard, tid or "BehaviorTree", [tid])
+        self.root = self._build_tree(tree_el, tid, self.root_blackboard, tid or "BehaviorTree", [tid] if tid else [])
 
     @classmethod
     def from_text(cls, text: str, leaves: dict[str, Any] | None = None, palette=None, **kw) -> "Executor":
