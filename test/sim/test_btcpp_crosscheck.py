@@ -50,6 +50,7 @@ class Gen:
     def __init__(self, seed: int):
         self.r = random.Random(seed)
         self.leaves: dict[str, tuple[bool, list[str]]] = {}  # name -> (sync, statuses)
+        self.subtrees: list[str] = []
 
     def cond(self) -> str:
         c = self.r.choice(COUNTERS)
@@ -103,6 +104,18 @@ class Gen:
         r = self.r
         if depth <= 0 or r.random() < 0.3:
             return self.leaf()
+        if r.random() < 0.08:
+            sid = f"Sub{len(self.subtrees)}"
+            self.subtrees.append("")
+            body = self.node(depth - 1)
+            self.subtrees[int(sid[3:])] = f'<BehaviorTree ID="{sid}">{body}</BehaviorTree>'
+            if r.random() < 0.5:
+                remap = ' _autoremap="true"'
+            else:  # every key remapped, counters shuffled: c0 inside may be c2 outside
+                outer = list(COUNTERS)
+                r.shuffle(outer)
+                remap = "".join(f' {a}="{{{b}}}"' for a, b in zip(COUNTERS, outer)) + ' sw="{sw}"'
+            return f'<SubTree ID="{sid}"{remap}{self.prepost()}/>'
         if r.random() < 0.35:
             d = r.choice(self.DECORATORS)
             attrs = ""
@@ -141,7 +154,9 @@ class Gen:
 
     def tree(self) -> str:
         body = self.node(self.r.randint(1, 4))
-        return f'<root BTCPP_format="4"><BehaviorTree ID="Main">{body}</BehaviorTree></root>'
+        subs = "".join(self.subtrees)
+        return (f'<root BTCPP_format="4" main_tree_to_execute="Main"><BehaviorTree ID="Main">{body}'
+                f'</BehaviorTree>{subs}</root>')
 
 
 def run_btcpp(xml: str, leaves, init: dict, ticks: int):
@@ -284,7 +299,7 @@ def test_random_trees_match_btcpp(chunk):
 def test_generator_covers_the_interesting_cases():
     """The random set really contains RUNNING leaves, halts, skips and each control."""
     seen = set()
-    halts = skips = 0
+    halts = skips = subtrees = 0
     for seed in range(N_TREES):
         g = Gen(seed)
         xml = g.tree()
@@ -294,7 +309,9 @@ def test_generator_covers_the_interesting_cases():
         _, statuses, log, _ = run_ours(xml, g.leaves, initial(), N_TICKS)
         halts += sum(1 for e in log if e[1] == "halted")
         skips += statuses.count("SKIPPED")
+        subtrees += xml.count("<SubTree ")
     assert seen == set(Gen.CONTROLS + Gen.DECORATORS)
+    assert subtrees > 20
     assert halts > 50
     assert skips > 5
 
