@@ -17,8 +17,8 @@ import pytest
 from treewright.bt.document import Document
 from treewright.sim.executor import Executor, ExecutorError, Leaf, Status
 
-N_TREES = 300
-N_TICKS = 14
+N_TREES = 600
+N_TICKS = 20
 COUNTERS = ("c0", "c1", "c2", "c3")
 
 _BT = {
