@@ -706,3 +706,31 @@ def test_single_tree_without_id_and_no_tree():
         Executor(Document('<root BTCPP_format="4"><TreeNodesModel/></root>'), {})
     with pytest.raises(ExecutorError, match="Can't find a tree with name: X"):
         Executor(Document(tree("<AlwaysSuccess/>")), {}, tree_id="X")
+
+
+@pytest.mark.parametrize(
+    "text,type_name,expected",
+    [
+        ("42", "int", 42), ("-3", "int32_t", -3), ("7", "unsigned", 7), ("2.5", "double", 2.5),
+        ("1e3", "float", 1000.0), ("true", "bool", True), ("0", "bool", False), ("FALSE", "bool", False),
+        ("SUCCESS", "NodeStatus", Status.SUCCESS), ("SKIPPED", "BT::NodeStatus", Status.SKIPPED),
+        ("hello", "std::string", "hello"), ("1;2;3", "std::vector<int>", [1, 2, 3]),
+        ("a;b", "std::shared_ptr<std::deque<std::string>>", ["a", "b"]),
+        ("1.5,2", "geometry_msgs::msg::Point", "1.5,2"),  # a user type: the leaf parses it
+        ("x", None, "x"),
+    ],
+)
+def test_convert_from_string(text, type_name, expected):
+    from treewright.sim.executor import convert_from_string
+
+    got = convert_from_string(text, type_name)
+    assert (list(got) if not isinstance(expected, (str, int, float, Status)) else got) == expected
+
+
+@pytest.mark.parametrize("text,type_name", [("3.5", "int"), ("-1", "unsigned"), ("yes", "bool"),
+                                            ("abc", "double"), ("DONE", "NodeStatus"), ("1;x", "std::vector<int>")])
+def test_convert_from_string_rejects(text, type_name):
+    from treewright.sim.executor import convert_from_string
+
+    with pytest.raises(ValueError, match="convert"):
+        convert_from_string(text, type_name)
