@@ -264,7 +264,7 @@ def rule_assembly(task, world, outcome) -> Verdict:
     product = st["items"].get("Finished product")
     if product is None:
         return Verdict(False, "the finished product was never assembled " + world.progress_note(), checks)
-    if product != "Parking" and product != "tray@Parking":
+    if not (product == "Parking" or (product == "tray" and st["robot"]["at"] == "Parking")):
         return Verdict(False, f"the finished product ended at {product}, not delivered to Parking", checks)
     if outcome.status != "SUCCESS":
         return Verdict(False, f"product delivered but the tree ended with {outcome.status}", checks)

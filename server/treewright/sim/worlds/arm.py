@@ -64,9 +64,16 @@ class Arm:
                                                targetPositions=[width_each] * 2, forces=[60.0] * 2)
 
     def ik(self, pos, orn=DOWN) -> list[float]:
-        q = self.world.p.calculateInverseKinematics(
+        p = self.world.p
+        # null-space rest pose turned toward the target, so targets beside or behind the base converge
+        bpos, born = p.getBasePositionAndOrientation(self.body)
+        ip, io = p.invertTransform(bpos, born)
+        rel, _ = p.multiplyTransforms(ip, io, list(pos), [0, 0, 0, 1])
+        rest = list(REST)
+        rest[0] = max(LOWER[0] + 0.1, min(UPPER[0] - 0.1, math.atan2(rel[1], rel[0])))
+        q = p.calculateInverseKinematics(
             self.body, EE_LINK, list(pos), list(orn), lowerLimits=LOWER, upperLimits=UPPER,
-            jointRanges=[u - lo for lo, u in zip(LOWER, UPPER)], restPoses=REST, maxNumIterations=100,
+            jointRanges=[u - lo for lo, u in zip(LOWER, UPPER)], restPoses=rest, maxNumIterations=100,
             residualThreshold=1e-4)
         return list(q[:7])
 
@@ -130,7 +137,7 @@ class MoveArm(Motion):
         err_q = max(abs(a - b) for a, b in zip(q, self.target_q))
         if self.pos is not None:
             err = float(np.linalg.norm(arm.ee()[0] - self.pos))
-            if err <= self.tol and err_q < 0.05:
+            if err <= self.tol:
                 self.finish(True, f"reached {self.label}")
                 return
         elif err_q <= 0.02:

@@ -1,6 +1,6 @@
 """A mobile manipulator: the Husky base (wheel velocities) with a Panda arm mounted on its top
 plate (the arm's base follows the chassis pose every physics step; the arm's own joints are driven
-by its motors), and a tray on the rear of the plate whose slots clamp items while driving.
+by its motors), and a tray on the front of the plate whose slots clamp items while driving.
 Task 4 is the navigation yard with an ActivateManipulator skill."""
 from __future__ import annotations
 
@@ -15,14 +15,15 @@ from .navigation import NavigationWorld
 
 #: arm base in the chassis frame (front-left of the top plate) and tray slots (rear of the plate)
 MOUNT = (0.12, 0.12, 0.40)
-TRAY_SLOTS = [(-0.32, 0.12, 0.43), (-0.32, -0.12, 0.43), (-0.18, -0.15, 0.43)]
+TRAY_SLOTS = [(0.40, 0.13, 0.43), (0.40, -0.13, 0.43), (0.40, 0.0, 0.43)]
 WORK_POSE = [0.0, 0.6, 0.0, -1.6, 0.0, 2.2, 0.785]
 
 
 class MobileManipulator:
-    def __init__(self, world, base):
+    def __init__(self, world, base, mount=MOUNT):
         self.world = world
         self.base = base
+        self.mount = tuple(mount)
         p = world.p
         pos, orn = self._mount()
         self.arm = Arm(world, pos)
@@ -31,18 +32,18 @@ class MobileManipulator:
             for lb in range(-1, p.getNumJoints(base.body)):
                 p.setCollisionFilterPair(self.arm.body, base.body, la, lb, 0)
         self.tray: dict[int, tuple[int, int]] = {}  # slot -> (body, constraint)
-        vis = p.createVisualShape(pb.GEOM_BOX, halfExtents=[0.14, 0.2, 0.01], rgbaColor=[0.45, 0.3, 0.6, 1])
+        vis = p.createVisualShape(pb.GEOM_BOX, halfExtents=[0.09, 0.2, 0.01], rgbaColor=[0.45, 0.3, 0.6, 1])
         self.tray_vis = p.createMultiBody(0, -1, vis, self.tray_pose(0, with_z=0.405)[0])
 
     def _mount(self):
         p = self.world.p
         bpos, born = p.getBasePositionAndOrientation(self.base.body)
-        return p.multiplyTransforms(bpos, born, MOUNT, [0, 0, 0, 1])
+        return p.multiplyTransforms(bpos, born, self.mount, [0, 0, 0, 1])
 
     def tray_pose(self, slot: int, with_z: float | None = None):
         p = self.world.p
         bpos, born = p.getBasePositionAndOrientation(self.base.body)
-        off = list(TRAY_SLOTS[slot]) if with_z is None else [-0.25, 0.0, with_z]
+        off = list(TRAY_SLOTS[slot]) if with_z is None else [0.40, 0.0, with_z]
         return p.multiplyTransforms(bpos, born, off, [0, 0, 0, 1])
 
     def sync(self) -> None:
@@ -129,5 +130,5 @@ def heading_to(a, b) -> float:
 
 def carry_pose(mm: MobileManipulator) -> np.ndarray:
     """A point above the tray, in world coordinates."""
-    pos, _ = mm.tray_pose(0, with_z=0.75)
+    pos, _ = mm.tray_pose(0, with_z=0.68)
     return np.array(pos)

@@ -199,7 +199,16 @@ class GoTo(Motion):
 
     def _plan(self, world: World) -> bool:
         x, y, _ = self.base.pose()
-        self.path = self.planner.plan(world.obstacles, (x, y), self.goal)
+        self.path = None
+        if self.heading is not None and math.hypot(self.goal[0] - x, self.goal[1] - y) > 1.0:
+            # arrive already facing the heading: go through a point behind the goal first
+            pre = (self.goal[0] - 0.8 * math.cos(self.heading), self.goal[1] - 0.8 * math.sin(self.heading))
+            if self.planner.free(world.obstacles, *pre):
+                first = self.planner.plan(world.obstacles, (x, y), pre)
+                if first is not None:
+                    self.path = first + [self.goal]
+        if self.path is None:
+            self.path = self.planner.plan(world.obstacles, (x, y), self.goal)
         self.next_plan = world.time + 1.0
         if self.path is None:
             self.base.stop()
@@ -211,6 +220,8 @@ class GoTo(Motion):
         x, y, yaw = self.base.pose()
         gx, gy = self.goal
         dist = math.hypot(gx - x, gy - y)
+        if self.at_goal and dist > 2 * self.tol:
+            self.at_goal = False  # drifted while turning: drive back
         if dist <= self.tol or self.at_goal:
             self.at_goal = True
             if self.heading is None:
@@ -218,11 +229,12 @@ class GoTo(Motion):
                 self.finish(True, f"reached {self.label}")
                 return
             e = wrap(self.heading - yaw)
-            if abs(e) < 0.06:
+            if abs(e) < 0.08:
                 self.base.stop()
                 self.finish(True, f"reached {self.label}")
                 return
-            self.base.set_wheels(0.0, max(-self.W_MAX, min(self.W_MAX, 3.0 * e)))
+            # skid steering has a dead band: below ~0.9 rad/s commanded the chassis hardly turns
+            self.base.set_wheels(0.0, math.copysign(min(self.W_MAX, max(0.9, 3.0 * abs(e))), e))
             self._check_stall(world, x, y, yaw)
             return
         if self.path is None or world.time >= self.next_plan:
@@ -238,7 +250,7 @@ class GoTo(Motion):
             v, w = 0.0, math.copysign(self.W_MAX * 0.8, e)
         else:
             self.turning = False
-            v = min(self.V_MAX, 0.3 + dist) * max(0.0, math.cos(e))
+            v = min(self.V_MAX, 0.15 + 0.8 * dist) * max(0.0, math.cos(e))
             w = max(-self.W_MAX, min(self.W_MAX, 2.5 * e))
         self.base.set_wheels(v, w)
         self._check_stall(world, x, y, yaw)
