@@ -11,9 +11,6 @@ from dataclasses import dataclass, field
 from typing import Any, Callable
 
 import numpy as np
-import pybullet as pb
-import pybullet_data
-from pybullet_utils.bullet_client import BulletClient
 
 #: physics step (s). 60 Hz keeps Husky and Panda stable and is ~4x cheaper than PyBullet's 240 Hz default.
 PHYS_DT = 1.0 / 60.0
@@ -37,6 +34,12 @@ def quiet_c_output():
         os.dup2(saved[1], 2)
         for fd in saved + [devnull]:
             os.close(fd)
+
+
+with quiet_c_output():  # pybullet prints its build time on import
+    import pybullet as pb
+    import pybullet_data
+    from pybullet_utils.bullet_client import BulletClient
 
 
 class Motion:

@@ -1,0 +1,65 @@
+"""`treewright simulate`: run a tree in a task's PyBullet world under the task's seeds."""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "simulate",
+        help="run a tree in a task's PyBullet world and say whether the robot did the job",
+        description=(
+            "Validate FILE against the task's palette, then run it headless in the task's PyBullet world under "
+            "every seed of the task (or the seeds given) and judge the whole job. Exit 0: the task succeeded "
+            "under all seeds; 1: it failed under at least one; 2: usage or I/O error, or an invalid tree "
+            "(the validator's errors are printed and nothing is simulated)."
+        ),
+    )
+    p.add_argument("--task", required=True, metavar="ID", help="task id, e.g. t1-navigation (see tasks/)")
+    p.add_argument("--seed", type=int, action="append", default=None, metavar="N",
+                   help="run only this seed (repeat for several); default: the task's fixed seed set")
+    p.add_argument("--json", action="store_true", help="print the whole report as JSON")
+    p.add_argument("--report", metavar="DIR",
+                   help="write report.json, path.png (top-down path) and camera.png (snapshot), per seed too")
+    p.add_argument("--time-budget", type=float, metavar="S",
+                   help="simulated seconds before a tree that never ends is stopped (default: the task's)")
+    p.add_argument("--progress", action="store_true", help="print progress to stderr")
+    p.add_argument("file", metavar="FILE", help="the tree ('-' reads standard input)")
+    p.set_defaults(func=run_simulate)
+
+
+def run_simulate(args) -> int:
+    from ..check.command import read_input
+    from ..cli import UsageError
+    from .api import SimulationError, simulate
+
+    text = read_input(args.file)
+    if args.time_budget is not None and args.time_budget <= 0:
+        raise UsageError("--time-budget must be positive")
+    progress = None
+    if args.progress:
+        def progress(msg, frac):
+            print(f"[{'' if frac is None else f'{frac:4.0%}'}] {msg}", file=sys.stderr)
+    try:
+        rep = simulate(text, args.task, seeds=args.seed, progress=progress,
+                       report_dir=Path(args.report) if args.report else None, time_budget_s=args.time_budget)
+    except SimulationError as e:
+        raise UsageError(str(e)) from None
+    if args.json:
+        print(json.dumps(rep.to_dict(), indent=1))
+    elif rep.invalid:
+        name = "<stdin>" if args.file == "-" else args.file
+        for d in rep.diagnostics:
+            print(f"{name}:{d['line']}:{d['column']}: {d['severity']} {d['code']}: {d['message']}", file=sys.stderr)
+        print(f"treewright simulate: not simulated: {rep.reason}", file=sys.stderr)
+    else:
+        print("\n".join(rep.summary_lines()))
+        for f in rep.failed_nodes[:10]:
+            print(f"  seed {f['seed']}: line {f['line']}: {f['node']} failed: {f['reason']}")
+        if args.report:
+            print(f"report: {Path(args.report) / 'report.json'}")
+    if rep.invalid:
+        return 2
+    return 0 if rep.passed else 1
