@@ -111,6 +111,11 @@ def rule_skip_unreachable(task, world, outcome) -> Verdict:
     blocked = world.blocked_index if world.blocker is not None else None
     checks = ["every reachable location visited once, in order", "an unreachable location is skipped",
               "tree ends with SUCCESS"]
+    if blocked is not None and outcome.status == "FAILURE":
+        fails = world.events_of("move_failed")
+        if fails and _match(fails[-1].data["goal"], locs) == blocked:
+            return Verdict(False, f"{fmt(locs[blocked])} became unreachable and the tree ended with FAILURE "
+                                  f"instead of skipping it ({fails[-1].data['reason']})", checks)
     order, why = _visit_problems(world, locs, allowed_missing=() if blocked is None else (blocked,))
     if order is None:
         return Verdict(False, why, checks)
