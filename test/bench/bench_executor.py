@@ -71,9 +71,9 @@ def main() -> int:
 
         def tick_rec():
             ours_rec.tick_once()
-            if len(ours_rec.trace) > 200_000:  # keep memory flat during the measurement
-                ours_rec.trace.clear()
-                ours_rec.status_changes.clear()
+            if len(ours_rec._log) > 300_000:  # keep memory flat; build the trace as a report would
+                ours_rec.trace
+                ours_rec.clear_records()
 
         r_bt = rate(tree.tick_exactly_once, args.seconds)
         r_ours = rate(ours.tick_once, args.seconds)

@@ -734,3 +734,15 @@ def test_convert_from_string_rejects(text, type_name):
 
     with pytest.raises(ValueError, match="convert"):
         convert_from_string(text, type_name)
+
+
+def test_clear_records_and_record_off():
+    ex = make("<Sequence><AlwaysSuccess/><AlwaysSuccess/></Sequence>")
+    ex.tick_once()
+    assert len(ex.trace) == 3 and len(ex.status_changes) == 7
+    ex.clear_records()
+    assert ex.trace == [] and ex.status_changes == []
+    ex.tick_once()
+    assert [e.type for e in ex.trace] == ["Sequence", "AlwaysSuccess", "AlwaysSuccess"]
+    quiet = make("<Sequence><AlwaysSuccess/></Sequence>", record=False)
+    assert quiet.tick_once() == S and quiet.trace == [] and quiet.status_changes == []

@@ -58,6 +58,7 @@ Semantics worth knowing:
 """
 from __future__ import annotations
 
+import gc
 import math
 import re
 import threading
@@ -117,6 +118,7 @@ IDLE, RUNNING, SUCCESS, FAILURE, SKIPPED = (
     Status.IDLE, Status.RUNNING, Status.SUCCESS, Status.FAILURE, Status.SKIPPED
 )
 _TIME_EPS = 1e-9
+_BY_VALUE = {s.value: s for s in Status}
 
 
 class ExecutorError(Exception):
@@ -620,7 +622,7 @@ class Node:
     """One node of the instantiated tree (internal; leaves use LeafContext)."""
 
     __slots__ = ("ex", "uid", "info", "status", "children", "bb", "model", "raw", "pre", "post",
-                 "_ev", "__dict__")
+                 "__dict__")
 
     kind = "Action"
 
@@ -636,7 +638,6 @@ class Node:
         self.raw = raw  # port name -> raw string (XML attribute or model default)
         self.pre = None  # tuple of 4 Script|None
         self.post = None  # tuple of 4 Script|None
-        self._ev = None
 
     # -- BT.CPP TreeNode::executeTick -------------------------------------
     def execute_tick(self) -> Status:
@@ -652,15 +653,7 @@ class Node:
         if new is SKIPPED:
             ex = self.ex
             if ex.record:
-                now = ex.clock.now
-                ev = self._ev
-                if ev is not None:  # a control that set itself RUNNING, then found all children skipped
-                    ev.end = now
-                    ev.status = SKIPPED
-                    self._ev = None
-                else:
-                    ex.trace.append(TraceEvent(self.uid, self.info.path, self.info.type, self.info.name,
-                                               self.info.line, now, now, SKIPPED, False, self.info.tree_id))
+                ex._log.append((ex.clock.now, self.uid, None, "SKIPPED"))
         else:
             self.set_status(new)
         return new
@@ -730,20 +723,8 @@ class Node:
         self.status = new
         ex = self.ex
         if ex.record:
-            now = ex.clock.now
-            ex.status_changes.append((now, self.uid, prev, new))
-            if prev is IDLE:
-                info = self.info
-                ev = TraceEvent(self.uid, info.path, info.type, info.name, info.line, now, None,
-                                new, False, info.tree_id)
-                ex.trace.append(ev)
-                self._ev = ev
-            ev = self._ev
-            if ev is not None:
-                ev.status = new
-                if new is SUCCESS or new is FAILURE:
-                    ev.end = now
-                    self._ev = None
+            # plain strings keep the log out of the garbage collector's way
+            ex._log.append((ex.clock.now, self.uid, prev._value_, new._value_))
 
     def reset_status(self) -> None:
         prev = self.status
@@ -752,14 +733,7 @@ class Node:
         self.status = IDLE
         ex = self.ex
         if ex.record:
-            now = ex.clock.now
-            ex.status_changes.append((now, self.uid, prev, IDLE))
-            ev = self._ev
-            if ev is not None:
-                ev.end = now
-                ev.status = IDLE
-                ev.halted = True
-                self._ev = None
+            ex._log.append((ex.clock.now, self.uid, prev._value_, "IDLE"))
 
     def halt_node(self) -> None:
         self.halt()
@@ -2028,8 +2002,13 @@ class Executor:
         self.clock = clock or Clock()
         self.record = record
         self.max_wakeups = max_wakeups
-        self.trace: list[TraceEvent] = []
-        self.status_changes: list[tuple[float, int, Status, Status]] = []
+        # one compact log (time, uid, prev, new) of status changes and skips (prev None);
+        # trace and status_changes are built from it when read
+        self._log: list[tuple] = []
+        self._trace: list[TraceEvent] = []
+        self._changes: list[tuple[float, int, Status, Status]] = []
+        self._open: dict[int, TraceEvent] = {}
+        self._seen = 0
         self.nodes: list[Node] = []
         self._wake = False
         self.ticks = 0
@@ -2336,6 +2315,73 @@ class Executor:
             clock.advance(dt)
 
     # -- reporting ----------------------------------------------------------------
+    def _digest(self) -> None:
+        log = self._log
+        if self._seen == len(log):
+            return
+        trace, changes, open_, nodes = self._trace, self._changes, self._open, self.nodes
+        by_value = _BY_VALUE
+        # building many small objects: the cyclic collector has nothing to find here
+        gc_on = gc.isenabled()
+        gc.disable()
+        try:
+            self._digest_range(log, trace, changes, open_, nodes, by_value)
+        finally:
+            if gc_on:
+                gc.enable()
+        self._seen = len(log)
+
+    def _digest_range(self, log, trace, changes, open_, nodes, by_value) -> None:
+        for i in range(self._seen, len(log)):
+            t, uid, prev, new = log[i]
+            ev = open_.get(uid)
+            if prev is None:  # SKIPPED: the node stays IDLE
+                if ev is not None:  # a control that set itself RUNNING, then found all children skipped
+                    ev.end, ev.status = t, SKIPPED
+                    del open_[uid]
+                else:
+                    info = nodes[uid - 1].info
+                    trace.append(TraceEvent(uid, info.path, info.type, info.name, info.line, t, t, SKIPPED,
+                                            False, info.tree_id))
+                continue
+            st_prev, st_new = by_value[prev], by_value[new]
+            changes.append((t, uid, st_prev, st_new))
+            if st_new is IDLE:
+                if ev is not None:  # reset while running: halted
+                    ev.end, ev.status, ev.halted = t, IDLE, True
+                    del open_[uid]
+                continue
+            if ev is None:
+                info = nodes[uid - 1].info
+                ev = TraceEvent(uid, info.path, info.type, info.name, info.line, t, None, st_new, False,
+                                info.tree_id)
+                trace.append(ev)
+                open_[uid] = ev
+            ev.status = st_new
+            if st_new is SUCCESS or st_new is FAILURE:
+                ev.end = t
+                del open_[uid]
+
+    @property
+    def trace(self) -> list[TraceEvent]:
+        """One TraceEvent per execution of a node, in order of start (see the module docstring)."""
+        self._digest()
+        return self._trace
+
+    @property
+    def status_changes(self) -> list[tuple[float, int, Status, Status]]:
+        """(time, uid, previous, new) for every status change, like BT.CPP's StatusChangeLogger."""
+        self._digest()
+        return self._changes
+
+    def clear_records(self) -> None:
+        """Forget the trace and status changes recorded so far (long runs, benchmarks)."""
+        self._digest()
+        self._log.clear()
+        self._trace = []
+        self._changes = []
+        self._seen = 0
+
     def trace_dicts(self) -> list[dict]:
         return [e.to_dict() for e in self.trace]
 
