@@ -347,3 +347,90 @@ def test_load_time_verdicts_match_btcpp(body):
     got = run_ours(xml, leaves, {}, 1)
     assert (ref[0] is None) == (got[0] is None), f"BT.CPP: {ref[0]}\nours: {got[0]}"
     assert got[1] == ref[1]
+
+
+# BT.CPP's Timeout, Delay and Sleep run on wall time: tick it every PERIOD seconds of real time and
+# the executor every PERIOD of simulated time; the deadlines sit half a period away from any tick.
+# Marked slow: a loaded machine can delay a real tick past a deadline.
+PERIOD = 0.1
+TIMED_CASES = [
+    ('<Timeout msec="250"><A/></Timeout>', {"A": (False, ["RUNNING"])}, 8),
+    ('<Timeout msec="250"><A/></Timeout>', {"A": (False, ["RUNNING", "RUNNING", "SUCCESS"])}, 6),
+    ('<Delay delay_msec="250"><AlwaysSuccess/></Delay>', {}, 8),
+    ('<Delay delay_msec="0"><A/></Delay>', {"A": (False, ["RUNNING", "FAILURE"])}, 4),
+    ('<Sequence><Sleep msec="250"/><AlwaysFailure/></Sequence>', {}, 8),
+    ('<ReactiveSequence><A/><Timeout msec="150"><B/></Timeout></ReactiveSequence>',
+     {"A": (True, ["SUCCESS", "SUCCESS", "SUCCESS", "FAILURE"]), "B": (False, ["RUNNING"])}, 7),
+]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("body,leaves,n", TIMED_CASES)
+def test_timed_nodes_match_btcpp_on_wall_time(body, leaves, n):
+    import time
+
+    from treewright.sim.executor import Clock
+
+    xml = f'<root BTCPP_format="4"><BehaviorTree ID="Main">{body}</BehaviorTree></root>'
+    # BT.CPP, real time
+    log: list[tuple] = []
+    pos = {name: 0 for name in leaves}
+    f = bt.BehaviorTreeFactory()
+    for name, (sync, sts) in leaves.items():
+        def nxt(name=name, sts=sts):
+            s = sts[min(pos[name], len(sts) - 1)]
+            pos[name] += 1
+            return _BT[s]
+
+        if sync:
+            f.register_simple_action(name, lambda node, name=name, nxt=nxt: (log.append((name, "tick")), nxt())[1])
+        else:
+            f.register_simple_stateful_action(
+                name,
+                lambda node, name=name, nxt=nxt: (log.append((name, "start")), nxt())[1],
+                lambda node, name=name, nxt=nxt: (log.append((name, "running")), nxt())[1],
+                lambda node, name=name: log.append((name, "halted")),
+            )
+    tree = f.create_tree_from_text(xml)
+    ref = []
+    t0 = time.perf_counter()
+    for k in range(n):
+        while time.perf_counter() - t0 < k * PERIOD:
+            time.sleep(0.001)
+        ref.append(tree.tick_exactly_once().name)
+    ref_log = list(log)
+    # the executor, simulated time (sequence logic: no min() cycling difference, same rule as above)
+    log.clear()
+    for name in pos:
+        pos[name] = 0
+
+    class Timed(Leaf):
+        def __init__(self, info, ctx):
+            super().__init__(info, ctx)
+            self.name = info.type
+            self.sync = leaves[self.name][0]
+
+        def _next(self, what):
+            log.append((self.name, what))
+            sts = leaves[self.name][1]
+            s = sts[min(pos[self.name], len(sts) - 1)]
+            pos[self.name] += 1
+            return Status(s)
+
+        def on_start(self):
+            return self._next("tick" if self.sync else "start")
+
+        def on_running(self):
+            return self._next("running")
+
+        def on_halted(self):
+            log.append((self.name, "halted"))
+
+    clock = Clock()
+    ex = Executor(Document(xml), {name: Timed for name in leaves}, clock=clock)
+    got = []
+    for _ in range(n):
+        got.append(ex.tick_once().value)
+        clock.advance(PERIOD)
+    assert got == ref
+    assert log == ref_log

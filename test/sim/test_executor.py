@@ -746,3 +746,32 @@ def test_clear_records_and_record_off():
     assert [e.type for e in ex.trace] == ["Sequence", "AlwaysSuccess", "AlwaysSuccess"]
     quiet = make("<Sequence><AlwaysSuccess/></Sequence>", record=False)
     assert quiet.tick_once() == S and quiet.trace == [] and quiet.status_changes == []
+
+
+def test_timeout_timer_halts_the_child_between_ticks_at_the_deadline():
+    log = Log(A=[R])
+    clock = Clock()
+    ex = make('<Timeout msec="250"><A/></Timeout>', log.factories(), clock=clock)
+    out = []
+    for _ in range(4):
+        out.append(ex.tick_once())
+        clock.advance(0.1)
+    assert out == [R, R, R, F]
+    a = [e for e in ex.trace if e.type == "A"][0]
+    assert a.halted and a.end == pytest.approx(0.25)  # halted by the timer, not at the next tick
+    assert log.events == [("A", "start"), ("A", "run"), ("A", "run"), ("A", "halt")]
+
+
+def test_clock_timers_run_in_order_and_can_be_cancelled():
+    clock = Clock()
+    seen = []
+    clock.call_at(0.3, lambda: seen.append(("b", clock.now)))
+    h = clock.call_at(0.2, lambda: seen.append(("x", clock.now)))
+    clock.call_at(0.1, lambda: seen.append(("a", clock.now)))
+    clock.cancel(h)
+    clock.advance(0.25)
+    assert seen == [("a", 0.1)] and clock.now == 0.25
+    clock.advance(0.25)
+    assert seen == [("a", 0.1), ("b", 0.3)] and clock.now == 0.5
+    with pytest.raises(ValueError):
+        clock.advance(-1)

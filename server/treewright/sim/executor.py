@@ -19,7 +19,7 @@ Interface (stable; the PyBullet worlds build on it)::
         def on_running(self) -> Status
         def on_halted(self) -> None
     class LeafContext: get_input(port), set_output(port, value), now, blackboard, info
-    class Clock: now; advance(dt)
+    class Clock: now; advance(dt); call_at(t, fn) -> handle; cancel(handle)   # timers fire in advance()
     class Executor(document, leaves, clock=None, tree_id=None, blackboard=None, record=True,
                    max_wakeups=1000, enums=None);  Executor.from_text(text, leaves, palette=None, **kw)
         tick_once() -> Status; halt(); run(step=None, dt=0.1, max_time=600.0, cancel=None) -> RunResult
@@ -50,6 +50,9 @@ Semantics worth knowing:
   also while RUNNING (false: halt, SKIPPED); postconditions ``_onSuccess`` /
   ``_onFailure`` then ``_post`` run when the node completes, ``_onHalted`` when
   it is halted; a SKIPPED node stays IDLE;
+- Timeout halts its running child from a clock timer at the deadline (between two ticks,
+  as BT.CPP's timer thread does); the next tick returns FAILURE. Delay and Sleep complete
+  on the first tick at or after their deadline; Delay's first tick is always RUNNING;
 - ``halt()`` is ``Tree::haltTree``: halts the root, then every node (so every
   ``_onHalted`` script runs), then resets the root;
 - trace: one TraceEvent per execution of a node: ``start`` when it left IDLE,
@@ -59,6 +62,7 @@ Semantics worth knowing:
 from __future__ import annotations
 
 import gc
+import heapq
 import math
 import re
 import threading
@@ -481,15 +485,39 @@ class RunResult:
 
 
 class Clock:
-    """Simulated time in seconds."""
+    """Simulated time in seconds, with timers (BT.CPP's TimerQueue on simulated time).
+
+    ``call_at(t, fn)`` runs ``fn()`` when ``advance`` passes ``t`` (with ``now`` set to
+    ``t`` while it runs), in time order; ``cancel(handle)`` drops a timer."""
 
     def __init__(self, now: float = 0.0):
         self.now = float(now)
+        self._timers: list[tuple[float, int, Callable[[], None]]] = []
+        self._cancelled: set[int] = set()
+        self._next = 0
+
+    def call_at(self, t: float, fn: Callable[[], None]) -> int:
+        self._next += 1
+        heapq.heappush(self._timers, (float(t), self._next, fn))
+        return self._next
+
+    def cancel(self, handle: int | None) -> None:
+        if handle is not None:
+            self._cancelled.add(handle)
 
     def advance(self, dt: float) -> None:
         if dt < 0:
             raise ValueError("time cannot go backwards")
-        self.now += dt
+        target = self.now + dt
+        timers = self._timers
+        while timers and timers[0][0] <= target + _TIME_EPS:
+            t, handle, fn = heapq.heappop(timers)
+            if handle in self._cancelled:
+                self._cancelled.discard(handle)
+                continue
+            self.now = max(self.now, min(t, target))
+            fn()
+        self.now = target
 
     def __repr__(self):
         return f"Clock({self.now})"
@@ -1508,20 +1536,40 @@ class TimeoutNode(DecoratorNode):
         self.started = False
         self.deadline = None
         self.child_halted = False
+        self.timer = None
+
+    def _cancel_timer(self):
+        if self.timer is not None:
+            cancel = getattr(self.ex.clock, "cancel", None)
+            if cancel is not None:
+                cancel(self.timer)
+            self.timer = None
+
+    def _fire(self):
+        # BT.CPP's timer callback: halt a running child from the timer, between two ticks
+        self.timer = None
+        if self.started and self.child.status is RUNNING:
+            self.child_halted = True
+            self.reset_child()
+            self.wake_up()
 
     def halt(self):
         self.started = False
         self.deadline = None
+        self._cancel_timer()
         DecoratorNode.halt(self)
 
     def tick(self):
         msec = self.required("msec", "TimeoutNode")
-        now = self.ex.clock.now
+        clock = self.ex.clock
+        now = clock.now
         if not self.started:
             self.started = True
             self.set_status(RUNNING)
             self.child_halted = False
             self.deadline = now + msec / 1000.0 if msec > 0 else None
+            if self.deadline is not None and hasattr(clock, "call_at"):
+                self.timer = clock.call_at(self.deadline, self._fire)
         elif (self.deadline is not None and now + _TIME_EPS >= self.deadline
               and self.child.status is RUNNING):
             # the timer fired between ticks: BT.CPP halts the child from the timer thread
@@ -1530,11 +1578,13 @@ class TimeoutNode(DecoratorNode):
         if self.child_halted:
             self.started = False
             self.deadline = None
+            self._cancel_timer()
             return FAILURE
         st = self.child.execute_tick()
         if st is SUCCESS or st is FAILURE:
             self.started = False
             self.deadline = None
+            self._cancel_timer()
             self.reset_child()
         return st
 
