@@ -43,6 +43,7 @@ class MoveToDestination(SkillLeaf):
 
 class CheckForExplorationComplete(SkillLeaf):
     kind = "condition"
+    sync = True  # a ConditionNode: evaluated on every tick, never RUNNING
 
     def begin(self):
         w = self.world

@@ -72,6 +72,7 @@ class MoveToNewConfiguration(SkillLeaf):
 
 class CheckForTarget(SkillLeaf):
     kind = "condition"
+    sync = True  # a ConditionNode: evaluated on every tick, never RUNNING
 
     def begin(self):
         w = self.world

@@ -38,6 +38,7 @@ class MoveTo(SkillLeaf):
 
 class CheckReachable(SkillLeaf):
     kind = "condition"
+    sync = True  # a ConditionNode: evaluated on every tick, never RUNNING
 
     def begin(self):
         x, y = _xy(self)
