@@ -116,3 +116,50 @@ def test_nav2_palette_file_loads_with_81_models():
     models = load_palette_file("../shared/data/nav2/nav2_tree_nodes.xml")
     assert len(models) == 81
     assert {"RecoveryNode", "PipelineSequence", "RateController"} <= {m.name for m in models}
+
+
+def test_file_without_trees_or_models_is_flagged():
+    _doc, diags = check_text('<root BTCPP_format="4"></root>')
+    assert [d.code for d in diags] == ["BT024"]
+    _doc, diags = check_text('<root BTCPP_format="4"><TreeNodesModel><Action ID="A"/></TreeNodesModel></root>')
+    assert diags == []  # a palette file is fine on its own
+
+
+def test_unknown_model_kind_in_tree_nodes_model():
+    _doc, diags = check_text('<root BTCPP_format="4"><TreeNodesModel><input_port name="x"/></TreeNodesModel></root>')
+    assert [d.code for d in diags] == ["BT025"]
+
+
+def test_include_turns_unknown_subtree_into_a_warning():
+    text = '<root BTCPP_format="4" main_tree_to_execute="M"><include path="other.xml"/><BehaviorTree ID="M"><SubTree ID="FromOther"/></BehaviorTree></root>'
+    _doc, diags = check_text(text)
+    assert [(d.code, d.severity) for d in diags] == [("BT300", Severity.WARNING)]
+
+
+def test_ranges_are_exact_for_attribute_values_with_entities(palette):
+    text = v4(S + '<Repeat num_cycles="&amp;x"><IsReady/></Repeat>')
+    _doc, diags = check_text(text, palette)
+    d = next(d for d in diags if d.code == "BT102")
+    assert text[d.span.start : d.span.end] == "&amp;x" and "'&x'" in d.message
+
+
+@pytest.mark.parametrize(
+    "bad,good",
+    [
+        ('<Script code="x := "/>', '<Script code="x := 1"/>'),
+        ('<Sequence><Script code="x := 1"/><ScriptCondition code="x === 1"/></Sequence>', '<Sequence><Script code="x := 1"/><ScriptCondition code="x == 1"/></Sequence>'),
+        ('<IsReady _skipIf="done &amp;&amp;"/>', '<IsReady _skipIf="done &amp;&amp; ready"/>'),
+        ('<Precondition if="a ==" else="FAILURE"><IsReady/></Precondition>', '<Precondition if="a == 1" else="FAILURE"><IsReady/></Precondition>'),
+    ],
+)
+def test_scripts_that_do_not_parse(bad, good, palette):
+    _doc, diags = check_text(v4(S + bad), palette)
+    assert "BT107" in [d.code for d in diags]
+    _doc, diags = check_text(v4(S + good), palette)
+    assert "BT107" not in [d.code for d in diags]
+
+
+def test_script_assignments_count_as_writes(palette):
+    text = v4(S + '<Sequence><Script code="gx := 2; gy = 3"/><MoveTo x="{gx}" y="{gy}"/></Sequence>')
+    _doc, diags = check_text(text, palette)
+    assert "BT104" not in [d.code for d in diags]

@@ -5,7 +5,6 @@ cycles, blackboard flow) is collected here and judged in flow.py.
 """
 from __future__ import annotations
 
-import re
 
 from lxml import etree
 
@@ -15,6 +14,7 @@ from ..fix import edits as E
 from . import migrate, types
 from .context import CheckContext, confident, did_you_mean, suggest
 from .diagnostic import Fix, Severity
+from .scripts import SCRIPT_PORTS, check_script
 
 _COMMENT = etree.Comment
 _PI = etree.ProcessingInstruction
@@ -29,13 +29,6 @@ class Flow:
         self.key_types: dict[str, list[tuple[str, str, object, str]]] = {}  # key -> [(kind, type, el, attr)]
         self.calls: list[tuple[str, str, object]] = []  # (caller tree, callee ID, element)
         self.autoremap_trees: set[str] = set()
-
-
-_ASSIGN = re.compile(r"(@?[A-Za-z_][A-Za-z0-9_]*)\s*(?::=|=(?!=)|\+=|-=|\*=|/=)")
-
-
-def script_writes(code: str) -> list[str]:
-    return [m.group(1).lstrip("@") for m in _ASSIGN.finditer(code)]
 
 
 def check_nodes(ctx: CheckContext) -> Flow:
@@ -212,8 +205,7 @@ def _ports(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow, v3: 
     for name, value in attrib.items():
         if name in RESERVED_ATTRS:
             if name in SCRIPT_ATTRS:
-                for k in script_writes(value):
-                    flow.writes.add(k)
+                flow.writes.update(check_script(ctx, el, name, value, f"{name} condition"))
             continue
         port = ports.get(name)
         if port is None:
@@ -237,9 +229,9 @@ def _ports(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow, v3: 
             )
     if ntype == "Parallel" or ntype == "ParallelAll":
         _parallel(ctx, el, ntype)
-    if ntype in ("Script", "ScriptCondition") and "code" in attrib:
-        for k in script_writes(attrib["code"]):
-            flow.writes.add(k)
+    for sp in SCRIPT_PORTS.get(ntype, ()):
+        if sp in attrib and model.builtin:
+            flow.writes.update(check_script(ctx, el, sp, attrib[sp], f"{ntype} {sp}"))
     if ntype == "SetBlackboard":
         out = attrib.get("output_key")
         if out:

@@ -1,0 +1,65 @@
+"""BehaviorTree.CPP scripts inside attributes (BT107): syntax, and which entries they write.
+
+Scripts appear in Script/ScriptCondition `code`, Precondition `if` and the
+pre/post-condition attributes (_skipIf, _onSuccess, ...). BT.CPP parses them
+when the tree is created and refuses a script that does not parse; the parser
+is the executor's own (treewright.sim.script), so check and simulation agree.
+"""
+from __future__ import annotations
+
+from ..bt.text import Span
+from ..sim.script import ScriptSyntaxError, parse_script
+from .context import CheckContext
+from .diagnostic import Severity
+
+#: node type -> its ports that hold scripts
+SCRIPT_PORTS = {"Script": ("code",), "ScriptCondition": ("code",), "Precondition": ("if",)}
+
+
+def _walk(node, out: list[str]) -> None:
+    cls = type(node).__name__
+    if cls == "Assignment":
+        target = getattr(node, "target", None)
+        if type(target).__name__ == "Name":
+            out.append(target.name.lstrip("@"))
+    for slot in getattr(type(node), "__slots__", ()):
+        child = getattr(node, slot, None)
+        if isinstance(child, list):
+            for c in child:
+                if hasattr(c, "evaluate"):
+                    _walk(c, out)
+        elif hasattr(child, "evaluate"):
+            _walk(child, out)
+
+
+def script_writes(code: str) -> list[str]:
+    """Entries a script assigns; [] when it does not parse."""
+    try:
+        script = parse_script(code)
+    except ScriptSyntaxError:
+        return []
+    out: list[str] = []
+    for s in script.statements:
+        _walk(s, out)
+    return out
+
+
+def check_script(ctx: CheckContext, el, attr: str, code: str, what: str) -> list[str]:
+    """Report a script that does not parse; return the entries it writes."""
+    try:
+        parse_script(code)
+    except ScriptSyntaxError as e:
+        a = ctx.parsed.attr_pos(el, attr)
+        span = ctx.attr_value_span(el, attr)
+        if a is not None and ctx.parsed.text[a.value_span.start : a.value_span.end] == code:
+            at = min(a.value_span.start + getattr(e, "pos", 0), a.value_span.end)
+            span = Span(at, min(at + 1, a.value_span.end)) if a.value_span.end > at else Span(a.value_span.start, a.value_span.end)
+        ctx.report(
+            "BT107",
+            Severity.ERROR,
+            f"The {what} {code!r} is not a valid BehaviorTree.CPP script: {e}. "
+            "Scripts use := to create an entry, == to compare, && and || for logic, 'single quotes' for strings.",
+            span,
+        )
+        return []
+    return script_writes(code)
