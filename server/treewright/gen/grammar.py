@@ -1,0 +1,156 @@
+"""An EBNF grammar (xgrammar dialect, also valid GBNF) of the v4 trees a palette allows.
+
+The grammar accepts exactly one document:
+
+    <root BTCPP_format="4" main_tree_to_execute="MainTree">
+      <BehaviorTree ID="MainTree"> NODE </BehaviorTree>
+    </root>
+
+where NODE is a built-in control or decorator (with its ports) or a leaf: a
+built-in leaf or one of the palette's actions and conditions, each with only its
+declared ports (required ones always present, values shaped by the port's type,
+output ports as blackboard keys). Child counts follow the node models (a
+decorator exactly one child, IfThenElse 2-3, ...). Depth and children per node
+are bounded so that every derivation is finite and short: even a random model
+must close the tree within the token budget.
+
+Built-ins whose values are scripts (Script, ScriptCondition, Precondition) or
+that only make sense with blackboard plumbing (Switch*, Loop*, SetBlackboard,
+UnsetBlackboard, *Updated*, SubTree) are left out by default: the generator
+cannot check a script's meaning, and the tasks do not need them.
+"""
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass
+
+from ..bt.palette import NodeModel, Palette
+from ..check import types as T
+
+EXCLUDED_BUILTINS = frozenset([
+    "Script", "ScriptCondition", "Precondition", "SetBlackboard", "UnsetBlackboard", "SubTree",
+    "Switch2", "Switch3", "Switch4", "Switch5", "Switch6", "LoopInt", "LoopBool", "LoopDouble", "LoopString",
+    "SkipUnlessUpdated", "WaitValueUpdate", "WasEntryUpdated", "EntryUpdated",
+])
+TREE_ID = "MainTree"
+
+
+@dataclass
+class GrammarOptions:
+    max_depth: int = 6  # levels of nodes under <BehaviorTree>
+    max_children: int = 12  # per control node
+    max_value_chars: int = 48
+    max_ws: int = 40  # whitespace characters between tags
+    include_builtin_leaves: bool = True
+    exclude: frozenset = EXCLUDED_BUILTINS
+
+
+def _lit(s: str) -> str:
+    return json.dumps(s)  # a double-quoted EBNF literal with JSON escapes
+
+
+def _rule_name(prefix: str, name: str) -> str:
+    return prefix + "_" + re.sub(r"[^A-Za-z0-9]", "_", name)
+
+
+def _value_rule(port, opts: GrammarOptions) -> str:
+    """The rule for one port's value (between the quotes)."""
+    if port.direction in ("output", "inout"):
+        return "bbkey"
+    k = T.kind(port.type)
+    return {"int": "vint", "uint": "vuint", "double": "vnum", "bool": "vbool", "status": "vstatus"}.get(k, "vstr")
+
+
+def _attrs(model: NodeModel, opts: GrammarOptions) -> str:
+    parts = ['( " name=\\"" vname "\\"" )?']
+    for p in model.ports.values():
+        a = f'" {p.name}=\\"" {_value_rule(p, opts)} "\\""'
+        parts.append(a if p.required else f"( {a} )?")
+    return " ".join(parts)
+
+
+def build_grammar(palette: Palette, opts: GrammarOptions | None = None) -> str:
+    """EBNF text for the palette (its built-ins plus user models)."""
+    opts = opts or GrammarOptions()
+    nodes = palette.nodes
+    controls = [m for n, m in nodes.items() if m.category == "Control" and n not in opts.exclude]
+    decorators = [m for n, m in nodes.items() if m.category == "Decorator" and n not in opts.exclude]
+    leaves = [m for n, m in nodes.items() if m.category in ("Action", "Condition") and n not in opts.exclude
+              and (opts.include_builtin_leaves or not m.builtin)]
+    if not leaves:
+        raise ValueError("the palette has no action or condition to build a tree from")
+    R: list[str] = []
+    head = f'<root BTCPP_format="4" main_tree_to_execute="{TREE_ID}">'
+    R.append(f'root ::= {_lit(head)} ws {_lit(f"<BehaviorTree ID={chr(34)}{TREE_ID}{chr(34)}>")} ws node1 ws '
+             f'"</BehaviorTree>" ws "</root>"')
+    R.append(f"ws ::= [ \\t\\n]{{0,{opts.max_ws}}}")
+    R.append(f'vname ::= [A-Za-z0-9_ .:-]{{0,{min(32, opts.max_value_chars)}}}')
+    R.append(f'vstr ::= [^"<>&\\n]{{0,{opts.max_value_chars}}}')
+    R.append(f'bbkey ::= "{{" [A-Za-z_@] [A-Za-z0-9_]{{0,{min(30, opts.max_value_chars)}}} "}}"')
+    R.append('vint ::= "-"? [0-9]{1,9} | bbkey')
+    R.append('vuint ::= [0-9]{1,9} | bbkey')
+    R.append('vnum ::= "-"? [0-9]{1,9} ("." [0-9]{1,6})? | bbkey')
+    R.append('vbool ::= "true" | "false" | bbkey')
+    R.append('vstatus ::= "SUCCESS" | "FAILURE" | "RUNNING" | "SKIPPED" | bbkey')
+    # a leaf rule and an element-head rule per model
+    leaf_rules = []
+    for m in leaves:
+        r = _rule_name("leaf", m.name)
+        R.append(f'{r} ::= "<" {_lit(m.name)} {_attrs(m, opts)} ws "/>"')
+        leaf_rules.append(r)
+    R.append("leaf ::= " + " | ".join(leaf_rules))
+    heads = {}
+    for m in controls + decorators:
+        h = _rule_name("open", m.name)
+        R.append(f'{h} ::= "<" {_lit(m.name)} {_attrs(m, opts)} ws ">"')
+        heads[m.name] = h
+    for d in range(1, opts.max_depth + 1):
+        alts = ["leaf"]
+        if d < opts.max_depth:
+            nxt = f"node{d + 1}"
+            for m in controls:
+                lo, hi = m.children
+                lo = max(1, lo)
+                hi = opts.max_children if hi is None else min(hi, opts.max_children)
+                if hi < lo:
+                    continue
+                kids = " ".join([f"ws {nxt}"] * lo) + (f" (ws {nxt}){{0,{hi - lo}}}" if hi > lo else "")
+                r = _rule_name(f"ctl{d}", m.name)
+                R.append(f'{r} ::= {heads[m.name]} {kids} ws "</" {_lit(m.name)} ">"')
+                alts.append(r)
+            for m in decorators:
+                r = _rule_name(f"dec{d}", m.name)
+                R.append(f'{r} ::= {heads[m.name]} ws {nxt} ws "</" {_lit(m.name)} ">"')
+                alts.append(r)
+        R.append(f"node{d} ::= " + " | ".join(alts))
+    return "\n".join(R) + "\n"
+
+
+class GrammarCache:
+    """Compiled grammars per (tokenizer, grammar text): compile once, then a fresh
+    LogitsProcessor for every generate call (it keeps matcher state)."""
+
+    def __init__(self):
+        self._info = {}
+        self._compiled = {}
+
+    def compiled(self, tokenizer, vocab_size: int, stop_ids: list[int], ebnf: str):
+        import xgrammar as xgr
+
+        tk = (id(tokenizer), vocab_size, tuple(stop_ids))
+        if tk not in self._info:
+            info = xgr.TokenizerInfo.from_huggingface(tokenizer, vocab_size=vocab_size, stop_token_ids=stop_ids)
+            self._info[tk] = (info, xgr.GrammarCompiler(info))
+        key = (tk, ebnf)
+        if key not in self._compiled:
+            self._compiled[key] = self._info[tk][1].compile_grammar(ebnf)
+        return self._compiled[key]
+
+    def logits_processor(self, tokenizer, vocab_size: int, stop_ids: list[int], ebnf: str):
+        import xgrammar.contrib.hf as xhf
+
+        return xhf.LogitsProcessor(self.compiled(tokenizer, vocab_size, stop_ids, ebnf))
+
+
+GRAMMARS = GrammarCache()
