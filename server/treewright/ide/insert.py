@@ -4,7 +4,7 @@ from __future__ import annotations
 import re
 from typing import Any
 
-from ..bt.parse import scan_tags
+from .scan import scan as scan_tags
 
 
 def _indent_of_line(text: str, offset: int) -> str:

@@ -16,6 +16,7 @@ from functools import cached_property
 from ..bt.document import EXPLICIT_TAGS
 from ..bt.palette import CATEGORIES, DEFAULT_CHILDREN, PORT_TAGS, SCRIPT_ATTRS, NodeModel, Palette, PortModel
 from ..bt.parse import TagPos, parse_xml
+from .scan import scan
 from ..bt.text import Span, TextIndex
 
 _KEY = re.compile(r"\{(@?[^{}\s]*)\}")
@@ -39,10 +40,14 @@ class KeyUse:
 class Snapshot:
     def __init__(self, text: str, palette: Palette | None = None):
         self.text = text
-        self.parsed = parse_xml(text)
-        self.index: TextIndex = self.parsed.index
-        self.tags: list[TagPos] = self.parsed.tags
+        self.index = TextIndex(text)
+        self.tags: list[TagPos] = scan(text)
         self.base_palette = palette or Palette("4")
+
+    @cached_property
+    def parsed(self):
+        """lxml's verdict on the text (well-formed or not); parsed only when asked."""
+        return parse_xml(self.text)
 
     # ---- structure -------------------------------------------------------------------------
     def parent(self, i: int) -> int | None:
