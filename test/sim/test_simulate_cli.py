@@ -73,3 +73,15 @@ def test_console_script_and_stdin():
     assert r.returncode == 0, r.stdout + r.stderr
     assert "seed 2: pass" in r.stdout
     assert "pybullet build time" not in r.stdout + r.stderr
+
+
+def test_simulation_writes_nothing_on_stdout(capfd):
+    """The language server talks LSP over stdout: PyBullet must not print there (fd level)."""
+    from treewright.sim.api import simulate
+
+    rep = simulate(REF.read_text(), "t6-manipulator-exploration", seeds=[1])
+    t9 = simulate((ROOT / "tasks/t9-multi-station-assembly/reference.xml").read_text(), "t9-multi-station-assembly",
+                  seeds=[2])
+    out, _ = capfd.readouterr()
+    assert rep.passed and t9.passed
+    assert out == ""

@@ -39,7 +39,32 @@ def quiet_c_output():
 with quiet_c_output():  # pybullet prints its build time on import
     import pybullet as pb
     import pybullet_data
-    from pybullet_utils.bullet_client import BulletClient
+
+
+class Client:
+    """One PyBullet physics server: every pybullet function bound to this client's id (like
+    pybullet_utils.bullet_client.BulletClient, which prints "argv[0]=" on stdout when it connects)."""
+
+    def __init__(self):
+        self.id = pb.connect(pb.DIRECT)
+        if self.id < 0:
+            raise RuntimeError("cannot start a PyBullet physics server")
+
+    def __getattr__(self, name):
+        fn = getattr(pb, name)
+        if callable(fn):
+            cid = self.id
+
+            def bound(*args, **kw):
+                kw.setdefault("physicsClientId", cid)
+                return fn(*args, **kw)
+
+            self.__dict__[name] = bound  # looked up once per name
+            return bound
+        return fn
+
+    def disconnect(self):
+        pb.disconnect(physicsClientId=self.id)
 
 
 class Motion:
@@ -109,15 +134,16 @@ class World:
         self.path: list[tuple[float, float, float]] = []  # (t, x, y) of the base, for the plot
         self._next_path_sample = 0.0
         self.physics_steps = 0
-        with quiet_c_output():
-            self.p = BulletClient(connection_mode=pb.DIRECT)
-            self.p.setAdditionalSearchPath(pybullet_data.getDataPath())
-            self.p.resetSimulation()
-            self.p.setGravity(0, 0, -9.81)
-            self.p.setTimeStep(PHYS_DT)
-            self.p.setPhysicsEngineParameter(numSolverIterations=20)
-            self.plane = self.p.loadURDF("plane.urdf")
-            self.build()
+        # nothing here prints on stdout (the Husky URDF is patched, see nav.husky_urdf), so a language
+        # server's stdio channel stays clean without redirecting file descriptors
+        self.p = Client()
+        self.p.setAdditionalSearchPath(pybullet_data.getDataPath())
+        self.p.resetSimulation()
+        self.p.setGravity(0, 0, -9.81)
+        self.p.setTimeStep(PHYS_DT)
+        self.p.setPhysicsEngineParameter(numSolverIterations=20)
+        self.plane = self.p.loadURDF("plane.urdf")
+        self.build()
 
     # ---- to override -------------------------------------------------------------------------
     def random_scenario(self) -> dict:
@@ -125,7 +151,7 @@ class World:
         return {}
 
     def build(self) -> None:
-        """Load bodies (called with C output silenced)."""
+        """Load bodies."""
 
     def leaves(self) -> dict[str, Callable]:
         """Factories (info, ctx) -> leaf for the task palette's node names."""

@@ -18,11 +18,41 @@ TRACK = 0.555
 ROBOT_RADIUS = 0.7
 
 
+def husky_urdf() -> str:
+    """pybullet_data's Husky with small inertials on the links that have none. PyBullet would give each
+    of them mass 1 and inertia 1 kg m^2 (and print a warning on stdout, which would corrupt a language
+    server's stdio channel); the meshes are referenced by absolute path."""
+    import os
+    import tempfile
+
+    import pybullet_data
+    from lxml import etree
+
+    src = os.path.join(pybullet_data.getDataPath(), "husky", "husky.urdf")
+    out_dir = os.path.join(tempfile.gettempdir(), f"treewright-urdf-{os.getuid() if hasattr(os, 'getuid') else 0}")
+    out = os.path.join(out_dir, "husky.urdf")
+    if os.path.isfile(out) and os.path.getmtime(out) >= os.path.getmtime(src):
+        return out
+    tree = etree.parse(src, etree.XMLParser(resolve_entities=False, no_network=True))
+    for mesh in tree.iter("mesh"):
+        mesh.set("filename", os.path.join(os.path.dirname(src), mesh.get("filename")))
+    for link in tree.getroot().iter("link"):
+        if link.find("inertial") is None:
+            inertial = etree.SubElement(link, "inertial")
+            etree.SubElement(inertial, "mass", value="0.05")
+            etree.SubElement(inertial, "inertia", ixx="1e-4", ixy="0", ixz="0", iyy="1e-4", iyz="0", izz="1e-4")
+    os.makedirs(out_dir, exist_ok=True)
+    tmp = out + f".{os.getpid()}.tmp"
+    tree.write(tmp)
+    os.replace(tmp, out)
+    return out
+
+
 class DiffDrive:
     def __init__(self, world: World, x: float, y: float, yaw: float = 0.0):
         self.world = world
         p = world.p
-        self.body = p.loadURDF("husky/husky.urdf", [x, y, 0.15], p.getQuaternionFromEuler([0, 0, yaw]))
+        self.body = p.loadURDF(husky_urdf(), [x, y, 0.15], p.getQuaternionFromEuler([0, 0, yaw]))
         for j in WHEELS:
             p.changeDynamics(self.body, j, lateralFriction=1.2)
         self.cmd = (0.0, 0.0)
