@@ -36,6 +36,10 @@ MISSPELLINGS = {
     "FallbackStar": "Fallback",
     "SubTreePlus": "SubTree",
 }
+#: renames whose behaviour differs: not applied by fix-all; the reason is shown
+APPROXIMATE = {
+    "FallbackStar": "FallbackStar remembered its position across restarts and Fallback does not: check the tree's behaviour",
+}
 BLACKBOARD_CHECKS = {"BlackboardCheckInt": "int", "BlackboardCheckDouble": "double", "BlackboardCheckString": "string", "BlackboardCheckBool": "bool"}
 PARALLEL_PORTS = {"success_threshold": "success_count", "failure_threshold": "failure_count", "threshold": "success_count"}
 SUBTREE_PORTS = {"__shared_blackboard": "_autoremap", "__autoremap": "_autoremap"}
@@ -120,7 +124,7 @@ def migration_edits(doc) -> list[TextEdit]:
             continue
         if el.tag == "SubTree" and el.get("__shared_blackboard") is None:
             edits.extend(subtree_remap_edits(parsed, el))
-        if t in V3_RENAMES:
+        if t in V3_RENAMES and t not in APPROXIMATE:
             edits.extend(rename_node_edits(parsed, el, V3_RENAMES[t]))
         for _old, _new, e in port_rename_edits(parsed, el):
             edits.append(e)

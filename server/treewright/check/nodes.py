@@ -102,14 +102,15 @@ def _unknown(ctx: CheckContext, el, ntype: str, tag: str, trees, v3: bool) -> No
         return
     if v4name and v4name in ctx.palette.nodes:
         old = ntype in migrate.V3_RENAMES
-        ctx.report(
-            "BT032",
-            Severity.ERROR,
-            (f"{ntype} is the BehaviorTree.CPP 3 name; version 4 calls it {v4name}." if old
-             else f"{ntype} is not a BehaviorTree.CPP node; you probably mean {v4name}."),
-            span,
-            [Fix(f"Rename to {v4name}", migrate.rename_node_edits(parsed, el, v4name), True, "rename")],
-        )
+        exact = ntype not in migrate.APPROXIMATE
+        if not exact:
+            msg = f"{ntype} (a node with memory) was removed from BehaviorTree.CPP; {v4name} is the closest node, but {migrate.APPROXIMATE[ntype]}."
+        elif old:
+            msg = f"{ntype} is the BehaviorTree.CPP 3 name; version 4 calls it {v4name}."
+        else:
+            msg = f"{ntype} is not a BehaviorTree.CPP node; you probably mean {v4name}."
+        ctx.report("BT032", Severity.ERROR, msg, span,
+                   [Fix(f"Rename to {v4name}", migrate.rename_node_edits(parsed, el, v4name), exact, "rename")])
         return
     if ntype in trees and tag not in EXPLICIT_TAGS:
         p = parsed.pos(el)
