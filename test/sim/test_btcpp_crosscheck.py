@@ -349,19 +349,19 @@ def test_load_time_verdicts_match_btcpp(body):
     assert got[1] == ref[1]
 
 
-# BT.CPP's Timeout, Delay and Sleep run on wall time: tick it every PERIOD seconds of real time and
-# the executor every PERIOD of simulated time; the deadlines sit half a period away from any tick.
-# Marked slow: a loaded machine can delay a real tick past a deadline.
-PERIOD = 0.1
+# BT.CPP's Timeout, Delay and Sleep run on wall time: tick it about every PERIOD seconds of real time,
+# and tick the executor at the same measured times on its simulated clock. The deadlines sit half a
+# period away from the planned ticks. Marked slow: it takes seconds of wall time.
+PERIOD = 0.2
 TIMED_CASES = [
-    ('<Timeout msec="250"><A/></Timeout>', {"A": (False, ["RUNNING"])}, 8),
-    ('<Timeout msec="250"><A/></Timeout>', {"A": (False, ["RUNNING", "RUNNING", "SUCCESS"])}, 6),
-    ('<Delay delay_msec="250"><AlwaysSuccess/></Delay>', {}, 8),
-    ('<Delay delay_msec="0"><A/></Delay>', {"A": (False, ["RUNNING", "FAILURE"])}, 4),
-    ('<Sequence><Sleep msec="250"/><AlwaysFailure/></Sequence>', {}, 8),
-    ('<ReactiveSequence><A/><Timeout msec="150"><B/></Timeout></ReactiveSequence>',
+    ('<Timeout msec="500"><A/></Timeout>', {"A": (False, ["RUNNING"])}, 8),
+    ('<Timeout msec="500"><A/></Timeout>', {"A": (False, ["RUNNING", "RUNNING", "SUCCESS"])}, 6),
+    ('<Delay delay_msec="500"><AlwaysSuccess/></Delay>', {}, 8),
+    ('<Sequence><Sleep msec="500"/><AlwaysFailure/></Sequence>', {}, 8),
+    ('<ReactiveSequence><A/><Timeout msec="300"><B/></Timeout></ReactiveSequence>',
      {"A": (True, ["SUCCESS", "SUCCESS", "SUCCESS", "FAILURE"]), "B": (False, ["RUNNING"])}, 7),
 ]
+# (not here: Delay delay_msec="0" - in BT.CPP the 0 ms timer races the tick that started it)
 
 
 @pytest.mark.slow
@@ -392,11 +392,12 @@ def test_timed_nodes_match_btcpp_on_wall_time(body, leaves, n):
                 lambda node, name=name: log.append((name, "halted")),
             )
     tree = f.create_tree_from_text(xml)
-    ref = []
+    ref, when = [], []
     t0 = time.perf_counter()
     for k in range(n):
         while time.perf_counter() - t0 < k * PERIOD:
             time.sleep(0.001)
+        when.append(time.perf_counter() - t0)  # the executor ticks at the same (measured) times
         ref.append(tree.tick_exactly_once().name)
     ref_log = list(log)
     # the executor, simulated time (sequence logic: no min() cycling difference, same rule as above)
@@ -429,8 +430,8 @@ def test_timed_nodes_match_btcpp_on_wall_time(body, leaves, n):
     clock = Clock()
     ex = Executor(Document(xml), {name: Timed for name in leaves}, clock=clock)
     got = []
-    for _ in range(n):
+    for t in when:
+        clock.advance(t - clock.now)
         got.append(ex.tick_once().value)
-        clock.advance(PERIOD)
     assert got == ref
     assert log == ref_log
