@@ -67,6 +67,17 @@ def test_usage_errors_exit_2(argv, capsys):
     assert "treewright simulate:" in capsys.readouterr().err
 
 
+def test_task_from_a_comment(tmp_path, capsys):
+    f = tmp_path / "t.xml"
+    f.write_text("<!-- treewright-task: t6-manipulator-exploration -->\n" + REF.read_text())
+    assert main(["simulate", "--seed", "3", str(f)]) == 0
+    assert "passed under seed 3" in capsys.readouterr().out
+    g = tmp_path / "u.xml"
+    g.write_text(REF.read_text())
+    assert main(["simulate", str(g)]) == 2
+    assert "say which task" in capsys.readouterr().err
+
+
 def test_console_script_and_stdin():
     r = subprocess.run([sys.executable, "-m", "treewright.cli", "simulate", "--task", "t6-manipulator-exploration",
                         "--seed", "2", "-"], input=REF.read_text(), capture_output=True, text=True, timeout=120)

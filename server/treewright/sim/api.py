@@ -3,6 +3,7 @@ PyBullet world under each seed and judge the whole job. The CLI (`treewright sim
 language server ("Treewright: Simulate tree") both call this."""
 from __future__ import annotations
 
+import re
 import threading
 import time
 from pathlib import Path
@@ -19,6 +20,14 @@ from .tasks import Task, TaskError, load_task
 
 #: simulated seconds between two ticks of the tree (physics runs at 60 Hz in between)
 TICK_DT = 0.1
+
+_TASK_COMMENT = re.compile(r"<!--\s*treewright-task\s*:\s*([A-Za-z0-9_.-]+)\s*-->")
+
+
+def task_from_text(text: str) -> str | None:
+    """The task named by a comment such as <!-- treewright-task: t1-navigation --> (first one), or None."""
+    m = _TASK_COMMENT.search(text)
+    return m.group(1) if m else None
 
 Progress = Callable[[str, "float | None"], None]
 
@@ -42,7 +51,8 @@ def validate(text: str, task: Task):
 
 
 def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
-             image_dir: Path | None = None, time_budget_s: float | None = None) -> SeedResult:
+             image_dir: Path | None = None, time_budget_s: float | None = None,
+             progress: Callable[[float], None] | None = None) -> SeedResult:
     """One seeded run: build the world, tick the tree with physics in between, judge the result."""
     budget = float(time_budget_s if time_budget_s is not None else task.time_budget_s)
     t0 = time.perf_counter()
@@ -54,8 +64,18 @@ def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
         except ExecutorError as e:
             return SeedResult(seed, False, f"the tree cannot run: {e}", [], "IDLE", False, 0.0,
                               time.perf_counter() - t0, 0, world.scenario, error=str(e))
+        step = world.step
+        if progress is not None:
+            mark = [0.0]
+
+            def step(dt):
+                world.step(dt)
+                if world.time - mark[0] >= 2.0:  # every 2 s of simulated time
+                    mark[0] = world.time
+                    progress(min(1.0, world.time / budget))
+
         try:
-            res = ex.run(step=world.step, dt=TICK_DT, max_time=budget, cancel=cancel)
+            res = ex.run(step=step, dt=TICK_DT, max_time=budget, cancel=cancel)
             outcome = Outcome(res.status.value, res.time, res.timed_out, res.ticks)
         except ExecutorError as e:  # BT.CPP would throw at tick time (missing port, script error)
             error = str(e)
@@ -120,9 +140,15 @@ def simulate(text: str, task_id: str, seeds: list[int] | None = None, progress: 
     for i, seed in enumerate(seeds):
         if cancel is not None and cancel.is_set():
             raise Cancelled("simulation cancelled")
+        label = f"{task.id}: seed {seed} ({i + 1}/{len(seeds)})"
         if progress:
-            progress(f"{task.id}: seed {seed} ({i + 1}/{len(seeds)})", i / len(seeds))
-        results.append(run_seed(doc, task, seed, cancel=cancel, image_dir=img_dir, time_budget_s=budget))
+            progress(label, i / len(seeds))
+
+        def within(frac, i=i, label=label):
+            progress(f"{label}, {frac * budget:.0f} s simulated", (i + frac) / len(seeds))
+
+        results.append(run_seed(doc, task, seed, cancel=cancel, image_dir=img_dir, time_budget_s=budget,
+                                progress=within if progress else None))
     if progress:
         progress(f"{task.id}: done", 1.0)
     rep = SimulationReport(task.id, task.name, all(r.passed for r in results), results, budget)

@@ -17,7 +17,8 @@ def register(sub) -> None:
             "(the validator's errors are printed and nothing is simulated)."
         ),
     )
-    p.add_argument("--task", required=True, metavar="ID", help="task id, e.g. t1-navigation (see tasks/)")
+    p.add_argument("--task", metavar="ID", help="task id, e.g. t1-navigation (see tasks/); default: the task named "
+                                             "in the file by a comment <!-- treewright-task: ID -->")
     p.add_argument("--seed", type=int, action="append", default=None, metavar="N",
                    help="run only this seed (repeat for several); default: the task's fixed seed set")
     p.add_argument("--json", action="store_true", help="print the whole report as JSON")
@@ -33,9 +34,12 @@ def register(sub) -> None:
 def run_simulate(args) -> int:
     from ..check.command import read_input
     from ..cli import UsageError
-    from .api import SimulationError, simulate
+    from .api import SimulationError, simulate, task_from_text
 
     text = read_input(args.file)
+    task_id = args.task or task_from_text(text)
+    if not task_id:
+        raise UsageError("say which task: --task ID, or a comment <!-- treewright-task: ID --> in the file")
     if args.time_budget is not None and args.time_budget <= 0:
         raise UsageError("--time-budget must be positive")
     progress = None
@@ -43,7 +47,7 @@ def run_simulate(args) -> int:
         def progress(msg, frac):
             print(f"[{'' if frac is None else f'{frac:4.0%}'}] {msg}", file=sys.stderr)
     try:
-        rep = simulate(text, args.task, seeds=args.seed, progress=progress,
+        rep = simulate(text, task_id, seeds=args.seed, progress=progress,
                        report_dir=Path(args.report) if args.report else None, time_budget_s=args.time_budget)
     except SimulationError as e:
         raise UsageError(str(e)) from None

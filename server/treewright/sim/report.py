@@ -64,6 +64,8 @@ class SimulationReport:
                     f"{first.get('line')}: {first.get('message')})")
         bad = [s for s in self.seeds if not s.passed]
         if not bad:
+            if len(self.seeds) == 1:
+                return f"passed under seed {self.seeds[0].seed}"
             return f"passed under all {len(self.seeds)} seeds"
         return f"failed under {len(bad)} of {len(self.seeds)} seeds; seed {bad[0].seed}: {bad[0].reason}"
 

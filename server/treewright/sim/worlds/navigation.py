@@ -11,11 +11,17 @@ from .skill import SkillError, SkillLeaf, factory
 
 
 def _xy(leaf: SkillLeaf) -> tuple[float, float]:
-    x, y = leaf.port("x"), leaf.port("y")
-    try:
-        return float(x), float(y)
-    except (TypeError, ValueError):
-        raise SkillError(f"needs numeric ports x and y (got x={x!r}, y={y!r})") from None
+    vals = []
+    for name in ("x", "y"):
+        try:
+            v = leaf.ctx.get_input(name)
+        except Exception as e:  # PortError: missing or not convertible to double
+            raise SkillError(f"port {name}: {e}") from None
+        try:
+            vals.append(float(v))
+        except (TypeError, ValueError):
+            raise SkillError(f"port {name} must be a number (got {v!r})") from None
+    return vals[0], vals[1]
 
 
 class MoveTo(SkillLeaf):
