@@ -775,3 +775,9 @@ def test_clock_timers_run_in_order_and_can_be_cancelled():
     assert seen == [("a", 0.1), ("b", 0.3)] and clock.now == 0.5
     with pytest.raises(ValueError):
         clock.advance(-1)
+
+
+def test_endless_wake_ups_are_bounded_per_step():
+    ex = make('<Repeat num_cycles="-1"><AlwaysSuccess/></Repeat>')
+    r = ex.run(dt=1.0, max_time=3.0)
+    assert r.timed_out and r.ticks == 4 * (1 + ex.max_wakeups)

@@ -21,7 +21,7 @@ Interface (stable; the PyBullet worlds build on it)::
     class LeafContext: get_input(port), set_output(port, value), now, blackboard, info
     class Clock: now; advance(dt); call_at(t, fn) -> handle; cancel(handle)   # timers fire in advance()
     class Executor(document, leaves, clock=None, tree_id=None, blackboard=None, record=True,
-                   max_wakeups=1000, enums=None);  Executor.from_text(text, leaves, palette=None, **kw)
+                   max_wakeups=100, enums=None);  Executor.from_text(text, leaves, palette=None, **kw)
         tick_once() -> Status; halt(); run(step=None, dt=0.1, max_time=600.0, cancel=None) -> RunResult
         trace: list[TraceEvent]; status_changes: list[(time, uid, prev, new)]
         nodes: list[Node] (uid order); root_blackboard: Blackboard
@@ -44,7 +44,7 @@ Semantics worth knowing:
 - a tick is BT.CPP's ``tickExactlyOnce``; ``run`` re-ticks at once (without
   advancing the clock) while a node asked for a wake-up, as ``tickWhileRunning``
   does (AsyncSequence, SequenceWithMemory, Repeat, RetryUntilSuccessful yield
-  after a child that finished in the same tick), at most ``max_wakeups`` times;
+  after a child that finished in the same tick), at most ``max_wakeups`` times a step;
 - preconditions ``_failureIf _successIf _skipIf _while`` are checked in that
   order, the first three only when the node is IDLE (or SKIPPED), ``_while``
   also while RUNNING (false: halt, SKIPPED); postconditions ``_onSuccess`` /
@@ -2041,7 +2041,7 @@ class Executor:
     def __init__(self, document: Document, leaves: dict[str, Any] | None = None,
                  clock: Clock | None = None, tree_id: str | None = None,
                  blackboard: dict | Blackboard | None = None, record: bool = True,
-                 max_wakeups: int = 1000, enums: dict[str, int] | None = None):
+                 max_wakeups: int = 100, enums: dict[str, int] | None = None):
         if not isinstance(document, Document):
             raise TypeError("Executor needs a treewright.bt.document.Document")
         if document.root is None:
