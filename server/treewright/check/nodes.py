@@ -16,8 +16,6 @@ from .context import CheckContext, confident, did_you_mean, suggest
 from .diagnostic import Fix, Severity
 from .scripts import SCRIPT_PORTS, check_script
 
-_COMMENT = etree.Comment
-_PI = etree.ProcessingInstruction
 
 
 class Flow:
@@ -38,12 +36,10 @@ def check_nodes(ctx: CheckContext) -> Flow:
     trees = ctx.doc.trees
     for tree in ctx.doc.tree_elements:
         tree_id = tree.get("ID") or ""
-        for el in tree.iter():
-            if el is tree:
-                continue
+        it = tree.iter(etree.Element)
+        next(it)  # the BehaviorTree itself
+        for el in it:
             tag = el.tag
-            if tag is _COMMENT or tag is _PI or not isinstance(tag, str):
-                continue
             # -- what is this node? --------------------------------------
             if tag in EXPLICIT_TAGS and tag != "SubTree":
                 ntype = el.get("ID")
@@ -55,28 +51,27 @@ def check_nodes(ctx: CheckContext) -> Flow:
                         ctx.name_span(el),
                     )
                     continue
+                model = palette.get(ntype)
+                if model is not None and model.category != tag and not model.builtin:
+                    ctx.report(
+                        "BT033",
+                        Severity.WARNING,
+                        f"{ntype} is registered as {model.category}, but written as <{tag}>: use <{model.category} ID=\"{ntype}\"> or <{ntype}/>.",
+                        ctx.name_span(el),
+                        [Fix(f"Write <{model.category}>", E.rename_tag(ctx.parsed, el, model.category), True, "rename")],
+                    )
             else:
                 ntype = tag
-            model = palette.get(ntype)
+                model = palette.get(ntype)
             if model is None:
-                if tag in ("SubTreePlus",) and v3:
+                if tag == "SubTreePlus" and v3:
                     model = palette.get("SubTreePlus")
                 else:
                     _unknown(ctx, el, ntype, tag, trees, v3)
                     continue
-            if tag in EXPLICIT_TAGS and tag != "SubTree" and model.category != tag and not model.builtin:
-                ctx.report(
-                    "BT033",
-                    Severity.WARNING,
-                    f"{ntype} is registered as {model.category}, but written as <{tag}>: use <{model.category} ID=\"{ntype}\"> or <{ntype}/>.",
-                    ctx.name_span(el),
-                    [Fix(f"Write <{model.category}>", E.rename_tag(ctx.parsed, el, model.category), True, "rename")],
-                )
-            # -- v3 names in a v4 file -----------------------------------
-            if not v3 and model.builtin and ntype in migrate.BLACKBOARD_CHECKS:
-                pass  # BlackboardCheck* is not in the v4 table: handled by _unknown
-            # -- children -------------------------------------------------
-            _children(ctx, el, ntype, model)
+            # -- children (fast path: a leaf without children) -------------
+            if model.children[1] != 0 or len(el):
+                _children(ctx, el, ntype, model)
             # -- SubTree calls -------------------------------------------
             if model.category == "SubTree" and ntype in ("SubTree", "SubTreePlus"):
                 _subtree_call(ctx, el, tree_id, flow, v3)
@@ -144,8 +139,6 @@ def _unknown(ctx: CheckContext, el, ntype: str, tag: str, trees, v3: bool) -> No
 
 def _children(ctx: CheckContext, el, ntype: str, model: NodeModel) -> None:
     lo, hi = model.children
-    if hi == 0 and len(el) == 0:  # a leaf, as it should be
-        return
     n = sum(1 for c in el if isinstance(c.tag, str))
     if lo <= n and (hi is None or n <= hi):
         if model.category == "Control" and n == 1 and ntype in ("Fallback", "ReactiveFallback", "AsyncFallback"):
@@ -201,9 +194,9 @@ def _children(ctx: CheckContext, el, ntype: str, model: NodeModel) -> None:
 
 def _ports(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow, v3: bool) -> None:
     ports = model.ports
-    attrib = el.attrib
-    explicit = el.tag in EXPLICIT_TAGS
-    for name, value in attrib.items():
+    items = el.items()
+    attrib = dict(items) if items else {}
+    for name, value in items:
         if name in RESERVED_ATTRS:
             if name in SCRIPT_ATTRS:
                 flow.writes.update(check_script(ctx, el, name, value, f"{name} condition"))
