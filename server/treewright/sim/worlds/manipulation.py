@@ -7,7 +7,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pybullet as pb
 
 from .arm import REST, Arm, Fingers, MoveArm
 from .base import Obstacle, World

@@ -4,7 +4,6 @@ by its motors), and a tray on the front of the plate whose slots clamp items whi
 Task 4 is the navigation yard with an ActivateManipulator skill."""
 from __future__ import annotations
 
-import math
 
 import numpy as np
 import pybullet as pb
@@ -122,10 +121,6 @@ class NavArmWorld(NavigationWorld):
         st["arm_activations"] = len(self.events_of("arm_activated"))
         st["arm_folded"] = self.mm.arm.at_rest()
         return st
-
-
-def heading_to(a, b) -> float:
-    return math.atan2(b[1] - a[1], b[0] - a[0])
 
 
 def carry_pose(mm: MobileManipulator) -> np.ndarray:
