@@ -133,7 +133,7 @@ def test_unknown_model_kind_in_tree_nodes_model():
 def test_include_turns_unknown_subtree_into_a_warning():
     text = '<root BTCPP_format="4" main_tree_to_execute="M"><include path="other.xml"/><BehaviorTree ID="M"><SubTree ID="FromOther"/></BehaviorTree></root>'
     _doc, diags = check_text(text)
-    assert [(d.code, d.severity) for d in diags] == [("BT300", Severity.WARNING)]
+    assert [(d.code, d.severity) for d in diags] == [("BT018", Severity.WARNING), ("BT300", Severity.WARNING)]
 
 
 def test_ranges_are_exact_for_attribute_values_with_entities(palette):
@@ -163,3 +163,26 @@ def test_script_assignments_count_as_writes(palette):
     text = v4(S + '<Sequence><Script code="gx := 2; gy = 3"/><MoveTo x="{gx}" y="{gy}"/></Sequence>')
     _doc, diags = check_text(text, palette)
     assert "BT104" not in [d.code for d in diags]
+
+
+def test_includes_are_read_relative_to_the_file(tmp_path):
+    (tmp_path / "lib").mkdir()
+    (tmp_path / "lib" / "sub.xml").write_text(
+        '<root BTCPP_format="4"><TreeNodesModel><Action ID="Beep"/></TreeNodesModel>'
+        '<BehaviorTree ID="Sub"><Beep/></BehaviorTree><include path="deeper.xml"/></root>')
+    (tmp_path / "lib" / "deeper.xml").write_text('<root BTCPP_format="4"><BehaviorTree ID="Deep"><AlwaysSuccess/></BehaviorTree></root>')
+    main = tmp_path / "main.xml"
+    text = ('<root BTCPP_format="4" main_tree_to_execute="M"><include path="lib/sub.xml"/>'
+            '<BehaviorTree ID="M"><Sequence><SubTree ID="Sub"/><SubTree ID="Deep"/><Beep/></Sequence></BehaviorTree></root>')
+    main.write_text(text)
+    _doc, diags = check_text(text, path=str(main))
+    assert diags == [], [(d.code, d.message) for d in diags]
+    # unsaved text cannot resolve the include: a warning, and unknown SubTrees become warnings
+    _doc, diags = check_text(text)
+    assert {(d.code, d.severity) for d in diags} >= {("BT018", Severity.WARNING), ("BT300", Severity.WARNING)}
+    missing = text.replace("lib/sub.xml", "lib/nope.xml")
+    _doc, diags = check_text(missing, path=str(main))
+    assert any(d.code == "BT018" and "cannot read" in d.message for d in diags)
+    ros = text.replace('path="lib/sub.xml"', 'ros_pkg="my_pkg" path="trees/sub.xml"')
+    _doc, diags = check_text(ros, path=str(main))
+    assert any(d.code == "BT018" and "ros_pkg" in d.message for d in diags)

@@ -34,8 +34,10 @@ def node_type(el) -> str:
 class Document:
     """Parsed text + trees + palette (built-ins, given models, in-document models)."""
 
-    def __init__(self, text: str, palette: Palette | None = None, parsed: ParsedXml | None = None):
+    def __init__(self, text: str, palette: Palette | None = None, parsed: ParsedXml | None = None,
+                 path: str | None = None):
         self.text = text
+        self.path = path
         self.parsed = parsed or parse_xml(text)
         self.root = self.parsed.root
         base = palette or Palette("4")
@@ -57,7 +59,12 @@ class Document:
                     self.models_elements.append(child)
         self.v3_evidence = self._v3_evidence() if self.format is None else None
         fmt = self.effective_format
-        doc_models = []
+        #: <include> elements: (element, resolved path or None, problem or None)
+        self.includes: list[tuple[object, str | None, str | None]] = []
+        #: tree ID -> file, for trees that come from included files
+        self.included_trees: dict[str, str] = {}
+        included_models = self._load_includes() if self.root is not None else []
+        doc_models = list(included_models)
         for t in self.models_elements:
             doc_models.extend(models_from_tree_nodes_model(t, "document"))
         self.palette = base.with_models(doc_models, fmt=fmt) if (doc_models or fmt != base.format) else base
@@ -97,6 +104,53 @@ class Document:
         if len(self.tree_elements) == 1:
             return self.tree_elements[0].get("ID") or ""
         return None
+
+    def _load_includes(self, max_files: int = 64) -> list:
+        """Read <include path="..."/> files (relative to this file), recursively, for their trees and models."""
+        import os
+
+        from .palette import models_from_tree_nodes_model as models_of
+
+        models = []
+        seen = {os.path.realpath(self.path)} if self.path else set()
+        todo = [(c, os.path.dirname(os.path.realpath(self.path)) if self.path else None, True)
+                for c in self.root if is_element(c) and c.tag == "include"]
+        while todo and len(seen) < max_files:
+            el, base, top = todo.pop(0)
+            rel, problem, full = el.get("path"), None, None
+            if not rel:
+                problem = '<include> needs path="file.xml"'
+            elif el.get("ros_pkg"):
+                problem = f'ros_pkg="{el.get("ros_pkg")}" cannot be resolved outside ROS'
+            elif base is None and not os.path.isabs(rel):
+                problem = "the including file is not saved, so the relative path cannot be resolved"
+            else:
+                full = os.path.realpath(os.path.join(base or "", rel))
+                if full in seen:
+                    full = None if top else full
+                else:
+                    seen.add(full)
+                    try:
+                        with open(full, "rb") as f:
+                            data = f.read(20 * 1024 * 1024 + 1)
+                        sub = parse_xml(data.decode("utf-8", "replace"))
+                        if sub.root is None:
+                            problem = f"{rel}: {sub.problem.message}"
+                        else:
+                            for c in sub.root:
+                                if not is_element(c):
+                                    continue
+                                if c.tag == "BehaviorTree" and c.get("ID"):
+                                    self.included_trees.setdefault(c.get("ID"), full)
+                                elif c.tag == "TreeNodesModel":
+                                    models.extend(models_of(c, full))
+                                elif c.tag == "include":
+                                    todo.append((c, os.path.dirname(full), False))
+                    except OSError as e:
+                        problem = f"cannot read {rel}: {e.strerror or e}"
+            if top:
+                self.includes.append((el, full, problem))
+        return models
 
     def nodes(self):
         """(element, tree element) for every node inside every BehaviorTree."""

@@ -31,8 +31,9 @@ def check_document(doc: Document) -> list[Diagnostic]:
     return ctx.diagnostics
 
 
-def check_text(text: str, palette: Palette | None = None) -> tuple[Document, list[Diagnostic]]:
-    doc = Document(text, palette)
+def check_text(text: str, palette: Palette | None = None, path: str | None = None) -> tuple[Document, list[Diagnostic]]:
+    """Check a document; path (when the text is a file) resolves <include path="..."/> relative to it."""
+    doc = Document(text, palette, path=path)
     return doc, check_document(doc)
 
 

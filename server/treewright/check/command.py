@@ -109,7 +109,7 @@ def run_check(args) -> int:
     all_out = []
     errors = 0
     for name, text in texts:
-        doc, diags = check_text(text, palette)
+        doc, diags = check_text(text, palette, path=None if name == "-" else name)
         for d in diags:
             errors += d.severity == Severity.ERROR
             all_out.append(d.to_dict(doc.parsed.index, name))
@@ -131,7 +131,7 @@ def run_fix(args) -> int:
     palette = palette_from_args(args)
     text = read_input(args.file)
     only = [c.strip() for c in args.only.split(",") if c.strip()] if args.only else None
-    result = fix_all(text, palette, profile=args.profile, only=only)
+    result = fix_all(text, palette, profile=args.profile, only=only, path=None if args.file == "-" else args.file)
     target = args.file if args.write else args.output
     if target:
         from ..cli import UsageError

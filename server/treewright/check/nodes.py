@@ -379,14 +379,15 @@ def _subtree_call(ctx: CheckContext, el, tree_id: str, flow: Flow, v3: bool) -> 
         return
     flow.calls.append((tree_id, sid, el))
     trees = ctx.doc.trees
-    if sid not in trees:
-        has_include = any(isinstance(c.tag, str) and c.tag == "include" for c in ctx.doc.root)
-        opts = suggest(sid, trees)
+    if sid not in trees and sid not in ctx.doc.included_trees:
+        unresolved = any(problem for _el, _full, problem in ctx.doc.includes)
+        opts = suggest(sid, list(trees) + list(ctx.doc.included_trees))
         ctx.report(
             "BT300",
-            Severity.WARNING if has_include else Severity.ERROR,
+            Severity.WARNING if unresolved else Severity.ERROR,
             f"Can't find a tree with name: {sid}. No <BehaviorTree ID=\"{sid}\"> in this file"
-            + (" (it may come from an <include>d file)" if has_include else "")
+            + (" or the files it includes" if ctx.doc.includes else "")
+            + (" (an <include> could not be read, so it may be there)" if unresolved else "")
             + "." + did_you_mean(opts),
             ctx.attr_value_span(el, "ID"),
             [Fix(f"Call {o}", [E.set_attr_value(ctx.parsed, el, "ID", o)], confident(sid, o), "rename") for o in opts],

@@ -71,6 +71,10 @@ def check_root(ctx: CheckContext) -> bool:
                 ctx.name_span(c),
                 fixes,
             )
+    for el, _full, problem in doc.includes:
+        if problem:
+            ctx.report("BT018", Severity.WARNING, f"This <include> was not read: {problem}. Trees it defines are not checked.",
+                       ctx.attr_value_span(el, "path") if el.get("path") else ctx.name_span(el))
     check_trees(ctx)
     return True
 

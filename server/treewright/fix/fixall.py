@@ -71,12 +71,16 @@ def _overlaps(a, b) -> bool:
     return a[0] == b[0] or (a[0] < b[1] and b[0] < a[1])
 
 
-def fix_all(text: str, palette: Palette | None = None, profile: str = "safe", only=None, max_rounds: int = 30) -> FixResult:
+def fix_all(text: str, palette: Palette | None = None, profile: str = "safe", only=None, max_rounds: int = 30,
+            path: str | None = None) -> FixResult:
     if profile not in PROFILES:
         raise ValueError(f"unknown fix profile {profile!r} (choose from {', '.join(PROFILES)})")
     only_set = set(only) if only else None
     applied: list[str] = []
-    _doc, diags = check_text(text, palette)
+    def check(t):
+        return check_text(t, palette, path=path)
+
+    _doc, diags = check(text)
     rounds = 0
     for rounds in range(1, max_rounds + 1):
         errors = error_count(diags)
@@ -84,10 +88,10 @@ def fix_all(text: str, palette: Palette | None = None, profile: str = "safe", on
         if not chosen:
             break
         new_text, titles = _apply_round(text, chosen)
-        _doc, new_diags = check_text(new_text, palette)
+        _doc, new_diags = check(new_text)
         if error_count(new_diags) > errors:
             # this round's fixes interact badly: go one at a time, keeping only what does not add errors
-            new_text, titles, new_diags = _one_by_one(text, diags, chosen, palette)
+            new_text, titles, new_diags = _one_by_one(text, diags, chosen, check)
         if new_text == text:
             break
         text, diags = new_text, new_diags
@@ -95,7 +99,7 @@ def fix_all(text: str, palette: Palette | None = None, profile: str = "safe", on
     return FixResult(text, diags, applied, rounds)
 
 
-def _one_by_one(text, diags, chosen, palette):
+def _one_by_one(text, diags, chosen, check):
     """Apply the first fix that does not raise the error count (the next round finds the rest)."""
     errors = error_count(diags)
     for d, f in chosen:
@@ -103,7 +107,7 @@ def _one_by_one(text, diags, chosen, palette):
             cand = apply_fix(text, f)
         except ValueError:
             continue
-        _doc, cd = check_text(cand, palette)
+        _doc, cd = check(cand)
         if error_count(cd) <= errors and cand != text:
             return cand, [f"{d.code}: {f.title}"], cd
     return text, [], diags
