@@ -47,3 +47,31 @@ def build_tiny_model(folder: Path, seed: int = 0, chat_template: str | None = LL
     model.save_pretrained(folder)
     tok.save_pretrained(folder)
     return folder
+
+
+def memorize(folder: Path, out: Path, prompt: str, answer: str, steps: int = 150, lr: float = 1e-2) -> Path:
+    """Fully fine-tune the tiny model until greedy decoding of ``prompt`` gives
+    ``answer`` (+ EOS); saved to ``out`` as a normal model folder."""
+    import torch
+    from transformers import AutoModelForCausalLM, AutoTokenizer
+
+    tok = AutoTokenizer.from_pretrained(folder)
+    model = AutoModelForCausalLM.from_pretrained(folder)
+    p = tok(prompt, add_special_tokens=not prompt.startswith(tok.bos_token))["input_ids"]
+    a = tok(answer, add_special_tokens=False)["input_ids"] + [tok.eos_token_id]
+    ids = torch.tensor([p + a])
+    labels = ids.clone()
+    labels[0, : len(p)] = -100
+    opt = torch.optim.Adam(model.parameters(), lr=lr)
+    model.train()
+    for _ in range(steps):
+        loss = model(input_ids=ids, labels=labels).loss
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        if float(loss.detach()) < 0.01:
+            break
+    model.eval()
+    model.save_pretrained(out)
+    tok.save_pretrained(out)
+    return Path(out)

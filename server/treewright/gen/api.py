@@ -133,6 +133,7 @@ def request_from_args(args) -> GenerationRequest:
         repair=max(0, args.repair), samples=max(1, args.samples), simulate=bool(args.task and args.samples > 1),
         seed=args.seed, temperature=args.temperature, max_new_tokens=args.max_new_tokens,
         device=args.device, dtype=args.dtype, time_budget_s=args.time_budget,
+        grammar=GrammarOptions(max_depth=max(1, args.max_depth), max_children=max(1, args.max_children)),
     )
     if args.example:
         try:

@@ -33,6 +33,8 @@ def register(sub) -> None:
     g.add_argument("--samples", type=int, default=1, metavar="K",
                    help="with --task: sample up to K trees and keep the first the simulator passes")
     g.add_argument("--max-new-tokens", type=int, default=768)
+    g.add_argument("--max-depth", type=int, default=6, help="grammar: node levels under <BehaviorTree> (default 6)")
+    g.add_argument("--max-children", type=int, default=12, help="grammar: children per control node (default 12)")
     g.add_argument("--temperature", type=float, default=0.0, help="0: greedy (default)")
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--device", default="auto", help="cpu, cuda, cuda:N (default: cuda if present)")

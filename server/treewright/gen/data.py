@@ -307,13 +307,13 @@ def palette_xml(models: list[NodeModel]) -> str:
     lines = ['<root BTCPP_format="4">', "  <TreeNodesModel>"]
     for m in models:
         if not m.ports:
-            lines.append(f'    <{m.category} ID="{m.name}"/>')
+            lines.append(f"    <{m.category} ID={quoteattr(m.name)}/>")
             continue
-        lines.append(f'    <{m.category} ID="{m.name}">')
+        lines.append(f"    <{m.category} ID={quoteattr(m.name)}>")
         for p in m.ports.values():
             tag = {"input": "input_port", "output": "output_port", "inout": "inout_port"}[p.direction]
-            t = f' type="{p.type}"' if p.type else ""
-            lines.append(f'      <{tag} name="{p.name}"{t}/>')
+            t = f" type={quoteattr(p.type)}" if p.type else ""
+            lines.append(f"      <{tag} name={quoteattr(p.name)}{t}/>")
         lines.append(f"    </{m.category}>")
     lines += ["  </TreeNodesModel>", "</root>"]
     return "\n".join(lines)
