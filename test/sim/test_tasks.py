@@ -193,7 +193,8 @@ def test_t8_button_order_and_evaluation():
 
 def _t9_job() -> str:
     ref = reference("t9-multi-station-assembly")
-    return ref.split('<Sequence name="Assemble">')[1].split("</Sequence>")[0]
+    body = ref.split('<Sequence name="Assemble">')[1].split("</Sequence>")[0]
+    return "".join(line.strip() for line in body.splitlines())
 
 
 def test_t9_needs_recovery_and_never_counts_own_faults():
@@ -208,6 +209,14 @@ def test_t9_needs_recovery_and_never_counts_own_faults():
     s = one("t9-multi-station-assembly", body, seed=1)
     assert not s.passed and s.reason.startswith("the tree's own fault")
     assert s.final_state["robot"]["at"] == "Parking"  # it did go back: still not a recovery
+    # B fetched before A: the world allows it, the description's order does not
+    a = ('<MoveTo location="Station A"/><Pick from="station" item="Component A"/><Drop to="tray"/>')
+    b = ('<MoveTo location="Station B"/><Pick from="station" item="Component B"/><Drop to="tray"/>')
+    assert a in job and b in job
+    swapped = job.replace(a, "@@").replace(b, a).replace("@@", b)
+    s = one("t9-multi-station-assembly", f"<Sequence>{swapped}</Sequence>", seed=1)
+    assert not s.passed and s.reason == ("wrong order: picked Component B at Station B before the robot put "
+                                         "Component A on the tray")
 
 
 def test_simulation_is_deterministic_per_seed():

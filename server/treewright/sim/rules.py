@@ -246,14 +246,53 @@ def rule_button_sequence(task, world, outcome) -> Verdict:
                          f"{n_eval} evaluations", checks)
 
 
+#: task 9's steps in the description's order: (label, event kind, item, field, value, predecessors)
+ASSEMBLY_STEPS = [
+    ("picked Component A at Station A", "pick", "Component A", "at", "Station A", []),
+    ("put Component A on the tray", "drop", "Component A", "to", "tray", [0]),
+    ("picked Component B at Station B", "pick", "Component B", "at", "Station B", [1]),
+    ("put Component B on the tray", "drop", "Component B", "to", "tray", [2]),
+    ("delivered Component A to Station C", "drop", "Component A", "at", "Station C", [3]),
+    ("delivered Component B to Station C", "drop", "Component B", "at", "Station C", [3]),
+    ("assembled the product", "assembled", None, None, None, [4, 5]),
+    ("collected the finished product at Station C", "pick", "Finished product", "at", "Station C", [6]),
+    ("put the finished product on the tray", "drop", "Finished product", "to", "tray", [7]),
+]
+
+
+def _assembly_order(world) -> str:
+    """'' when the steps done so far follow the description's order, else what went wrong."""
+    first: list[float | None] = []
+    for _, kind, item, key, value, _ in ASSEMBLY_STEPS:
+        t = None
+        for e in world.events_of(kind):
+            if (item is None or e.data.get("item") == item) and (key is None or e.data.get(key) == value):
+                if key == "at" and kind == "drop" and e.data.get("to") != "station":
+                    continue
+                t = e.t
+                break
+        first.append(t)
+    for i, (label, *_rest, preds) in enumerate(ASSEMBLY_STEPS):
+        if first[i] is None:
+            continue
+        for j in preds:
+            if first[j] is None or first[j] > first[i]:
+                return f"wrong order: {label} before the robot {ASSEMBLY_STEPS[j][0]}"
+    return ""
+
+
 def rule_assembly(task, world, outcome) -> Verdict:
     checks = ["no action the tree made fail by itself (wrong place, wrong item, empty gripper)",
+              "the steps in the description's order (A, then B, then deliver both to C, assemble at D, collect)",
               "without failures: finished product delivered to Parking, tree ends with SUCCESS",
               "after an injected failure: robot at Parking with an empty tray and gripper"]
     faults = world.events_of("fault")
     if faults:
         f = faults[0].data
         return Verdict(False, f"the tree's own fault: {f['reason']}", checks)
+    order = _assembly_order(world)
+    if order:
+        return Verdict(False, order, checks)
     st = world.final_state()
     injected = world.events_of("injected_failure")
     if injected:
