@@ -80,7 +80,11 @@ def _walk(obj: Any, seed: Any, out: list) -> None:
 def failed_node_spans(text: str, report: dict) -> list[tuple[int, int, str]]:
     """(start, end, message) for every node a simulation report says failed (1-based "line" fields)."""
     found: list = []
-    _walk(report, None, found)
+    if isinstance(report.get("failed_nodes"), list):  # the simulator's editor-facing list: {line, node, reason, seed}
+        found = [(d.get("seed"), d.get("line"), {**d, "status": "FAILURE"}) for d in report["failed_nodes"]
+                 if isinstance(d, dict) and isinstance(d.get("line"), int)]
+    else:
+        _walk(report, None, found)
     if not found:
         return []
     tags = scan_tags(text)

@@ -39,6 +39,12 @@ def create_server(debounce: float = 0.01) -> TreewrightServer:
         await ls.load_settings()
         ls.recheck_all()
 
+    @server.feature(lsp.SHUTDOWN)
+    def shutdown(ls: TreewrightServer, params=None):
+        from .jobs import stop_all
+
+        stop_all()
+
     @server.feature(lsp.WORKSPACE_DID_CHANGE_CONFIGURATION)
     async def did_change_configuration(ls: TreewrightServer, params: lsp.DidChangeConfigurationParams):
         s = params.settings
@@ -237,7 +243,7 @@ def create_server(debounce: float = 0.01) -> TreewrightServer:
         palette_files = ls.palette_files(uri)
         task = ide.task_comment(text)
         result = await ls.run_long("Treewright: generating a tree", "treewright.lsp.longwork", "generate_job",
-                                   (description, palette_files, task, _arg(args, "options") or {}), {},
+                                   (description, palette_files, task, _arg(args, "options") or {}, text), {},
                                    timeout=float(ls.settings.get("generateTimeout") or 900))
         new_text = insertion(text, insert_at, result["xml"])
         if ls.workspace.get_text_document(uri).source != text:
@@ -248,7 +254,9 @@ def create_server(debounce: float = 0.01) -> TreewrightServer:
                 edit=make_edit(uri, pos, [e]), label="Treewright: generated tree"))
             if not r.applied:
                 raise RuntimeError(f"the editor refused the edit: {r.failure_reason or 'no reason given'}")
-        return {k: v for k, v in result.items() if k != "raw"} | {"description": description}
+        drop = {"xml", "prompt", "attempts", "raw"}
+        return {k: v for k, v in result.items() if k not in drop} | {
+            "description": description, "attempts": len(result.get("attempts") or [])}
 
     @server.command(CMD_SIMULATE)
     async def simulate(ls: TreewrightServer, args: Any = None):

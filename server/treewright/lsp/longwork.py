@@ -32,33 +32,24 @@ def _jsonable(obj: Any) -> Any:
     return str(obj)
 
 
-def generate_job(description: str, palette_files: list[str], task: str | None, options: dict, progress=None, cancel=None):
+def generate_job(description: str, palette_files: list[str], task: str | None, options: dict, text: str = "",
+                 progress=None, cancel=None):
+    """Generate from a description with the editor's palettes: the setting's files, the task's
+    palette (the generator adds it for task_id) and the document's own <TreeNodesModel>."""
     from ..bt.palette import Palette
     from ..gen import api
+    from ..ide import Snapshot
 
     fields = _fields(api.GenerationRequest)
-    kw: dict[str, Any] = {}
-    if "description" in fields:
-        kw["description"] = description
-    files = list(palette_files)
+    kw: dict[str, Any] = {"description": description}
     if task:
-        from ..taskdir import task_palette
-
-        try:
-            files.append(str(task_palette(task)))
-        except KeyError:
-            pass
-        for name in ("task_id", "task"):
-            if name in fields:
-                kw[name] = task
-                break
-    if "palette" in fields:
-        kw["palette"] = Palette.from_files(files)
-    for name in ("palette_files", "palette_paths", "palettes"):
-        if name in fields:
-            kw[name] = files
+        kw["task_id"] = task
+    kw["palette_files"] = list(palette_files)
+    own = Snapshot(text).document_models if text else []
+    if own:
+        kw["palette"] = Palette("4", own)
     for k, v in (options or {}).items():
-        if k in fields:
+        if k in fields and k not in ("palette", "grammar", "example"):
             kw[k] = v
     result = api.generate(api.GenerationRequest(**kw), progress=progress, cancel=cancel)
     out = _jsonable(result)
