@@ -59,21 +59,22 @@ def make_tree(n_nodes: int, seed: int = 1, trees: int = 1) -> str:
 def median_time(fn, repeat: int) -> float:
     times = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         fn()
-        times.append(time.perf_counter() - t0)
+        times.append(time.process_time() - t0)
     return statistics.median(times)
 
 
 def interleaved(baseline, subject, repeat: int) -> tuple[float, float, float]:
-    """Alternate baseline and subject runs (the machine's noise hits both); medians and median ratio."""
+    """Alternate baseline and subject runs; CPU time of this process (time.process_time), so other load on
+    the machine counts less; medians and the median of the paired ratios."""
     b, s, r = [], [], []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         baseline()
-        t1 = time.perf_counter()
+        t1 = time.process_time()
         subject()
-        t2 = time.perf_counter()
+        t2 = time.process_time()
         b.append(t1 - t0)
         s.append(t2 - t1)
         r.append((t2 - t1) / (t1 - t0))

@@ -34,8 +34,13 @@ _TOKEN = re.compile(
     r")",
     re.S,
 )
-_BLANK = re.compile(r"<!--.*?-->|<!\[CDATA\[.*?\]\]>|<\?.*?\?>", re.S)
-_TAG_OPEN = re.compile(r"<(?![/!?])")
+_OPENS = re.compile(r"<!--.*?-->|<!\[CDATA\[.*?\]\]>|<\?.*?\?>|(?P<open><)(?![/!?])", re.S)
+_NEST = re.compile(
+    r"<!--.*?-->|<!\[CDATA\[.*?\]\]>|<\?.*?\?>"
+    r"|(?P<end></[^\s>]*\s*>)"
+    r"|<[^\s/>!?<]+(?:[^<>\"'/]+|\"[^\"]*\"|'[^']*'|/(?!>))*(?P<sc>/?)>",
+    re.S,
+)
 _START_TAG = re.compile(r"<(?P<name>[^\s/>!?<]+)(?P<attrs>(?:[^<>\"'/]+|\"[^\"]*\"|'[^']*'|/(?!>))*)(?P<close>/?)>")
 _END_TAG = re.compile(r"</(?P<end>[^\s>]*)\s*>")
 _ATTR = re.compile(r"([^\s=/>\"']+)(?:\s*=\s*(?:\"([^\"]*)\"?|'([^']*)'?))?")
@@ -187,6 +192,11 @@ class ParsedXml:
         self._table: TagTable | None = None
         self._order: dict[int, int] | None = None
         self._pos_cache: dict[int, TagPos] = {}
+        self._hint_el, self._hint_i = None, 0
+        self._starts: list[int] = []
+        self._scan = _OPENS.finditer(text)
+        #: are there comments or processing instructions (nodes lxml counts in len(element))?
+        self.has_misc_nodes = "<!--" in text or "<?" in text[2:]
         self._elements: list | None = None
 
     @property
@@ -207,38 +217,60 @@ class ParsedXml:
             self._elements = [] if self.root is None else list(self.root.iter(etree.Element))
         return self._elements
 
-    def pos(self, el) -> TagPos | None:
-        """Where an element of the parsed tree sits: found on demand, cached.
+    def hint(self, el, index: int) -> None:
+        """Tell pos() the document-order index of el (the checker knows it while it walks)."""
+        self._hint_el, self._hint_i = el, index
 
-        Comments, CDATA and processing instructions are blanked out (same length),
-        so every remaining '<' not followed by '/' opens a start tag, in lxml's
-        document order; an element's end tag is the first '</' after its last child.
-        """
-        if self.root is None:
-            return None
-        cached = self._pos_cache.get(id(el))
-        if cached is not None:
-            return cached
+    def _index(self, el) -> int | None:
+        if el is self._hint_el:
+            return self._hint_i
         if self._order is None:
             els = self.elements
             self._order = dict(zip(map(id, els), range(len(els))))
-            self._clean = _BLANK.sub(lambda m: " " * (m.end() - m.start()), self.text)
-            self._starts = [m.start() for m in _TAG_OPEN.finditer(self._clean)]
-        i = self._order.get(id(el))
-        if i is None or i >= len(self._starts):
+        return self._order.get(id(el))
+
+    def _start(self, i: int) -> int | None:
+        """Offset of the i-th start tag: every '<' outside comments, CDATA and PIs that does not
+        start '</', '<!' or '<?' opens one, in lxml's document order. Scanned incrementally."""
+        starts = self._starts
+        if len(starts) <= i and i > 256 and self._scan is not None:  # far ahead: scan the rest in one go
+            starts.extend(m.start() for m in self._scan if m.lastgroup == "open")
+            self._scan = None
+        while len(starts) <= i:
+            m = next(self._scan, None) if self._scan is not None else None
+            if m is None:
+                return None
+            if m.lastgroup == "open":
+                starts.append(m.start())
+        return starts[i]
+
+    def _end_tag(self, after: int) -> Span | None:
+        """The end tag closing the element whose start tag ends at `after`."""
+        depth = 1
+        for m in _NEST.finditer(self.text, after):
+            if m.group("end") is not None:
+                depth -= 1
+                if depth == 0:
+                    return Span(m.start(), m.end())
+            elif m.group("sc") == "":
+                depth += 1
+        return None
+
+    def pos(self, el) -> TagPos | None:
+        """Where an element of the parsed tree sits: found on demand, cached."""
+        if self.root is None:
             return None
-        m = _START_TAG.match(self.text, self._starts[i])
+        i = self._index(el)
+        if i is None:
+            return None
+        cached = self._pos_cache.get(i)
+        if cached is not None:
+            return cached
+        off = self._start(i)
+        m = _START_TAG.match(self.text, off) if off is not None else None
         if m is None:
             return None
         self_closing = m.end("close") > m.start("close")
-        end_tag = None
-        if not self_closing:
-            kids = [c for c in el if isinstance(c.tag, str)]
-            search = self.pos(kids[-1]).end if kids else m.end()
-            k = self._clean.find("</", search)
-            em = _END_TAG.match(self.text, k) if k >= 0 else None
-            if em:
-                end_tag = Span(em.start(), em.end())
         t = TagPos(
             name=m.group("name"),
             start=m.start(),
@@ -247,9 +279,9 @@ class ParsedXml:
             self_closing=self_closing,
             attrs_text_start=m.start("attrs"),
             attrs_text=m.group("attrs"),
-            end_tag=end_tag,
+            end_tag=None if self_closing else self._end_tag(m.end()),
         )
-        self._pos_cache[id(el)] = t
+        self._pos_cache[i] = t
         return t
 
     def element_span(self, el) -> Span:

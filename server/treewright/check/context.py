@@ -16,6 +16,8 @@ class CheckContext:
         self.diagnostics: list[Diagnostic] = []
         self._suggestions: dict[tuple[str, int], list[str]] = {}
         self._confident: dict[tuple[str, str], bool] = {}
+        #: per (node model, attribute names): what the port rules must look at (nodes.py)
+        self.plans: dict = {}
 
     # -- reporting ---------------------------------------------------------
     def report(self, code: str, severity: Severity, message: str, span: Span, fixes: list[Fix] | None = None):

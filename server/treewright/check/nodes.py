@@ -34,11 +34,25 @@ def check_nodes(ctx: CheckContext) -> Flow:
     palette = ctx.palette.nodes
     v3 = ctx.doc.effective_format == "3"
     trees = ctx.doc.trees
-    for tree in ctx.doc.tree_elements:
+    parsed = ctx.parsed
+    hint = parsed.hint
+    plans = ctx.plans
+    literal_ok = types.literal_ok
+    index = 1  # document order of elements (the root is 0): tells positions where each node is
+    for child in ctx.doc.root:
+        if not isinstance(child.tag, str):
+            continue
+        if child.tag != "BehaviorTree":
+            index += sum(1 for _ in child.iter(etree.Element))
+            continue
+        tree = child
         tree_id = tree.get("ID") or ""
         it = tree.iter(etree.Element)
         next(it)  # the BehaviorTree itself
+        index += 1
         for el in it:
+            hint(el, index)
+            index += 1
             tag = el.tag
             # -- what is this node? --------------------------------------
             if tag in EXPLICIT_TAGS and tag != "SubTree":
@@ -76,8 +90,25 @@ def check_nodes(ctx: CheckContext) -> Flow:
             if model.category == "SubTree" and ntype in ("SubTree", "SubTreePlus"):
                 _subtree_call(ctx, el, tree_id, flow, v3)
                 continue
-            # -- ports ---------------------------------------------------
-            _ports(ctx, el, ntype, model, flow, v3)
+            # -- ports (fast path inline: every attribute a declared port) -----
+            keys = tuple(el.keys())
+            pk = (id(model), keys)
+            checks = plans.get(pk, False)
+            if checks is False:
+                checks = plans[pk] = _plan(model, ntype, keys)
+            if checks is None:
+                _ports_slow(ctx, el, ntype, model, flow, v3)
+            elif checks:
+                values = el.values()
+                for i, name, port, kind in checks:
+                    v = values[i]
+                    if "{" in v or "}" in v:
+                        _value(ctx, el, ntype, port, name, v, flow)
+                    elif port.direction == "output":
+                        if v:
+                            _literal_output(ctx, el, ntype, name, v)
+                    elif kind is not None and kind != "string" and kind != "any" and not literal_ok(kind, v):
+                        _bad_literal(ctx, el, ntype, port, name, v, kind)
     return flow
 
 
@@ -139,7 +170,7 @@ def _unknown(ctx: CheckContext, el, ntype: str, tag: str, trees, v3: bool) -> No
 
 def _children(ctx: CheckContext, el, ntype: str, model: NodeModel) -> None:
     lo, hi = model.children
-    n = sum(1 for c in el if isinstance(c.tag, str))
+    n = sum(1 for c in el if isinstance(c.tag, str)) if ctx.parsed.has_misc_nodes else len(el)
     if lo <= n and (hi is None or n <= hi):
         if model.category == "Control" and n == 1 and ntype in ("Fallback", "ReactiveFallback", "AsyncFallback"):
             ctx.report(
@@ -192,7 +223,30 @@ def _children(ctx: CheckContext, el, ntype: str, model: NodeModel) -> None:
         ctx.report("BT043", Severity.ERROR, f"{ntype} needs {rng} children{extra}; it has {n}.", span)
 
 
-def _ports(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow, v3: bool) -> None:
+#: nodes whose ports get rules beyond one value at a time
+_SPECIAL = frozenset(["Parallel", "ParallelAll", "SetBlackboard", *SCRIPT_PORTS])
+
+
+def _plan(model: NodeModel, ntype: str, keys: tuple) -> list | None:
+    """For a node type and its attribute names: None when the slow path must run (an undeclared or
+    reserved attribute, a required port missing, a special node), else the (index, name, port, kind)
+    of each attribute whose value needs a look."""
+    if ntype in _SPECIAL:
+        return None
+    ports = model.ports
+    checks = []
+    for i, name in enumerate(keys):
+        port = ports.get(name)
+        if port is None:
+            return None
+        checks.append((i, name, port, types.kind(port.type)))
+    for pname, _port in _required(model):
+        if pname not in keys:
+            return None
+    return checks
+
+
+def _ports_slow(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow, v3: bool) -> None:
     ports = model.ports
     items = el.items()
     attrib = dict(items) if items else {}
