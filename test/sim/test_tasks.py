@@ -226,6 +226,14 @@ def test_simulation_is_deterministic_per_seed():
     assert a.seeds[0].path == sb.path and a.seeds[0].sim_time == sb.sim_time
 
 
+def test_a_tree_that_spins_within_a_tick_is_stopped_by_the_wall_clock_limit():
+    spin = tree('<Repeat num_cycles="-1"><Continue/></Repeat>')  # BT.CPP would loop forever in one tick
+    rep = simulate(spin, "t3-fallback-navigation", seeds=[1], wall_limit_s=1.0)
+    s = rep.seeds[0]
+    assert not s.passed and s.timed_out and s.wall_time < 5
+    assert s.reason.startswith("stopped after 1 s of wall time")
+
+
 def test_invalid_tree_is_not_simulated():
     rep = simulate(tree('<Sequence><FlyTo x="1"/></Sequence>'), "t1-navigation")
     assert rep.invalid and not rep.passed and not rep.seeds

@@ -29,7 +29,15 @@ def task_from_text(text: str) -> str | None:
     m = _TASK_COMMENT.search(text)
     return m.group(1) if m else None
 
+#: wall-clock seconds a whole seed set may take (a tree that spins without letting simulated time
+#: pass, or the slowest legitimate tree on a loaded machine); each seed gets its share
+WALL_LIMIT_S = 100.0
+
 Progress = Callable[[str, "float | None"], None]
+
+
+class _WallLimit(Exception):
+    pass
 
 
 class SimulationError(Exception):
@@ -52,7 +60,7 @@ def validate(text: str, task: Task):
 
 def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
              image_dir: Path | None = None, time_budget_s: float | None = None,
-             progress: Callable[[float], None] | None = None) -> SeedResult:
+             progress: Callable[[float], None] | None = None, wall_limit_s: float = 20.0) -> SeedResult:
     """One seeded run: build the world, tick the tree with physics in between, judge the result."""
     budget = float(time_budget_s if time_budget_s is not None else task.time_budget_s)
     t0 = time.perf_counter()
@@ -64,15 +72,16 @@ def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
         except ExecutorError as e:
             return SeedResult(seed, False, f"the tree cannot run: {e}", [], "IDLE", False, 0.0,
                               time.perf_counter() - t0, 0, world.scenario, error=str(e))
-        step = world.step
-        if progress is not None:
-            mark = [0.0]
+        mark = [0.0]
+        deadline = time.perf_counter() + wall_limit_s
 
-            def step(dt):
-                world.step(dt)
-                if world.time - mark[0] >= 2.0:  # every 2 s of simulated time
-                    mark[0] = world.time
-                    progress(min(1.0, world.time / budget))
+        def step(dt):
+            world.step(dt)
+            if time.perf_counter() > deadline:
+                raise _WallLimit()
+            if progress is not None and world.time - mark[0] >= 2.0:  # every 2 s of simulated time
+                mark[0] = world.time
+                progress(min(1.0, world.time / budget))
 
         try:
             res = ex.run(step=step, dt=TICK_DT, max_time=budget, cancel=cancel)
@@ -80,16 +89,27 @@ def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
         except ExecutorError as e:  # BT.CPP would throw at tick time (missing port, script error)
             error = str(e)
             outcome = Outcome("FAILURE", world.time, False, ex.ticks)
+        except _WallLimit:
+            ex.halt()
+            error = (f"stopped after {wall_limit_s:g} s of wall time (the limit per seed), {world.time:.1f} of "
+                     f"{budget:g} s simulated, {ex.ticks} ticks: the tree did not finish")
+            outcome = Outcome("RUNNING", world.time, True, ex.ticks)
         task_spec = dict(task.spec)
         task_spec["time_budget_s"] = budget
         verdict = judge(task_spec, world, outcome)
-        reason = verdict.reason if error is None else f"the tree stopped with an error: {error}"
+        reason = verdict.reason if error is None else (
+            error if error.startswith("stopped after") else f"the tree stopped with an error: {error}")
         passed = verdict.passed and error is None
-        failed = [
-            {"line": e.data.get("line"), "node": e.data.get("node"), "type": e.data.get("type"),
-             "reason": e.data.get("reason"), "t": round(e.t, 3)}
-            for e in world.events if e.kind == "leaf" and e.data.get("status") == "FAILURE"
-        ]
+        failed: dict = {}
+        for e in world.events:
+            if e.kind == "leaf" and e.data.get("status") == "FAILURE":
+                key = (e.data.get("line"), e.data.get("node"), e.data.get("reason"))
+                if key in failed:
+                    failed[key]["count"] += 1
+                else:
+                    failed[key] = {"line": key[0], "node": key[1], "type": e.data.get("type"), "reason": key[2],
+                                   "t": round(e.t, 3), "count": 1}
+        failed = list(failed.values())
         result = SeedResult(
             seed, passed, reason, verdict.checks, outcome.status, outcome.timed_out, world.time,
             time.perf_counter() - t0, outcome.ticks, world.scenario,
@@ -119,7 +139,7 @@ def _trace(e) -> dict:
 
 def simulate(text: str, task_id: str, seeds: list[int] | None = None, progress: Progress | None = None,
              cancel: threading.Event | None = None, report_dir: Path | str | None = None,
-             time_budget_s: float | None = None) -> SimulationReport:
+             time_budget_s: float | None = None, wall_limit_s: float = WALL_LIMIT_S) -> SimulationReport:
     """Run the tree under every seed (default: the task's fixed set). passed = all seeds passed.
     An invalid tree is not simulated: the report has invalid=True and the validator's errors.
     Raises SimulationError (unknown task) and treewright.cancel.Cancelled."""
@@ -148,7 +168,8 @@ def simulate(text: str, task_id: str, seeds: list[int] | None = None, progress: 
             progress(f"{label}, {frac * budget:.0f} s simulated", (i + frac) / len(seeds))
 
         results.append(run_seed(doc, task, seed, cancel=cancel, image_dir=img_dir, time_budget_s=budget,
-                                progress=within if progress else None))
+                                progress=within if progress else None,
+                                wall_limit_s=min(20.0, wall_limit_s / len(seeds))))
     if progress:
         progress(f"{task.id}: done", 1.0)
     rep = SimulationReport(task.id, task.name, all(r.passed for r in results), results, budget)

@@ -75,15 +75,20 @@ class CheckForTarget(SkillLeaf):
 
     def begin(self):
         w = self.world
+        if w.view_cache is not None and w.view_cache[0] == w.physics_steps:
+            return w.view_cache[1]  # ticked again before the world moved: the same image, the same answer
         (rgb, depth, seg), cam = w.arm.wrist_image(64, 64, fov=w.fov)
         mask = seg == w.target
         n = int(mask.sum())
         if n < 6:
-            return False, f"target not in view ({n} pixels)"
-        est = unproject(mask, depth, cam)
-        w.estimate = est
-        w.log("target_seen", pixels=n, estimate=[round(float(v), 3) for v in est])
-        return True, f"target seen ({n} pixels) at ({est[0]:.2f}, {est[1]:.2f})"
+            out = (False, f"target not in view ({n} pixels)")
+        else:
+            est = unproject(mask, depth, cam)
+            w.estimate = est
+            w.log("target_seen", pixels=n, estimate=[round(float(v), 3) for v in est])
+            out = (True, f"target seen ({n} pixels) at ({est[0]:.2f}, {est[1]:.2f})")
+        w.view_cache = (w.physics_steps, out)
+        return out
 
 
 class ApproachTarget(SkillLeaf):
@@ -124,6 +129,7 @@ class ArmSearchWorld(ArmWorld):
         self.waypoints = [(f"view {i + 1}", c[0], c[1]) for i, c in enumerate(self.configs)]
         self.next_config = 0
         self.estimate = None
+        self.view_cache = None
 
     def leaves(self):
         return {"MoveToNewConfiguration": factory(self, MoveToNewConfiguration),

@@ -86,6 +86,7 @@ class GridPlanner:
         self.ny = int(math.ceil((self.y1 - self.y0) / res))
         self._key = None
         self._occ = None
+        self._plans: dict = {}
 
     def occupancy(self, obstacles: list[Obstacle]) -> np.ndarray:
         key = tuple((o.x, o.y, o.hx, o.hy) for o in obstacles)
@@ -122,6 +123,17 @@ class GridPlanner:
         if not self.inside(*goal):
             return None
         occ = self.occupancy(obstacles)
+        key = (self.cell(*start), (float(goal[0]), float(goal[1])), self._key)
+        if key in self._plans:  # conditions re-check reachability every tick from the same cell
+            hit = self._plans[key]
+            return None if hit is None else list(hit)
+        if len(self._plans) > 512:
+            self._plans.clear()
+        out = self._plan(occ, start, goal)
+        self._plans[key] = None if out is None else tuple(out)
+        return out
+
+    def _plan(self, occ, start, goal):
         s, g = self.cell(*start), self.cell(*goal)
         if occ[g]:
             return None

@@ -42,6 +42,10 @@ class SkillLeaf(Leaf):
     def _done(self, ok: bool, reason: str):
         S = Status
         self.finished(ok, reason)
+        if self.sync:  # a condition ticked over and over: log only when its answer changes
+            if getattr(self, "_last", None) == (ok, reason):
+                return S.SUCCESS if ok else S.FAILURE
+            self._last = (ok, reason)
         self.world.log("leaf", node=self.info.name or self.info.type, type=self.info.type,
                        line=getattr(self.info, "line", None), status="SUCCESS" if ok else "FAILURE",
                        reason=reason, started=round(self.started_at, 3))
