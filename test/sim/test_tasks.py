@@ -232,6 +232,7 @@ def test_a_tree_that_spins_within_a_tick_is_stopped_by_the_wall_clock_limit():
     s = rep.seeds[0]
     assert not s.passed and s.timed_out and s.wall_time < 5
     assert s.reason.startswith("stopped after 1 s of wall time")
+    assert len(s.trace) <= 4000 and (s.trace_omitted > 0 or len(s.trace) < 4000)  # reports stay small
 
 
 def test_invalid_tree_is_not_simulated():

@@ -110,10 +110,11 @@ def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
                     failed[key] = {"line": key[0], "node": key[1], "type": e.data.get("type"), "reason": key[2],
                                    "t": round(e.t, 3), "count": 1}
         failed = list(failed.values())
+        trace, omitted = _capped_trace(ex.trace)
         result = SeedResult(
             seed, passed, reason, verdict.checks, outcome.status, outcome.timed_out, world.time,
             time.perf_counter() - t0, outcome.ticks, world.scenario,
-            trace=[_trace(e) for e in ex.trace], events=[e.to_dict() for e in world.events if e.kind != "leaf"],
+            trace=trace, trace_omitted=omitted, events=[e.to_dict() for e in world.events if e.kind != "leaf"][:MAX_EVENTS],
             final_state=world.final_state(), failed_nodes=failed, path=[list(p) for p in world.path], error=error,
         )
         if image_dir is not None:
@@ -127,6 +128,19 @@ def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
         return result
     finally:
         world.close()
+
+
+#: a report keeps at most this many trace events per seed (the first and the last ones) and world events
+MAX_TRACE = 4000
+MAX_EVENTS = 4000
+
+
+def _capped_trace(trace) -> tuple[list[dict], int]:
+    """(the trace as dicts, how many events were left out of its middle)."""
+    if len(trace) <= MAX_TRACE:
+        return [_trace(e) for e in trace], 0
+    head, tail = MAX_TRACE * 3 // 4, MAX_TRACE // 4
+    return [_trace(e) for e in trace[:head]] + [_trace(e) for e in trace[-tail:]], len(trace) - head - tail
 
 
 def _trace(e) -> dict:

@@ -22,6 +22,7 @@ class SeedResult:
     ticks: int
     scenario: dict
     trace: list[dict] = field(default_factory=list)
+    trace_omitted: int = 0  # trace events left out of the middle of a very long run
     events: list[dict] = field(default_factory=list)
     final_state: dict = field(default_factory=dict)
     failed_nodes: list[dict] = field(default_factory=list)
@@ -40,7 +41,7 @@ class SeedResult:
             "sim_time_s": round(self.sim_time, 3), "wall_time_s": round(self.wall_time, 3),
             "real_time_factor": round(self.real_time_factor, 1), "ticks": self.ticks, "scenario": self.scenario,
             "error": self.error, "failed_nodes": self.failed_nodes, "final_state": self.final_state,
-            "trace": self.trace, "events": self.events, "path": self.path, "images": self.images,
+            "trace": self.trace, "trace_omitted": self.trace_omitted, "events": self.events, "path": self.path, "images": self.images,
         }
 
 
