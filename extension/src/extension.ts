@@ -103,7 +103,8 @@ async function generate() {
       `Treewright: inserted a generated tree${problems !== undefined ? ` (${problems} remaining problem${problems === 1 ? "" : "s"})` : ""}.`,
     );
   } catch (err) {
-    void vscode.window.showErrorMessage(`Treewright: generation failed: ${errorText(err)}`);
+    if (/cancelled/i.test(errorText(err))) void vscode.window.showInformationMessage("Treewright: generation cancelled.");
+    else void vscode.window.showErrorMessage(`Treewright: generation failed: ${errorText(err)}`);
   }
 }
 
@@ -132,7 +133,8 @@ async function simulate(context: vscode.ExtensionContext) {
     showReport(context, res, reportDir, path.basename(ed.document.fileName));
     void vscode.window.showInformationMessage(`Treewright: simulation ${res?.passed ? "passed" : "failed"}.`);
   } catch (err) {
-    void vscode.window.showErrorMessage(`Treewright: simulation failed: ${errorText(err)}`);
+    if (/cancelled/i.test(errorText(err))) void vscode.window.showInformationMessage("Treewright: simulation cancelled.");
+    else void vscode.window.showErrorMessage(`Treewright: simulation failed: ${errorText(err)}`);
   }
 }
 

@@ -43,6 +43,13 @@ def create_server(debounce: float = 0.01) -> TreewrightServer:
     def shutdown(ls: TreewrightServer, params=None):
         from .jobs import stop_all
 
+        # Cancel requests still running (a generation, a simulation) before pygls does: pygls 2.1
+        # cancels them while iterating its own dict of futures, and a cancelled request removes
+        # itself from that dict ("dictionary changed size during iteration").
+        proto = ls.protocol
+        for msg_id, fut in list(getattr(proto, "_request_futures", {}).items()):
+            if msg_id != getattr(proto, "msg_id", None) and not fut.done():
+                fut.cancel()
         stop_all()
 
     @server.feature(lsp.WORKSPACE_DID_CHANGE_CONFIGURATION)
@@ -242,8 +249,12 @@ def create_server(debounce: float = 0.01) -> TreewrightServer:
             return {"needDescription": True}
         palette_files = ls.palette_files(uri)
         task = ide.task_comment(text)
+        options = {}
+        if isinstance(ls.settings.get("model"), str) and ls.settings["model"].strip():
+            options["model"] = ls.settings["model"].strip()  # setting treewright.model: a folder, or "embedded"
+        options.update(_arg(args, "options") or {})
         result = await ls.run_long("Treewright: generating a tree", "treewright.lsp.longwork", "generate_job",
-                                   (description, palette_files, task, _arg(args, "options") or {}, text), {},
+                                   (description, palette_files, task, options, text), {},
                                    timeout=float(ls.settings.get("generateTimeout") or 900))
         new_text = insertion(text, insert_at, result["xml"])
         if ls.workspace.get_text_document(uri).source != text:
