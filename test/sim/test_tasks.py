@@ -219,6 +219,17 @@ def test_t9_needs_recovery_and_never_counts_own_faults():
                                          "Component A on the tray")
 
 
+def test_bad_input_fails_the_node_with_a_clear_reason():
+    s = one("t1-navigation", '<Sequence><MoveTo x="{gx}" y="3"/></Sequence>')  # an entry nobody wrote
+    assert not s.passed and s.error is None
+    assert s.failed_nodes[0]["line"] == 3 and s.failed_nodes[0]["reason"].startswith("port x:")
+    s = one("t9-multi-station-assembly", '<Sequence><MoveTo location="Station Q"/></Sequence>')
+    assert not s.passed and "unknown location 'Station Q'" in s.reason and s.error is None
+    # names as trees write them: the paper's one-shot example says "Park"; case does not matter
+    ref = reference("t9-multi-station-assembly").replace('"Parking"', '"Park"').replace('"Component B"', '"component b"')
+    assert run("t9-multi-station-assembly", ref, (1,)).passed
+
+
 def test_simulation_is_deterministic_per_seed():
     a = simulate(reference("t1-navigation"), "t1-navigation", seeds=[2])
     b = run("t1-navigation", reference("t1-navigation"))

@@ -21,6 +21,22 @@ TABLE_OFFSET = 0.8  # table centre from the docking pose (the arm turns to eithe
 TABLE_H = 0.40
 
 
+#: other names trees use for the locations (the paper's one-shot example writes "Park")
+ALIASES = {"park": "Parking", "parking position": "Parking", "parking area": "Parking", "parking spot": "Parking"}
+
+
+def canonical(value: str, names) -> str:
+    """The known name this value means: exact, else case-insensitive, else an alias; else the value."""
+    if value in names:
+        return value
+    low = " ".join(value.split()).lower()
+    for n in names:
+        if n.lower() == low:
+            return n
+    alias = ALIASES.get(low)
+    return alias if alias in names else value
+
+
 class Fault(SkillError):
     """The tree asked for something the world's state does not allow: the tree's own fault."""
 
@@ -46,7 +62,8 @@ class AssemblySkill(SkillLeaf):
 class MoveTo(AssemblySkill):
     def begin(self):
         w = self.world
-        loc = self.sport("location")
+        self.loc = None
+        loc = canonical(self.sport("location"), w.locations)
         if loc not in w.locations:
             self.fault(f"unknown location {loc!r} (known: {', '.join(w.locations)})")
         x, y, heading = w.dock[loc]
@@ -58,16 +75,19 @@ class MoveTo(AssemblySkill):
 
     def finished(self, ok, reason):
         w = self.world
+        loc = getattr(self, "loc", None)
+        if loc is None:  # refused before moving (a fault)
+            return
         if ok:
-            w.log("arrived", location=self.loc)
-        elif w.blocked == self.loc:
-            w.log("injected_failure", action="MoveTo", reason=f"the route to {self.loc} is blocked")
+            w.log("arrived", location=loc)
+        elif w.blocked == loc:
+            w.log("injected_failure", action="MoveTo", reason=f"the route to {loc} is blocked")
 
 
 class Pick(AssemblySkill):
     def begin(self):
         w = self.world
-        src, item = self.sport("from"), self.sport("item")
+        src, item = canonical(self.sport("from"), ("station", "tray")), canonical(self.sport("item"), w.items)
         if item not in w.items:
             self.fault(f"Pick: there is no item called {item!r} (items: {', '.join(w.items)})")
         if w.mm.arm.held is not None:
@@ -91,7 +111,7 @@ class Pick(AssemblySkill):
 class Drop(AssemblySkill):
     def begin(self):
         w = self.world
-        dst = self.sport("to")
+        dst = canonical(self.sport("to"), ("station", "tray"))
         if w.mm.arm.held is None:
             self.fault("Drop: the gripper is empty")
         item = w.held_name()

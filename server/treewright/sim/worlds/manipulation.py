@@ -319,6 +319,7 @@ class PressButton(SkillLeaf):
         if label is None:
             raise SkillError("needs the port label")
         label = str(label)
+        label = next((b for b in w.buttons if b.lower() == " ".join(label.split()).lower()), label)
         if label not in w.buttons:
             raise SkillError(f"no button labelled {label!r} (the panel has {', '.join(w.buttons)})")
         body, (bx, by, top) = w.buttons[label]

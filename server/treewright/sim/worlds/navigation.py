@@ -25,13 +25,18 @@ def _xy(leaf: SkillLeaf) -> tuple[float, float]:
 
 
 class MoveTo(SkillLeaf):
+    goal = None
+
     def begin(self):
+        self.goal = None
         x, y = _xy(self)
         self.goal = (x, y)
         self.world.log("move_start", goal=[x, y])
         return GoTo(self.world.base, self.world.planner, x, y, tol=self.world.tol)
 
     def finished(self, ok, reason):
+        if self.goal is None:  # bad ports: refused before moving
+            return
         if ok:
             px, py, _ = self.world.base.pose()
             self.world.log("arrived", goal=list(self.goal), pos=[round(px, 3), round(py, 3)])
