@@ -41,10 +41,13 @@ def husky_urdf() -> str:
             inertial = etree.SubElement(link, "inertial")
             etree.SubElement(inertial, "mass", value="0.05")
             etree.SubElement(inertial, "inertia", ixx="1e-4", ixy="0", ixz="0", iyy="1e-4", iyz="0", izz="1e-4")
-    os.makedirs(out_dir, exist_ok=True)
-    tmp = out + f".{os.getpid()}.tmp"
-    tree.write(tmp)
-    os.replace(tmp, out)
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+        tmp = out + f".{os.getpid()}.tmp"
+        tree.write(tmp)
+        os.replace(tmp, out)
+    except OSError:  # no writable temp dir: the original (it prints importer warnings on stdout)
+        return src
     return out
 
 
