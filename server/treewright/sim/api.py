@@ -162,6 +162,11 @@ def simulate(text: str, task_id: str, seeds: list[int] | None = None, progress: 
     except TaskError as e:
         raise SimulationError(str(e)) from None
     seeds = list(seeds) if seeds else task.seeds
+    if report_dir is not None:
+        try:
+            Path(report_dir).mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise SimulationError(f"cannot write the report to {report_dir}: {e.strerror or e}") from None
     budget = float(time_budget_s if time_budget_s is not None else task.time_budget_s)
     doc, errors = validate(text, task)
     if errors:
