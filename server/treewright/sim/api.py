@@ -29,6 +29,7 @@ def task_from_text(text: str) -> str | None:
     m = _TASK_COMMENT.search(text)
     return m.group(1) if m else None
 
+
 #: wall-clock seconds a whole seed set may take (a tree that spins without letting simulated time
 #: pass, or the slowest legitimate tree on a loaded machine); each seed gets its share
 WALL_LIMIT_S = 100.0
