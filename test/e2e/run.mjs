@@ -29,9 +29,11 @@ const chromiumPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
 
 const results = [];
 let shot = 0;
+const t0 = Date.now();
 function record(name, ok, detail = "") {
   results.push({ name, ok, detail });
-  console.log(`${ok ? "PASS" : "FAIL"} ${name}${detail ? `: ${detail}` : ""}`);
+  const t = ((Date.now() - t0) / 1000).toFixed(1).padStart(6);
+  console.log(`${ok ? "PASS" : "FAIL"} [${t} s] ${name}${detail ? `: ${detail}` : ""}`);
 }
 
 function freePort() {
@@ -82,6 +84,11 @@ async function main() {
   const settingsFile = path.join(ws, ".vscode", "settings.json");
   const settings = JSON.parse(fs.readFileSync(settingsFile, "utf8"));
   settings["treewright.python"] = python;
+  // generation with a tiny offline model (the generation tests' builder): the real code path, in seconds
+  const tiny = path.join(tmp, "tiny-model");
+  execFileSync(python, ["-c", "import sys; sys.path.insert(0, sys.argv[1]); from tiny import build_tiny_model; build_tiny_model(sys.argv[2])",
+    path.join(repo, "test", "gen"), tiny], { stdio: ["ignore", "ignore", "inherit"] });
+  settings["treewright.model"] = tiny;
   fs.writeFileSync(settingsFile, JSON.stringify(settings, null, 2));
   const userData = path.join(tmp, "user-data");
   const extDir = path.join(tmp, "extensions");
@@ -238,6 +245,66 @@ async function main() {
     ok = await toast.first().waitFor({ timeout: 20_000 }).then(() => true, () => false);
     await snap("fix-all");
     record("Fix all problems runs and reports", ok, ok ? (await toast.first().innerText()).split("\n")[0] : "");
+
+    const openFile = async (name) => {
+      await page.locator(".explorer-folders-view .monaco-list-row", { hasText: name }).first().click();
+      await page.locator(".tab.active", { hasText: name }).first().waitFor({ timeout: 20_000 });
+      await page.waitForTimeout(500);
+      await page.locator(".part.editor .editor-group-container.active .monaco-editor").first().click();
+    };
+    const runCommand = async (title) => {
+      await page.keyboard.press("F1");
+      await page.keyboard.type(title);
+      await page.waitForTimeout(500);
+      await page.keyboard.press("Enter");
+    };
+    const frameText = async (selector) => {
+      for (const f of page.frames()) {
+        try {
+          if (await f.locator(selector).count()) return await f.locator(selector).first().innerText();
+        } catch {
+          /* frame gone */
+        }
+      }
+      return null;
+    };
+
+    // 6. Simulate tree: the task comes from the file's comment; a report panel; info diagnostics on failed nodes
+    await page.locator(".notifications-toasts .codicon-notifications-clear-all, .notifications-toasts .codicon-close").first().click().catch(() => {});
+    await openFile("nav.xml");
+    await runCommand("Treewright: Simulate tree");
+    const simTab = page.locator(".tab", { hasText: "Simulation: nav.xml" });
+    ok = await simTab.first().waitFor({ timeout: 120_000 }).then(() => true, () => false);
+    let verdict = null;
+    for (let i = 0; i < 50 && verdict === null; i++) {
+      verdict = await frameText("#verdict");
+      if (verdict === null) await page.waitForTimeout(200);
+    }
+    await snap("simulation-report");
+    record("Simulate tree opens the report panel", ok && /FAILED/.test(verdict ?? ""), verdict ?? "no report");
+    await openFile("nav.xml");
+    const info = page.locator(".part.editor .editor-group-container.active .squiggly-info");
+    ok = await info.first().waitFor({ timeout: 20_000 }).then(() => true, () => false);
+    await snap("simulation-diagnostics");
+    record("failed nodes get information diagnostics", ok);
+
+    // 7. Generate BT from description: the tree goes below the <!-- Generate: ... --> comment, as one edit
+    await openFile("gen.xml");
+    await page.keyboard.press("Control+G");
+    await page.keyboard.type("2:20");
+    await page.keyboard.press("Enter");
+    await page.waitForTimeout(300);
+    const before = await page.locator(".part.editor .editor-group-container.active .view-lines").first().innerText();
+    await runCommand("Treewright: Generate BT from description");
+    const genToast = page.locator(".notifications-toasts", { hasText: /Treewright: inserted a generated tree|generation failed/ });
+    ok = await genToast.first().waitFor({ timeout: 180_000 }).then(() => true, () => false);
+    const genMsg = ok ? (await genToast.first().innerText()).split("\n")[0] : "no toast";
+    const after = await page.locator(".part.editor .editor-group-container.active .view-lines").first().innerText();
+    await snap("generated");
+    const lines = after.replace(/\u00a0/g, " ").split("\n");
+    const commentAt = lines.findIndex((l) => l.includes("<!-- Generate:"));
+    record("Generate inserts a tree below the comment", ok && /inserted/.test(genMsg) && after.length > before.length
+      && commentAt >= 0 && /^\s+</.test(lines[commentAt + 1] ?? ""), genMsg);
   } finally {
     if (browser) await browser.close().catch(() => {});
     try {

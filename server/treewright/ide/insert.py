@@ -39,10 +39,15 @@ def insertion(text: str, offset: int, generated: str) -> str:
             block = "\n" + block
         return text[:offset] + block + text[offset:]
     gtags = scan_tags(gen)
-    parts = [gen[t.start:t.end] for t in gtags
+    def whole(t) -> str:  # an element's text; an unclosed one runs to the end (less a final </root>)
+        if t.self_closing or t.end_tag is not None:
+            return gen[t.start:t.end]
+        return re.sub(r"\s*</root>\s*$", "", gen[t.start:])
+
+    parts = [whole(t) for t in gtags
              if t.name in ("BehaviorTree", "TreeNodesModel") and t.parent is not None and gtags[t.parent].name == "root"]
     if not parts:
-        parts = [gen[t.start:t.end] for t in gtags if t.name == "BehaviorTree"] or [gen]
+        parts = [whole(t) for t in gtags if t.name == "BehaviorTree"] or [gen]
     content_end = root.end_tag.start if root.end_tag else len(text)
     if not (root.start_tag_end <= offset <= content_end):
         nl = text.find("\n", root.start_tag_end)
