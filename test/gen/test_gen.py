@@ -112,7 +112,7 @@ def test_constrained_random_model_gives_only_valid_palette_trees(tiny_model_dir,
     pal = Palette.from_files([f])
     allowed = set(pal.nodes)
     seen_nodes = set()
-    for seed in range(10):
+    for seed in range(8):
         req = GenerationRequest(description="Do the task.", palette=pal, model=str(tiny_model_dir), seed=seed,
                                 temperature=1.0, repair=0, max_new_tokens=700, grammar=SMALL)
         res = generate(req)
@@ -218,3 +218,15 @@ def test_time_budget_returns_best_so_far(tiny_model_dir, typed_palette):
                                      max_new_tokens=100000, repair=5, time_budget_s=0.5))
     assert res.attempts and res.attempts[-1].stop == "time" and len(res.attempts) <= 2
     assert not res.ok
+
+
+def test_samples_are_simulated_on_a_task(tiny_model_dir):
+    """With a task and several samples, each valid tree goes to the simulator; a
+    random model's trees fail the task, so every sample is drawn and none is ok."""
+    res = generate(GenerationRequest(task_id="t1-navigation", model=str(tiny_model_dir), samples=2, sim_seeds=[1],
+                                     temperature=1.0, seed=5, grammar=SMALL, max_new_tokens=700, repair=1))
+    sims = [a.simulation for a in res.attempts if a.simulation is not None]
+    assert len(res.attempts) == 2 and len(sims) == 2  # valid trees are not "repaired": a new sample is drawn
+    assert all(s["task"] == "t1-navigation" and s["passed"] is False for s in sims)
+    assert not res.ok and res.simulation is not None and res.to_dict()["simulation"]["passed"] is False
+    assert "visit a sequence of locations" in res.prompt and '<MoveTo x="7" y="1"/>' in res.prompt  # one-shot

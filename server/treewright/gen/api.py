@@ -130,7 +130,7 @@ def request_from_args(args) -> GenerationRequest:
         description=args.description, task_id=args.task, palette_files=list(args.palette or []),
         actions=[a.strip() for a in args.actions.split(",") if a.strip()] if args.actions else None,
         model=args.model, adapter=args.adapter, shots=args.shots, constrain=not args.no_constrain,
-        repair=max(0, args.repair), samples=max(1, args.samples), simulate=bool(args.task and args.samples > 1),
+        repair=max(0, args.repair), samples=max(1, args.samples), simulate=bool(args.task and (args.simulate or args.samples > 1)),
         seed=args.seed, temperature=args.temperature, max_new_tokens=args.max_new_tokens,
         device=args.device, dtype=args.dtype, time_budget_s=args.time_budget,
         grammar=GrammarOptions(max_depth=max(1, args.max_depth), max_children=max(1, args.max_children)),

@@ -32,6 +32,7 @@ def register(sub) -> None:
     g.add_argument("--repair", type=int, default=2, metavar="N", help="re-prompt with the diagnostics up to N times (default 2)")
     g.add_argument("--samples", type=int, default=1, metavar="K",
                    help="with --task: sample up to K trees and keep the first the simulator passes")
+    g.add_argument("--simulate", action="store_true", help="with --task: simulate the tree (implied by --samples > 1)")
     g.add_argument("--max-new-tokens", type=int, default=768)
     g.add_argument("--max-depth", type=int, default=6, help="grammar: node levels under <BehaviorTree> (default 6)")
     g.add_argument("--max-children", type=int, default=12, help="grammar: children per control node (default 12)")
@@ -75,6 +76,8 @@ def register(sub) -> None:
     t.add_argument("--dtype", default="auto")
     t.add_argument("--seed", type=int, default=42)
     t.add_argument("--note", default="", help="free text stored in the run record (e.g. why the batch differs)")
+    t.add_argument("--ship", metavar="DIR", help="after training, copy the best adapter (fp16) with record.json and loss_curve.png to DIR")
+    t.add_argument("--ship-only", action="store_true", help="with --ship: no training, export the best adapter of --out")
     t.set_defaults(func=run_train)
 
 
@@ -120,6 +123,17 @@ def run_train(args) -> int:
     from .train import TrainConfig, train, write_record
 
     out = Path(args.out)
+    if args.ship_only:
+        if not args.ship:
+            raise UsageError("--ship-only needs --ship DIR")
+        from .train import ship_adapter
+
+        try:
+            rec = ship_adapter(out, Path(args.ship))
+        except FileNotFoundError as e:
+            raise UsageError(str(e)) from e
+        print(json.dumps({"shipped": args.ship, "best": rec["best"], "steps_done": rec["steps_done"]}, indent=2))
+        return 0
     out.mkdir(parents=True, exist_ok=True)
     data_file = out / "data.jsonl"
     stats = {}
@@ -157,5 +171,10 @@ def run_train(args) -> int:
     extra = {"model": args.model, "data_sha256": stats["sha256"], "data_stats": stats, "note": args.note}
     res = train(exs, lm, out, cfg, resume=args.resume, extra_record=extra)
     write_record(out)
+    if args.ship:
+        from .train import ship_adapter
+
+        ship_adapter(out, Path(args.ship))
+        res["shipped"] = args.ship
     print(json.dumps(res, indent=2))
     return 0

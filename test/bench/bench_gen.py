@@ -1,0 +1,108 @@
+"""Benchmark: the embedded default (Gemma 3 270M + the shipped adapter), CPU fp32.
+
+Prints, in one process: load time (cache already built), grammar compile time,
+tokens/s of greedy decoding without and with the palette grammar (same prompt,
+same number of tokens, and their ratio), the time to a complete checked tree for
+task t1 through generate() (one-shot, constrained, repair loop), and peak RSS.
+llama.cpp on the same GGUF is compared only where llama-cpp-python is installed
+(it is not in this project's requirements: it builds from source for 14 min and
+crashes in the AMX path on these VMs, see ../shared/notes/stack.md).
+
+Run: .venv/bin/python test/bench/bench_gen.py [--tokens 64] [--threads N] [--json OUT]
+A benchmark, not a test: nothing here fails on time.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import resource
+import sys
+import time
+
+
+def rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--tokens", type=int, default=64)
+    ap.add_argument("--threads", type=int, default=None)
+    ap.add_argument("--task", default="t1-navigation")
+    ap.add_argument("--json", default=None)
+    a = ap.parse_args()
+    import torch
+
+    if a.threads:
+        torch.set_num_threads(a.threads)
+    from transformers import LogitsProcessorList
+
+    from treewright.bt.palette import Palette
+    from treewright.gen import prompts as P
+    from treewright.gen.api import GenerationRequest, _vocab_size, generate, stop_token_ids
+    from treewright.gen.backend import ensure_embedded_cache, get_model
+    from treewright.gen.grammar import GRAMMARS, build_grammar
+    from treewright.taskdir import task_palette
+
+    out = {"threads": torch.get_num_threads()}
+    t = time.perf_counter()
+    ensure_embedded_cache()
+    lm = get_model("embedded")
+    out["load_s"] = time.perf_counter() - t
+    tok, model = lm.tokenizer, lm.model
+    pal = Palette.from_files([task_palette(a.task)])
+    prompt = P.build_prompt(P.PromptParts("The robot visits (1,2) and (3,4).", pal), lm.prompt_style, tok)
+    ids = torch.tensor([P.encode_prompt(tok, prompt)])
+    stops = stop_token_ids(tok, lm.prompt_style)
+    ebnf = build_grammar(pal)
+    t = time.perf_counter()
+    GRAMMARS.compiled(tok, _vocab_size(model), stops, ebnf)
+    out["grammar_compile_s"] = time.perf_counter() - t
+
+    def run(constrained: bool) -> tuple[float, int]:
+        procs = LogitsProcessorList()
+        if constrained:
+            procs.append(GRAMMARS.logits_processor(tok, _vocab_size(model), stops, ebnf))
+        kw = {} if constrained else {"min_new_tokens": a.tokens}
+        t0 = time.perf_counter()
+        with torch.no_grad():
+            g = model.generate(ids, attention_mask=torch.ones_like(ids), max_new_tokens=a.tokens, do_sample=False,
+                               logits_processor=procs, eos_token_id=stops, pad_token_id=tok.pad_token_id,
+                               temperature=None, top_p=None, top_k=None, **kw)
+        dt = time.perf_counter() - t0
+        return dt, g.shape[1] - ids.shape[1]
+
+    run(False)  # warm up
+    res = {}
+    for name, c in (("unconstrained", False), ("grammar", True), ("unconstrained_again", False)):
+        dt, n = run(c)
+        res[name] = {"tokens": n, "s": dt, "tokens_per_s": n / dt}
+    out["decode"] = res
+    base = (res["unconstrained"]["tokens_per_s"] + res["unconstrained_again"]["tokens_per_s"]) / 2
+    out["grammar_speed_ratio"] = res["grammar"]["tokens_per_s"] / base
+
+    t = time.perf_counter()
+    r = generate(GenerationRequest(task_id=a.task))
+    out["t1_complete_tree"] = {"s": time.perf_counter() - t, "ok": r.ok, "attempts": len(r.attempts),
+                               "generated_tokens": r.tokens["generated"], "prompt_tokens": r.tokens["prompt"]}
+    out["peak_rss_mb"] = rss_mb()
+    out["llama_cpp"] = ("installed: not compared yet" if importlib.util.find_spec("llama_cpp")
+                        else "llama-cpp-python not installed: no comparison")
+
+    print(f"threads {out['threads']}, load (cached) {out['load_s']:.1f} s, grammar compile {out['grammar_compile_s']:.2f} s")
+    for k, v in res.items():
+        print(f"{k:>20}: {v['tokens']} tokens in {v['s']:.2f} s = {v['tokens_per_s']:.1f} tokens/s")
+    print(f"grammar / unconstrained speed: {out['grammar_speed_ratio']:.2f}x")
+    c = out["t1_complete_tree"]
+    print(f"t1 complete checked tree: {c['s']:.1f} s, ok={c['ok']}, attempts={c['attempts']}, "
+          f"{c['generated_tokens']} generated + {c['prompt_tokens']} prompt tokens")
+    print(f"peak RSS {out['peak_rss_mb']:.0f} MB; {out['llama_cpp']}")
+    if a.json:
+        with open(a.json, "w") as fh:
+            json.dump(out, fh, indent=2)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
