@@ -270,3 +270,27 @@ def test_unknown_task_and_cancel():
 def test_all_tasks_load():
     assert [t.id for t in all_tasks()] == sorted(IDS)
     assert Path(load_task("t1-navigation").palette_path).is_file()
+
+
+def test_a_new_task_of_a_known_kind_works_with_its_own_parameters(tmp_path):
+    """Worlds and rules read their parameters from task.json: other locations, another yard."""
+    import copy
+
+    from treewright.bt.document import Document
+    from treewright.sim.api import run_seed
+    from treewright.sim.tasks import Task
+
+    base = load_task("t1-navigation")
+    spec = copy.deepcopy(base.spec)
+    spec.update(id="x-navigation", seeds=[7])
+    spec["world"].update(bounds=[-2.0, -2.0, 10.0, 6.0], start=[0.0, 0.0, 0.0])
+    spec["rule"]["locations"] = [[8, 1], [3, 4], [6, 5]]
+    task = Task("x-navigation", tmp_path, spec)
+    palette = Palette.from_files([base.palette_path])
+    good = Document(tree(f"<Sequence>{moves((8, 1), (3, 4), (6, 5))}</Sequence>"), palette)
+    s = run_seed(good, task, 7)
+    assert s.passed, s.reason
+    assert s.reason == "visited (8, 1) -> (3, 4) -> (6, 5)"
+    bad = Document(tree(f"<Sequence>{moves((8, 1), (6, 5), (3, 4))}</Sequence>"), palette)
+    s = run_seed(bad, task, 7)
+    assert not s.passed and "wrong order: visited (6, 5) before (3, 4)" in s.reason
