@@ -1,0 +1,138 @@
+"""CLI: `treewright eval` (run the cells, write the report) and `--report-only` (rebuild it)."""
+from __future__ import annotations
+
+import shlex
+import sys
+
+
+def _ints(text: str, what: str) -> list[int]:
+    from ..cli import UsageError
+
+    try:
+        return [int(x) for x in text.replace(" ", "").split(",") if x != ""]
+    except ValueError:
+        raise UsageError(f"{what}: expected comma-separated integers, got {text!r}") from None
+
+
+def _names(text: str) -> list[str]:
+    return [x.strip() for x in text.split(",") if x.strip()]
+
+
+def register(sub) -> None:
+    e = sub.add_parser(
+        "eval", help="reproduce the BTGenBot paper's tables: generate, judge and simulate per cell",
+        description="For each model x task x prompt style (zero/one-shot) x mode x seed: generate a tree, judge "
+                    "its syntax (Treewright's validator; BehaviorTree.CPP's own loader where the tree's nodes "
+                    "allow it), run it in the task's simulation, time each step. One JSON file per finished cell "
+                    "in DIR/cells/ (the tree beside it); rerunning skips finished cells. Writes DIR/report.md, "
+                    "DIR/report.json and DIR/chart.png.",
+        epilog="Modes: raw (unconstrained, no fixes = the paper's ZS/OS), fixed (+ the paper's static analysis "
+               "= OS+SA), constrained (grammar-constrained decoding), repair (constrained + check/fix/re-prompt). "
+               "Exit codes: 0 all cells done, 1 some cell failed (recorded in its file), 2 usage error.",
+    )
+    e.add_argument("--model", metavar="NAME|PATH", action="append", default=None,
+                   help="a config in models/ or a local model folder (repeatable; default: embedded)")
+    e.add_argument("--adapter", metavar="PATH", default=None,
+                   help="LoRA adapter folder for every --model ('none': the base model alone)")
+    e.add_argument("--tasks", default="all", metavar="all|ID,...",
+                   help="tasks under tasks/ (ids, unique prefixes or the paper's numbers 1-9; default all)")
+    e.add_argument("--shots", default="0,1", metavar="0,1", help="prompt styles: 0 zero-shot, 1 one-shot (default both)")
+    e.add_argument("--modes", default="raw,fixed,constrained,repair", metavar="M,...",
+                   help="any of raw, fixed, constrained, repair (default all)")
+    e.add_argument("--seed", type=int, action="append", default=None, metavar="N",
+                   help="generation seed (repeatable; default 0; matters with --temperature > 0)")
+    e.add_argument("--sim-seeds", default=None, metavar="1,2,...",
+                   help="simulation seeds for every task (default: each task's own set)")
+    e.add_argument("--repair", type=int, default=2, metavar="N", help="repair mode: re-prompts at most (default 2)")
+    e.add_argument("--max-new-tokens", type=int, default=768)
+    e.add_argument("--max-depth", type=int, default=6, help="grammar: node levels under <BehaviorTree> (default 6)")
+    e.add_argument("--max-children", type=int, default=12, help="grammar: children per control node (default 12)")
+    e.add_argument("--temperature", type=float, default=0.0, help="0: greedy (default)")
+    e.add_argument("--time-budget", type=float, default=None, metavar="S",
+                   help="seconds per generation call (the best tree so far is judged)")
+    e.add_argument("--device", default=None, help="cpu, cuda, cuda:N (default: cuda if present)")
+    e.add_argument("--dtype", default=None, help="float32, bfloat16, float16, 8bit")
+    e.add_argument("--workers", type=int, default=1, metavar="N",
+                   help="run cells in N processes (each loads the model once; default 1)")
+    e.add_argument("--threads", type=int, default=None, metavar="T", help="torch threads per worker (default cores/N)")
+    e.add_argument("--retry-failed", action="store_true", help="recompute cells recorded as failed")
+    e.add_argument("--report-only", action="store_true", help="only rebuild the report from DIR/cells")
+    e.add_argument("-o", "--output", required=True, metavar="DIR", help="evaluation folder (cells/, report.*)")
+    e.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    e.set_defaults(func=run_eval_command)
+
+
+def _command_line(args, opts) -> str:
+    parts = ["treewright", "eval"]
+    for m in opts.models:
+        parts += ["--model", m]
+    if opts.adapter is not None:
+        parts += ["--adapter", opts.adapter]
+    parts += ["--tasks", "all" if args.tasks == "all" else ",".join(opts.tasks)]
+    parts += ["--shots", ",".join(map(str, opts.shots)), "--modes", ",".join(opts.modes)]
+    for s in opts.seeds:
+        parts += ["--seed", str(s)]
+    if opts.sim_seeds:
+        parts += ["--sim-seeds", ",".join(map(str, opts.sim_seeds))]
+    if opts.repair != 2:
+        parts += ["--repair", str(opts.repair)]
+    if opts.max_new_tokens != 768:
+        parts += ["--max-new-tokens", str(opts.max_new_tokens)]
+    if (opts.max_depth, opts.max_children) != (6, 12):
+        parts += ["--max-depth", str(opts.max_depth), "--max-children", str(opts.max_children)]
+    if opts.temperature:
+        parts += ["--temperature", str(opts.temperature)]
+    if opts.time_budget_s:
+        parts += ["--time-budget", str(opts.time_budget_s)]
+    if opts.workers != 1:
+        parts += ["--workers", str(opts.workers)]
+    parts += ["-o", args.output]
+    return shlex.join(parts)
+
+
+def run_eval_command(args) -> int:
+    from ..cli import UsageError
+    from .report import build_report
+    from .runner import EvalError, EvalOptions, model_identity, run_eval
+
+    out = args.output
+    if args.report_only:
+        from pathlib import Path
+
+        if not (Path(out) / "cells").is_dir():
+            raise UsageError(f"{out}/cells does not exist: nothing to report (run `treewright eval -o {out}` first)")
+        rep = build_report(out)
+        c = rep["counts"]
+        print(f"report: {out}/report.md ({c['done']} of {c['planned']} planned cells done, {c['failed']} failed)")
+        return 0
+    if args.workers < 1:
+        raise UsageError("--workers must be at least 1")
+    opts = EvalOptions(
+        out_dir=out, models=args.model or ["embedded"], adapter=args.adapter,
+        tasks=[] if args.tasks.strip() == "all" else _names(args.tasks), shots=_ints(args.shots, "--shots"),
+        modes=_names(args.modes), seeds=args.seed if args.seed is not None else [0],
+        sim_seeds=_ints(args.sim_seeds, "--sim-seeds") if args.sim_seeds else None, repair=max(0, args.repair),
+        max_new_tokens=args.max_new_tokens, temperature=args.temperature, time_budget_s=args.time_budget,
+        device=args.device, dtype=args.dtype, workers=args.workers, retry_failed=args.retry_failed,
+        threads=args.threads, max_depth=args.max_depth, max_children=args.max_children,
+    )
+
+    def log(msg):
+        if not args.quiet:
+            print(f"[treewright eval] {msg}", file=sys.stderr, flush=True)
+
+    try:
+        summary = run_eval(opts, progress=not args.quiet, log=log)
+        from .cells import model_label
+
+        identities = {model_label(m, opts.adapter): model_identity(m, opts.adapter) for m in opts.models}
+    except EvalError as e:
+        raise UsageError(str(e)) from e
+    except OSError as e:
+        raise UsageError(f"cannot write into {out}: {e.strerror or e}") from e
+    rep = build_report(out, {"command": _command_line(args, opts), "identities": identities,
+                             "settings": opts.settings()})
+    c = rep["counts"]
+    print(f"{summary['ran']} cell(s) run ({summary['failed']} failed), {summary['skipped']} already done, "
+          f"in {summary['seconds']:.0f} s; report: {out}/report.md ({c['done']} of {c['planned']} planned cells done)")
+    return 1 if summary["failed"] else 0
