@@ -350,7 +350,7 @@ class EvaluateProcessing(SkillLeaf):
     def begin(self):
         w = self.world
         if w.material is None:
-            raise SkillError("there is no material to evaluate (press 'Button R' first)")
+            raise SkillError(f"there is no material to evaluate (press {w.receive!r} first)")
 
         def judge():
             rgb, _, seg = w.render(w.eval_eye, w.material_pos, 32, 32, fov=30.0)
@@ -374,6 +374,9 @@ class ButtonsWorld(ArmWorld):
     def build(self):
         self.build_arm()
         labels = list(self.params.get("buttons", ["Button R", "Button P", "Button C"]))
+        #: which button receives the raw material, starts and completes the processing
+        roles = {"receive": "Button R", "start": "Button P", "complete": "Button C", **self.params.get("roles", {})}
+        self.receive, self.start_label, self.complete = roles["receive"], roles["start"], roles["complete"]
         self.processing_s = float(self.scenario.get("processing_s", 10.0))
         self.add_box("panel", 0.5, 0.0, 0.06, 0.05 + 0.06 * len(labels), 0.05, (0.3, 0.3, 0.35, 1), "station")
         self.buttons = {}
@@ -394,29 +397,29 @@ class ButtonsWorld(ArmWorld):
     def press(self, label: str) -> None:
         self.pressed.append(label)
         self.log("press", label=label)
-        if label == "Button R" and self.material is None:
+        if label == self.receive and self.material is None:
             with_q = self.p.loadURDF("cube_small.urdf", self.material_pos, globalScaling=1.2)
             self.material = with_q
             self.p.changeVisualShape(self.material, -1, rgbaColor=[0.5, 0.5, 0.5, 1])
             self.stage = "received"
             self.log("material_received")
-        elif label == "Button P":
+        elif label == self.start_label:
             if self.stage == "received":
                 self.stage, self.started = "processing", self.time
                 self.log("processing_started", duration_s=self.processing_s)
             else:
-                self.log("batch_ruined", reason=f"pressed 'Button P' with no raw material received (stage {self.stage})")
-        elif label == "Button C":
+                self.log("batch_ruined", reason=f"pressed {label!r} with no raw material received (stage {self.stage})")
+        elif label == self.complete:
             if self.stage == "complete":
                 self.stage = "done"
                 self.p.changeVisualShape(self.material, -1, rgbaColor=[0.2, 0.4, 0.95, 1])
                 self.log("batch_completed")
             elif self.stage == "processing":
                 self.stage = "ruined"
-                self.log("batch_ruined", reason=f"pressed 'Button C' after {self.time - self.started:.1f} s of "
+                self.log("batch_ruined", reason=f"pressed {label!r} after {self.time - self.started:.1f} s of "
                                                 f"processing, before it was complete (it takes {self.processing_s:g} s)")
             else:
-                self.log("batch_ruined", reason=f"pressed 'Button C' with nothing processing (stage {self.stage})")
+                self.log("batch_ruined", reason=f"pressed {label!r} with nothing processing (stage {self.stage})")
 
     def on_step(self):
         if self.stage == "processing":
