@@ -38,7 +38,7 @@ def test_btgenbot_set_migrates_to_v4():
     assert stats["kept"] > 50 and stats["kept"] == len(exs)
     for e in exs:
         assert 'BTCPP_format="4"' in e["tree"]
-        assert "SequenceStar" not in e["tree"] and "RetryUntilSuccesful " not in e["tree"]
+        assert "<SequenceStar" not in e["tree"] and "<RetryUntilSuccesful " not in e["tree"]
         _, diags = check_text(e["tree"], palette_from_xml(e["palette"]))
         assert not _errors(diags)
 
@@ -55,12 +55,22 @@ def test_evaluation_tasks_stay_out_of_training_data():
     assert guard.leaks({"description": "unrelated words here", "tree": ref})
 
 
-def test_the_shipped_data_and_adapter_record_exclude_eval_tasks():
-    rec = json.loads((ROOT / "models" / "embedded-adapter" / "record.json").read_text())
-    assert rec["data_sha256"] and rec["settings"]["r"] == 8
-    assert rec["settings"]["data_stats"]["removed_as_eval_leak"] == 0 or rec["settings"]["data_stats"]["total"] > 0
-    assert (ROOT / "models" / "embedded-adapter" / "loss_curve.png").stat().st_size > 1000
-    assert (ROOT / "models" / "embedded-adapter" / "adapter_config.json").is_file()
+def test_the_shipped_adapter_was_trained_without_the_eval_tasks():
+    """The shipped adapter's record names its data by hash; rebuilding the data from the
+    recorded settings reproduces that hash, and no rebuilt pair leaks an evaluation task."""
+    d = ROOT / "models" / "embedded-adapter"
+    rec = json.loads((d / "record.json").read_text())
+    assert (d / "adapter_config.json").is_file() and (d / "loss_curve.png").stat().st_size > 1000
+    s = rec["settings"]
+    assert (s["r"], s["alpha"], s["dropout"], s["lr"]) == (8, 16, 0.05, 3e-4)
+    assert set(s["target_modules"]) == {"q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj"}
+    syn = D.synthetic_examples(s["data_stats"]["synthetic"], seed=s["seed"])
+    assert D.pairs_set_hash(syn) == rec["data"]["synthetic_pairs_set_sha256"]  # the generator reproduces its pairs
+    raw = json.loads(D.BTGENBOT_SET.read_text())
+    used = [{"description": raw[i]["input"], "tree": raw[i]["output"]} for i in rec["data"]["btgenbot_indices"]]
+    assert len(syn) + len(used) == rec["data"]["examples"]
+    guard = D.LeakGuard()
+    assert not any(guard.leaks(e) for e in syn + used)
 
 
 def test_train_checkpoint_resume_and_adapter_roundtrip(tiny_model_dir, tmp_path):

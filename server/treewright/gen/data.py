@@ -508,6 +508,22 @@ def data_hash(examples: list[dict]) -> str:
     return h.hexdigest()
 
 
+def pairs_hash(examples: list[dict]) -> str:
+    """Hash of the (description, tree) pairs alone, in order: what a rebuild must reproduce."""
+    h = hashlib.sha256()
+    for e in examples:
+        h.update(json.dumps([e["description"], e["tree"]], ensure_ascii=False).encode())
+    return h.hexdigest()
+
+
+def pairs_set_hash(examples: list[dict]) -> str:
+    """Order-independent hash of the (description, tree) pairs."""
+    h = hashlib.sha256()
+    for j in sorted(json.dumps([e["description"], e["tree"]], ensure_ascii=False) for e in examples):
+        h.update(j.encode())
+    return h.hexdigest()
+
+
 def write_jsonl(examples: list[dict], path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w", encoding="utf-8") as fh:

@@ -401,6 +401,23 @@ def write_record(run: Path, adapter_dir: Path | None = None) -> dict:
         "best": best,
         "validation": [{"step": r["step"], "val_loss": r["val_loss"]} for r in vals],
     }
+    if (run / "data.jsonl").is_file():
+        from .data import pairs_hash, pairs_set_hash, read_jsonl
+
+        exs = read_jsonl(run / "data.jsonl")
+        src = {}
+        for e in exs:
+            k = e.get("source", "?").split(":")[0]
+            src[k] = src.get(k, 0) + 1
+        syn = [e for e in exs if e.get("source") == "synthetic"]
+        rec["data"] = {
+            "examples": len(exs), "sources": src, "pairs_sha256": pairs_hash(exs),
+            "synthetic_pairs_set_sha256": pairs_set_hash(syn),
+            "btgenbot_indices": sorted(int(e["source"].split(":")[1]) for e in exs
+                                       if str(e.get("source", "")).startswith("btgenbot:")),
+            "rebuild": "treewright.gen.data.build_dataset(data_stats.synthetic, seed=settings.seed); the BTGenBot "
+                       "trees depend on the fixer's version, the synthetic pairs do not",
+        }
     (dest / "record.json").write_text(json.dumps(rec, indent=2, default=str))
     plot_loss(log, dest / "loss_curve.png", title=f"LoRA on {settings.get('model', 'model')}")
     return rec
