@@ -208,3 +208,21 @@ def test_workers_run_cells_in_processes(tmp_path, tiny_model_dir):
     assert s["ran"] == len(TASKS) and s["failed"] == 0
     pids = {r["pid"] for r in CellStore(tmp_path).records()}
     assert len(pids) == 2 and os.getpid() not in pids  # one group per worker process
+
+
+def test_portable_job_files_resume_in_the_driver(tmp_path, tiny_model_dir):
+    """The contract for outside schedulers: a group run elsewhere returns its cell files; the driver
+    writes them and a local run then has nothing left to do."""
+    from dataclasses import asdict
+
+    from treewright.eval.runner import groups_of, run_cells_portable
+
+    opts = options(tmp_path / "driver", [tiny_model_dir], tasks=["t5-exploration"], modes=["constrained"])
+    cells = plan(opts.models, opts.tasks, opts.shots, opts.modes, opts.seeds)
+    (group,) = groups_of(cells)
+    files = run_cells_portable([c.to_dict() for c in group], asdict(opts))
+    assert set(files) == {cells[0].key + ext for ext in (".json", ".xml", ".raw.txt")}
+    CellStore(opts.out_dir).import_files(files)
+    assert run_eval(opts, progress=False)["ran"] == 0
+    rep = build_report(opts.out_dir)
+    assert rep["counts"]["done"] == rep["counts"]["planned"] == 1

@@ -89,8 +89,11 @@ def plan(models: list[str], tasks: list[str], shots: list[int], modes: list[str]
     if bad_s:
         raise ValueError(f"--shots takes 0 and/or 1, not {bad_s}")
     ordered_modes = [m for m in MODES if m in modes]
+    # column-first: every task of one prompt style (in the order given) before the next style, so that a
+    # partial run already fills whole columns of the paper's tables
+    shots = list(dict.fromkeys(shots))
     return [Cell(m, t, s, mode, seed, adapter)
-            for m in models for t in tasks for s in sorted(set(shots)) for seed in seeds for mode in ordered_modes]
+            for m in models for s in shots for seed in seeds for t in tasks for mode in ordered_modes]
 
 
 def write_atomic(path: Path, text: str) -> None:
@@ -155,6 +158,13 @@ class CellStore:
             record["raw_file"] = p.name
         write_atomic(self.json_path(cell), json.dumps(record, indent=1, sort_keys=False))
         return self.json_path(cell)
+
+    def import_files(self, files: dict[str, str]) -> None:
+        """Write cell files computed elsewhere (run_cells_portable): trees first, JSON records last."""
+        for name in sorted(files, key=lambda n: n.endswith(".json")):
+            if "/" in name or name.startswith("."):
+                raise ValueError(f"not a cell file name: {name!r}")
+            write_atomic(self.dir / name, files[name])
 
     def records(self) -> list[dict]:
         """Every finished cell in the folder (sorted by key)."""

@@ -64,12 +64,17 @@ class EvalError(Exception):
 
 # --- fingerprints ------------------------------------------------------------------------------
 
-def _file_hash(p: Path) -> str | None:
+def _file_hash(p: Path, limit: int | None = None) -> str | None:
+    """sha256 of a file (of its size and first ``limit`` bytes when given: big weights files)."""
     try:
         h = hashlib.sha256()
         with open(p, "rb") as fh:
-            for chunk in iter(lambda: fh.read(1 << 20), b""):
-                h.update(chunk)
+            if limit is not None:
+                h.update(str(os.fstat(fh.fileno()).st_size).encode())
+                h.update(fh.read(limit))
+            else:
+                for chunk in iter(lambda: fh.read(1 << 20), b""):
+                    h.update(chunk)
         return h.hexdigest()[:16]
     except OSError:
         return None
@@ -84,6 +89,10 @@ def model_identity(model: str, adapter: str | None) -> dict:
     except ModelError as e:
         raise EvalError(str(e)) from e
     d = spec.to_dict()
+    if spec.base is not None:
+        d["base_config_sha256"] = _file_hash(spec.base / "config.json")
+        d["base_weights_head_sha256"] = next((h for h in (_file_hash(spec.base / n, 4 << 20) for n in
+                                                     ("model.safetensors", "model.safetensors.index.json")) if h), None)
     if spec.adapter is not None:
         d["adapter_sha256"] = next((h for h in (_file_hash(spec.adapter / n) for n in
                                                 ("adapter_model.safetensors", "adapter_model.bin")) if h), None)
@@ -91,7 +100,9 @@ def model_identity(model: str, adapter: str | None) -> dict:
 
 
 def fingerprint(identity: dict, opts: EvalOptions) -> str:
-    blob = json.dumps({"model": identity, "settings": opts.settings()}, sort_keys=True)
+    """Same model files and settings -> same fingerprint, on any machine (paths are left out)."""
+    model = {k: v for k, v in identity.items() if k not in ("base", "adapter")}
+    blob = json.dumps({"model": model, "settings": opts.settings()}, sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
@@ -385,3 +396,27 @@ def run_eval(opts: EvalOptions, progress: bool = True, log: Callable[[str], None
         bar.close()
         summary["seconds"] = round(time.time() - t0, 1)
     return summary
+
+
+# --- for outside schedulers (Ray, Slurm, ...): one job = one group of cells, files in, files out --------
+
+def groups_of(cells: list[Cell]) -> list[list[Cell]]:
+    """The cells grouped into jobs (cells of a group share their generations), in plan order."""
+    out: dict[tuple, list[Cell]] = {}
+    for c in cells:
+        out.setdefault(c.group, []).append(c)
+    return list(out.values())
+
+
+def run_cells_portable(cell_dicts: list[dict], opts_dict: dict) -> dict[str, str]:
+    """Run one group of cells on any machine with the repository, its venv and the model files;
+    return the cell files {file name: text} (JSON record, tree, raw answer) for the driver to write
+    into its DIR/cells with CellStore.import_files. Needs no shared file system."""
+    import tempfile
+
+    cells = [Cell.from_dict(d) for d in cell_dicts]
+    with tempfile.TemporaryDirectory(prefix="treewright-eval-") as tmp:
+        opts = EvalOptions(**dict(opts_dict, out_dir=tmp, workers=1))
+        identity = model_identity(cells[0].model, cells[0].adapter)
+        run_group(cells, opts, fingerprint(identity, opts), identity)
+        return {p.name: p.read_text(encoding="utf-8") for p in sorted(Path(tmp, "cells").iterdir()) if p.is_file()}
