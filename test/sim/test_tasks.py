@@ -294,3 +294,29 @@ def test_a_new_task_of_a_known_kind_works_with_its_own_parameters(tmp_path):
     bad = Document(tree(f"<Sequence>{moves((8, 1), (6, 5), (3, 4))}</Sequence>"), palette)
     s = run_seed(bad, task, 7)
     assert not s.passed and "wrong order: visited (6, 5) before (3, 4)" in s.reason
+
+
+def test_an_assembly_task_with_another_job(tmp_path):
+    """The assembly world and rule follow task.json's job: here one component, other stations."""
+    import copy
+
+    from treewright.bt.document import Document
+    from treewright.sim.api import run_seed
+    from treewright.sim.tasks import Task
+
+    base = load_task("t9-multi-station-assembly")
+    spec = copy.deepcopy(base.spec)
+    spec["world"].update(components={"Gear": "Station B"}, assembly_station="Station A", process_station="Station C",
+                         product="Gearbox", home="Parking", scenarios={"1": {"fail": None}})
+    spec.update(id="x-assembly", seeds=[1])
+    task = Task("x-assembly", tmp_path, spec)
+    palette = Palette.from_files([base.palette_path])
+    job = ('<MoveTo location="Station B"/><Pick from="station" item="Gear"/><Drop to="tray"/>'
+           '<MoveTo location="Station A"/><Pick from="tray" item="Gear"/><Drop to="station"/>'
+           '<MoveTo location="Station C"/><ActivateProcess/><MoveTo location="Station A"/>'
+           '<Pick from="station" item="Gearbox"/><Drop to="tray"/><MoveTo location="Parking"/>')
+    s = run_seed(Document(tree(f"<Sequence>{job}</Sequence>"), palette), task, 1)
+    assert s.passed, s.reason
+    assert s.final_state["items"] == {"Gearbox": "tray"}
+    s = run_seed(Document(tree(f"<Sequence>{job.replace('<ActivateProcess/>', '')}</Sequence>"), palette), task, 1)
+    assert not s.passed and "Pick 'Gearbox' from Station A: it is not there (it is not made yet)" in s.reason

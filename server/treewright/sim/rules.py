@@ -246,24 +246,33 @@ def rule_button_sequence(task, world, outcome) -> Verdict:
                          f"{n_eval} evaluations", checks)
 
 
-#: task 9's steps in the description's order: (label, event kind, item, field, value, predecessors)
-ASSEMBLY_STEPS = [
-    ("picked Component A at Station A", "pick", "Component A", "at", "Station A", []),
-    ("put Component A on the tray", "drop", "Component A", "to", "tray", [0]),
-    ("picked Component B at Station B", "pick", "Component B", "at", "Station B", [1]),
-    ("put Component B on the tray", "drop", "Component B", "to", "tray", [2]),
-    ("delivered Component A to Station C", "drop", "Component A", "at", "Station C", [3]),
-    ("delivered Component B to Station C", "drop", "Component B", "at", "Station C", [3]),
-    ("assembled the product", "assembled", None, None, None, [4, 5]),
-    ("collected the finished product at Station C", "pick", "Finished product", "at", "Station C", [6]),
-    ("put the finished product on the tray", "drop", "Finished product", "to", "tray", [7]),
-]
+def assembly_steps(world) -> list[tuple]:
+    """Task 9's steps in the description's order: (label, event kind, item, field, value, predecessors).
+    Fetch each component in turn onto the tray, deliver them all, assemble, collect the product."""
+    steps: list[tuple] = []
+    prev: list[int] = []
+    for c, st in world.components.items():
+        steps.append((f"picked {c} at {st}", "pick", c, "at", st, prev))
+        steps.append((f"put {c} on the tray", "drop", c, "to", "tray", [len(steps) - 1]))
+        prev = [len(steps) - 1]
+    fetched = prev
+    delivered = []
+    for c in world.components:
+        delivered.append(len(steps))
+        steps.append((f"delivered {c} to {world.assembly_station}", "drop", c, "at", world.assembly_station, fetched))
+    steps.append(("assembled the product", "assembled", None, None, None, delivered))
+    steps.append((f"collected the {world.product.lower()} at {world.assembly_station}", "pick", world.product, "at",
+                  world.assembly_station, [len(steps) - 1]))
+    steps.append((f"put the {world.product.lower()} on the tray", "drop", world.product, "to", "tray",
+                  [len(steps) - 1]))
+    return steps
 
 
 def _assembly_order(world) -> str:
     """'' when the steps done so far follow the description's order, else what went wrong."""
+    steps = assembly_steps(world)
     first: list[float | None] = []
-    for _, kind, item, key, value, _ in ASSEMBLY_STEPS:
+    for _, kind, item, key, value, _ in steps:
         t = None
         for e in world.events_of(kind):
             if (item is None or e.data.get("item") == item) and (key is None or e.data.get(key) == value):
@@ -272,12 +281,12 @@ def _assembly_order(world) -> str:
                 t = e.t
                 break
         first.append(t)
-    for i, (label, *_rest, preds) in enumerate(ASSEMBLY_STEPS):
+    for i, (label, *_rest, preds) in enumerate(steps):
         if first[i] is None:
             continue
         for j in preds:
             if first[j] is None or first[j] > first[i]:
-                return f"wrong order: {label} before the robot {ASSEMBLY_STEPS[j][0]}"
+                return f"wrong order: {label} before the robot {steps[j][0]}"
     return ""
 
 
@@ -297,22 +306,23 @@ def rule_assembly(task, world, outcome) -> Verdict:
     injected = world.events_of("injected_failure")
     if injected:
         why = injected[0].data["reason"]
-        if st["robot"]["at"] != "Parking":
+        if st["robot"]["at"] != world.home:
             return Verdict(False, f"after the failure ({why}) the robot ended at {st['robot']['at'] or 'no station'}, "
-                                  "not at Parking", checks)
+                                  f"not at {world.home}", checks)
         if st["tray"]:
             return Verdict(False, f"after the failure ({why}) the tray still holds {', '.join(st['tray'])}", checks)
         if st["gripper"]:
             return Verdict(False, f"after the failure ({why}) the gripper still holds {st['gripper']}", checks)
-        return Verdict(True, f"recovered from the injected failure ({why}): back at Parking, tray emptied", checks)
-    product = st["items"].get("Finished product")
+        return Verdict(True, f"recovered from the injected failure ({why}): back at {world.home}, tray emptied",
+                       checks)
+    product = st["items"].get(world.product)
     if product is None:
-        return Verdict(False, "the finished product was never assembled " + world.progress_note(), checks)
-    if not (product == "Parking" or (product == "tray" and st["robot"]["at"] == "Parking")):
-        return Verdict(False, f"the finished product ended at {product}, not delivered to Parking", checks)
+        return Verdict(False, f"the {world.product.lower()} was never assembled " + world.progress_note(), checks)
+    if not (product == world.home or (product == "tray" and st["robot"]["at"] == world.home)):
+        return Verdict(False, f"the {world.product.lower()} ended at {product}, not delivered to {world.home}", checks)
     if outcome.status != "SUCCESS":
         return Verdict(False, f"product delivered but the tree ended with {outcome.status}", checks)
-    return Verdict(True, "assembled the product and delivered it to Parking", checks)
+    return Verdict(True, f"assembled the product and delivered it to {world.home}", checks)
 
 
 RULES = {

@@ -15,8 +15,8 @@ from .mobile_arm import MobileManipulator, carry_pose
 from .nav import DiffDrive, GoTo, GridPlanner, add_walls
 from .skill import Chain, SkillError, SkillLeaf, Wait, factory
 
-ITEM_RGBA = {"Component A": (0.9, 0.15, 0.15, 1), "Component B": (0.15, 0.35, 0.9, 1),
-             "Finished product": (0.1, 0.75, 0.2, 1)}
+COMPONENT_RGBA = [(0.9, 0.15, 0.15, 1), (0.15, 0.35, 0.9, 1), (0.9, 0.8, 0.1, 1), (0.6, 0.2, 0.8, 1)]
+PRODUCT_RGBA = (0.1, 0.75, 0.2, 1)
 TABLE_OFFSET = 0.8  # table centre from the docking pose (the arm turns to either side)
 TABLE_H = 0.40
 
@@ -131,14 +131,14 @@ class ActivateProcess(AssemblySkill):
     def begin(self):
         w = self.world
         here = w.at()
-        if here != "Station D":
-            self.fault(f"ActivateProcess at {here or 'no station'}: the process is started from Station D")
-        missing = [c for c in ("Component A", "Component B") if w.place_of(c) != "Station C"]
+        if here != w.process_station:
+            self.fault(f"ActivateProcess at {here or 'no station'}: the process is started from {w.process_station}")
+        missing = [c for c in w.components if w.place_of(c) != w.assembly_station]
         if missing:
             self.fault("ActivateProcess: " + ", ".join(f"{c!r} is {w.where(c)}" for c in missing)
-                       + " (both components must be delivered to Station C first)")
+                       + f" (every component must be delivered to {w.assembly_station} first)")
         fail = self.injected("ActivateProcess")
-        x, y, side = w.stations["Station D"]
+        x, y, side = w.stations[w.process_station]
         button = np.array([x, y - side * 0.12, TABLE_H + 0.08])  # the start button on the table
 
         def run():
@@ -148,7 +148,7 @@ class ActivateProcess(AssemblySkill):
             w.assemble()
             return True, "assembly finished"
 
-        return Chain("activate", [MoveArm(w.mm.arm, button, label="the start button"),
+        return Chain("activate", [MoveArm(w.mm.arm, button, label="the start button", tol=0.03, limit=5.0),
                                   MoveArm(w.mm.arm, joints=REST, label="the folded pose"),
                                   Wait("process", 3.0, run)])
 
@@ -173,9 +173,9 @@ class AssemblyWorld(World):
     kind = "assembly"
 
     def random_scenario(self) -> dict:
-        options = [None, {"action": "Pick", "item": "Component A", "occurrence": 1},
-                   {"action": "Pick", "item": "Component B", "occurrence": 1},
-                   {"action": "MoveTo", "location": "Station C", "occurrence": 1},
+        comps = list(self.params.get("components", {"Component A": "Station A", "Component B": "Station B"}))
+        options = [None, *({"action": "Pick", "item": c, "occurrence": 1} for c in comps),
+                   {"action": "MoveTo", "location": self.params.get("assembly_station", "Station C"), "occurrence": 1},
                    {"action": "ActivateProcess", "occurrence": 1},
                    {"action": "Drop", "to": "tray", "occurrence": 1}]
         return {"fail": self.rng.choice(options)}
@@ -194,14 +194,25 @@ class AssemblyWorld(World):
             self.dock[name] = (x, y, None)  # any heading: the arm turns toward the table
             self.add_box(name, x, y + side * TABLE_OFFSET, 0.3, 0.25, TABLE_H / 2, (0.55, 0.5, 0.45, 1), "station")
             self.waypoints.append((name, x, y))
-        px, py, _ = self.locations["Parking"]
+        prm = self.params
+        #: the job: components (item -> the station holding it, in the order they are fetched), where they
+        #: are assembled, where the process is started, the product and the robot's home
+        self.components = dict(prm.get("components", {"Component A": "Station A", "Component B": "Station B"}))
+        self.assembly_station = prm.get("assembly_station", "Station C")
+        self.process_station = prm.get("process_station", "Station D")
+        self.product = prm.get("product", "Finished product")
+        self.home = prm.get("home", "Parking")
+        for st in [*self.components.values(), self.assembly_station, self.process_station, self.home]:
+            if st not in self.locations:
+                raise KeyError(f"task {self.task.get('id')}: {st!r} is not one of world.locations")
+        px, py, _ = self.locations[self.home]
         self.base = DiffDrive(self, px, py, 0.0)
         self.planner = GridPlanner(self.bounds, inflate=0.5)
         self.mm = MobileManipulator(self, self.base, mount=(0.05, 0.0, 0.40))
-        self.items: dict[str, int | None] = {"Component A": None, "Component B": None, "Finished product": None}
+        self.items: dict[str, int | None] = {**{c: None for c in self.components}, self.product: None}
         self.place: dict[str, str] = {}
-        self.spawn("Component A", "Station A")
-        self.spawn("Component B", "Station B")
+        for c, st in self.components.items():
+            self.spawn(c, st)
         self.fail = self.scenario.get("fail")
         self.counts: dict[str, int] = {}
         self.blocked = None
@@ -219,7 +230,9 @@ class AssemblyWorld(World):
     def spawn(self, name: str, station: str) -> None:
         pos = self.table_spot(station)
         body = self.p.loadURDF("cube_small.urdf", pos.tolist())
-        self.p.changeVisualShape(body, -1, rgbaColor=list(ITEM_RGBA[name]))
+        rgba = PRODUCT_RGBA if name == self.product else \
+            COMPONENT_RGBA[list(self.components).index(name) % len(COMPONENT_RGBA)]
+        self.p.changeVisualShape(body, -1, rgbaColor=list(rgba))
         self.p.changeDynamics(body, -1, lateralFriction=1.2)
         self.items[name] = body
         self.place[name] = station
@@ -237,7 +250,7 @@ class AssemblyWorld(World):
     def where(self, item: str) -> str:
         p = self.place_of(item)
         if p is None:
-            return "not made yet" if item == "Finished product" else "gone"
+            return "not made yet" if item == self.product else "gone"
         return {"tray": "on the tray", "gripper": "in the gripper", "floor": "on the floor"}.get(p, f"at {p}")
 
     def at(self) -> str | None:
@@ -356,12 +369,12 @@ class AssemblyWorld(World):
                                       lambda: (True, f"dropped {item!r} on the {dst}")])
 
     def assemble(self) -> None:
-        for c in ("Component A", "Component B"):
+        for c in self.components:
             body = self.items[c]
             self.p.removeBody(body)
             self.items[c] = None
             self.place.pop(c, None)
-        self.spawn("Finished product", "Station C")
+        self.spawn(self.product, self.assembly_station)
         self.log("assembled")
 
     # --- world protocol ----------------------------------------------------------------------
@@ -376,7 +389,7 @@ class AssemblyWorld(World):
         return self.base.pose()[:2]
 
     def progress_note(self) -> str:
-        return "(" + "; ".join(f"{n} {self.where(n)}" for n in ("Component A", "Component B")) + ")"
+        return "(" + "; ".join(f"{n} {self.where(n)}" for n in self.components) + ")"
 
     def final_state(self):
         x, y, yaw = self.base.pose()
