@@ -2,7 +2,7 @@
 <root BTCPP_format="4">
   <TreeNodesModel>
     <Action ID="PressButton">
-      <input_port name="label" type="std::string">label of the button to press, e.g. "Button R"</input_port>
+      <input_port name="label" required="true" type="std::string">label of the button to press, e.g. "Button R"</input_port>
       <description>Press the button with this label on the control panel with the gripper. FAILURE when no button has that label.</description>
     </Action>
     <Action ID="EvaluateProcessing">

@@ -2,16 +2,16 @@
 <root BTCPP_format="4">
   <TreeNodesModel>
     <Action ID="MoveTo">
-      <input_port name="location" type="std::string">one of "Parking", "Station A", "Station B", "Station C", "Station D"</input_port>
+      <input_port name="location" required="true" type="std::string">one of "Parking", "Station A", "Station B", "Station C", "Station D"</input_port>
       <description>Drive the mobile manipulator to the named location.</description>
     </Action>
     <Action ID="Pick">
-      <input_port name="from" type="std::string">"station" (the station at the current location) or "tray" (the robot tray)</input_port>
-      <input_port name="item" type="std::string">the item to pick, e.g. "Component A", "Component B", "Finished product"</input_port>
+      <input_port name="from" required="true" type="std::string">"station" (the station at the current location) or "tray" (the robot tray)</input_port>
+      <input_port name="item" required="true" type="std::string">the item to pick, e.g. "Component A", "Component B", "Finished product"</input_port>
       <description>Grasp the item with the arm. FAILURE when the item is not there or the grasp fails.</description>
     </Action>
     <Action ID="Drop">
-      <input_port name="to" type="std::string">"station" (the station at the current location) or "tray" (the robot tray)</input_port>
+      <input_port name="to" required="true" type="std::string">"station" (the station at the current location) or "tray" (the robot tray)</input_port>
       <description>Place the held item. FAILURE when nothing is held.</description>
     </Action>
     <Action ID="ActivateProcess">

@@ -120,6 +120,7 @@ def run_check(args) -> int:
         for d in all_out:
             print(_text_line(d["file"], d))
         n = len(all_out)
+        sys.stdout.flush()
         print(f"{len(texts)} file{'s' if len(texts) != 1 else ''}: {errors} error{'s' if errors != 1 else ''}, "
               f"{n - errors} other finding{'s' if n - errors != 1 else ''}", file=sys.stderr)
     return 1 if errors else 0
