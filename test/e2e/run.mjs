@@ -89,6 +89,8 @@ async function main() {
   execFileSync(python, ["-c", "import sys; sys.path.insert(0, sys.argv[1]); from tiny import build_tiny_model; build_tiny_model(sys.argv[2])",
     path.join(repo, "test", "gen"), tiny], { stdio: ["ignore", "ignore", "inherit"] });
   settings["treewright.model"] = tiny;
+  settings["treewright.generateOptions"] = { max_new_tokens: 160, repair: 0 };
+  settings["treewright.simulationSeeds"] = [1, 2];
   fs.writeFileSync(settingsFile, JSON.stringify(settings, null, 2));
   const userData = path.join(tmp, "user-data");
   const extDir = path.join(tmp, "extensions");
@@ -270,7 +272,7 @@ async function main() {
     };
 
     // 6. Simulate tree: the task comes from the file's comment; a report panel; info diagnostics on failed nodes
-    await page.locator(".notifications-toasts .codicon-notifications-clear-all, .notifications-toasts .codicon-close").first().click().catch(() => {});
+    await page.locator(".notifications-toasts .codicon-notifications-clear-all, .notifications-toasts .codicon-close").first().click({ timeout: 2000 }).catch(() => {});
     await openFile("nav.xml");
     await runCommand("Treewright: Simulate tree");
     const simTab = page.locator(".tab", { hasText: "Simulation: nav.xml" });
@@ -305,6 +307,31 @@ async function main() {
     const commentAt = lines.findIndex((l) => l.includes("<!-- Generate:"));
     record("Generate inserts a tree below the comment", ok && /inserted/.test(genMsg) && after.length > before.length
       && commentAt >= 0 && /^\s+</.test(lines[commentAt + 1] ?? ""), genMsg);
+
+    // 8. the server dies: the extension restarts it and diagnostics come back
+    const serverPids = () => fs.readdirSync("/proc").filter((p) => /^\d+$/.test(p)).filter((p) => {
+      try {
+        return fs.readlinkSync(`/proc/${p}/cwd`) === ws &&
+          fs.readFileSync(`/proc/${p}/cmdline`, "utf8").split("\0").join(" ").includes("treewright.cli serve --stdio");
+      } catch {
+        return false;
+      }
+    }).map(Number);
+    const killed = serverPids();
+    for (const pid of killed) process.kill(pid, "SIGKILL");
+    let restarted = [];
+    for (let i = 0; i < 100 && !restarted.length; i++) {
+      await page.waitForTimeout(200);
+      restarted = serverPids().filter((p) => !killed.includes(p));
+    }
+    await openFile("broken.xml");
+    await page.keyboard.press("Control+End");
+    await page.keyboard.type("\n");
+    ok = await page.locator(".part.editor .editor-group-container.active .squiggly-error").first().waitFor({ timeout: 30_000 }).then(() => true, () => false);
+    const st = (await statusItem.innerText().catch(() => "")) ?? "";
+    await snap("after-restart");
+    record("a killed server is restarted and diagnoses again", killed.length === 1 && restarted.length === 1 && ok,
+      `killed ${killed.join(",") || "none"}, new ${restarted.join(",") || "none"}, status "${st.trim()}"`);
   } finally {
     if (browser) await browser.close().catch(() => {});
     try {

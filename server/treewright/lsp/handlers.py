@@ -252,6 +252,8 @@ def create_server(debounce: float = 0.01) -> TreewrightServer:
         options = {}
         if isinstance(ls.settings.get("model"), str) and ls.settings["model"].strip():
             options["model"] = ls.settings["model"].strip()  # setting treewright.model: a folder, or "embedded"
+        if isinstance(ls.settings.get("generateOptions"), dict):
+            options.update(ls.settings["generateOptions"])  # e.g. {"max_new_tokens": 400, "repair": 1}
         options.update(_arg(args, "options") or {})
         result = await ls.run_long("Treewright: generating a tree", "treewright.lsp.longwork", "generate_job",
                                    (description, palette_files, task, options, text), {},
@@ -281,7 +283,9 @@ def create_server(debounce: float = 0.01) -> TreewrightServer:
             from ..taskdir import task_ids
 
             return {"needTask": True, "tasks": task_ids()}
-        seeds = _arg(args, "seeds")
+        seeds = _arg(args, "seeds") or ls.settings.get("simulationSeeds") or None
+        if seeds is not None and not (isinstance(seeds, list) and all(isinstance(x, int) for x in seeds)):
+            raise ValueError(f"treewright.simulationSeeds must be a list of integers, not {seeds!r}")
         report_dir = _arg(args, "reportDir")
         report = await ls.run_long(f"Treewright: simulating {task}", "treewright.lsp.longwork", "simulate_job",
                                    (text, task, seeds, report_dir), {},

@@ -138,7 +138,7 @@ class TreewrightServer(LanguageServer):
     def is_ours(self, uri: str, text: str | None = None) -> bool:
         if uri.lower().endswith(".btproj"):
             return True
-        if not uri.lower().endswith(".xml"):
+        if not (uri.lower().endswith(".xml") or uri.startswith("untitled:")):
             return False
         if text is None:
             text = self.workspace.get_text_document(uri).source
