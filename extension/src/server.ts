@@ -79,7 +79,7 @@ export function createClient(
   const env = { ...process.env, PYTHONUNBUFFERED: "1" };
   const serverOptions: ServerOptions = {
     command: python,
-    args: ["-m", "treewright.cli", "serve", "--stdio"],
+    args: ["-m", "treewright", "serve", "--stdio"],
     options: { env, cwd: vscode.workspace.workspaceFolders?.[0]?.uri.fsPath },
   };
   const clientOptions: LanguageClientOptions = {

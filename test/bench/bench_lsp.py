@@ -22,7 +22,7 @@ from pygls.lsp.client import LanguageClient
 
 from treewright.check import check_text
 
-SERVER = [sys.executable, "-m", "treewright.cli", "serve", "--stdio"]
+SERVER = [sys.executable, "-m", "treewright", "serve", "--stdio"]
 
 
 def make_document(n_nodes: int, seed: int = 7) -> str:

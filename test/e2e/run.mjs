@@ -237,6 +237,41 @@ async function main() {
     await snap("tree-view");
     record("tree view opens and draws the nodes", ok && nodes > 0 && types.includes("RetryUntilSuccessful"), `${nodes} nodes: ${types.join(", ")}`);
 
+    const graphFrame = async () => {
+      for (const f of page.frames()) {
+        try {
+          if (await f.locator("svg.graph g.node").count()) return f;
+        } catch {
+          /* frame gone */
+        }
+      }
+      return null;
+    };
+    // clicking a node reveals it in the editor
+    let gf = await graphFrame();
+    if (gf) await gf.locator('svg.graph g.node[data-type="FlyTo"]').first().click();
+    const cursor = page.locator("#status\\.editor\\.selection");
+    let where = "";
+    for (let i = 0; i < 50 && !/Ln 7,/.test(where); i++) {
+      where = (await cursor.innerText().catch(() => "")) ?? "";
+      await page.waitForTimeout(200);
+    }
+    record("clicking a node reveals it in the editor", /Ln 7,/.test(where), where);
+    // the view is redrawn as the document changes: delete the HoverInPlace line
+    await page.keyboard.press("Control+G");
+    await page.keyboard.type("8");
+    await page.keyboard.press("Enter");
+    await page.keyboard.press("Control+Shift+K");
+    let now = nodes;
+    for (let i = 0; i < 50 && now === nodes; i++) {
+      await page.waitForTimeout(200);
+      gf = await graphFrame();
+      now = gf ? await gf.locator("svg.graph g.node").count() : 0;
+    }
+    await snap("tree-view-redrawn");
+    record("the tree view is redrawn after an edit", now === nodes - 1, `${nodes} -> ${now} nodes`);
+    await page.keyboard.press("Control+Z");
+
     // 5. Fix all problems from the command palette
     await page.locator(".part.editor .monaco-editor").first().click();
     await page.keyboard.press("F1");
@@ -312,7 +347,7 @@ async function main() {
     const serverPids = () => fs.readdirSync("/proc").filter((p) => /^\d+$/.test(p)).filter((p) => {
       try {
         return fs.readlinkSync(`/proc/${p}/cwd`) === ws &&
-          fs.readFileSync(`/proc/${p}/cmdline`, "utf8").split("\0").join(" ").includes("treewright.cli serve --stdio");
+          fs.readFileSync(`/proc/${p}/cmdline`, "utf8").split("\0").join(" ").includes("treewright serve --stdio");
       } catch {
         return false;
       }

@@ -13,7 +13,7 @@ from pytest_lsp.client import DEFAULT_CLIENT_FEATURES, default_converter, regist
 ROOT = Path(__file__).resolve().parents[2]
 SHARED = ROOT.parent / "shared"
 NAV2 = SHARED / "data" / "nav2"
-SERVER = [sys.executable, "-m", "treewright.cli", "serve", "--stdio"]
+SERVER = [sys.executable, "-m", "treewright", "serve", "--stdio"]
 
 
 def apply_lsp_edits(text: str, edits: list[lsp.TextEdit]) -> str:

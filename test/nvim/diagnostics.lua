@@ -8,7 +8,7 @@ vim.cmd("edit " .. vim.fn.fnameescape(file))
 local buf = vim.api.nvim_get_current_buf()
 local id = vim.lsp.start_client({
   name = "treewright",
-  cmd = { python, "-m", "treewright.cli", "serve", "--stdio" },
+  cmd = { python, "-m", "treewright", "serve", "--stdio" },
   root_dir = root,
 })
 if not id then
