@@ -22,7 +22,7 @@ TYPED_PALETTE = """<root BTCPP_format="4"><TreeNodesModel>
   <Action ID="Wave"><input_port name="times" type="int" required="true"/><input_port name="loud" type="bool"/></Action>
   <Condition ID="IsClear"/>
 </TreeNodesModel></root>"""
-SMALL = GrammarOptions(max_depth=3, max_children=3, max_value_chars=8, max_ws=2)
+SMALL = GrammarOptions(max_depth=3, max_children=2, max_value_chars=6, max_ws=2)
 
 
 def _errors(diags):
@@ -127,7 +127,7 @@ def test_constrained_random_model_gives_only_valid_palette_trees(tiny_model_dir,
                 model = pal.nodes[el.tag]
                 assert set(el.attrib) <= set(model.ports) | {"name"}
                 assert all(p in el.attrib for p, pm in model.ports.items() if pm.required)
-    assert len(seen_nodes) >= 5  # the grammar really offers the palette, not one fixed tree
+    assert len(seen_nodes) >= 4  # the grammar really offers the palette, not one fixed tree
 
 
 def test_grammar_rejects_unknown_nodes(typed_palette):

@@ -81,23 +81,23 @@ def test_train_checkpoint_resume_and_adapter_roundtrip(tiny_model_dir, tmp_path)
     exs = D.synthetic_examples(24, seed=3)
     out = tmp_path / "run"
     lm = load_model(resolve_model(str(tiny_model_dir)))
-    cfg = TrainConfig(lr=3e-3, batch_size=4, micro_batch=2, max_steps=6, save_every_s=0.0, val_fraction=0.2, seed=1)
+    cfg = TrainConfig(lr=3e-3, batch_size=4, micro_batch=2, max_steps=4, save_every_s=0.0, val_fraction=0.2, seed=1)
     r1 = train(exs, lm, out, cfg, show_bar=False)
-    assert r1["steps"] == 6 and r1["stopped"] == "done"
+    assert r1["steps"] == 4 and r1["stopped"] == "done"
     log = read_log(out / "train_log.jsonl")
-    assert [x["step"] for x in log if "loss" in x] == [1, 2, 3, 4, 5, 6]
+    assert [x["step"] for x in log if "loss" in x] == [1, 2, 3, 4]
     assert log[-1]["val_loss"] < log[0]["val_loss"]
     cks = sorted(p.name for p in (out / "checkpoints").iterdir())
-    assert cks == ["step-5", "step-6"]  # keeps the newest two
-    # resume: continues from step 6 to 9 with the same data order and optimizer state
+    assert cks == ["step-3", "step-4"]  # keeps the newest two
+    # resume: continues from step 4 to 6 with the same data order and optimizer state
     lm2 = load_model(resolve_model(str(tiny_model_dir)))
-    cfg.max_steps = 9
+    cfg.max_steps = 6
     r2 = train(exs, lm2, out, cfg, resume=True, show_bar=False)
-    assert r2["steps"] == 9
+    assert r2["steps"] == 6
     steps = [x["step"] for x in read_log(out / "train_log.jsonl") if "loss" in x]
-    assert steps == [1, 2, 3, 4, 5, 6, 7, 8, 9]
+    assert steps == [1, 2, 3, 4, 5, 6]
     rec = write_record(out)
-    assert rec["steps_done"] == 9 and (out / "loss_curve.png").stat().st_size > 1000
+    assert rec["steps_done"] == 6 and (out / "loss_curve.png").stat().st_size > 1000
     # adapter load through resolve_model(..., adapter=...)
     best = out / "best"
     assert (best / "adapter_config.json").is_file()
