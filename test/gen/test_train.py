@@ -161,3 +161,12 @@ def test_cli_train_builds_data_and_records(tiny_model_dir, tmp_path, capsys):
     rec = json.loads((out / "record.json").read_text())
     assert rec["steps_done"] == 2 and rec["settings"]["batch_size"] == 4 and rec["data_sha256"] == stats["sha256"]
     assert (out / "best" / "adapter_model.safetensors").is_file()
+
+
+def test_train_defaults_are_the_papers():
+    from treewright.cli import build_parser
+
+    a = build_parser().parse_args(["train", "--out", "x"])
+    assert (a.r, a.alpha, a.dropout, a.lr, a.batch_size, a.micro_batch, a.val_fraction) == (8, 16, 0.05, 3e-4, 256, 4, 0.05)
+    assert a.targets.split(",") == ["q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj"]
+    assert TrainConfig().grad_accum == 64
