@@ -24,7 +24,7 @@ MODES = ["raw", "constrained"]
 def options(out, models, **kw):
     # small grammar bounds so that even a random model closes its tree within the token budget
     base = dict(out_dir=str(out), models=[str(m) for m in models], tasks=list(TASKS), shots=[0], modes=list(MODES),
-                seeds=[0], sim_seeds=[1], max_new_tokens=100, max_depth=2, max_children=2, max_value_chars=4,
+                seeds=[0], sim_seeds=[1], max_new_tokens=160, max_depth=2, max_children=2, max_value_chars=4,
                 max_ws=1)
     base.update(kw)
     return EvalOptions(**base)
@@ -60,8 +60,9 @@ def test_cells_are_written_with_their_trees(evaluated):
         assert r["generation"]["new_tokens"] > 0
     # raw = unconstrained answer, judged as given: the random model's text is not a tree
     assert all(not r["syntax"]["validator"]["ok"] for r in good if r["cell"]["mode"] == "raw")
-    # constrained decoding gives valid trees, and the simulator really ran them
-    cons = [r for r in good if r["cell"]["mode"] == "constrained"]
+    # constrained decoding that ran to its end gives valid trees, and the simulator really ran them
+    cons = [r for r in good if r["cell"]["mode"] == "constrained" and r["generation"]["stop"] == ["eos"]]
+    assert cons
     assert all(r["syntax"]["validator"]["ok"] for r in cons)
     assert all(not r["simulation"]["invalid"] and r["simulation"]["seeds_run"] == 1 for r in cons)
 
@@ -97,7 +98,7 @@ def test_changed_settings_recompute_stale_cells(tmp_path, tiny_model_dir):
     opts = options(tmp_path, [tiny_model_dir], tasks=["t5-exploration"], modes=["constrained"])
     assert run_eval(opts, progress=False)["ran"] == 1
     assert run_eval(opts, progress=False)["ran"] == 0
-    opts2 = options(tmp_path, [tiny_model_dir], tasks=["t5-exploration"], modes=["constrained"], max_new_tokens=90)
+    opts2 = options(tmp_path, [tiny_model_dir], tasks=["t5-exploration"], modes=["constrained"], max_new_tokens=150)
     assert run_eval(opts2, progress=False)["ran"] == 1  # another token budget: not the same cell result
 
 

@@ -141,7 +141,8 @@ def _generation_info(res, attempts, kind: str) -> dict:
 
 def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
               on_cell: Callable[[Cell, dict], None] | None = None,
-              cancel: threading.Event | None = None) -> list[dict]:
+              cancel: threading.Event | None = None,
+              on_progress: Callable[[str], None] | None = None) -> list[dict]:
     """Run the given cells (all of one group), write each cell's file, return the records."""
     from ..gen.api import extract_tree, generate
     from ..fix import fix_all
@@ -165,7 +166,9 @@ def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
                 req = _request(cells[0], opts, constrain=False, repair=0)
             else:
                 req = _request(cells[0], opts, constrain=True, repair=opts.repair if "repair" in want else 0)
-            res = generate(req, cancel=cancel)
+            label = f"{cells[0].task} {cells[0].shots}shot {'unconstrained' if kind == 'free' else 'constrained'}"
+            prog = (lambda msg, frac=None: on_progress(f"{label}: {msg}")) if on_progress else None
+            res = generate(req, progress=prog, cancel=cancel)
             gens[kind] = (res, None, None, time.perf_counter() - t0)
         except KeyboardInterrupt:
             raise
@@ -367,8 +370,12 @@ def run_eval(opts: EvalOptions, progress: bool = True, log: Callable[[str], None
             if opts.threads:
                 _init_worker(opts.threads)
             cancel = threading.Event()
+            def note(msg: str) -> None:
+                bar.set_postfix_str(msg[:70], refresh=True)
+
             for g in groups.values():
-                run_group(g, opts, fps[g[0].model], identities[g[0].model], on_cell=done, cancel=cancel)
+                run_group(g, opts, fps[g[0].model], identities[g[0].model], on_cell=done, cancel=cancel,
+                          on_progress=note if progress else None)
         else:
             import multiprocessing as mp
 
