@@ -9,6 +9,7 @@ in both cases. A benchmark, not a test: nothing here fails on time.
 from __future__ import annotations
 
 import argparse
+import os
 import asyncio
 import random
 import statistics
@@ -88,8 +89,8 @@ class Bench:
         def configuration(params):
             return [{"palettes": []} for _ in params.items]
 
-    async def start(self, root: Path):
-        await self.client.start_io(*SERVER)
+    async def start(self, root: Path, extra: list[str] = ()):
+        await self.client.start_io(*SERVER, *extra)
         caps = lsp.ClientCapabilities(
             window=lsp.WindowClientCapabilities(work_done_progress=True),
             workspace=lsp.WorkspaceClientCapabilities(configuration=True))
@@ -136,7 +137,7 @@ class Bench:
 
 
 def row(label: str, xs: list[float], base: list[float] | None = None) -> str:
-    s = f"{label:<44} p50 {statistics.median(xs):7.1f} ms   p95 {pct(xs, 95):7.1f} ms   max {max(xs):7.1f} ms"
+    s = f"{label:<48} p50 {statistics.median(xs):7.1f} ms   p95 {pct(xs, 95):7.1f} ms   max {max(xs):7.1f} ms"
     if base:
         s += f"   p95 ratio to idle {pct(xs, 95) / pct(base, 95):4.2f}x"
     return s
@@ -146,6 +147,7 @@ async def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--edits", type=int, default=200)
     ap.add_argument("--nodes", type=int, default=1000)
+    ap.add_argument("--debounce-ms", type=float, default=None, help="pass to the server (default: its own)")
     a = ap.parse_args()
     text = make_document(a.nodes)
     from treewright.bt.palette import Palette
@@ -159,19 +161,25 @@ async def main() -> None:
     in_process = (time.perf_counter() - t0) / 5 * 1000
     nodes = text.count("<") - text.count("</") - 4  # less <!--, root, BehaviorTree
     print(f"document: {nodes} nodes, {len(text):,} chars, {len(text.splitlines())} lines; {len(core)} diagnostics")
-    print(f"check_text in process (no LSP): {in_process:.1f} ms")
+    print(f"check_text in process (no LSP): {in_process:.1f} ms; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
         b = Bench()
-        await b.start(root)
-        uri = (root / "big.xml").as_uri()
-        fut = b.expect(uri, 1)
-        b.client.text_document_did_open(lsp.DidOpenTextDocumentParams(lsp.TextDocumentItem(uri, "xml", 1, text)))
-        await asyncio.wait_for(fut, 30)
-        await b.edits(uri, text, 1, 10)  # warm-up
-        version = 11
-        idle, version = await b.edits(uri, text, version, a.edits)
-        comp_idle = await b.completions(uri, text, 50)
+        await b.start(root, [] if a.debounce_ms is None else ["--debounce-ms", str(a.debounce_ms)])
+        # two documents: valid with its task palette, and the same without it (every MoveTo unknown)
+        bad_text = text.split("\n", 1)[1]
+        _, bad_core = check_text(bad_text)
+        docs = [("valid", (root / "big.xml").as_uri(), text), (f"{len(bad_core)} errors", (root / "bad.xml").as_uri(), bad_text)]
+        versions = {}
+        for _, uri, t in docs:
+            fut = b.expect(uri, 1)
+            b.client.text_document_did_open(lsp.DidOpenTextDocumentParams(lsp.TextDocumentItem(uri, "xml", 1, t)))
+            await asyncio.wait_for(fut, 30)
+            _, versions[uri] = await b.edits(uri, t, 1, 10)  # warm-up
+        idle = {}
+        for label, uri, t in docs:
+            idle[label], versions[uri] = await b.edits(uri, t, versions[uri], a.edits)
+        comp_idle = await b.completions(docs[0][1], text, 50)
         # the same while a long request runs: a real simulation in the server's worker process
         long_uri = (root / "forever.xml").as_uri()
         b.client.text_document_did_open(lsp.DidOpenTextDocumentParams(lsp.TextDocumentItem(long_uri, "xml", 1, FOREVER)))
@@ -180,8 +188,10 @@ async def main() -> None:
         t_wait = time.perf_counter()
         while b.progress < 3 and time.perf_counter() - t_wait < 60:
             await asyncio.sleep(0.05)
-        busy, version = await b.edits(uri, text, version, a.edits)
-        comp_busy = await b.completions(uri, text, 50)
+        busy = {}
+        for label, uri, t in docs:
+            busy[label], versions[uri] = await b.edits(uri, t, versions[uri], a.edits)
+        comp_busy = await b.completions(docs[0][1], text, 50)
         still_running = not job.done()
         for token in b.tokens:  # the user's cancel button on the progress notification
             b.client.window_work_done_progress_cancel(lsp.WorkDoneProgressCancelParams(token=token))
@@ -190,11 +200,14 @@ async def main() -> None:
         except Exception as e:
             print(f"long request ended: {type(e).__name__}: {str(e)[:80]}")
         print(f"edits per run: {a.edits} (each waits for its publishDiagnostics); long request still running at the end: {still_running}")
-        print(row("didChange -> publishDiagnostics, idle", idle))
-        print(row("didChange -> publishDiagnostics, long request", busy, idle))
+        for label, _, _ in docs:
+            print(row(f"didChange -> publish, {label}, idle", idle[label]))
+            print(row(f"didChange -> publish, {label}, long request", busy[label], idle[label]))
         print(row("completion, idle", comp_idle))
         print(row("completion, long request", comp_busy, comp_idle))
-        target = all(pct(x, 95) < 100 for x in (idle, busy))
+        idle_all = [x for v in idle.values() for x in v]
+        busy_all = [x for v in busy.values() for x in v]
+        target = all(pct(x, 95) < 100 for x in (*idle.values(), *busy.values()))
         print(f"target p95 < 100 ms in both cases: {'met' if target else 'NOT met'}")
         try:
             await asyncio.wait_for(b.client.shutdown_async(None), 10)

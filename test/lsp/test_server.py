@@ -106,9 +106,14 @@ async def test_bad_palette_is_reported_not_fatal(client: LanguageClient):
     client.workspace_did_change_configuration(lsp.DidChangeConfigurationParams(settings=None))
     uri = uri_in(client, "main.xml")
     ed.open(uri, BROKEN)
-    diags = await ed.diagnostics(uri)
-    pal = [d for d in diags if d.code == "palette"]
-    assert pal and "bad.xml" in pal[0].message
+    await ed.diagnostics(uri)
+    for _ in range(500):  # the setting arrives through workspace/configuration; the file is re-checked then
+        diags = [p for p in ed.published if p.uri == uri][-1].diagnostics
+        pal = [d for d in diags if d.code == "palette"]
+        if pal:
+            break
+        await asyncio.sleep(0.01)
+    assert pal and "bad.xml" in pal[0].message and pal[0].severity == lsp.DiagnosticSeverity.Warning
     assert "BT032" in {d.code for d in diags}  # the file itself is still checked
 
 

@@ -11,8 +11,9 @@ def register(subparsers) -> None:
         description="Run the Treewright language server. Editors start it as `treewright serve --stdio` "
                     "(or `python -m treewright serve --stdio`).")
     p.add_argument("--stdio", action="store_true", help="talk LSP over stdin/stdout (the default and only transport)")
-    p.add_argument("--debounce-ms", type=float, default=10.0,
-                   help="wait this long after an edit before checking, to take a burst of edits at once (default 10)")
+    p.add_argument("--debounce-ms", type=float, default=0.0,
+                   help="wait this long after an edit before checking (default 0: edits that arrive while a check "
+                        "runs are coalesced into the next check anyway)")
     p.add_argument("--log-level", default="WARNING", choices=["DEBUG", "INFO", "WARNING", "ERROR"],
                    help="log level of messages written to stderr (the editor's output channel)")
     p.set_defaults(func=run)

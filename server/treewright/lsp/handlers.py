@@ -27,7 +27,7 @@ def _overlaps(a: lsp.Range, b: lsp.Range) -> bool:
         (b.start.line, b.start.character) <= (a.end.line, a.end.character)
 
 
-def create_server(debounce: float = 0.01) -> TreewrightServer:
+def create_server(debounce: float = 0.0) -> TreewrightServer:
     server = TreewrightServer(debounce=debounce)
 
     # ---- lifecycle and settings --------------------------------------------------------------

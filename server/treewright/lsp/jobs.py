@@ -34,6 +34,10 @@ def _serve(conn, cancel) -> None:
     # the server's stdout is the LSP stream: nothing the long work prints may land there
     os.dup2(2, 1)
     sys.stdout = sys.stderr
+    try:
+        os.nice(10)  # background work: the server's own checks get the CPU first
+    except (AttributeError, OSError):
+        pass
     def progress(message: str, fraction: float | None = None) -> None:
         try:
             conn.send(("progress", str(message), None if fraction is None else float(fraction)))

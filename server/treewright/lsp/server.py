@@ -123,7 +123,7 @@ class DocState:
 
 
 class TreewrightServer(LanguageServer):
-    def __init__(self, debounce: float = 0.01):
+    def __init__(self, debounce: float = 0.0):
         super().__init__("treewright", __version__, text_document_sync_kind=lsp.TextDocumentSyncKind.Incremental)
         self.debounce = debounce
         self.settings: dict[str, Any] = {}
@@ -159,10 +159,10 @@ class TreewrightServer(LanguageServer):
         loop = asyncio.get_running_loop()
         while st.dirty:
             st.dirty = False
-            if self.debounce:
-                await asyncio.sleep(self.debounce)
-                if st.dirty:  # more edits in the same burst: take them all at once
-                    st.dirty = False
+            # let edits already on the wire arrive, then take them all at once (debounce 0 by default:
+            # with one check in flight per document, edits that arrive meanwhile coalesce anyway)
+            await asyncio.sleep(self.debounce)
+            st.dirty = False
             if self.docs.get(uri) is not st:
                 return  # closed
             doc = self.workspace.get_text_document(uri)
