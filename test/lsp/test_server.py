@@ -296,3 +296,20 @@ async def test_tree_graph_command(client: LanguageClient):
     assert kids[1]["known"] is False and kids[1]["ports"][1] == {"name": "altitude", "value": "{height}", "direction": None}
     assert kids[2]["category"] == "SubTree"
     assert kids[1]["range"]["start"] == {"line": 6, "character": 6}
+
+
+async def test_ranges_in_utf16_units(client: LanguageClient):
+    """Columns after non-ASCII text count UTF-16 code units, as VS Code expects (an emoji is 2)."""
+    ed = client.editor
+    uri = uri_in(client, "main.xml")
+    text = BROKEN.replace('<FlyTo x="1"', '<Sequence name="🚀 café"><FlyTo x="1"').replace(
+        '<SubTree ID="Land"/>', '<SubTree ID="Land"/></Sequence>')
+    ed.open(uri, text)
+    diags = await ed.diagnostics(uri)
+    fly = next(d for d in diags if d.code == "BT030")
+    line = text.split("\n")[fly.range.start.line]
+    prefix = line[:line.index("FlyTo")]
+    assert fly.range.start.character == len(prefix.encode("utf-16-le")) // 2 == len(prefix) + 1
+    # and back: a hover at that UTF-16 position finds the node
+    h = await client.text_document_hover_async(lsp.HoverParams(lsp.TextDocumentIdentifier(uri), fly.range.start))
+    assert h is not None and "FlyTo" in h.contents.value

@@ -10,7 +10,7 @@ import re
 from dataclasses import dataclass, field
 
 from ..bt.document import EXPLICIT_TAGS
-from ..bt.palette import CATEGORIES, PORT_TAGS, RESERVED_ATTRS, NodeModel, PortModel
+from ..bt.palette import CATEGORIES, PORT_TAGS, RESERVED_ATTRS, SCRIPT_ATTRS, NodeModel, PortModel
 from ..bt.text import Span
 from .snapshot import STRUCTURE_TAGS, Snapshot
 
@@ -260,7 +260,7 @@ def _attr_items(snap: Snapshot, ctx: CursorContext) -> list[Completion]:
     for r in sorted(RESERVED_ATTRS - {"ID", "_uid", "_fullpath"}):
         if name != "SubTree" and r == "_autoremap":
             continue
-        attr(r, "script (precondition/postcondition)" if r.startswith("_") and r != "_autoremap" else "node attribute", sort="8")
+        attr(r, "script (precondition/postcondition)" if r in SCRIPT_ATTRS else "node attribute", sort="8")
     return out
 
 

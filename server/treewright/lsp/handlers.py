@@ -94,9 +94,13 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
         doc = ls.workspace.get_text_document(uri)
         if not ls.is_ours(uri, doc.source):
             return None
-        only = params.context.only
-        want_quick = not only or any(lsp.CodeActionKind.QuickFix.value.startswith(k) or k == lsp.CodeActionKind.QuickFix for k in only)
-        want_all = not only or any(FIX_ALL_KIND.startswith(str(k)) for k in only)
+        only = [str(getattr(k, "value", k)) for k in (params.context.only or [])]
+
+        def wanted(kind: str) -> bool:  # LSP: a requested kind matches itself and its sub-kinds
+            return not only or any(kind == k or kind.startswith(k + ".") for k in only)
+
+        want_quick = wanted(lsp.CodeActionKind.QuickFix.value)
+        want_all = wanted(FIX_ALL_KIND)
         text, core = await ls.current_result(uri)
         if text != ls.workspace.get_text_document(uri).source:
             return None  # the document moved on while we checked; the client will ask again
