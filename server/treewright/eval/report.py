@@ -158,6 +158,37 @@ def _paper_label(task: str, info: dict) -> str:
     return str(info.get("paper_task", "")) or task
 
 
+def headline_lines(rep: dict) -> list[str]:
+    """The headline table (README): per prompt style, syntax and tasks passed per mode, the paper's beside."""
+    paper = rep["paper"]
+    ps, pv = paper["syntax_phase2"]["rows"], paper["validation_phase2"]["rows"]
+
+    def paper_passed(model, col):
+        return sum(1 for r in pv.values() if r[model][col])
+
+    L = []
+    for m in rep["models"]:
+        L.append(f"Headline, model `{m}` (syntax: validator; passed: simulation, every seed):")
+        L.append("")
+        L.append("| prompt | " + " | ".join(rep["modes"]) + " | paper LlamaChat 7B | paper CodeLlama 7B |")
+        L.append("|" + "---|" * (len(rep["modes"]) + 3))
+        for s in rep["shots"]:
+            syn = rep["syntax"][m][str(s)]
+            tot = rep["validation_totals"][m][str(s)]
+            cells = [f"syntax {_fmt(syn[mo]['pct'], '%')}, passed {tot[mo]['passed_tasks']}/{tot[mo]['tasks']}"
+                     for mo in rep["modes"]]
+            k = SHOTS_SHORT[s]
+            paper_cells = []
+            for pm in ("LlamaChat", "CodeLlama"):
+                txt = f"syntax {_fmt(ps.get(SHOTS_NAME[s], {}).get(pm), '%')}, passed {k} {paper_passed(pm, k)}/9"
+                if s == 1:
+                    txt += f", OS+SA {paper_passed(pm, 'OS+SA')}/9"
+                paper_cells.append(txt)
+            L.append(f"| {SHOTS_NAME[s]} | " + " | ".join(cells) + " | " + " | ".join(paper_cells) + " |")
+        L.append("")
+    return L
+
+
 def render_markdown(rep: dict, meta: dict) -> str:
     paper = rep["paper"]
     c = rep["counts"]
@@ -190,6 +221,7 @@ def render_markdown(rep: dict, meta: dict) -> str:
     if meta.get("settings"):
         L.append("Settings: " + ", ".join(f"{k}={v}" for k, v in meta["settings"].items()))
         L.append("")
+    L.extend(headline_lines(rep))
     L.append("Modes (each cell is one model x task x prompt style x mode x generation seed):")
     for m in rep["modes"]:
         L.append(f"- **{m}**: {MODE_TEXT[m]}")
@@ -204,7 +236,7 @@ def render_markdown(rep: dict, meta: dict) -> str:
 
     # syntax
     ps = paper["syntax_phase2"]
-    L.append("## Syntactic correctness (share of tasks whose tree has no validator error)")
+    L.append("## Syntactic correctness (share of cells, tasks x generation seeds, whose tree has no validator error)")
     L.append("")
     for m in rep["models"]:
         head = "| prompt | " + " | ".join(rep["modes"]) + \
@@ -331,7 +363,8 @@ def render_markdown(rep: dict, meta: dict) -> str:
     for f in rep["cells"]:
         sim = "ERR" if f["status"] != "done" else ("pass" if f["sim_passed"] else
                                                     ("invalid" if f["sim_invalid"] else f"fail ({f['sim_seed_fraction']:.0%})"))
-        L.append(f"| `{f['key']}` | {'ok' if f['syntax_ok'] else (f['validator_errors'] if f['validator_errors'] is not None else '—')} "
+        syn = "ok" if f["syntax_ok"] else (f"{f['validator_errors']} err" if f["validator_errors"] is not None else "—")
+        L.append(f"| `{f['key']}` | {syn} "
                  f"| {f['btcpp'] or '—'} | {sim} | {_fmt(f['decode_s'])} | {_fmt(f['new_tokens'])} |")
     L.append("")
     L.append("</details>")
