@@ -28,7 +28,7 @@ BROKEN = """<root BTCPP_format="4">
 PALETTE = """<root BTCPP_format="4">
   <TreeNodesModel>
     <Action ID="FlyTo">
-      <input_port name="x" type="double">Target x (m).</input_port>
+      <input_port name="x" type="double" required="true">Target x (m).</input_port>
       <input_port name="altitude" type="double" default="10">Flight altitude (m).</input_port>
       <output_port name="reached" type="bool">True when the goal was reached.</output_port>
     </Action>
@@ -184,6 +184,8 @@ async def test_completion_nodes_where_a_child_goes(client: LanguageClient):
     fly = labels["FlyTo"]
     assert fly.text_edit.new_text.startswith('FlyTo x="${1}"') and "altitude" not in fly.text_edit.new_text
     assert fly.insert_text_format == lsp.InsertTextFormat.Snippet and "Action" in fly.detail
+    retry = labels["RetryUntilSuccessful"].text_edit.new_text  # a decorator: its child goes inside
+    assert retry == 'RetryUntilSuccessful num_attempts="${1}">\n\t$0\n</RetryUntilSuccessful>'
     # inside a leaf nothing may go
     text2 = BROKEN.replace("<AlwaysSuccess/>", "<AlwaysSuccess>\n<\n</AlwaysSuccess>")
     ed.replace_all(uri, text2)

@@ -107,8 +107,13 @@ def _snippet_escape(s: str) -> str:
     return s.replace("\\", "\\\\").replace("$", "\\$").replace("}", "\\}")
 
 
+def is_required(p: PortModel) -> bool:
+    """Must be written in the XML (built-ins: no default; palettes: required="true")."""
+    return bool(getattr(p, "required", p.default is None and p.reads))
+
+
 def required_ports(model: NodeModel) -> list[PortModel]:
-    return [p for p in model.ports.values() if p.direction in ("input", "inout") and p.default is None]
+    return [p for p in model.ports.values() if is_required(p)]
 
 
 def node_insert_text(model: NodeModel, with_lt: bool) -> str:
@@ -127,7 +132,7 @@ def node_insert_text(model: NodeModel, with_lt: bool) -> str:
 
 def port_line(p: PortModel) -> str:
     ty = f": {p.type}" if p.type else ""
-    df = f" = `{p.default}`" if p.default is not None else (" (required)" if p.reads else "")
+    df = f" = `{p.default}`" if p.default is not None else (" (required)" if is_required(p) else "")
     desc = f" — {p.description}" if p.description else ""
     return f"- `{p.name}`{ty} ({p.direction}){df}{desc}"
 
@@ -251,11 +256,11 @@ def _attr_items(snap: Snapshot, ctx: CursorContext) -> list[Completion]:
             if p.name in present or p.name == "ID":
                 continue
             ty = p.type or "any type"
-            df = f" = {p.default}" if p.default is not None else (" (required)" if p.reads else "")
+            df = f" = {p.default}" if p.default is not None else (" (required)" if is_required(p) else "")
             out.append(Completion(
                 p.name, "port", f"{p.direction} port · {ty}{df}",
                 f'{p.name}="${{1:{_snippet_escape(p.default or "")}}}"$0', ctx.replace,
-                port_line(p), True, ("0" if p.reads and p.default is None else "1") + p.name,
+                port_line(p), True, ("0" if is_required(p) else "1") + p.name,
             ))
     for r in sorted(RESERVED_ATTRS - {"ID", "_uid", "_fullpath"}):
         if name != "SubTree" and r == "_autoremap":

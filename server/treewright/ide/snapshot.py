@@ -140,8 +140,11 @@ class Snapshot:
                     text = ""
                     if ct.end_tag is not None:
                         text = self.text[ct.start_tag_end:ct.end_tag.start].strip()
+                    req = ct.attr("required")
                     ports[n.value] = PortModel(n.value, PORT_TAGS[ct.name], ty.value if ty else None,
-                                               df.value if df else None, text)
+                                               df.value if df else None, text,
+                                               **({"required": True} if req is not None and req.value.lower() == "true"
+                                                  and "required" in PortModel.__dataclass_fields__ else {}))
                 elif ct.name in ("description", "MetadataFields") and ct.end_tag is not None:
                     desc = self.text[ct.start_tag_end:ct.end_tag.start].strip()
             out.append(NodeModel(a.value, t.name, ports, DEFAULT_CHILDREN[t.name], desc, "document", False))

@@ -5,7 +5,7 @@
     </Action>
     <Action ID="Land"/>
     <Action ID="HoverInPlace">
-      <input_port name="seconds" type="double">How long to hover (s).</input_port>
+      <input_port name="seconds" type="double" required="true">How long to hover (s).</input_port>
     </Action>
     <Condition ID="BatteryOk"/>
   </TreeNodesModel>
