@@ -227,3 +227,35 @@ def test_portable_job_files_resume_in_the_driver(tmp_path, tiny_model_dir):
     assert run_eval(opts, progress=False)["ran"] == 0
     rep = build_report(opts.out_dir)
     assert rep["counts"]["done"] == rep["counts"]["planned"] == 1
+
+
+def test_interrupt_keeps_finished_cells_and_rerun_resumes(tmp_path, tiny_model_dir):
+    """Ctrl-C (SIGINT) on a running `treewright eval`: exit 130, the finished cells are kept and
+    reported as a partial report, and the rerun computes only the rest."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from treewright import ROOT
+
+    out = tmp_path / "o"
+    argv = [sys.executable, "-m", "treewright", "eval", "-q", "--model", str(tiny_model_dir), "--tasks",
+            ",".join(TASKS), "--shots", "0,1", "--modes", "constrained", "--sim-seeds", "1", "--max-new-tokens", "160",
+            "--max-depth", "2", "--max-children", "2", "-o", str(out)]
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "server"))
+    p = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and not list((out / "cells").glob("*.json")) and p.poll() is None:
+        time.sleep(0.2)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    done = list((out / "cells").glob("*.json"))
+    assert 1 <= len(done) < 4
+    md = (out / "report.md").read_text()
+    assert f"PARTIAL: {len(done)} of 4 planned cells done" in md
+    p2 = subprocess.run(argv, env=env, capture_output=True, text=True, timeout=300)
+    assert p2.returncode == 0, p2.stderr
+    assert f"{4 - len(done)} cell(s) run (0 failed), {len(done)} already done" in p2.stdout
+    assert "complete: 4 of 4 planned cells done" in (out / "report.md").read_text()

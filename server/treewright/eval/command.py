@@ -121,6 +121,7 @@ def run_eval_command(args) -> int:
         if not args.quiet:
             print(f"[treewright eval] {msg}", file=sys.stderr, flush=True)
 
+    meta = {"command": _command_line(args, opts), "settings": opts.settings()}
     try:
         summary = run_eval(opts, progress=not args.quiet, log=log)
         from .cells import model_label
@@ -128,10 +129,16 @@ def run_eval_command(args) -> int:
         identities = {model_label(m, opts.adapter): model_identity(m, opts.adapter) for m in opts.models}
     except EvalError as e:
         raise UsageError(str(e)) from e
+    except KeyboardInterrupt:
+        from pathlib import Path
+
+        if (Path(out) / "cells").is_dir():  # the finished cells are kept: report them
+            build_report(out, meta)
+            log(f"interrupted; finished cells are kept and reported in {out}/report.md; rerun to resume")
+        raise
     except OSError as e:
         raise UsageError(f"cannot write into {out}: {e.strerror or e}") from e
-    rep = build_report(out, {"command": _command_line(args, opts), "identities": identities,
-                             "settings": opts.settings()})
+    rep = build_report(out, dict(meta, identities=identities))
     c = rep["counts"]
     print(f"{summary['ran']} cell(s) run ({summary['failed']} failed), {summary['skipped']} already done, "
           f"in {summary['seconds']:.0f} s; report: {out}/report.md ({c['done']} of {c['planned']} planned cells done)")

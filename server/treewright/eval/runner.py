@@ -139,6 +139,16 @@ def _generation_info(res, attempts, kind: str) -> dict:
     }
 
 
+def _extraction(raw: str, tree: str) -> str:
+    """How the judged XML relates to the model's answer (raw mode judges the XML inside the answer)."""
+    r = raw.strip()
+    if r == tree.strip():
+        return "as given"
+    if "<root" not in r and "<BehaviorTree" in r:
+        return "wrapped in <root>"
+    return "cut out of the answer"
+
+
 def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
               on_cell: Callable[[Cell, dict], None] | None = None,
               cancel: threading.Event | None = None,
@@ -208,6 +218,8 @@ def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
                 raw = res.attempts[-1].raw
                 tree = res.text
             gen = _generation_info(res, used, kind)
+            if mode != "repair":
+                gen["extraction"] = _extraction(raw, tree)
             gen["shared_with"] = shared
             gen["model"] = res.model
             timing["model_load_s"] = res.timing.get("load_s")
