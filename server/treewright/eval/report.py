@@ -383,27 +383,34 @@ def render_chart(rep: dict, path: Path) -> None:
     models = rep["models"] or ["(none)"]
     series = [(s, mo) for s in rep["shots"] for mo in rep["modes"]]
     tasks = rep["tasks"]
-    fig = Figure(figsize=(max(7.0, 1.1 * len(tasks) + 2), 3.2 * len(models) + 0.6), dpi=100)
+    fig = Figure(figsize=(max(7.0, 1.1 * len(tasks) + 2), 3.4 * len(models) + 1.0), dpi=100)
     colours = {"raw": "#9e9e9e", "fixed": "#f0a030", "constrained": "#4a7bd0", "repair": "#2c9c4a"}
     for i, m in enumerate(models):
         ax = fig.add_subplot(len(models), 1, i + 1)
         width = 0.8 / max(1, len(series))
         for j, (s, mo) in enumerate(series):
-            ys = []
-            for t in tasks:
+            ys, zero = [], []
+            for k, t in enumerate(tasks):
                 v = rep["validation"].get(m, {}).get(t, {}).get(str(s), {}).get(mo)
                 ys.append((v.get("seed_fraction") or 0.0) if v else 0.0)
+                if v and not ys[-1]:
+                    zero.append(k)
             xs = [k + (j - (len(series) - 1) / 2) * width for k in range(len(tasks))]
             ax.bar(xs, ys, width, color=colours.get(mo, "#777"), alpha=0.55 if s == 0 else 1.0,
                    hatch="//" if s == 0 else None, edgecolor="white", label=f"{SHOTS_SHORT[s]} {mo}")
+            # run but nothing passed: a mark on the axis (no mark: not run yet)
+            ax.plot([xs[k] for k in zero], [0.015] * len(zero), "x", color=colours.get(mo, "#777"), markersize=4)
         ax.set_xticks(range(len(tasks)))
         ax.set_xticklabels([t.split("-", 1)[0] for t in tasks])
         ax.set_ylim(0, 1.05)
         ax.set_ylabel("share of simulation\nseeds passed")
         ax.set_title(f"{m}: task success per mode", fontsize=10)
         ax.grid(True, axis="y", alpha=0.3)
-        ax.legend(fontsize=7, ncol=max(1, len(series) // 2), loc="upper right")
-    fig.tight_layout()
+        if i == 0:
+            ax.legend(fontsize=7, ncol=min(4, max(1, len(series))), loc="lower center", bbox_to_anchor=(0.5, 1.12),
+                      frameon=False)
+    fig.text(0.01, 0.005, "x on the axis: run, no seed passed; no bar or mark: not run yet", fontsize=7)
+    fig.tight_layout(rect=(0, 0.03, 1, 1))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path)
 
