@@ -130,3 +130,32 @@ async def test_generate_needs_a_description(client: LanguageClient):
     ed.open(uri, '<root BTCPP_format="4">\n</root>\n')
     res = await _cmd(client, "treewright.generate", {"uri": uri, "position": {"line": 1, "character": 0}})
     assert res == {"needDescription": True}
+
+
+async def test_cancel_request_stops_the_job(client: LanguageClient):
+    """$/cancelRequest (what an editor sends when the user abandons the request) stops the worker."""
+    ed = client.editor
+    uri = (client.workspace_root / "forever.xml").as_uri()
+    ed.open(uri, FOREVER)
+    await ed.diagnostics(uri)
+    params = lsp.ExecuteCommandParams(command="treewright.simulate", arguments=[{"uri": uri, "seeds": [1, 2, 3]}])
+    job = asyncio.ensure_future(client.protocol.send_request_async(lsp.WORKSPACE_EXECUTE_COMMAND, params, msg_id="sim-1"))
+    for _ in range(3000):
+        if "WorkDoneProgressReport" in _kinds(client):
+            break
+        await asyncio.sleep(0.01)
+    t0 = time.perf_counter()
+    client.protocol.notify(lsp.CANCEL_REQUEST, lsp.CancelParams(id="sim-1"))
+    with pytest.raises(JsonRpcException):
+        await asyncio.wait_for(job, 15)
+    ends = []
+    for _ in range(1500):
+        ends = [v for reports in client.progress_reports.values() for v in reports if type(v).__name__ == "WorkDoneProgressEnd"]
+        if ends:
+            break
+        await asyncio.sleep(0.01)
+    assert ends and ends[-1].message == "cancelled" and time.perf_counter() - t0 < 10
+    # the worker is free again: a new job runs to its end
+    ed.replace_all(uri, NAV)
+    res = await _cmd(client, "treewright.simulate", {"uri": uri, "seeds": [1]})
+    assert res["passed"] is False

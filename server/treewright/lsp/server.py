@@ -12,6 +12,7 @@ checked, so a stale result never lands over a newer text.
 from __future__ import annotations
 
 import asyncio
+import contextvars
 import glob
 import importlib
 import logging
@@ -25,6 +26,7 @@ from typing import Any
 
 from lsprotocol import types as lsp
 from pygls.lsp.server import LanguageServer
+from pygls.protocol import LanguageServerProtocol
 from pygls.uris import to_fs_path
 
 from .. import __version__
@@ -122,9 +124,31 @@ class DocState:
     published: bool = False
 
 
+#: the JSON-RPC id of the request being handled (each message runs in its own context)
+REQUEST_ID: contextvars.ContextVar = contextvars.ContextVar("treewright_request_id", default=None)
+
+
+class TreewrightProtocol(LanguageServerProtocol):
+    """pygls 2.1 runs workspace/executeCommand through a built-in that awaits the command in a
+    separate task, so $/cancelRequest cancels only the outer future and never reaches a running
+    command. This records each request's id and forwards a cancel to the long job it started."""
+
+    def _handle_request(self, msg_id, method_name, params):
+        REQUEST_ID.set(msg_id)
+        return super()._handle_request(msg_id, method_name, params)
+
+    def _handle_cancel_notification(self, msg_id):
+        ev = getattr(self._server, "cancel_events", {}).get(msg_id)
+        if ev is not None:
+            ev.set()
+        return super()._handle_cancel_notification(msg_id)
+
+
 class TreewrightServer(LanguageServer):
     def __init__(self, debounce: float = 0.0):
-        super().__init__("treewright", __version__, text_document_sync_kind=lsp.TextDocumentSyncKind.Incremental)
+        super().__init__("treewright", __version__, text_document_sync_kind=lsp.TextDocumentSyncKind.Incremental,
+                         protocol_cls=TreewrightProtocol)
+        self.cancel_events: dict[Any, threading.Event] = {}
         self.debounce = debounce
         self.settings: dict[str, Any] = {}
         self.docs: dict[str, DocState] = {}
@@ -307,6 +331,9 @@ class TreewrightServer(LanguageServer):
                        timeout: float | None = None) -> Any:
         """Run a long request in a child process with $/progress and cancellation."""
         cancel = threading.Event()
+        request_id = REQUEST_ID.get()
+        if request_id is not None:
+            self.cancel_events[request_id] = cancel  # $/cancelRequest of this request stops the job
         token = None
         caps = self.client_capabilities
         loop = asyncio.get_running_loop()
@@ -345,6 +372,7 @@ class TreewrightServer(LanguageServer):
             raise
         finally:
             self.jobs_running -= 1
+            self.cancel_events.pop(request_id, None)
             if token is not None:
                 msg = "cancelled" if cancel.is_set() else "done"
                 self.work_done_progress.end(token, lsp.WorkDoneProgressEnd(message=msg))
