@@ -29,6 +29,7 @@ const chromiumPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
 
 const results = [];
 let shot = 0;
+let serverProc = null; // code-server, in its own process group
 const t0 = Date.now();
 function record(name, ok, detail = "") {
   results.push({ name, ok, detail });
@@ -114,12 +115,12 @@ async function main() {
   const cfg = path.join(tmp, "config.yaml");
   fs.writeFileSync(cfg, "auth: none\n");
   const logFile = fs.openSync(path.join(out, "code-server.log"), "w");
-  const server = spawn(
+  const server = (serverProc = spawn(
     codeServer,
     ["--bind-addr", `127.0.0.1:${port}`, "--auth", "none", "--disable-telemetry", "--disable-update-check",
      "--disable-workspace-trust", "--user-data-dir", userData, "--extensions-dir", extDir, "--config", cfg, ws],
     { env, detached: true, stdio: ["ignore", logFile, logFile] },
-  );
+  ));
   let browser;
   try {
     if (!(await waitHealthy(port, 60_000))) throw new Error("code-server did not become healthy in 60 s");
@@ -144,7 +145,7 @@ async function main() {
     await snap("squiggles");
     record("error squiggle appears", ok);
     const problems = page.locator("#status\\.problems");
-    const label = async () => (await problems.getAttribute("aria-label").catch(() => "")) ?? "";
+    const label = async () => (await problems.getAttribute("aria-label", { timeout: 1000 }).catch(() => "")) ?? "";
     const errorsIn = (s) => Number((/Errors?: (\d+)/.exec(s) ?? [0, 0])[1]);
     let lab = "";
     for (let i = 0; i < 100 && errorsIn(lab) !== expected.errors; i++) {
@@ -153,7 +154,7 @@ async function main() {
     }
     record("Problems count matches the checker", errorsIn(lab) === expected.errors, `status bar "${lab}", expected ${expected.errors} errors`);
     const statusItem = page.locator('[id$="treewright.status"]');
-    const statusText = (await statusItem.innerText().catch(() => "")) ?? "";
+    const statusText = (await statusItem.innerText({ timeout: 5000 }).catch(() => "")) ?? "";
     record("status bar shows the server state", /Treewright/.test(statusText), statusText.trim());
 
     // 2. quick fix: the rename fixes the text and its squiggle goes
@@ -168,7 +169,8 @@ async function main() {
     await snap("quick-fix-menu");
     record("quick fix offered at the squiggle", ok);
     if (ok) await fixItem.click();
-    const viewText = async () => (await page.locator(".part.editor .view-lines").first().innerText()).replace(/\u00a0/g, " ");
+    const viewText = async () =>
+      ((await page.locator(".part.editor .view-lines").first().innerText({ timeout: 5000 }).catch(() => "")) ?? "").replace(/\u00a0/g, " ");
     let text = "";
     for (let i = 0; i < 50 && !/RetryUntilSuccessful num_attempts/.test(text); i++) {
       text = await viewText();
@@ -249,11 +251,11 @@ async function main() {
     };
     // clicking a node reveals it in the editor
     let gf = await graphFrame();
-    if (gf) await gf.locator('svg.graph g.node[data-type="FlyTo"]').first().click();
+    if (gf) await gf.locator('svg.graph g.node[data-type="FlyTo"]').first().click({ timeout: 10_000 }).catch(() => {});
     const cursor = page.locator("#status\\.editor\\.selection");
     let where = "";
     for (let i = 0; i < 50 && !/Ln 7,/.test(where); i++) {
-      where = (await cursor.innerText().catch(() => "")) ?? "";
+      where = (await cursor.innerText({ timeout: 1000 }).catch(() => "")) ?? "";
       await page.waitForTimeout(200);
     }
     record("clicking a node reveals it in the editor", /Ln 7,/.test(where), where);
@@ -363,7 +365,7 @@ async function main() {
     await page.keyboard.press("Control+End");
     await page.keyboard.type("\n");
     ok = await page.locator(".part.editor .editor-group-container.active .squiggly-error").first().waitFor({ timeout: 30_000 }).then(() => true, () => false);
-    const st = (await statusItem.innerText().catch(() => "")) ?? "";
+    const st = (await statusItem.innerText({ timeout: 5000 }).catch(() => "")) ?? "";
     await snap("after-restart");
     record("a killed server is restarted and diagnoses again", killed.length === 1 && restarted.length === 1 && ok,
       `killed ${killed.join(",") || "none"}, new ${restarted.join(",") || "none"}, status "${st.trim()}"`);
@@ -385,6 +387,20 @@ async function main() {
 }
 
 let crashed = null;
+// a watchdog: whatever hangs, the run ends with its summary line
+const limitS = Number(process.env.TREEWRIGHT_E2E_TIMEOUT_S ?? 480);
+const watchdog = setTimeout(() => {
+  record("e2e run completed", false, `stopped by the ${limitS} s watchdog`);
+  const passed = results.filter((r) => r.ok).length;
+  console.log(`${passed} passed, ${results.length - passed} failed`);
+  try {
+    if (serverProc) process.kill(-serverProc.pid, "SIGKILL");
+  } catch {
+    /* gone */
+  }
+  process.exit(1);
+}, limitS * 1000);
+watchdog.unref();
 try {
   await main();
 } catch (e) {
