@@ -105,3 +105,16 @@ def test_external_entity_is_never_read(tmp_path):
 def test_undefined_entity_reference_is_a_syntax_error_not_a_lookup():
     d = _only('<root BTCPP_format="4"><BehaviorTree ID="M"><Script code="&ext;"/></BehaviorTree></root>')
     assert d.code == "BT001" and "ext" in d.message
+
+
+def test_scanner_has_no_catastrophic_backtracking():
+    """An unfinished start tag with many attributes (what typing produces) used to take exponential time."""
+    import subprocess
+    import sys
+
+    code = (
+        "from treewright.bt.parse import scan_tags, parse_xml\n"
+        "t = '<root a=\"1\" ' + ' '.join(f'b{i}=\"{i}\"' for i in range(60)) + ' c'\n"
+        "scan_tags(t); parse_xml(t); scan_tags('<a b=\"' + 'x' * 200000)\n"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True, timeout=20)  # exponential would never finish
