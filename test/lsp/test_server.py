@@ -120,6 +120,7 @@ async def test_bad_palette_is_reported_not_fatal(client: LanguageClient):
 async def test_stale_results_never_overwrite_newer_versions(client: LanguageClient):
     ed = client.editor
     uri = uri_in(client, "main.xml")
+    before = len(ed.published)  # the client is shared: count only what this test causes
     ed.open(uri, BROKEN)
     texts = [BROKEN[:k] for k in range(len(BROKEN) // 2, len(BROKEN), 7)] + [BROKEN]
     for t in texts:
@@ -127,7 +128,7 @@ async def test_stale_results_never_overwrite_newer_versions(client: LanguageClie
     final = ed.versions[uri]
     await ed.diagnostics(uri, final)
     await asyncio.sleep(0.3)
-    mine = [p for p in ed.published if p.uri == uri]
+    mine = [p for p in ed.published[before:] if p.uri == uri]
     versions = [p.version for p in mine]
     assert versions == sorted(versions), versions  # never an older version after a newer one
     assert mine[-1].version == final

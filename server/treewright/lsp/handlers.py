@@ -10,6 +10,7 @@ from lsprotocol import types as lsp
 from .. import ide
 from ..ide.insert import failed_node_spans, insertion
 from ..fix import fix_all
+from pygls.uris import to_fs_path
 from .server import (CMD_FIX_ALL, CMD_GENERATE, CMD_SIMULATE, CMD_TASKS, CMD_TREE_GRAPH, FIX_ALL_KIND, SOURCE,
                      _COMPLETION_KIND, _SYMBOL_KIND, TreewrightServer, make_edit, minimal_edit, module_available)
 
@@ -123,7 +124,7 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
                         edit=make_edit(uri, pos, f.edits)))
         if want_all and any(d.fixes for d in core):
             palette = ls.palette_for(uri, text)
-            res = await asyncio.get_running_loop().run_in_executor(ls.check_pool, lambda: fix_all(text, palette))
+            res = await asyncio.get_running_loop().run_in_executor(ls.check_pool, lambda: fix_all(text, palette, path=to_fs_path(uri) if uri.startswith("file:") else None))
             e = minimal_edit(text, res.text)
             if e is not None:
                 actions.append(lsp.CodeAction(
@@ -209,7 +210,7 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
             return {"applied": [], "remaining": 0, "message": "Not a BehaviorTree.CPP file."}
         text = doc.source
         palette = ls.palette_for(uri, text)
-        res = await asyncio.get_running_loop().run_in_executor(ls.check_pool, lambda: fix_all(text, palette))
+        res = await asyncio.get_running_loop().run_in_executor(ls.check_pool, lambda: fix_all(text, palette, path=to_fs_path(uri) if uri.startswith("file:") else None))
         e = minimal_edit(text, res.text)
         if e is not None:
             if ls.workspace.get_text_document(uri).source != text:

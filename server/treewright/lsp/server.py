@@ -220,7 +220,8 @@ class TreewrightServer(LanguageServer):
         st.published = True
 
     def _check(self, uri: str, text: str, palette: Palette):
-        _, core = check_text(text, palette)
+        path = to_fs_path(uri) if uri.startswith("file:") else None  # resolves <include path=...> like the CLI
+        _, core = check_text(text, palette, path=path)
         pos = self.positions(uri, text)
         out = []
         for k, d in enumerate(core):
