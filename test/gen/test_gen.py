@@ -223,7 +223,7 @@ def test_time_budget_returns_best_so_far(tiny_model_dir, typed_palette):
 def test_samples_are_simulated_on_a_task(tiny_model_dir):
     """With a task and several samples, each valid tree goes to the simulator; a
     random model's trees fail the task, so every sample is drawn and none is ok."""
-    res = generate(GenerationRequest(task_id="t1-navigation", model=str(tiny_model_dir), samples=2, sim_seeds=[1],
+    res = generate(GenerationRequest(task_id="t1-navigation", model=str(tiny_model_dir), samples=2, sim_seeds=[1], shots=1,
                                      temperature=1.0, seed=5, grammar=SMALL, max_new_tokens=700, repair=1))
     sims = [a.simulation for a in res.attempts if a.simulation is not None]
     assert len(res.attempts) == 2 and len(sims) == 2  # valid trees are not "repaired": a new sample is drawn

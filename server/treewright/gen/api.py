@@ -305,28 +305,31 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
     example = req.example
     if req.task_id:
         tdir, task = _task_info(req.task_id)
-        if shots is None:
-            shots = 1
         if description is None:
-            description = task.get("one_shot_task" if shots == 1 else "zero_shot_task") or task.get("zero_shot_task")
-        if shots == 1 and example is None:
-            ex_file = tdir / "example.xml"
-            ex_tree = ex_file.read_text(encoding="utf-8") if ex_file.is_file() else task.get("one_shot_example_bt_paper")
-            if ex_tree and task.get("one_shot_example_description"):
-                example = P.Example(task["one_shot_example_description"], ex_tree)
+            description = task.get("zero_shot_task") or task.get("one_shot_task")  # for the palette; re-read below
     if not description or not description.strip():
         raise GenerationError("nothing to generate: give a description or a task")
-    if (shots or 0) == 1 and example is None:
-        raise GenerationError("one-shot needs an example: a --task with an example, or --example and --example-description")
-    if (shots or 0) == 0:
-        example = None
     palette, shown = resolve_palette(req, description)
     check_cancel()
-
     try:
         lm = get_model(req.model, req.adapter, req.device, req.dtype, progress, cancel)
     except ModelError as e:
         raise GenerationError(str(e)) from e
+    if shots is None:
+        # the paper prompts the Llama-2 models one-shot; the embedded adapter is trained on
+        # single-turn prompts, and one-shot makes it copy the example, so zero-shot there
+        shots = 1 if (req.task_id and lm.prompt_style == "llama2") or example is not None else 0
+    if req.task_id and req.description is None:
+        description = task.get("one_shot_task" if shots == 1 else "zero_shot_task") or description
+    if req.task_id and shots == 1 and example is None:
+        ex_file = tdir / "example.xml"
+        ex_tree = ex_file.read_text(encoding="utf-8") if ex_file.is_file() else task.get("one_shot_example_bt_paper")
+        if ex_tree and task.get("one_shot_example_description"):
+            example = P.Example(task["one_shot_example_description"], ex_tree)
+    if shots == 1 and example is None:
+        raise GenerationError("one-shot needs an example: a --task with an example, or --example and --example-description")
+    if shots == 0:
+        example = None
     t_loaded = time.time()
     check_cancel()
     style = lm.prompt_style

@@ -25,7 +25,7 @@ def register(sub) -> None:
                    help="a config in models/ (embedded, btgenbot-llamachat-7b, btgenbot-codellama-7b) or a local folder")
     g.add_argument("--adapter", metavar="PATH", help="LoRA adapter folder ('none': base model alone)")
     g.add_argument("--shots", type=int, choices=(0, 1), default=None,
-                   help="0: zero-shot; 1: one-shot with the task's example (default: 1 with --task, else 0)")
+                   help="0: zero-shot; 1: one-shot with the task's example (default: 1 for the Llama-2 models with --task, as in the paper; 0 for the embedded model, trained zero-shot)")
     g.add_argument("--example", metavar="FILE", help="one-shot example tree (with --example-description)")
     g.add_argument("--example-description", metavar="TEXT")
     g.add_argument("--no-constrain", action="store_true", help="no grammar (the paper's unconstrained decoding)")
