@@ -55,7 +55,7 @@ def cell_facts(rec: dict) -> dict:
         "sim_reason": sim.get("reason"),
         "decode_s": t.get("decode_s"), "simulate_s": t.get("simulate_s"), "total_s": t.get("total_s"),
         "new_tokens": gen.get("new_tokens"), "attempts": gen.get("attempts"),
-        "fixes": gen.get("fixes", []),
+        "fixes": gen.get("fixes", []), "fingerprint": rec.get("fingerprint"),
     }
 
 
@@ -127,6 +127,7 @@ def compute(records: list[dict], planned: list[str] | None = None) -> dict:
                                                         and f["status"] == "done"),
                    "failed": sum(1 for f in facts if f["status"] != "done"), "cells_in_folder": len(facts),
                    "missing": [k for k in planned if k not in have]},
+        "fingerprints": {m: sorted({f["fingerprint"] or "" for f in facts if f["model"] == m}) for m in models},
         "models": models, "tasks": tasks, "shots": shots, "modes": modes,
         "syntax": syntax, "btcpp": btcpp, "validation": validation, "validation_totals": totals, "time": timing,
         "cells": facts,
@@ -221,6 +222,12 @@ def render_markdown(rep: dict, meta: dict) -> str:
     if meta.get("settings"):
         L.append("Settings: " + ", ".join(f"{k}={v}" for k, v in meta["settings"].items()))
         L.append("")
+    for m, fps in rep.get("fingerprints", {}).items():
+        if len(fps) > 1:
+            L.append(f"**Warning: the cells of `{m}` come from {len(fps)} different model files or settings "
+                     f"(fingerprints {', '.join(fps)}); rerun `treewright eval` with the same options to recompute "
+                     "the stale ones.**")
+            L.append("")
     L.extend(headline_lines(rep))
     L.append("Modes (each cell is one model x task x prompt style x mode x generation seed):")
     for m in rep["modes"]:
