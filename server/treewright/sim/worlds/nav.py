@@ -28,9 +28,12 @@ def husky_urdf() -> str:
     import pybullet_data
     from lxml import etree
 
-    src = os.path.join(pybullet_data.getDataPath(), "husky", "husky.urdf")
+    import hashlib
+
+    src = os.path.join(os.path.realpath(pybullet_data.getDataPath()), "husky", "husky.urdf")
     out_dir = os.path.join(tempfile.gettempdir(), f"treewright-urdf-{os.getuid() if hasattr(os, 'getuid') else 0}")
-    out = os.path.join(out_dir, "husky.urdf")
+    # one patched copy per pybullet_data install: the meshes are referenced by absolute path
+    out = os.path.join(out_dir, f"husky-{hashlib.sha256(src.encode()).hexdigest()[:12]}.urdf")
     if os.path.isfile(out) and os.path.getmtime(out) >= os.path.getmtime(src):
         return out
     tree = etree.parse(src, etree.XMLParser(resolve_entities=False, no_network=True))
