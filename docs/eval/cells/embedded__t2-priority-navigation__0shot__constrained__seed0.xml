@@ -1,0 +1,14 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence name="sequence">
+      <ReactiveSequence name="sequence">
+        <MoveTo x="0" y="0"/>
+        <MoveTo x="2" y="3"/>
+      </ReactiveSequence>
+      <ReactiveSequence name="sequence">
+        <MoveTo x="4" y="7"/>
+        <MoveTo x="5" y="11"/>
+      </ReactiveSequence>
+    </Sequence>
+  </BehaviorTree>
+</root>
