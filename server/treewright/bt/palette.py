@@ -61,10 +61,6 @@ class NodeModel:
     source: str = "builtin"  # builtin | document | a palette file path
     builtin: bool = False
 
-    def describe(self) -> str:
-        lo, hi = self.children
-        return f"{self.category} {self.name}"
-
 
 def _load_builtins(fmt: str) -> dict[str, NodeModel]:
     data = json.loads((SCHEMAS / f"builtins-v{fmt}.json").read_text())

@@ -189,7 +189,6 @@ class ParsedXml:
         self.root = root  # lxml element or None
         self.problem = problem
         self.index = TextIndex(text)
-        self._table: TagTable | None = None
         self._order: dict[int, int] | None = None
         self._pos_cache: dict[int, TagPos] = {}
         self._hint_el, self._hint_i = None, 0
@@ -198,17 +197,6 @@ class ParsedXml:
         #: are there comments or processing instructions (nodes lxml counts in len(element))?
         self.has_misc_nodes = "<!--" in text or "<?" in text[2:]
         self._elements: list | None = None
-
-    @property
-    def table(self) -> TagTable:
-        if self._table is None:
-            self._table = TagTable(self.text)
-        return self._table
-
-    @property
-    def tags(self) -> list[TagPos]:
-        """Every start tag as TagPos (fine for editor-sized documents; the checker uses pos())."""
-        return self.table.all()
 
     @property
     def elements(self) -> list:

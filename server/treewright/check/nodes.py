@@ -26,7 +26,6 @@ class Flow:
         self.reads: list[tuple[str, object, str]] = []  # (key, element, attribute)
         self.key_types: dict[str, list[tuple[str, str, object, str]]] = {}  # key -> [(kind, type, el, attr)]
         self.calls: list[tuple[str, str, object]] = []  # (caller tree, callee ID, element)
-        self.autoremap_trees: set[str] = set()
 
 
 def check_nodes(ctx: CheckContext) -> Flow:
@@ -447,8 +446,6 @@ def _subtree_call(ctx: CheckContext, el, tree_id: str, flow: Flow, v3: bool) -> 
             [Fix(f"Call {o}", [E.set_attr_value(ctx.parsed, el, "ID", o)], confident(sid, o), "rename") for o in opts],
         )
     autoremap = el.get("_autoremap", "false").lower() == "true" or el.get("__shared_blackboard", "false").lower() == "true" or el.get("__autoremap", "false").lower() == "true"
-    if autoremap:
-        flow.autoremap_trees.add(sid)
     for k, v in el.attrib.items():
         if k in ("ID", "name") or k.startswith("_"):
             if not v3 and k in migrate.SUBTREE_PORTS:
