@@ -118,3 +118,58 @@ def test_scanner_has_no_catastrophic_backtracking():
         "scan_tags(t); parse_xml(t); scan_tags('<a b=\"' + 'x' * 200000)\n"
     )
     subprocess.run([sys.executable, "-c", code], check=True, timeout=20)  # exponential would never finish
+
+
+def _big_document(seed: int, minified: bool) -> str:
+    """A few thousand elements with everything that can fool a tag counter: comments holding tags,
+    CDATA holding tags, processing instructions, start tags over several lines, '>' in values."""
+    import random
+
+    rnd = random.Random(seed)
+    parts = ['<?xml version="1.0"?>\n<root BTCPP_format="4">']
+    for t in range(6):
+        parts.append(f'<BehaviorTree ID="T{t}"><Sequence>')
+        for k in range(700):
+            r = rnd.random()
+            if r < 0.05:
+                parts.append('<!-- <Fake a="1"/> </Sequence> -->')
+            elif r < 0.08:
+                parts.append("<?pi <Fake/> ?>")
+            elif r < 0.10:
+                parts.append('<Script code="x := 1"><![CDATA[ <Fake/> ]]></Script>')
+            elif r < 0.30:
+                parts.append(f'<Precondition\n   if="a > {k}"\n   else="FAILURE"><AlwaysSuccess/></Precondition>')
+            else:
+                parts.append(f'<SetBlackboard value="{k}" output_key="k{k}" />')
+        parts.append("</Sequence></BehaviorTree>")
+    parts.append("</root>\n")
+    return ("" if minified else "\n").join(parts)
+
+
+def test_far_positions_found_by_counting_match_a_full_scan():
+    """Far into a big file, start tags are found by counting ('<' less '</' per block) rather than by a
+    scan from the top: every element, asked for in any order, must land where a full scan puts it."""
+    import random
+
+    for seed, minified in ((1, False), (2, True)):
+        text = _big_document(seed, minified)
+        ref = [t for t in scan_tags(text)]
+        p = parse_xml(text)
+        assert p.problem is None and len(text) > 5 * 32768
+        els = p.elements
+        assert len(els) == len(ref)
+        order = list(range(len(els)))
+        random.Random(seed).shuffle(order)
+        for i in order[:400] + sorted(order[400:800]):
+            el = els[i]
+            if i % 2:
+                p.hint(el, i)  # as the checker does while it walks
+            pos = p.pos(el)
+            assert (pos.start, pos.name) == (ref[i].start, el.tag), i
+            if not pos.self_closing:
+                assert pos.end_tag == ref[i].end_tag
+        # and from a fresh parse, after many jumps, the one-go listing agrees too
+        q = parse_xml(text)
+        for i in sorted(order[:600]):
+            assert q.pos(q.elements[i]).start == ref[i].start
+        assert q._all_starts() == [r.start for r in ref]

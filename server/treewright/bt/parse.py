@@ -13,8 +13,12 @@ size limit is checked before anything else.
 """
 from __future__ import annotations
 
+import bisect
 import re
 from dataclasses import dataclass, field
+
+from itertools import accumulate, compress, repeat
+from operator import add, not_
 
 from lxml import etree
 
@@ -35,6 +39,18 @@ _TOKEN = re.compile(
     re.S,
 )
 _OPENS = re.compile(r"<!--.*?-->|<!\[CDATA\[.*?\]\]>|<\?.*?\?>|(?P<open><)(?![/!?])", re.S)
+_NOT_START = ("/", "!", "?")
+_BLOCK = 1 << 15
+_DECL = re.compile(r"<!DOCTYPE|<!ENTITY")
+
+
+def _find2(text: str, pair: str) -> int:
+    """text.find(pair) for '<!' or '<?': most trees hold no '!' or '?' at all, and a one-character
+    search (memchr) is ten times faster than a search for a pair starting with the frequent '<'."""
+    return text.find(pair) if pair[1] in text else -1
+_MISC = re.compile(r"<!--.*?(?:-->|\Z)|<!\[CDATA\[.*?(?:\]\]>|\Z)|<\?.*?(?:\?>|\Z)", re.S)
+
+
 _NEST = re.compile(
     r"<!--.*?-->|<!\[CDATA\[.*?\]\]>|<\?.*?\?>"
     r"|(?P<end></[^\s>]*\s*>)"
@@ -184,7 +200,7 @@ class SyntaxProblem:
 class ParsedXml:
     """The lxml tree of a text plus lazy positions of its elements."""
 
-    def __init__(self, text: str, root, problem: SyntaxProblem | None):
+    def __init__(self, text: str, root, problem: SyntaxProblem | None, bang: int | None = None, quest: int | None = None):
         self.text = text
         self.root = root  # lxml element or None
         self.problem = problem
@@ -194,8 +210,15 @@ class ParsedXml:
         self._hint_el, self._hint_i = None, 0
         self._starts: list[int] = []
         self._scan = _OPENS.finditer(text)
+        self._ctext: str | None = None
+        self._blocks: list[int] = [0]  # for _jump
+        self._jumps = 0
         #: are there comments or processing instructions (nodes lxml counts in len(element))?
-        self.has_misc_nodes = "<!--" in text or "<?" in text[2:]
+        #: where the first '<!' and '<?' are (-1: none); parse_xml has looked already
+        self._bang = _find2(text, "<!") if bang is None else bang
+        self._quest = _find2(text, "<?") if quest is None else quest
+        self.has_misc_nodes = (self._bang >= 0 and text.find("<!--", self._bang) >= 0) or (
+            self._quest >= 0 and text.find("<?", max(self._quest, 2)) >= 0)
         self._elements: list | None = None
 
     @property
@@ -219,11 +242,20 @@ class ParsedXml:
 
     def _start(self, i: int) -> int | None:
         """Offset of the i-th start tag: every '<' outside comments, CDATA and PIs that does not
-        start '</', '<!' or '<?' opens one, in lxml's document order. Scanned incrementally."""
+        start '</', '<!' or '<?' opens one, in lxml's document order. Near the front it is scanned
+        incrementally; far ahead it is found by counting (_jump); after many jumps, every start
+        tag is listed in one go."""
         starts = self._starts
-        if len(starts) <= i and i > 256 and self._scan is not None:  # far ahead: scan the rest in one go
-            starts.extend(m.start() for m in self._scan if m.lastgroup == "open")
+        if i < len(starts):
+            return starts[i]
+        if self._scan is not None and (i - len(starts) > 64 or len(starts) >= 2048):
+            if i - len(starts) > 64 and self._jumps < 256:  # a jump costs about a block's count
+                self._jumps += 1
+                return self._jump(i)
+            # many findings far in: list every start tag in one go (a few hundred jumps' worth)
+            starts[:] = self._all_starts()
             self._scan = None
+            return starts[i] if i < len(starts) else None
         while len(starts) <= i:
             m = next(self._scan, None) if self._scan is not None else None
             if m is None:
@@ -231,6 +263,56 @@ class ParsedXml:
             if m.lastgroup == "open":
                 starts.append(m.start())
         return starts[i]
+
+    def _counting_text(self) -> str:
+        """The text with comments, CDATA sections and PIs blanked (same length): there, every '<'
+        opens a start or an end tag."""
+        if self._ctext is None:
+            t = self.text
+            misc = self._bang >= 0 or self._quest >= 0
+            self._ctext = _MISC.sub(lambda m: " " * len(m.group()), t) if misc else t
+        return self._ctext
+
+    def _all_starts(self) -> list[int]:
+        """Offsets of every start tag, by C-level passes (split, running sum, filter)."""
+        pieces = self._counting_text().split("<")
+        offsets = map(add, accumulate(map(len, pieces)), range(len(pieces) - 1))
+        not_start = map(str.startswith, pieces[1:], repeat(_NOT_START))  # '</' (and '<!', '<?' if any were left)
+        return list(compress(offsets, map(not_, not_start)))
+
+    def _jump(self, i: int) -> int | None:
+        """Offset of the i-th start tag without scanning the text before it: start tags are counted per
+        block of text by str.count ('<' less '</', C-level) as far as needed, then the block holding the
+        i-th is bisected the same way, and the last few hundred characters walked."""
+        t = self._counting_text()
+        n = len(t)
+        blocks = self._blocks  # blocks[k]: start tags before offset k * _BLOCK
+        while blocks[-1] <= i:
+            x1 = (len(blocks) - 1) * _BLOCK
+            if x1 >= n:
+                return None
+            x2 = min(x1 + _BLOCK, n)
+            blocks.append(blocks[-1] + t.count("<", x1, x2) - t.count("</", x1, x2 + 1))
+        k = bisect.bisect_right(blocks, i) - 1  # blocks[k] <= i < blocks[k + 1]
+        lo, c = k * _BLOCK, blocks[k]
+        hi = min(lo + _BLOCK, n)
+        while hi - lo > 512:
+            mid = (lo + hi) // 2
+            cm = c + t.count("<", lo, mid) - t.count("</", lo, mid + 1)
+            if cm <= i:
+                lo, c = mid, cm
+            else:
+                hi = mid
+        find = t.find
+        while True:
+            j = find("<", lo)
+            if j < 0:
+                return None
+            if not t.startswith(_NOT_START, j + 1):
+                if c == i:
+                    return j
+                c += 1
+            lo = j + 1
 
     def _end_tag(self, after: int) -> Span | None:
         """The end tag closing the element whose start tag ends at `after`."""
@@ -316,7 +398,8 @@ def parse_xml(text: str, max_bytes: int = MAX_BYTES) -> ParsedXml:
             None,
             SyntaxProblem("BT001", "The file holds binary data (a NUL character): it is not an XML document.", Span(i, i + 1)),
         )
-    m = re.search(r"<!DOCTYPE|<!ENTITY", text)
+    bang, quest = _find2(text, "<!"), _find2(text, "<?")
+    m = _DECL.search(text, bang) if bang >= 0 else None
     if m:
         return ParsedXml(
             text,
@@ -363,4 +446,4 @@ def parse_xml(text: str, max_bytes: int = MAX_BYTES) -> ParsedXml:
         return ParsedXml(text, None, SyntaxProblem(code, msg, Span(min(off, end), end)))
     except (ValueError, MemoryError) as e:  # e.g. invalid characters
         return ParsedXml(text, None, SyntaxProblem("BT001", f"XML could not be read: {e}.", Span(0, 0)))
-    return ParsedXml(text, root, None)
+    return ParsedXml(text, root, None, bang, quest)

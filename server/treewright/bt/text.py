@@ -7,6 +7,8 @@ columns to the client's units.
 from __future__ import annotations
 
 import bisect
+from itertools import accumulate
+from operator import add
 from dataclasses import dataclass
 
 
@@ -39,13 +41,9 @@ class TextIndex:
     @property
     def line_starts(self) -> list[int]:
         if self._starts is None:
-            starts = [0]
-            find = self.text.find
-            i = find("\n")
-            while i >= 0:
-                starts.append(i + 1)
-                i = find("\n", i + 1)
-            self._starts = starts
+            # C-level passes (split, len, running sum): a 5 MB file takes milliseconds
+            lens = accumulate(map(len, self.text.split("\n")))
+            self._starts = [0, *map(add, lens, range(1, self.text.count("\n") + 1))]
         return self._starts
 
     def position(self, offset: int) -> tuple[int, int]:

@@ -8,18 +8,19 @@ from .nodes import Flow
 
 def check_cycles(ctx: CheckContext, flow: Flow) -> None:
     graph: dict[str, list[tuple[str, object]]] = {}
-    for caller, callee, el in flow.calls:
-        graph.setdefault(caller, []).append((callee, el))
+    for caller, callee, el, index in flow.calls:
+        graph.setdefault(caller, []).append((callee, el, index))
     state: dict[str, int] = {}  # 1 = on stack, 2 = done
     reported = set()
 
     def visit(tid: str, path: list[str]):
         state[tid] = 1
-        for callee, el in graph.get(tid, []):
+        for callee, el, index in graph.get(tid, []):
             if state.get(callee) == 1:
                 cycle = path[path.index(callee):] + [callee]
                 if id(el) not in reported:
                     reported.add(id(el))
+                    ctx.parsed.hint(el, index)
                     ctx.report(
                         "BT301",
                         Severity.ERROR,
@@ -37,8 +38,10 @@ def check_cycles(ctx: CheckContext, flow: Flow) -> None:
 
 def check_blackboard(ctx: CheckContext, flow: Flow) -> None:
     written = flow.writes
-    for key, el, attr in flow.reads:
+    hint = ctx.parsed.hint
+    for key, el, attr, index in flow.reads:
         if key not in written:
+            hint(el, index)
             ctx.report(
                 "BT104",
                 Severity.WARNING,
@@ -50,12 +53,15 @@ def check_blackboard(ctx: CheckContext, flow: Flow) -> None:
         kinds = {k for k, *_ in uses}
         if len(kinds) > 1:
             first = uses[0]
-            for kind, tname, el, attr in uses[1:]:
+            for kind, tname, el, attr, index in uses[1:]:
                 if kind != first[0]:
+                    hint(first[2], first[4])
+                    line = ctx.line_of(first[2])
+                    hint(el, index)
                     ctx.report(
                         "BT105",
                         Severity.ERROR,
-                        f"Blackboard entry {{{key}}} is used as {tname} here but as {first[1]} at line {ctx.line_of(first[2])}: "
+                        f"Blackboard entry {{{key}}} is used as {tname} here but as {first[1]} at line {line}: "
                         "BehaviorTree.CPP refuses one entry with two types. Use two entries.",
                         ctx.attr_value_span(el, attr),
                     )

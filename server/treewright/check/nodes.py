@@ -19,24 +19,36 @@ from .scripts import SCRIPT_PORTS, check_script
 
 
 class Flow:
-    """What the pass collects for the whole-file rules."""
+    """What the pass collects for the whole-file rules (each element with its document-order index,
+    so a finding about it later gets its range without a search)."""
 
     def __init__(self):
         self.writes: set[str] = set()
-        self.reads: list[tuple[str, object, str]] = []  # (key, element, attribute)
-        self.key_types: dict[str, list[tuple[str, str, object, str]]] = {}  # key -> [(kind, type, el, attr)]
-        self.calls: list[tuple[str, str, object]] = []  # (caller tree, callee ID, element)
+        self.reads: list[tuple[str, object, str, int]] = []  # (key, element, attribute, index)
+        self.key_types: dict[str, list[tuple[str, str, object, str, int]]] = {}  # key -> [(kind, type, el, attr, index)]
+        self.calls: list[tuple[str, str, object, int]] = []  # (caller tree, callee ID, element, index)
+
+
+#: controls that, with one child, have nothing to fall back on (BT047)
+_FALLBACKS = frozenset(["Fallback", "ReactiveFallback", "AsyncFallback"])
+_UNTYPED = (None, "string", "any")
 
 
 def check_nodes(ctx: CheckContext) -> Flow:
+    """The per-node rules. Written for speed (a 100,000-node file is checked at a few times the cost of
+    lxml's parse): the common case, a compact-form node of the palette whose attributes are all
+    declared ports, runs inline from a plan made once per (tag, attribute names); every other node
+    goes through _node, the general path."""
     flow = Flow()
-    palette = ctx.palette.nodes
     v3 = ctx.doc.effective_format == "3"
-    trees = ctx.doc.trees
     parsed = ctx.parsed
     hint = parsed.hint
+    misc = parsed.has_misc_nodes
     plans = ctx.plans
     literal_ok = types.literal_ok
+    blackboard_key = types.blackboard_key
+    writes, reads, key_types = flow.writes, flow.reads, flow.key_types
+    keymemo: dict[str, str | None] = {}
     index = 1  # document order of elements (the root is 0): tells positions where each node is
     for child in ctx.doc.root:
         if not isinstance(child.tag, str):
@@ -48,67 +60,116 @@ def check_nodes(ctx: CheckContext) -> Flow:
         tree_id = tree.get("ID") or ""
         it = tree.iter(etree.Element)
         next(it)  # the BehaviorTree itself
-        index += 1
-        for el in it:
-            hint(el, index)
-            index += 1
-            tag = el.tag
-            # -- what is this node? --------------------------------------
-            if tag in EXPLICIT_TAGS and tag != "SubTree":
-                ntype = el.get("ID")
-                if ntype is None:
-                    ctx.report(
-                        "BT031",
-                        Severity.ERROR,
-                        f'<{tag}> without ID: the explicit form needs ID="NodeName" (or write the compact form <NodeName .../>).',
-                        ctx.name_span(el),
-                    )
-                    continue
-                model = palette.get(ntype)
-                if model is not None and model.category != tag and not model.builtin:
-                    ctx.report(
-                        "BT033",
-                        Severity.WARNING,
-                        f"{ntype} is registered as {model.category}, but written as <{tag}>: use <{model.category} ID=\"{ntype}\"> or <{ntype}/>.",
-                        ctx.name_span(el),
-                        [Fix(f"Write <{model.category}>", E.rename_tag(ctx.parsed, el, model.category), True, "rename")],
-                    )
-            else:
-                ntype = tag
-                model = palette.get(ntype)
-            if model is None:
-                if tag == "SubTreePlus" and v3:
-                    model = palette.get("SubTreePlus")
-                else:
-                    _unknown(ctx, el, ntype, tag, trees, v3)
-                    continue
-            # -- children (fast path: a leaf without children) -------------
-            if model.children[1] != 0 or len(el):
-                _children(ctx, el, ntype, model)
-            # -- SubTree calls -------------------------------------------
-            if model.category == "SubTree" and ntype in ("SubTree", "SubTreePlus"):
-                _subtree_call(ctx, el, tree_id, flow, v3)
-                continue
-            # -- ports (fast path inline: every attribute a declared port) -----
+        first = index + 1
+        index = first - 1  # so that an empty tree moves on by one
+        for index, el in enumerate(it, first):
             keys = tuple(el.keys())
-            pk = (id(model), keys)
-            checks = plans.get(pk, False)
-            if checks is False:
-                checks = plans[pk] = _plan(model, ntype, keys)
-            if checks is None:
-                _ports_slow(ctx, el, ntype, model, flow, v3)
-            elif checks:
+            pk = (el.tag, keys)
+            plan = plans.get(pk)
+            if plan is None:
+                plan = plans[pk] = _fast_plan(ctx, el.tag, keys)
+            if plan is False:
+                hint(el, index)
+                _node(ctx, el, index, tree_id, flow, v3, misc)
+                continue
+            ntype, model, lo, hi, checks = plan
+            # -- children --------------------------------------------------
+            if hi != 0 or len(el):
+                n = sum(1 for c in el if isinstance(c.tag, str)) if misc else len(el)
+                if n < lo or (hi is not None and n > hi) or (n == 1 and ntype in _FALLBACKS):
+                    hint(el, index)
+                    _children(ctx, el, ntype, model, n)
+            # -- ports -----------------------------------------------------
+            if checks:
                 values = el.values()
-                for i, name, port, kind in checks:
+                for i, name, port, kind, output, w, r, typed in checks:
                     v = values[i]
                     if "{" in v or "}" in v:
-                        _value(ctx, el, ntype, port, name, v, flow)
-                    elif port.direction == "output":
+                        key = keymemo.get(v, "")
+                        if key == "":
+                            key = keymemo[v] = blackboard_key(v)
+                        if key is None:  # malformed, or a literal with braces
+                            hint(el, index)
+                            _value(ctx, el, ntype, port, name, v, flow, index)
+                            continue
+                        if key == "=":
+                            key = name
+                        if w:
+                            writes.add(key)
+                        if r:
+                            reads.append((key, el, name, index))
+                        if typed:
+                            key_types.setdefault(key, []).append((kind, port.type, el, name, index))
+                    elif output:
                         if v:
+                            hint(el, index)
                             _literal_output(ctx, el, ntype, name, v)
-                    elif kind is not None and kind != "string" and kind != "any" and not literal_ok(kind, v):
+                    elif typed and not literal_ok(kind, v):
+                        hint(el, index)
                         _bad_literal(ctx, el, ntype, port, name, v, kind)
+        index += 1
     return flow
+
+
+def _fast_plan(ctx: CheckContext, tag: str, keys: tuple):
+    """(node type, model, min children, max children, port checks) when check_nodes may judge nodes with
+    this tag and these attribute names inline, else False."""
+    if tag in EXPLICIT_TAGS:
+        return False
+    model = ctx.palette.nodes.get(tag)
+    if model is None or model.category == "SubTree":
+        return False
+    checks = _plan(model, tag, keys)
+    if checks is None:
+        return False
+    return tag, model, model.children[0], model.children[1], checks
+
+
+def _node(ctx: CheckContext, el, index: int, tree_id: str, flow: Flow, v3: bool, misc: bool) -> None:
+    """Every rule on one node, in the general case (explicit form, unknown names, SubTree calls,
+    undeclared or reserved attributes, missing ports, nodes with special rules)."""
+    tag = el.tag
+    palette = ctx.palette.nodes
+    # -- what is this node? ----------------------------------------------
+    if tag in EXPLICIT_TAGS and tag != "SubTree":
+        ntype = el.get("ID")
+        if ntype is None:
+            ctx.report(
+                "BT031",
+                Severity.ERROR,
+                f'<{tag}> without ID: the explicit form needs ID="NodeName" (or write the compact form <NodeName .../>).',
+                ctx.name_span(el),
+            )
+            return
+        model = palette.get(ntype)
+        if model is not None and model.category != tag and not model.builtin:
+            ctx.report(
+                "BT033",
+                Severity.WARNING,
+                f"{ntype} is registered as {model.category}, but written as <{tag}>: use <{model.category} ID=\"{ntype}\"> or <{ntype}/>.",
+                ctx.name_span(el),
+                [Fix(f"Write <{model.category}>", E.rename_tag(ctx.parsed, el, model.category), True, "rename")],
+            )
+    else:
+        ntype = tag
+        model = palette.get(ntype)
+    if model is None:
+        if tag == "SubTreePlus" and v3:
+            model = palette.get("SubTreePlus")
+        else:
+            _unknown(ctx, el, ntype, tag, ctx.doc.trees, v3)
+            return
+    # -- children ----------------------------------------------------------
+    lo, hi = model.children
+    if hi != 0 or len(el):
+        n = sum(1 for c in el if isinstance(c.tag, str)) if misc else len(el)
+        if n < lo or (hi is not None and n > hi) or (n == 1 and ntype in _FALLBACKS):
+            _children(ctx, el, ntype, model, n)
+    # -- SubTree calls, or ports -------------------------------------------
+    if model.category == "SubTree" and ntype in ("SubTree", "SubTreePlus"):
+        _subtree_call(ctx, el, tree_id, flow, v3, index)
+    else:
+        _ports_slow(ctx, el, ntype, model, flow, v3, index)
 
 
 def _unknown(ctx: CheckContext, el, ntype: str, tag: str, trees, v3: bool) -> None:
@@ -167,11 +228,10 @@ def _unknown(ctx: CheckContext, el, ntype: str, tag: str, trees, v3: bool) -> No
     )
 
 
-def _children(ctx: CheckContext, el, ntype: str, model: NodeModel) -> None:
+def _children(ctx: CheckContext, el, ntype: str, model: NodeModel, n: int) -> None:
     lo, hi = model.children
-    n = sum(1 for c in el if isinstance(c.tag, str)) if ctx.parsed.has_misc_nodes else len(el)
     if lo <= n and (hi is None or n <= hi):
-        if model.category == "Control" and n == 1 and ntype in ("Fallback", "ReactiveFallback", "AsyncFallback"):
+        if model.category == "Control" and n == 1 and ntype in _FALLBACKS:
             ctx.report(
                 "BT047",
                 Severity.HINT,
@@ -238,14 +298,16 @@ def _plan(model: NodeModel, ntype: str, keys: tuple) -> list | None:
         port = ports.get(name)
         if port is None:
             return None
-        checks.append((i, name, port, types.kind(port.type)))
+        kind = types.kind(port.type)
+        checks.append((i, name, port, kind, port.direction == "output", port.writes,
+                       port.reads and port.direction == "input", kind not in _UNTYPED))
     for pname, _port in _required(model):
         if pname not in keys:
             return None
     return checks
 
 
-def _ports_slow(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow, v3: bool) -> None:
+def _ports_slow(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow, v3: bool, index: int) -> None:
     ports = model.ports
     items = el.items()
     attrib = dict(items) if items else {}
@@ -258,7 +320,7 @@ def _ports_slow(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow,
         if port is None:
             _undeclared(ctx, el, ntype, model, name, v3)
             continue
-        _value(ctx, el, ntype, port, name, value, flow)
+        _value(ctx, el, ntype, port, name, value, flow, index)
     # required ports
     for pname, port in _required(model):
         if pname not in attrib:
@@ -327,7 +389,7 @@ def _undeclared(ctx: CheckContext, el, ntype: str, model: NodeModel, name: str, 
     )
 
 
-def _value(ctx: CheckContext, el, ntype: str, port, name: str, value: str, flow: Flow) -> None:
+def _value(ctx: CheckContext, el, ntype: str, port, name: str, value: str, flow: Flow, index: int) -> None:
     if "{" not in value and "}" not in value:  # the common case: a literal
         if port.direction == "output":
             if value:
@@ -364,9 +426,9 @@ def _value(ctx: CheckContext, el, ntype: str, port, name: str, value: str, flow:
         if port.writes:
             flow.writes.add(key)
         if port.reads and port.direction == "input":
-            flow.reads.append((key, el, name))
+            flow.reads.append((key, el, name, index))
         if kind not in (None, "any", "string"):
-            flow.key_types.setdefault(key, []).append((kind, port.type, el, name))
+            flow.key_types.setdefault(key, []).append((kind, port.type, el, name, index))
         return
     if port.direction == "output" and value:
         _literal_output(ctx, el, ntype, name, value)
@@ -425,12 +487,12 @@ def _parallel(ctx: CheckContext, el, ntype: str) -> None:
             )
 
 
-def _subtree_call(ctx: CheckContext, el, tree_id: str, flow: Flow, v3: bool) -> None:
+def _subtree_call(ctx: CheckContext, el, tree_id: str, flow: Flow, v3: bool, index: int) -> None:
     sid = el.get("ID")
     if sid is None:
         ctx.report("BT031", Severity.ERROR, '<SubTree> without ID: add ID="TreeName", the ID of the <BehaviorTree> to run.', ctx.name_span(el))
         return
-    flow.calls.append((tree_id, sid, el))
+    flow.calls.append((tree_id, sid, el, index))
     trees = ctx.doc.trees
     if sid not in trees and sid not in ctx.doc.included_trees:
         unresolved = any(problem for _el, _full, problem in ctx.doc.includes)
