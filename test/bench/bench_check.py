@@ -100,7 +100,38 @@ def main() -> None:
     bare, ours, ratio = interleaved(lambda: etree.fromstring(nd, parser), lambda: check_text(noisy, PALETTE), 5)
     _doc, diags = check_text(noisy, PALETTE)
     print(f"100,000-node file with {len(diags)} findings (ranges and fixes for all): check median {ours * 1e3:.0f} ms | ratio {ratio:.1f}x")
+    # other shapes of a big file, so the figure is not one file's luck
+    for label, text, palette in other_shapes(big):
+        data = text.encode()
+        bare, ours, ratio = interleaved(lambda: etree.fromstring(data, parser), lambda: check_text(text, palette), 7)
+        _doc, diags = check_text(text, palette)
+        nodes = text.count("<") - text.count("</") - text.count("<!") - 1
+        print(f"{label}: {nodes} elements, {len(data) / 1e6:.2f} MB, {len(diags)} findings | "
+              f"check median {ours * 1e3:.0f} ms | bare lxml parse {bare * 1e3:.0f} ms | ratio {ratio:.1f}x")
     print(f"python {sys.version.split()[0]}, lxml {etree.__version__}")
+
+
+def other_shapes(big: str):
+    """The big file in the explicit form Groot writes, the big file with a comment in every Sequence,
+    and a real Nav2 tree repeated to 100,000 nodes, checked with Nav2's own palette (when shared/ is there)."""
+    import re
+    from pathlib import Path
+
+    explicit = re.sub(r"<(MoveTo|Pick|IsBatteryOk)\b",
+                      lambda m: f'<{"Condition" if m.group(1) == "IsBatteryOk" else "Action"} ID="{m.group(1)}"', big)
+    yield "100,000-node file, explicit form (<Action ID=...>)", explicit, PALETTE
+    yield "100,000-node file, a comment in every Sequence", big.replace("<Sequence>", "<Sequence> <!-- step -->"), PALETTE
+    nav2 = Path(__file__).resolve().parents[3] / "shared" / "data" / "nav2"
+    source = nav2 / "navigate_to_pose_w_replanning_and_recovery.xml"
+    if source.exists():
+        text = source.read_text()
+        body = re.search(r"<BehaviorTree ID=\"([^\"]+)\">.*?</BehaviorTree>", text, re.S)
+        per = body.group(0).count("<") - body.group(0).count("</") - 1
+        copies = [body.group(0).replace(f'ID="{body.group(1)}"', f'ID="T{k}"', 1) for k in range(100_000 // per)]
+        doc = '<root BTCPP_format="4" main_tree_to_execute="T0">\n' + "\n".join(copies) + "\n</root>\n"
+        yield f"Nav2's {source.name} x{len(copies)}, Nav2 palette", doc, Palette.from_files([nav2 / "nav2_tree_nodes.xml"])
+    else:
+        print(f"(Nav2 shape skipped: {source} not found)")
 
 
 if __name__ == "__main__":

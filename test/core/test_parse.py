@@ -120,7 +120,7 @@ def test_scanner_has_no_catastrophic_backtracking():
     subprocess.run([sys.executable, "-c", code], check=True, timeout=20)  # exponential would never finish
 
 
-def _big_document(seed: int, minified: bool) -> str:
+def _big_document(seed: int, minified: bool, tags_in_misc: bool = True) -> str:
     """A few thousand elements with everything that can fool a tag counter: comments holding tags,
     CDATA holding tags, processing instructions, start tags over several lines, '>' in values."""
     import random
@@ -131,12 +131,13 @@ def _big_document(seed: int, minified: bool) -> str:
         parts.append(f'<BehaviorTree ID="T{t}"><Sequence>')
         for k in range(700):
             r = rnd.random()
+            fake = '<Fake a="1"/> </Sequence>' if tags_in_misc else "a - b ? ] >"
             if r < 0.05:
-                parts.append('<!-- <Fake a="1"/> </Sequence> -->')
+                parts.append(f"<!-- {fake} -->")
             elif r < 0.08:
-                parts.append("<?pi <Fake/> ?>")
+                parts.append(f"<?pi {fake} ?>")
             elif r < 0.10:
-                parts.append('<Script code="x := 1"><![CDATA[ <Fake/> ]]></Script>')
+                parts.append(f'<Script code="x := 1"><![CDATA[ {fake} ]]></Script>')
             elif r < 0.30:
                 parts.append(f'<Precondition\n   if="a > {k}"\n   else="FAILURE"><AlwaysSuccess/></Precondition>')
             else:
@@ -151,8 +152,8 @@ def test_far_positions_found_by_counting_match_a_full_scan():
     scan from the top: every element, asked for in any order, must land where a full scan puts it."""
     import random
 
-    for seed, minified in ((1, False), (2, True)):
-        text = _big_document(seed, minified)
+    for seed, minified, tags_in_misc in ((1, False, True), (2, True, True), (3, False, False), (4, True, False)):
+        text = _big_document(seed, minified, tags_in_misc)
         ref = [t for t in scan_tags(text)]
         p = parse_xml(text)
         assert p.problem is None and len(text) > 5 * 32768

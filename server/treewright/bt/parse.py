@@ -41,6 +41,8 @@ _TOKEN = re.compile(
 _OPENS = re.compile(r"<!--.*?-->|<!\[CDATA\[.*?\]\]>|<\?.*?\?>|(?P<open><)(?![/!?])", re.S)
 _NOT_START = ("/", "!", "?")
 _BLOCK = 1 << 15
+#: a comment, CDATA section or PI with a '<' inside
+_LT_IN_MISC = re.compile(r"<!--(?:[^<-]|-(?!->))*+<|<!\[CDATA\[(?:[^<\]]|\](?!\]>))*+<|<\?(?:[^<?]|\?(?!>))*+<")
 _DECL = re.compile(r"<!DOCTYPE|<!ENTITY")
 
 
@@ -212,6 +214,7 @@ class ParsedXml:
         self._scan = _OPENS.finditer(text)
         self._ctext: str | None = None
         self._blocks: list[int] = [0]  # for _jump
+        self._marks = False  # comments or PIs are left in the counting text
         self._jumps = 0
         #: are there comments or processing instructions (nodes lxml counts in len(element))?
         #: where the first '<!' and '<?' are (-1: none); parse_xml has looked already
@@ -269,9 +272,20 @@ class ParsedXml:
         opens a start or an end tag."""
         if self._ctext is None:
             t = self.text
-            misc = self._bang >= 0 or self._quest >= 0
-            self._ctext = _MISC.sub(lambda m: " " * len(m.group()), t) if misc else t
+            self._ctext = t
+            if self._bang >= 0 or self._quest >= 0:
+                if _LT_IN_MISC.search(t, max(0, min(x for x in (self._bang, self._quest) if x >= 0))):
+                    self._ctext = _MISC.sub(lambda m: " " * len(m.group()), t)
+                else:  # no '<' inside them: leave the text, and count their own '<!' and '<?' out
+                    self._marks = True
         return self._ctext
+
+    def _count_starts(self, t: str, x1: int, x2: int) -> int:
+        """Start tags beginning in [x1, x2) of the counting text."""
+        c = t.count("<", x1, x2) - t.count("</", x1, x2 + 1)
+        if self._marks:
+            c -= t.count("<!", x1, x2 + 1) + t.count("<?", x1, x2 + 1)
+        return c
 
     def _all_starts(self) -> list[int]:
         """Offsets of every start tag, by C-level passes (split, running sum, filter)."""
@@ -292,13 +306,13 @@ class ParsedXml:
             if x1 >= n:
                 return None
             x2 = min(x1 + _BLOCK, n)
-            blocks.append(blocks[-1] + t.count("<", x1, x2) - t.count("</", x1, x2 + 1))
+            blocks.append(blocks[-1] + self._count_starts(t, x1, x2))
         k = bisect.bisect_right(blocks, i) - 1  # blocks[k] <= i < blocks[k + 1]
         lo, c = k * _BLOCK, blocks[k]
         hi = min(lo + _BLOCK, n)
         while hi - lo > 512:
             mid = (lo + hi) // 2
-            cm = c + t.count("<", lo, mid) - t.count("</", lo, mid + 1)
+            cm = c + self._count_starts(t, lo, mid)
             if cm <= i:
                 lo, c = mid, cm
             else:
@@ -373,7 +387,13 @@ def _offset_of(text: str, index: TextIndex, line: int, col: int) -> int:
 
 def parse_xml(text: str, max_bytes: int = MAX_BYTES) -> ParsedXml:
     """Parse text safely. Never raises on bad input: problems are reported."""
-    size = len(text.encode("utf-8", "surrogatepass")) if len(text) * 4 > max_bytes else len(text)
+    data = None  # the UTF-8 bytes lxml parses, made once
+    if len(text) > max_bytes or len(text) * 4 <= max_bytes:
+        size = len(text)  # characters: a lower bound of the bytes, exact for ASCII; enough either way
+    else:
+        if data is None:
+            data = text.encode("utf-8", "surrogatepass")
+        size = len(data)
     if size > max_bytes:
         return ParsedXml(
             text,
@@ -421,7 +441,8 @@ def parse_xml(text: str, max_bytes: int = MAX_BYTES) -> ParsedXml:
         collect_ids=False,
     )
     try:
-        data = text.encode("utf-8", "surrogatepass")
+        if data is None:
+            data = text.encode("utf-8", "surrogatepass")
         # an XML declaration naming another encoding would confuse lxml: we already decoded
         decl = re.match(rb"\s*<\?xml[^>]*\?>", data)
         if decl:  # blank it out in place (keeps offsets and lines)

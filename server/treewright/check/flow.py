@@ -50,19 +50,15 @@ def check_blackboard(ctx: CheckContext, flow: Flow) -> None:
                 ctx.attr_value_span(el, attr),
             )
     for key, uses in flow.key_types.items():
-        kinds = {k for k, *_ in uses}
-        if len(kinds) > 1:
-            first = uses[0]
-            for kind, tname, el, attr, index in uses[1:]:
-                if kind != first[0]:
-                    hint(first[2], first[4])
-                    line = ctx.line_of(first[2])
-                    hint(el, index)
-                    ctx.report(
-                        "BT105",
-                        Severity.ERROR,
-                        f"Blackboard entry {{{key}}} is used as {tname} here but as {first[1]} at line {line}: "
-                        "BehaviorTree.CPP refuses one entry with two types. Use two entries.",
-                        ctx.attr_value_span(el, attr),
-                    )
-                    break
+        if len(uses) > 1:  # the first use sets the type; the first use of another type conflicts
+            (_k1, (type1, el1, _a1, index1)), (_k2, (tname, el, attr, index)) = list(uses.items())[:2]
+            hint(el1, index1)
+            line = ctx.line_of(el1)
+            hint(el, index)
+            ctx.report(
+                "BT105",
+                Severity.ERROR,
+                f"Blackboard entry {{{key}}} is used as {tname} here but as {type1} at line {line}: "
+                "BehaviorTree.CPP refuses one entry with two types. Use two entries.",
+                ctx.attr_value_span(el, attr),
+            )

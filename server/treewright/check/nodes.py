@@ -24,8 +24,10 @@ class Flow:
 
     def __init__(self):
         self.writes: set[str] = set()
-        self.reads: list[tuple[str, object, str, int]] = []  # (key, element, attribute, index)
-        self.key_types: dict[str, list[tuple[str, str, object, str, int]]] = {}  # key -> [(kind, type, el, attr, index)]
+        #: reads of keys not written before them: (key, element, attribute, index)
+        self.reads: list[tuple[str, object, str, int]] = []
+        #: key -> {kind: its first use (type, element, attribute, index)}, kinds in the order first met
+        self.key_types: dict[str, dict[str, tuple[str, object, str, int]]] = {}
         self.calls: list[tuple[str, str, object, int]] = []  # (caller tree, callee ID, element, index)
 
 
@@ -43,7 +45,13 @@ def check_nodes(ctx: CheckContext) -> Flow:
     v3 = ctx.doc.effective_format == "3"
     parsed = ctx.parsed
     hint = parsed.hint
-    misc = parsed.has_misc_nodes
+    # comments and PIs count in len(element): how many each element holds (the dict keeps those
+    # elements alive, so the walk meets the same Python objects)
+    misc: dict = {}
+    if parsed.has_misc_nodes:
+        for c in ctx.doc.root.iter(etree.Comment, etree.ProcessingInstruction):
+            p = c.getparent()
+            misc[p] = misc.get(p, 0) + 1
     plans = ctx.plans
     literal_ok = types.literal_ok
     blackboard_key = types.blackboard_key
@@ -63,19 +71,22 @@ def check_nodes(ctx: CheckContext) -> Flow:
         first = index + 1
         index = first - 1  # so that an empty tree moves on by one
         for index, el in enumerate(it, first):
+            tag = el.tag
             keys = tuple(el.keys())
-            pk = (el.tag, keys)
+            pk = (tag, keys, el.get("ID")) if tag in EXPLICIT_TAGS else (tag, keys)
             plan = plans.get(pk)
             if plan is None:
-                plan = plans[pk] = _fast_plan(ctx, el.tag, keys)
+                plan = plans[pk] = _fast_plan(ctx, pk)
             if plan is False:
                 hint(el, index)
                 _node(ctx, el, index, tree_id, flow, v3, misc)
                 continue
             ntype, model, lo, hi, checks = plan
             # -- children --------------------------------------------------
-            if hi != 0 or len(el):
-                n = sum(1 for c in el if isinstance(c.tag, str)) if misc else len(el)
+            n = len(el)
+            if hi != 0 or n:
+                if misc:
+                    n -= misc.get(el, 0)
                 if n < lo or (hi is not None and n > hi) or (n == 1 and ntype in _FALLBACKS):
                     hint(el, index)
                     _children(ctx, el, ntype, model, n)
@@ -96,10 +107,14 @@ def check_nodes(ctx: CheckContext) -> Flow:
                             key = name
                         if w:
                             writes.add(key)
-                        if r:
+                        if r and key not in writes:  # a read is judged at the end, unless already written
                             reads.append((key, el, name, index))
                         if typed:
-                            key_types.setdefault(key, []).append((kind, port.type, el, name, index))
+                            kt = key_types.get(key)
+                            if kt is None:
+                                key_types[key] = {kind: (port.type, el, name, index)}
+                            elif kind not in kt:
+                                kt[kind] = (port.type, el, name, index)
                     elif output:
                         if v:
                             hint(el, index)
@@ -111,21 +126,25 @@ def check_nodes(ctx: CheckContext) -> Flow:
     return flow
 
 
-def _fast_plan(ctx: CheckContext, tag: str, keys: tuple):
-    """(node type, model, min children, max children, port checks) when check_nodes may judge nodes with
-    this tag and these attribute names inline, else False."""
-    if tag in EXPLICIT_TAGS:
+def _fast_plan(ctx: CheckContext, pk: tuple):
+    """For (tag, attribute names[, ID]): (node type, model, min children, max children, port checks) when
+    check_nodes may judge such nodes inline, else False (they need _node)."""
+    tag, keys = pk[0], pk[1]
+    ntype = pk[2] if len(pk) == 3 else tag
+    if ntype is None or tag == "SubTree":
         return False
-    model = ctx.palette.nodes.get(tag)
+    model = ctx.palette.nodes.get(ntype)
     if model is None or model.category == "SubTree":
         return False
-    checks = _plan(model, tag, keys)
+    if tag != ntype and model.category != tag and not model.builtin:  # BT033
+        return False
+    checks = _plan(model, ntype, keys)
     if checks is None:
         return False
-    return tag, model, model.children[0], model.children[1], checks
+    return ntype, model, model.children[0], model.children[1], checks
 
 
-def _node(ctx: CheckContext, el, index: int, tree_id: str, flow: Flow, v3: bool, misc: bool) -> None:
+def _node(ctx: CheckContext, el, index: int, tree_id: str, flow: Flow, v3: bool, misc: dict) -> None:
     """Every rule on one node, in the general case (explicit form, unknown names, SubTree calls,
     undeclared or reserved attributes, missing ports, nodes with special rules)."""
     tag = el.tag
@@ -161,8 +180,9 @@ def _node(ctx: CheckContext, el, index: int, tree_id: str, flow: Flow, v3: bool,
             return
     # -- children ----------------------------------------------------------
     lo, hi = model.children
-    if hi != 0 or len(el):
-        n = sum(1 for c in el if isinstance(c.tag, str)) if misc else len(el)
+    n = len(el)
+    if hi != 0 or n:
+        n -= misc.get(el, 0)
         if n < lo or (hi is not None and n > hi) or (n == 1 and ntype in _FALLBACKS):
             _children(ctx, el, ntype, model, n)
     # -- SubTree calls, or ports -------------------------------------------
@@ -295,6 +315,10 @@ def _plan(model: NodeModel, ntype: str, keys: tuple) -> list | None:
     ports = model.ports
     checks = []
     for i, name in enumerate(keys):
+        if name in RESERVED_ATTRS:  # name, ID, _description...: nothing to check; scripts: the slow path
+            if name in SCRIPT_ATTRS:
+                return None
+            continue
         port = ports.get(name)
         if port is None:
             return None
@@ -425,10 +449,10 @@ def _value(ctx: CheckContext, el, ntype: str, port, name: str, value: str, flow:
             key = name
         if port.writes:
             flow.writes.add(key)
-        if port.reads and port.direction == "input":
+        if port.reads and port.direction == "input" and key not in flow.writes:
             flow.reads.append((key, el, name, index))
-        if kind not in (None, "any", "string"):
-            flow.key_types.setdefault(key, []).append((kind, port.type, el, name, index))
+        if kind not in _UNTYPED:
+            flow.key_types.setdefault(key, {}).setdefault(kind, (port.type, el, name, index))
         return
     if port.direction == "output" and value:
         _literal_output(ctx, el, ntype, name, value)
