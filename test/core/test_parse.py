@@ -2,7 +2,8 @@
 import time
 import tracemalloc
 
-from treewright.bt.parse import parse_xml, scan_tags
+from treewright.bt.parse import parse_xml
+from treewright.bt.scan import scan_tags
 from treewright.check import check_text
 
 
@@ -42,10 +43,13 @@ def test_syntax_error_has_a_position():
 
 
 def test_scanner_tolerates_broken_text():
-    tags = scan_tags('<root><BehaviorTree ID="x"><Seq')
-    assert [t.name for t in tags] == ["root", "BehaviorTree"]
+    text = '<root><BehaviorTree ID="x"><Seq'
+    tags = scan_tags(text)  # a start tag being typed is a tag (childless) for the editor
+    assert [t.name for t in tags] == ["root", "BehaviorTree", "Seq"]
+    assert tags[2].self_closing and tags[2].parent == 1 and tags[2].start_tag_end == len(text)
+    assert tags[1].end_tag is None
     tags = scan_tags('<root><A x="1" y="unterminated></root>')
-    assert tags[0].name == "root"
+    assert tags[0].name == "root" and tags[1].name == "A"
 
 
 def _only(text):
@@ -113,7 +117,7 @@ def test_scanner_has_no_catastrophic_backtracking():
     import sys
 
     code = (
-        "from treewright.bt.parse import scan_tags, parse_xml\n"
+        "from treewright.bt.parse import parse_xml\nfrom treewright.bt.scan import scan_tags\n"
         "t = '<root a=\"1\" ' + ' '.join(f'b{i}=\"{i}\"' for i in range(60)) + ' c'\n"
         "scan_tags(t); parse_xml(t); scan_tags('<a b=\"' + 'x' * 200000)\n"
     )

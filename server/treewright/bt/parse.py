@@ -1,10 +1,12 @@
 """Safe parsing of BehaviorTree.CPP XML, with exact ranges.
 
 lxml (libxml2) decides well-formedness and builds the tree; it only knows the
-line where a start tag *ends*, so a small scanner over the same text finds the
-offsets of every start tag, its name, each attribute name and value, and the
-matching end tag. The scan runs lazily, the first time a range is asked for,
-so checking a large valid file costs little more than lxml's own parse.
+line where a start tag *ends*, so positions are found in the text, on demand:
+an element's document-order index (the checker knows it as it walks) names its
+start tag, which is found by counting start tags (str.count per block of text,
+then bisection), and a regex reads its name, attributes and end tag from there.
+A file without findings pays nothing for positions. For text that is not
+well-formed (the editor, while typing), treewright.bt.scan is the tolerant scanner.
 
 Safety by construction: the parser never loads a DTD, never resolves an
 entity, never touches the network; a DOCTYPE is rejected before lxml sees the
@@ -27,17 +29,6 @@ from .text import Span, TextIndex
 MAX_BYTES = 20 * 1024 * 1024
 MAX_DEPTH = 256
 
-_TOKEN = re.compile(
-    r"<(?:"
-    r"(?P<name>[^\s/>!?<]++)(?P<attrs>(?:[^<>\"'/]++|\"[^\"]*+\"?+|'[^']*+'?+|/(?!>))*+)(?P<close>/?)>"
-    r"|/(?P<end>[^\s>]*)\s*>?"
-    r"|!--.*?(?:-->|\Z)"
-    r"|!\[CDATA\[.*?(?:\]\]>|\Z)"
-    r"|\?.*?(?:\?>|\Z)"
-    r"|!(?P<decl>[A-Za-z]+)"
-    r")",
-    re.S,
-)
 _OPENS = re.compile(r"<!--.*?-->|<!\[CDATA\[.*?\]\]>|<\?.*?\?>|(?P<open><)(?![/!?])", re.S)
 _NOT_START = ("/", "!", "?")
 _BLOCK = 1 << 15
@@ -130,66 +121,6 @@ class TagPos:
             if a.name == name:
                 return a
         return None
-
-
-class TagTable:
-    """Start tags of a text in document order, built in one regex pass; TagPos objects are made on demand."""
-
-    def __init__(self, text: str):
-        self.matches: list[re.Match] = []
-        self.parents: list[int | None] = []
-        self.end_tags: dict[int, tuple[int, int]] = {}
-        matches, parents, end_tags = self.matches, self.parents, self.end_tags
-        stack: list[int] = []
-        names: list[str] = []
-        for m in _TOKEN.finditer(text):
-            g = m.lastgroup
-            if g == "close":
-                parents.append(stack[-1] if stack else None)
-                matches.append(m)
-                if m.end("close") == m.start("close"):  # not self-closing
-                    stack.append(len(matches) - 1)
-                    names.append(m.group("name"))
-            elif g == "end":
-                end = m.group("end")
-                # close the nearest open tag of that name (tolerant of mismatches)
-                for k in range(len(stack) - 1, -1, -1):
-                    if names[k] == end:
-                        end_tags[stack[k]] = m.span()
-                        del stack[k:]
-                        del names[k:]
-                        break
-        self._cache: dict[int, TagPos] = {}
-
-    def __len__(self) -> int:
-        return len(self.matches)
-
-    def get(self, i: int) -> TagPos:
-        t = self._cache.get(i)
-        if t is None:
-            m = self.matches[i]
-            et = self.end_tags.get(i)
-            t = TagPos(
-                name=m.group("name"),
-                start=m.start(),
-                start_tag_end=m.end(),
-                name_span=Span(m.start("name"), m.end("name")),
-                self_closing=m.end("close") > m.start("close"),
-                attrs_text_start=m.start("attrs"),
-                attrs_text=m.group("attrs"),
-                end_tag=Span(*et) if et else None,
-                parent=self.parents[i],
-            )
-            self._cache[i] = t
-        return t
-
-    def all(self) -> list[TagPos]:
-        return [self.get(i) for i in range(len(self.matches))]
-
-
-def scan_tags(text: str) -> list[TagPos]:
-    """Start tags in document order (tolerant: works on broken text too)."""
-    return TagTable(text).all()
 
 
 @dataclass

@@ -38,9 +38,9 @@ _UNTYPED = (None, "string", "any")
 
 def check_nodes(ctx: CheckContext) -> Flow:
     """The per-node rules. Written for speed (a 100,000-node file is checked at a few times the cost of
-    lxml's parse): the common case, a compact-form node of the palette whose attributes are all
-    declared ports, runs inline from a plan made once per (tag, attribute names); every other node
-    goes through _node, the general path."""
+    lxml's parse): the common case, a node of the palette (compact or explicit form) whose attributes
+    are declared ports or plain reserved ones (name, ...), runs inline from a plan made once per
+    (tag, attribute names[, ID]); every other node goes through _node, the general path."""
     flow = Flow()
     v3 = ctx.doc.effective_format == "3"
     parsed = ctx.parsed

@@ -4,7 +4,7 @@ from __future__ import annotations
 import re
 from typing import Any
 
-from .scan import scan as scan_tags
+from ..bt.scan import scan_tags
 
 
 def _indent_of_line(text: str, offset: int) -> str:

@@ -2,7 +2,7 @@
 
 While a person types, the document is not well-formed most of the time, so
 every editor feature here reads the tolerant tag scanner of
-:mod:`treewright.bt.parse` (which works on any text) rather than lxml's tree.
+:mod:`treewright.bt.scan` (which works on any text) rather than lxml's tree.
 A :class:`Snapshot` holds the tags, the palette the text sees (the given one
 plus the text's own ``<TreeNodesModel>``), the tree IDs and every blackboard
 key use.
@@ -16,7 +16,7 @@ from functools import cached_property
 from ..bt.document import EXPLICIT_TAGS
 from ..bt.palette import CATEGORIES, DEFAULT_CHILDREN, PORT_TAGS, SCRIPT_ATTRS, NodeModel, Palette, PortModel
 from ..bt.parse import TagPos, parse_xml
-from .scan import scan
+from ..bt.scan import scan_tags
 from ..bt.text import Span, TextIndex
 
 _KEY = re.compile(r"\{(@?[^{}\s]*)\}")
@@ -41,7 +41,7 @@ class Snapshot:
     def __init__(self, text: str, palette: Palette | None = None):
         self.text = text
         self.index = TextIndex(text)
-        self.tags: list[TagPos] = scan(text)
+        self.tags: list[TagPos] = scan_tags(text)
         self.base_palette = palette or Palette("4")
 
     @cached_property

@@ -1,16 +1,17 @@
-"""A tolerant tag scanner for text as it is being typed, in linear time.
+"""The tolerant tag scanner: start tags of any text, well-formed or not, in linear time.
 
 The editor features read every text a person types, and most of those are broken XML: a start
 tag without its '>', an open quote. This scanner uses possessive quantifiers (Python 3.11+), so
 no input makes it backtrack: a start tag that is not closed by '>' ends where its attributes do
-and counts as childless. It yields the same TagPos records as treewright.bt.parse.
+and counts as childless. It yields the same TagPos records as the positions of a parsed document
+(treewright.bt.parse), which, for well-formed text, agree with it (test/core/test_parse.py).
 """
 from __future__ import annotations
 
 import re
 
-from ..bt.parse import TagPos
-from ..bt.text import Span
+from .parse import TagPos
+from .text import Span
 
 _TOKEN = re.compile(
     r"<!--.*?(?:-->|\Z)"
@@ -25,7 +26,7 @@ _TOKEN = re.compile(
 )
 
 
-def scan(text: str) -> list[TagPos]:
+def scan_tags(text: str) -> list[TagPos]:
     """Start tags in document order, with parents and matching end tags."""
     tags: list[TagPos] = []
     stack: list[int] = []
