@@ -100,6 +100,15 @@ def main() -> None:
     bare, ours, ratio = interleaved(lambda: etree.fromstring(nd, parser), lambda: check_text(noisy, PALETTE), 5)
     _doc, diags = check_text(noisy, PALETTE)
     print(f"100,000-node file with {len(diags)} findings (ranges and fixes for all): check median {ours * 1e3:.0f} ms | ratio {ratio:.1f}x")
+    from treewright.fix import fix_all
+
+    times = []
+    for _ in range(3):
+        t0 = time.process_time()
+        result = fix_all(noisy, PALETTE)
+        times.append(time.process_time() - t0)
+    print(f"fix-all of that file: {len(result.applied)} fixes in {result.rounds} rounds (each re-checks), "
+          f"median {statistics.median(times) * 1e3:.0f} ms | {statistics.median(times) / bare:.1f}x a bare lxml parse")
     # other shapes of a big file, so the figure is not one file's luck
     for label, text, palette in other_shapes(big):
         data = text.encode()

@@ -61,6 +61,15 @@ def test_fix_prints_writes_and_outputs(files, tmp_path):
     assert bad.read_text() == BAD.replace("moveTo", "MoveTo")
 
 
+def test_fix_reports_each_kind_of_fix_once_with_a_count(files, tmp_path):
+    _bad, pal = files
+    many = tmp_path / "many.xml"
+    many.write_text(BAD.replace('<moveTo x="1" y="2"/>', '<moveTo x="1" y="2"/>' * 3))
+    r = tw("fix", "--palette", str(pal), str(many))
+    assert r.returncode == 0 and r.stdout.count("<MoveTo ") == 3
+    assert r.stderr.splitlines() == ["fixed BT030: Rename to MoveTo (x3)"]
+
+
 def test_fix_exit_1_when_errors_remain(files):
     bad, _pal = files
     r = tw("fix", str(bad))  # no palette: moveTo is unknown and nothing safe fixes it

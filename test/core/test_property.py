@@ -49,3 +49,35 @@ def test_fix_all_keeps_xml_well_formed_and_never_adds_errors(i, rnd, profile):
     assert r.errors <= error_count(before)
     if profile == "safe":  # safe fixes never delete nodes, so every comment survives
         assert r.text.count("<!--") == text.count("<!--")
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.lists(st.tuples(st.integers(0, 60), st.integers(0, 8)), min_size=1, max_size=3), max_size=25))
+def test_a_round_takes_the_same_fixes_as_comparing_every_pair(fixes):
+    """fix-all's round keeps its taken ranges sorted (bisect); it must choose exactly what comparing each
+    edit with every taken one chooses: in text order, each fix whose ranges meet no taken range."""
+    from treewright.bt.text import TextEdit
+    from treewright.check import Diagnostic, Fix, Severity
+    from treewright.bt.text import Span
+    from treewright.fix.fixall import _apply_round, _overlaps
+
+    text = "".join(chr(97 + i % 26) for i in range(80))
+    chosen = []
+    for n, spans in enumerate(fixes):
+        edits = []
+        for start, length in spans:  # edits of one fix never overlap each other
+            end = start + length
+            if all(not _overlaps((start, end), (e.start, e.end)) for e in edits):
+                edits.append(TextEdit(start, end, f"<{n}>"))
+        chosen.append((Diagnostic("BT030", Severity.ERROR, "m", Span(0, 0), []), Fix(f"fix {n}", edits, True, "rename")))
+    taken, expected = [], []
+    for d, f in sorted(chosen, key=lambda df: min(e.start for e in df[1].edits)):
+        spans = [(e.start, e.end) for e in f.edits]
+        if any(_overlaps(s, t) for s in spans for t in taken):
+            continue
+        taken.extend(spans)
+        expected.append(f"{d.code}: {f.title}")
+    new_text, titles = _apply_round(text, chosen)
+    assert titles == expected
+    assert len(new_text) == len(text) + sum(len(e.new_text) - (e.end - e.start) for d, f in chosen
+                                             if f"{d.code}: {f.title}" in titles for e in f.edits)

@@ -146,8 +146,11 @@ def run_fix(args) -> int:
                 raise UsageError(f"cannot write {target}: {e.strerror or e}") from e
     else:
         sys.stdout.write(result.text)
-    for t in result.applied:
-        print(f"fixed {t}", file=sys.stderr)
+    counts: dict[str, int] = {}
+    for t in result.applied:  # one line per kind of fix, in the order first applied
+        counts[t] = counts.get(t, 0) + 1
+    for t, n in counts.items():
+        print(f"fixed {t}" + (f" (x{n})" if n > 1 else ""), file=sys.stderr)
     idx = TextIndex(result.text)
     for d in result.diagnostics:
         print("left: " + _text_line(args.file, d.to_dict(idx)), file=sys.stderr)

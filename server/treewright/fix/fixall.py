@@ -13,6 +13,7 @@ keeping only the fixes that do not.
 """
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass, field
 
 from ..bt.palette import Palette
@@ -55,19 +56,37 @@ def apply_fix(text: str, fix: Fix) -> str:
 
 
 def _apply_round(text: str, chosen: list[tuple[Diagnostic, Fix]]) -> tuple[str, list[str]]:
-    taken, titles, edits = [], [], []
+    """Apply, in text order, every chosen fix whose edits conflict with none taken before (the next
+    round sees the rest again). Taken ranges are kept sorted, so a file with 20,000 fixes is a bisect
+    per edit rather than a comparison with every other edit."""
+    starts: list[int] = []  # taken ranges, disjoint, sorted by start
+    ends: list[int] = []
+    titles, edits = [], []
     for d, f in sorted(chosen, key=lambda df: min((e.start for e in df[1].edits), default=0)):
         spans = [(e.start, e.end) for e in f.edits]
-        if any(_overlaps(s, t) for s in spans for t in taken):
+        if any(_conflicts(starts, ends, s) for s in spans):
             continue
-        taken.extend(spans)
+        for a0, a1 in spans:
+            k = bisect.bisect_left(starts, a0)
+            starts.insert(k, a0)
+            ends.insert(k, a1)
         edits.extend(f.edits)
         titles.append(f"{d.code}: {f.title}")
     return (apply_edits(text, edits) if edits else text), titles
 
 
+def _conflicts(starts: list[int], ends: list[int], span: tuple[int, int]) -> bool:
+    """Does span conflict with a taken range? Edits conflict when their ranges intersect or start at the
+    same point (their order would be arbitrary). Taken ranges are disjoint, so only the two neighbours
+    of span's start can."""
+    a0, a1 = span
+    k = bisect.bisect_left(starts, a0)
+    if k < len(starts) and _overlaps(span, (starts[k], ends[k])):
+        return True
+    return k > 0 and _overlaps(span, (starts[k - 1], ends[k - 1]))
+
+
 def _overlaps(a, b) -> bool:
-    """Edits conflict when their ranges intersect or start at the same point (order would be arbitrary)."""
     return a[0] == b[0] or (a[0] < b[1] and b[0] < a[1])
 
 
