@@ -178,3 +178,25 @@ def test_far_positions_found_by_counting_match_a_full_scan():
         for i in sorted(order[:600]):
             assert q.pos(q.elements[i]).start == ref[i].start
         assert q._all_starts() == [r.start for r in ref]
+
+
+def test_end_tags_of_many_nested_big_elements_are_found_in_linear_time():
+    """Findings on 60 nested elements that each hold the same 20,000 leaves: scanning each one's content
+    for its end tag would read the text 60 times; past twice the text, one scan lists every end tag.
+    Both ways must give the end tags a full scan gives."""
+    depth = 60
+    leaves = "\n".join("<AlwaysSuccess/>" for _ in range(20000))
+    text = ('<root BTCPP_format="4" main_tree_to_execute="M"><BehaviorTree ID="M">' + "<Fallback>" * depth
+            + "<Sequence>" + leaves + "</Sequence>" + "</Fallback>" * depth + "</BehaviorTree></root>")
+    ref = scan_tags(text)
+    doc, diags = check_text(text)
+    assert [d.code for d in diags] == ["BT047"] * depth  # each Fallback has one child
+    p = doc.parsed
+    assert p._table is not None  # the one-scan listing was needed
+    for i in range(2, 2 + depth + 1):  # every Fallback and the Sequence
+        assert p.pos(p.elements[i]).end_tag == ref[i].end_tag
+    from treewright.fix import fix_all
+
+    result = fix_all(text)  # unwraps all 60 in one round: their edits touch but do not overlap
+    assert result.text.count("<Fallback>") == 0 and result.text.count("<AlwaysSuccess/>") == 20000
+    assert result.rounds <= 2 and not result.diagnostics

@@ -146,6 +146,8 @@ class ParsedXml:
         self._ctext: str | None = None
         self._blocks: list[int] = [0]  # for _jump
         self._marks = False  # comments or PIs are left in the counting text
+        self._end_scanned = 0  # characters scanned for end tags so far
+        self._table: list[TagPos] | None = None  # every tag with its end tag, once scans cost too much
         self._jumps = 0
         #: are there comments or processing instructions (nodes lxml counts in len(element))?
         #: where the first '<!' and '<?' are (-1: none); parse_xml has looked already
@@ -259,17 +261,30 @@ class ParsedXml:
                 c += 1
             lo = j + 1
 
-    def _end_tag(self, after: int) -> Span | None:
-        """The end tag closing the element whose start tag ends at `after`."""
-        depth = 1
-        for m in _NEST.finditer(self.text, after):
-            if m.group("end") is not None:
-                depth -= 1
-                if depth == 0:
-                    return Span(m.start(), m.end())
-            elif m.group("sc") == "":
-                depth += 1
-        return None
+    def _end_tag(self, after: int, i: int) -> Span | None:
+        """The end tag closing the i-th element, whose start tag ends at `after`: found by scanning its
+        content. Those scans may cover twice the text in all; past that (findings on many nested
+        elements with big contents), every start tag's end tag is listed in one scan instead."""
+        if self._table is None:
+            budget = 2 * len(self.text) - self._end_scanned
+            depth = 1
+            for m in _NEST.finditer(self.text, after):
+                if m.start() - after > budget:
+                    break
+                if m.group("end") is not None:
+                    depth -= 1
+                    if depth == 0:
+                        self._end_scanned += m.end() - after
+                        return Span(m.start(), m.end())
+                elif m.group("sc") == "":
+                    depth += 1
+            else:
+                self._end_scanned += len(self.text) - after
+                return None
+            from .scan import scan_tags
+
+            self._table = scan_tags(self.text)
+        return self._table[i].end_tag if i < len(self._table) else None
 
     def pos(self, el) -> TagPos | None:
         """Where an element of the parsed tree sits: found on demand, cached."""
@@ -294,7 +309,7 @@ class ParsedXml:
             self_closing=self_closing,
             attrs_text_start=m.start("attrs"),
             attrs_text=m.group("attrs"),
-            end_tag=None if self_closing else self._end_tag(m.end()),
+            end_tag=None if self_closing else self._end_tag(m.end(), i),
         )
         self._pos_cache[i] = t
         return t
