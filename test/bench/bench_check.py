@@ -117,7 +117,28 @@ def main() -> None:
         nodes = text.count("<") - text.count("</") - text.count("<!") - 1
         print(f"{label}: {nodes} elements, {len(data) / 1e6:.2f} MB, {len(diags)} findings | "
               f"check median {ours * 1e3:.0f} ms | bare lxml parse {bare * 1e3:.0f} ms | ratio {ratio:.1f}x")
+    # shapes that were quadratic once: each must stay near linear
+    for label, text in hard_shapes():
+        times = []
+        for _ in range(3):
+            t0 = time.process_time()
+            _doc, diags = check_text(text)
+            times.append(time.process_time() - t0)
+        print(f"{label}: {len(text) / 1e6:.2f} MB, {len(diags)} findings | check median {statistics.median(times) * 1e3:.0f} ms")
     print(f"python {sys.version.split()[0]}, lxml {etree.__version__}")
+
+
+def hard_shapes():
+    leaves = "\n".join("<AlwaysSuccess/>" for _ in range(100_000))
+    yield ("200 nested one-child Fallbacks around 100,000 leaves (each end tag far away)",
+           '<root BTCPP_format="4" main_tree_to_execute="M"><BehaviorTree ID="M">' + "<Fallback>" * 200
+           + "<Sequence>" + leaves + "</Sequence>" + "</Fallback>" * 200 + "</BehaviorTree></root>")
+    attrs = " ".join(f'a{k}="{k}"' for k in range(1_000))
+    yield ("one node with 1,000 undeclared attributes (the most whose ports are checked)",
+           f'<root BTCPP_format="4" main_tree_to_execute="M"><BehaviorTree ID="M"><AlwaysSuccess {attrs}/></BehaviorTree></root>')
+    chain = "".join(f'<BehaviorTree ID="T{k}"><SubTree ID="T{k + 1}"/></BehaviorTree>' for k in range(20_000))
+    yield ("a cycle of 20,001 trees calling each other by SubTree",
+           '<root BTCPP_format="4" main_tree_to_execute="T0">' + chain + '<BehaviorTree ID="T20000"><SubTree ID="T0"/></BehaviorTree></root>')
 
 
 def other_shapes(big: str):

@@ -78,6 +78,7 @@ class TagPos:
     end_tag: Span | None = None  # the end tag, when not self-closing
     parent: int | None = None  # index of the parent tag
     _attrs: list[AttrPos] | None = field(default=None, repr=False)
+    _by_name: dict[str, AttrPos] | None = field(default=None, repr=False)
 
     @property
     def end(self) -> int:
@@ -117,10 +118,13 @@ class TagPos:
         return self._attrs
 
     def attr(self, name: str) -> AttrPos | None:
-        for a in self.attrs:
-            if a.name == name:
-                return a
-        return None
+        """The first attribute of that name (a dict, made once: an element may have thousands)."""
+        if self._by_name is None:
+            by: dict[str, AttrPos] = {}
+            for a in self.attrs:
+                by.setdefault(a.name, a)
+            self._by_name = by
+        return self._by_name.get(name)
 
 
 @dataclass

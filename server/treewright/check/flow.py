@@ -7,33 +7,49 @@ from .nodes import Flow
 
 
 def check_cycles(ctx: CheckContext, flow: Flow) -> None:
-    graph: dict[str, list[tuple[str, object]]] = {}
+    """BT301: a SubTree call that closes a cycle. Depth-first over the call graph without recursion
+    (a file may chain thousands of trees), reporting each call that leads back onto the current path."""
+    graph: dict[str, list[tuple[str, object, int]]] = {}
     for caller, callee, el, index in flow.calls:
         graph.setdefault(caller, []).append((callee, el, index))
-    state: dict[str, int] = {}  # 1 = on stack, 2 = done
+    done: set[str] = set()
     reported = set()
-
-    def visit(tid: str, path: list[str]):
-        state[tid] = 1
-        for callee, el, index in graph.get(tid, []):
-            if state.get(callee) == 1:
-                cycle = path[path.index(callee):] + [callee]
+    for start in list(graph):
+        if start in done:
+            continue
+        path = [start]  # the trees on the current call path, and where each sits in it
+        at = {start: 0}
+        stack = [iter(graph.get(start, ()))]
+        while stack:
+            step = next(stack[-1], None)
+            if step is None:  # this tree's calls are all explored
+                stack.pop()
+                done.add(path[-1])
+                del at[path.pop()]
+                continue
+            callee, el, index = step
+            if callee in at:
                 if id(el) not in reported:
                     reported.add(id(el))
                     ctx.parsed.hint(el, index)
                     ctx.report(
                         "BT301",
                         Severity.ERROR,
-                        "Recursive SubTree: " + " -> ".join(cycle) + ". BehaviorTree.CPP refuses trees that call themselves; break the cycle.",
+                        f"Recursive SubTree: {_cycle_text(path[at[callee]:] + [callee])}. "
+                        "BehaviorTree.CPP refuses trees that call themselves; break the cycle.",
                         ctx.attr_value_span(el, "ID"),
                     )
-            elif state.get(callee) is None and callee in ctx.doc.trees:
-                visit(callee, path + [callee])
-        state[tid] = 2
+            elif callee not in done and callee in ctx.doc.trees:
+                at[callee] = len(path)
+                path.append(callee)
+                stack.append(iter(graph.get(callee, ())))
 
-    for tid in list(graph):
-        if state.get(tid) is None:
-            visit(tid, [tid])
+
+def _cycle_text(cycle: list[str]) -> str:
+    """A -> B -> A; a long cycle shows its ends only."""
+    if len(cycle) <= 12:
+        return " -> ".join(cycle)
+    return " -> ".join(cycle[:5]) + f" -> ... ({len(cycle) - 10} more) -> " + " -> ".join(cycle[-5:])
 
 
 def check_blackboard(ctx: CheckContext, flow: Flow) -> None:

@@ -331,8 +331,24 @@ def _plan(model: NodeModel, ntype: str, keys: tuple) -> list | None:
     return checks
 
 
+#: attributes of one element whose ports are checked; lxml reads the values of an element in time
+#: quadratic in their number (20,000 take a second), so past this the element gets BT006 instead
+MAX_ATTRIBUTES = 1000
+
+
 def _ports_slow(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow, v3: bool, index: int) -> None:
     ports = model.ports
+    n_attrs = len(el.keys())  # keys() is linear
+    if n_attrs > MAX_ATTRIBUTES:
+        ctx.report(
+            "BT006",
+            Severity.WARNING,
+            f"This {ntype} has {n_attrs:,} attributes; Treewright checks the ports of nodes with up to "
+            f"{MAX_ATTRIBUTES:,}, so none of these was checked. A node has one attribute per port: "
+            "remove the ones its model does not declare.",
+            ctx.name_span(el),
+        )
+        return
     items = el.items()
     attrib = dict(items) if items else {}
     for name, value in items:
@@ -531,6 +547,16 @@ def _subtree_call(ctx: CheckContext, el, tree_id: str, flow: Flow, v3: bool, ind
             ctx.attr_value_span(el, "ID"),
             [Fix(f"Call {o}", [E.set_attr_value(ctx.parsed, el, "ID", o)], confident(sid, o), "rename") for o in opts],
         )
+    n_attrs = len(el.keys())
+    if n_attrs > MAX_ATTRIBUTES:
+        ctx.report(
+            "BT006",
+            Severity.WARNING,
+            f"This SubTree call has {n_attrs:,} attributes; Treewright checks calls with up to {MAX_ATTRIBUTES:,}, "
+            "so its remappings were not checked.",
+            ctx.name_span(el),
+        )
+        return
     autoremap = el.get("_autoremap", "false").lower() == "true" or el.get("__shared_blackboard", "false").lower() == "true" or el.get("__autoremap", "false").lower() == "true"
     for k, v in el.attrib.items():
         if k in ("ID", "name") or k.startswith("_"):
