@@ -125,6 +125,13 @@ def main() -> None:
             _doc, diags = check_text(text)
             times.append(time.process_time() - t0)
         print(f"{label}: {len(text) / 1e6:.2f} MB, {len(diags)} findings | check median {statistics.median(times) * 1e3:.0f} ms")
+    # fix-all when a round's fixes raise the error count (fixes near the new errors are set aside)
+    body = ('<moveTo x="1" y="2"/>' + '<moveTo z="1" w="2" v="3"/>') * 2000
+    text = f'<root BTCPP_format="4" main_tree_to_execute="M"><BehaviorTree ID="M"><Sequence>{body}</Sequence></BehaviorTree></root>'
+    t0 = time.process_time()
+    result = fix_all(text, PALETTE)
+    print(f"fix-all of 2,000 good and 2,000 error-raising renames: {len(result.applied)} applied in {result.rounds} rounds, "
+          f"{result.errors} errors left, {(time.process_time() - t0) * 1e3:.0f} ms")
     print(f"python {sys.version.split()[0]}, lxml {etree.__version__}")
 
 

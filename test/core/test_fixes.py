@@ -193,3 +193,20 @@ def test_edits_keep_everything_outside_their_range(palette):
     text = v4(S + '<!-- a comment --><Sequence>\n\t<moveTo   x="1"\ty="2" />  <!-- keep -->\n    </Sequence>')
     out = _fix(text, palette, "BT030", "Rename to MoveTo")
     assert out == text.replace("<moveTo", "<MoveTo")
+
+
+def test_fix_all_keeps_the_good_fixes_of_a_round_that_raised_the_error_count():
+    """moveTo x/y renamed MoveTo fixes an error; moveTo z/w/v renamed MoveTo trades one error for three
+    (undeclared z, w and v), so the round of all 80 renames raises the count. With 40 of each
+    interleaved, fix-all must apply the 40 good renames in a few rounds (not one per round), leave the
+    40 bad ones as they are, and never raise the error count."""
+    from treewright.bt.palette import PortModel
+
+    pal = Palette("4", [NodeModel("MoveTo", "Action", {"x": PortModel("x", "input", "double"), "y": PortModel("y", "input", "double")})])
+    good, bad = '<moveTo x="1" y="2"/>', '<moveTo z="1" w="2" v="3"/>'
+    text = v4("<Sequence>" + (good + bad) * 40 + "</Sequence>")
+    _doc, before = check_text(text, pal)
+    assert sum(d.severity == Severity.ERROR for d in before) == 80
+    result = fix_all(text, pal)
+    assert result.text == text.replace(good, '<MoveTo x="1" y="2"/>')
+    assert result.errors == 40 and len(result.applied) == 40 and result.rounds <= 3

@@ -77,7 +77,8 @@ def test_a_round_takes_the_same_fixes_as_comparing_every_pair(fixes):
             continue
         taken.extend(spans)
         expected.append(f"{d.code}: {f.title}")
-    new_text, titles = _apply_round(text, chosen)
+    new_text, taken = _apply_round(text, chosen)
+    titles = [f"{d.code}: {f.title}" for d, f in taken]
     assert titles == expected
     assert len(new_text) == len(text) + sum(len(e.new_text) - (e.end - e.start) for d, f in chosen
                                              if f"{d.code}: {f.title}" in titles for e in f.edits)

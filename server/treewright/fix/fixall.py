@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 from ..bt.palette import Palette
 from ..bt.text import apply_edits
-from ..check import Diagnostic, Fix, check_text, error_count
+from ..check import Diagnostic, Fix, Severity, check_text, error_count
 
 PAPER_KINDS = {"BT100": "remove", "BT030": "remove", "BT041": "remove", "BT047": "unwrap"}
 PROFILES = ("safe", "paper", "aggressive")
@@ -55,13 +55,13 @@ def apply_fix(text: str, fix: Fix) -> str:
     return apply_edits(text, fix.edits)
 
 
-def _apply_round(text: str, chosen: list[tuple[Diagnostic, Fix]]) -> tuple[str, list[str]]:
+def _apply_round(text: str, chosen: list[tuple[Diagnostic, Fix]]) -> tuple[str, list[tuple[Diagnostic, Fix]]]:
     """Apply, in text order, every chosen fix whose edits conflict with none taken before (the next
-    round sees the rest again). Taken ranges are kept sorted, so a file with 20,000 fixes is a bisect
-    per edit rather than a comparison with every other edit."""
+    round sees the rest again); returns the new text and the fixes taken. Taken ranges are kept
+    sorted, so a file with 20,000 fixes is a bisect per edit rather than a comparison with every other."""
     starts: list[int] = []  # taken ranges, disjoint, sorted by start
     ends: list[int] = []
-    titles, edits = [], []
+    taken, edits = [], []
     for d, f in sorted(chosen, key=lambda df: min((e.start for e in df[1].edits), default=0)):
         spans = [(e.start, e.end) for e in f.edits]
         if any(_conflicts(starts, ends, s) for s in spans):
@@ -71,8 +71,8 @@ def _apply_round(text: str, chosen: list[tuple[Diagnostic, Fix]]) -> tuple[str, 
             starts.insert(k, a0)
             ends.insert(k, a1)
         edits.extend(f.edits)
-        titles.append(f"{d.code}: {f.title}")
-    return (apply_edits(text, edits) if edits else text), titles
+        taken.append((d, f))
+    return (apply_edits(text, edits) if edits else text), taken
 
 
 def _conflicts(starts: list[int], ends: list[int], span: tuple[int, int]) -> bool:
@@ -92,41 +92,108 @@ def _overlaps(a, b) -> bool:
 
 def fix_all(text: str, palette: Palette | None = None, profile: str = "safe", only=None, max_rounds: int = 30,
             path: str | None = None) -> FixResult:
+    """Apply the profile's fixes in rounds. A round applies every fix that conflicts with no other; if that
+    raises the error count, the fixes near the new errors are set aside (judged in one more check), and
+    only if that fails are fixes tried one by one, a few at the most. Fixes set aside are not offered
+    again, so the number of checks stays a few per round whatever the number of fixes."""
     if profile not in PROFILES:
         raise ValueError(f"unknown fix profile {profile!r} (choose from {', '.join(PROFILES)})")
     only_set = set(only) if only else None
     applied: list[str] = []
+
     def check(t):
         return check_text(t, palette, path=path)
 
     _doc, diags = check(text)
+    rejected: set[tuple[str, str, int]] = set()  # fixes that raised the error count, keyed in the current text
     rounds = 0
     for rounds in range(1, max_rounds + 1):
         errors = error_count(diags)
-        chosen = [(d, f) for d in diags if (f := _pick(d, profile, only_set)) is not None]
+        chosen = [(d, f) for d in diags if (f := _pick(d, profile, only_set)) is not None and _key(d, f) not in rejected]
         if not chosen:
             break
-        new_text, titles = _apply_round(text, chosen)
+        new_text, taken = _apply_round(text, chosen)
         _doc, new_diags = check(new_text)
         if error_count(new_diags) > errors:
-            # this round's fixes interact badly: go one at a time, keeping only what does not add errors
-            new_text, titles, new_diags = _one_by_one(text, diags, chosen, check)
+            new_text, taken, new_diags, bad = _without_blamed(text, diags, new_diags, taken, check)
+            if bad is None:
+                new_text, taken, new_diags, bad = _one_by_one(text, diags, chosen, check)
+            rejected |= bad
+            if new_text == text and not taken and bad:
+                continue  # every fix taken was set aside: the next round offers the ones not taken
         if new_text == text:
             break
+        if rejected:
+            shift = _shifter([e for _d, f in taken for e in f.edits])
+            rejected = {(c, t, shift(s)) for c, t, s in rejected}
         text, diags = new_text, new_diags
-        applied.extend(titles)
+        applied.extend(f"{d.code}: {f.title}" for d, f in taken)
     return FixResult(text, diags, applied, rounds)
 
 
-def _one_by_one(text, diags, chosen, check):
-    """Apply the first fix that does not raise the error count (the next round finds the rest)."""
+def _key(d: Diagnostic, f: Fix) -> tuple[str, str, int]:
+    return d.code, f.title, min((e.start for e in f.edits), default=0)
+
+
+def _shifter(edits):
+    """offset in the text before edits -> offset after them (edits are disjoint)."""
+    es = sorted(edits, key=lambda e: (e.start, e.end))
+    ends = [e.end for e in es]
+    prefix = [0]
+    for e in es:
+        prefix.append(prefix[-1] + len(e.new_text) - (e.end - e.start))
+    return lambda offset: offset + prefix[bisect.bisect_right(ends, offset)]
+
+
+def _without_blamed(text, diags, new_diags, taken, check):
+    """After a round raised the error count: blame each error on the fix whose edit precedes it most
+    closely (before and after the round), set aside the fixes with more errors after than before, and
+    apply the rest if that keeps the count. Returns (text, taken, diagnostics, set aside) or, when it
+    cannot tell, (text, [], diags, None)."""
+    edits = sorted((e.start, e.end, len(e.new_text), k) for k, (_d, f) in enumerate(taken) for e in f.edits)
+    old_starts = [s for s, _e, _n, _k in edits]
+    new_starts, delta = [], 0
+    for s, e, n, _k in edits:
+        new_starts.append(s + delta)
+        delta += n - (e - s)
+    owners = [k for *_x, k in edits]
+
+    def blame(starts, found):
+        counts: dict[int, int] = {}
+        for d in found:
+            if d.severity == Severity.ERROR:
+                j = bisect.bisect_right(starts, d.span.start) - 1
+                k = owners[j] if j >= 0 else -1
+                counts[k] = counts.get(k, 0) + 1
+        return counts
+
+    before, after = blame(old_starts, diags), blame(new_starts, new_diags)
+    bad = {k for k in range(len(taken)) if after.get(k, 0) > before.get(k, 0)}
+    good = [df for k, df in enumerate(taken) if k not in bad]
+    if not bad or after.get(-1, 0) > before.get(-1, 0):  # new errors before every fix: cannot tell
+        return text, [], diags, None
+    if not good:
+        return text, [], diags, {_key(*df) for df in taken}
+    cand = apply_edits(text, [e for _d, f in good for e in f.edits])
+    _doc, cand_diags = check(cand)
+    if error_count(cand_diags) > error_count(diags):
+        return text, [], diags, None
+    return cand, good, cand_diags, {_key(*taken[k]) for k in bad}
+
+
+def _one_by_one(text, diags, chosen, check, limit: int = 8):
+    """Apply the first fix that does not raise the error count (the next round finds the rest), trying
+    `limit` fixes at the most; those that raised it are set aside."""
     errors = error_count(diags)
-    for d, f in chosen:
+    bad = set()
+    for d, f in chosen[:limit]:
         try:
             cand = apply_fix(text, f)
         except ValueError:
+            bad.add(_key(d, f))
             continue
         _doc, cd = check(cand)
         if error_count(cd) <= errors and cand != text:
-            return cand, [f"{d.code}: {f.title}"], cd
-    return text, [], diags
+            return cand, [(d, f)], cd, bad
+        bad.add(_key(d, f))
+    return text, [], diags, bad
