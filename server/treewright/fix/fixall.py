@@ -8,8 +8,9 @@ Profiles choose which fixes run:
   fallbacks left with one child.
 - ``aggressive``: ``safe`` first, then the ``paper`` removals for what is left
   (what the generator's repair loop uses).
-A round never raises the error count: a round that would is retried fix by fix,
-keeping only the fixes that do not.
+A round never raises the error count: when applying all its fixes would, the fixes
+that the new errors follow are set aside (and not offered again) and the rest applied;
+only if that cannot tell are a few fixes tried one by one.
 """
 from __future__ import annotations
 
