@@ -93,3 +93,38 @@ def test_help_explains_itself():
     assert r.returncode == 0 and "check" in r.stdout and "fix" in r.stdout
     r = tw("check", "--help")
     assert "Exit 0" in r.stdout and "--palette" in r.stdout
+
+
+def test_fix_writes_back_the_files_own_bytes_and_encoding(tmp_path, files):
+    """An ISO-8859-1 file (declared) keeps its encoding, and a UTF-8 file's invalid bytes survive: only
+    the fixed range changes, byte for byte."""
+    _bad, pal = files
+    latin = tmp_path / "latin.xml"
+    before = ('<?xml version="1.0" encoding="ISO-8859-1"?>\n' + BAD.replace("<Sequence>", '<Sequence name="caf\xe9">')).encode("latin-1")
+    latin.write_bytes(before)
+    r = tw("check", "--palette", str(pal), "--format", "json", str(latin))
+    assert [d["code"] for d in json.loads(r.stdout)] == ["BT030"]
+    assert tw("fix", "--palette", str(pal), "--write", str(latin)).returncode == 0
+    assert latin.read_bytes() == before.replace(b"moveTo", b"MoveTo")
+    raw = tmp_path / "raw.xml"
+    before = BAD.replace("<Sequence>", "<Sequence><!-- caf\xe9 \xff -->").encode("latin-1")  # not UTF-8
+    raw.write_bytes(before)
+    r = subprocess.run([sys.executable, "-m", "treewright.cli", "fix", "--palette", str(pal), str(raw)], capture_output=True, timeout=120)
+    assert r.returncode == 0 and r.stdout == before.replace(b"moveTo", b"MoveTo")
+
+
+def test_utf16_files_are_read_reported_and_fixed_to_utf8(tmp_path, files):
+    """BehaviorTree.CPP (tinyxml2) reads UTF-8 only: a UTF-16 file is checked all the same, gets BT003 at
+    its start, and fix writes it as UTF-8 (its declaration too)."""
+    _bad, pal = files
+    wide = tmp_path / "wide.xml"
+    text = '<?xml version="1.0" encoding="UTF-16"?>\n' + BAD
+    wide.write_bytes(text.encode("utf-16"))
+    r = tw("check", "--palette", str(pal), "--format", "json", str(wide))
+    found = json.loads(r.stdout)
+    assert r.returncode == 1 and [(d["code"], d["line"], d["column"]) for d in found] == [("BT003", 1, 1), ("BT030", 5, 8)]
+    assert "UTF-8 only" in found[0]["message"]
+    out = tmp_path / "out.xml"
+    r = tw("fix", "--palette", str(pal), "-o", str(out), str(wide))
+    assert r.returncode == 0 and "fixed BT003: Save as UTF-8" in r.stderr
+    assert out.read_bytes() == text.replace("UTF-16", "UTF-8").replace("moveTo", "MoveTo").encode("utf-8")

@@ -133,8 +133,13 @@ class Document:
                     try:
                         with open(full, "rb") as f:
                             data = f.read(20 * 1024 * 1024 + 1)
-                        sub = parse_xml(data.decode("utf-8", "replace"))
-                        if sub.root is None:
+                        from .source import decode
+
+                        src = decode(data)
+                        sub = parse_xml(src.text)
+                        if src.problem:
+                            problem = f"{rel}: {src.problem}"
+                        elif sub.root is None:
                             problem = f"{rel}: {sub.problem.message}"
                         else:
                             for c in sub.root:

@@ -111,7 +111,9 @@ def models_from_tree_nodes_model(tnm, source: str) -> list[NodeModel]:
 def _load_file_cached(path: str, mtime: float) -> tuple[NodeModel, ...]:
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8", errors="replace")
+        from .source import read
+
+        text = read(p).text
     except OSError as e:
         raise PaletteError(f"cannot read palette {path}: {e.strerror or e}") from e
     parsed = parse_xml(text)

@@ -335,14 +335,22 @@ def _offset_of(text: str, index: TextIndex, line: int, col: int) -> int:
     return index.offset(max(line - 1, 0), max(col - 1, 0))
 
 
+def _utf8(text: str) -> bytes:
+    """What lxml parses: lone surrogates (bytes a file's encoding did not allow, kept by bt.source) become
+    U+FFFD, one character for one, so offsets stay; tinyxml2 too passes such bytes through."""
+    try:
+        return text.encode("utf-8")
+    except UnicodeEncodeError:
+        return re.sub("[\ud800-\udfff]", "\ufffd", text).encode("utf-8")
+
+
 def parse_xml(text: str, max_bytes: int = MAX_BYTES) -> ParsedXml:
     """Parse text safely. Never raises on bad input: problems are reported."""
     data = None  # the UTF-8 bytes lxml parses, made once
     if len(text) > max_bytes or len(text) * 4 <= max_bytes:
         size = len(text)  # characters: a lower bound of the bytes, exact for ASCII; enough either way
     else:
-        if data is None:
-            data = text.encode("utf-8", "surrogatepass")
+        data = _utf8(text)
         size = len(data)
     if size > max_bytes:
         return ParsedXml(
@@ -392,7 +400,7 @@ def parse_xml(text: str, max_bytes: int = MAX_BYTES) -> ParsedXml:
     )
     try:
         if data is None:
-            data = text.encode("utf-8", "surrogatepass")
+            data = _utf8(text)
         # an XML declaration naming another encoding would confuse lxml: we already decoded
         decl = re.match(rb"\s*<\?xml[^>]*\?>", data)
         if decl:  # blank it out in place (keeps offsets and lines)

@@ -11,7 +11,7 @@ from ..bt.palette import Palette
 from .context import CheckContext
 from .diagnostic import Diagnostic, Fix, Severity
 
-__all__ = ["check_text", "check_document", "Diagnostic", "Fix", "Severity", "error_count"]
+__all__ = ["check_text", "check_source", "check_document", "Diagnostic", "Fix", "Severity", "error_count"]
 
 
 def check_document(doc: Document) -> list[Diagnostic]:
@@ -35,6 +35,17 @@ def check_text(text: str, palette: Palette | None = None, path: str | None = Non
     """Check a document; path (when the text is a file) resolves <include path="..."/> relative to it."""
     doc = Document(text, palette, path=path)
     return doc, check_document(doc)
+
+
+def check_source(source, palette: Palette | None = None, path: str | None = None) -> tuple[Document, list[Diagnostic]]:
+    """Check a file as read by treewright.bt.source: check_text, plus BT003 when BehaviorTree.CPP cannot
+    read the file's encoding."""
+    doc, diags = check_text(source.text, palette, path=path)
+    if source.problem:
+        from ..bt.text import Span
+
+        diags.insert(0, Diagnostic("BT003", Severity.ERROR, source.problem, Span(0, 0)))
+    return doc, diags
 
 
 def error_count(diagnostics: list[Diagnostic]) -> int:

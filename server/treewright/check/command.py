@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -38,16 +39,16 @@ def palette_from_args(args) -> Palette:
         raise UsageError(str(e)) from e
 
 
-def read_input(path: str) -> str:
+def read_input(path: str):
+    """The file (or standard input for '-') as a treewright.bt.source.Source."""
+    from ..bt import source
     from ..cli import UsageError
 
     try:
-        if path == "-":
-            return sys.stdin.read()
-        data = Path(path).read_bytes()
+        data = sys.stdin.buffer.read() if path == "-" else Path(path).read_bytes()
     except OSError as e:
         raise UsageError(f"cannot read {path}: {e.strerror or e}") from e
-    return data.decode("utf-8", errors="replace")
+    return source.decode(data)
 
 
 def register(sub) -> None:
@@ -102,14 +103,14 @@ def _text_line(file: str, d: dict) -> str:
 
 
 def run_check(args) -> int:
-    from . import Severity, check_text
+    from . import Severity, check_source
 
     palette = palette_from_args(args)
     texts = [(f, read_input(f)) for f in args.files]  # read all first: I/O errors exit 2 before output
     all_out = []
     errors = 0
-    for name, text in texts:
-        doc, diags = check_text(text, palette, path=None if name == "-" else name)
+    for name, src in texts:
+        doc, diags = check_source(src, palette, path=None if name == "-" else name)
         for d in diags:
             errors += d.severity == Severity.ERROR
             all_out.append(d.to_dict(doc.parsed.index, name))
@@ -127,27 +128,33 @@ def run_check(args) -> int:
 
 
 def run_fix(args) -> int:
+    from ..bt import source
     from ..fix import fix_all
 
     palette = palette_from_args(args)
-    text = read_input(args.file)
+    src = read_input(args.file)
     only = [c.strip() for c in args.only.split(",") if c.strip()] if args.only else None
-    result = fix_all(text, palette, profile=args.profile, only=only, path=None if args.file == "-" else args.file)
+    result = fix_all(src.text, palette, profile=args.profile, only=only, path=None if args.file == "-" else args.file)
+    text, encoding, applied = result.text, src.encoding, list(result.applied)
+    if src.problem:  # BT003: BehaviorTree.CPP reads UTF-8 only; re-encoding loses nothing
+        text = re.sub(r"""(<\?xml[^>]*?\bencoding\s*=\s*)(["'])[^"']*\2""", r"\1\2UTF-8\2", text, count=1)
+        encoding = "utf-8"
+        applied.insert(0, "BT003: Save as UTF-8")
+    data = source.encode(text, encoding)  # the file's bytes, where no fix changed them
     target = args.file if args.write else args.output
-    if target:
+    if target and target != "-":
         from ..cli import UsageError
 
-        if target == "-":
-            sys.stdout.write(result.text)
-        else:
-            try:
-                Path(target).write_text(result.text, encoding="utf-8")
-            except OSError as e:
-                raise UsageError(f"cannot write {target}: {e.strerror or e}") from e
+        try:
+            Path(target).write_bytes(data)
+        except OSError as e:
+            raise UsageError(f"cannot write {target}: {e.strerror or e}") from e
     else:
-        sys.stdout.write(result.text)
+        sys.stdout.flush()
+        sys.stdout.buffer.write(data)
+        sys.stdout.buffer.flush()
     counts: dict[str, int] = {}
-    for t in result.applied:  # one line per kind of fix, in the order first applied
+    for t in applied:  # one line per kind of fix, in the order first applied
         counts[t] = counts.get(t, 0) + 1
     for t, n in counts.items():
         print(f"fixed {t}" + (f" (x{n})" if n > 1 else ""), file=sys.stderr)

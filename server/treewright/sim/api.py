@@ -203,4 +203,6 @@ def simulate(text: str, task_id: str, seeds: list[int] | None = None, progress: 
 
 
 def simulate_file(path: str | Path, task_id: str, **kw) -> SimulationReport:
-    return simulate(Path(path).read_text(encoding="utf-8"), task_id, **kw)
+    from ..bt.source import read
+
+    return simulate(read(path).text, task_id, **kw)

@@ -36,7 +36,7 @@ def run_simulate(args) -> int:
     from ..cli import UsageError
     from .api import SimulationError, simulate, task_from_text
 
-    text = read_input(args.file)
+    text = read_input(args.file).text
     task_id = args.task or task_from_text(text)
     if not task_id:
         raise UsageError("say which task: --task ID, or a comment <!-- treewright-task: ID --> in the file")

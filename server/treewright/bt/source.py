@@ -1,0 +1,84 @@
+"""Behavior tree files as bytes: decoded the way their author meant, written back without a byte lost.
+
+- UTF-8 by default (a BOM stays as the text's first character, so it is written back too);
+  an XML declaration naming another encoding (ISO-8859-1, windows-1252, ...) is honoured.
+- Bytes that are not valid in that encoding are kept as surrogate escapes: the validator sees a
+  replacement character there (tinyxml2, BehaviorTree.CPP's parser, passes such bytes through
+  unchecked), and writing the text back restores the original bytes.
+- UTF-16 and UTF-32 (a BOM, or the NULs of '<' in those encodings) are decoded, and `problem`
+  says that BehaviorTree.CPP cannot read them: tinyxml2 reads UTF-8 only.
+"""
+from __future__ import annotations
+
+import codecs
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+_DECL_ENCODING = re.compile(rb"""\A(?:\xef\xbb\xbf)?\s*<\?xml[^>]*?\bencoding\s*=\s*["']([A-Za-z][A-Za-z0-9._-]*)["']""")
+_BOMS = ((codecs.BOM_UTF32_LE, "utf-32"), (codecs.BOM_UTF32_BE, "utf-32"),
+         (codecs.BOM_UTF16_LE, "utf-16"), (codecs.BOM_UTF16_BE, "utf-16"))
+
+
+def _wide_codec(data: bytes) -> str | None:
+    """UTF-16 or UTF-32, from a BOM or from the NULs around the first (ASCII) character."""
+    for bom, codec in _BOMS:
+        if data.startswith(bom):
+            return codec
+    head = data[:4]
+    if len(head) == 4 and head[1:] == b"\0\0\0" and head[0]:
+        return "utf-32-le"
+    if len(head) == 4 and head[:3] == b"\0\0\0" and head[3]:
+        return "utf-32-be"
+    if len(head) >= 2 and head[0] and not head[1] and head[0] < 128:
+        return "utf-16-le"
+    if len(head) >= 2 and not head[0] and head[1] and head[1] < 128:
+        return "utf-16-be"
+    return None
+
+
+@dataclass(frozen=True)
+class Source:
+    text: str
+    encoding: str  # a Python codec name, used again to write the text back
+    problem: str | None = None  # the file is in an encoding BehaviorTree.CPP cannot read
+
+
+def decode(data: bytes) -> Source:
+    codec = _wide_codec(data)
+    if codec:
+        return Source(data.decode(codec, errors="replace"), codec,
+                      f"The file is {codec[:6].upper()} encoded; BehaviorTree.CPP (tinyxml2) reads UTF-8 only: "
+                      "save it as UTF-8.")
+    encoding = "utf-8"
+    m = _DECL_ENCODING.match(data)
+    if m:
+        try:
+            encoding = codecs.lookup(m.group(1).decode("ascii")).name
+        except LookupError:
+            encoding = "utf-8"  # an encoding Python does not know: read it as UTF-8, bytes kept
+    return Source(data.decode(encoding, errors="surrogateescape"), encoding)
+
+
+def encode(text: str, encoding: str) -> bytes:
+    """The bytes to write: the original bytes where the text kept them; characters the encoding lacks
+    (a fix may insert some) as XML character references."""
+    try:
+        return text.encode(encoding, errors="surrogateescape")
+    except UnicodeEncodeError:
+        out = []
+        for ch in text:
+            try:
+                out.append(ch.encode(encoding, errors="surrogateescape"))
+            except UnicodeEncodeError:
+                out.append(f"&#{ord(ch)};".encode(encoding))
+        return b"".join(out)
+
+
+def read(path: str | Path) -> Source:
+    """Raises OSError like open()."""
+    return decode(Path(path).read_bytes())
+
+
+def write(path: str | Path, text: str, encoding: str) -> None:
+    Path(path).write_bytes(encode(text, encoding))
