@@ -205,8 +205,10 @@ class ParsedXml:
         return starts[i]
 
     def _counting_text(self) -> str:
-        """The text with comments, CDATA sections and PIs blanked (same length): there, every '<'
-        opens a start or an end tag."""
+        """The text in which start tags are counted: the text itself when no comment, CDATA section or
+        PI holds a '<' (their own '<!' and '<?' are then counted out, see _count_starts), else a copy
+        with those blanked (same length). Either way, a '<' followed by neither '/', '!' nor '?'
+        opens a start tag."""
         if self._ctext is None:
             t = self.text
             self._ctext = t
