@@ -781,3 +781,18 @@ def test_endless_wake_ups_are_bounded_per_step():
     ex = make('<Repeat num_cycles="-1"><AlwaysSuccess/></Repeat>')
     r = ex.run(dt=1.0, max_time=3.0)
     assert r.timed_out and r.ticks == 4 * (1 + ex.max_wakeups)
+
+
+def test_a_tree_too_deep_for_python_is_refused_with_a_clear_error():
+    """3,000 SubTrees each calling the next: Python's recursion limit, not a crash (the validator checks
+    such a chain; test/core/test_never_crash.py)."""
+    from treewright.bt.document import Document
+    from treewright.sim.executor import Executor, ExecutorError
+
+    def chain(n):
+        calls = "".join(f'<BehaviorTree ID="T{k}"><SubTree ID="T{k + 1}"/></BehaviorTree>' for k in range(n))
+        return f'<root BTCPP_format="4" main_tree_to_execute="T0">{calls}<BehaviorTree ID="T{n}"><AlwaysSuccess/></BehaviorTree></root>'
+
+    assert Executor(Document(chain(50))).tick_once().name == "SUCCESS"
+    with pytest.raises(ExecutorError, match="nests too deep"):
+        Executor(Document(chain(3000)))

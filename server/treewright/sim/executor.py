@@ -2035,6 +2035,10 @@ BUILTIN_NAMES = frozenset(_CONTROLS) | frozenset(_DECORATORS) | frozenset(_BUILT
 # ---------------------------------------------------------------------------
 # the executor
 
+_TOO_DEEP = ("the tree nests too deep to simulate here (nodes inside SubTrees inside nodes, a few hundred levels "
+             "in all: Python's recursion limit): flatten it, or call fewer SubTrees inside each other")
+
+
 class Executor:
     """Instantiate a tree of a Document and tick it (see the module docstring)."""
 
@@ -2090,7 +2094,10 @@ class Executor:
         else:
             raise ExecutorError(f"Can't find a tree with name: {tid}")
         self.tree_id = tid
-        self.root = self._build_tree(tree_el, tid, self.root_blackboard, tid or "BehaviorTree", [tid] if tid else [])
+        try:
+            self.root = self._build_tree(tree_el, tid, self.root_blackboard, tid or "BehaviorTree", [tid] if tid else [])
+        except RecursionError:
+            raise ExecutorError(_TOO_DEEP) from None
 
     @classmethod
     def from_text(cls, text: str, leaves: dict[str, Any] | None = None, palette=None, **kw) -> "Executor":
@@ -2323,7 +2330,10 @@ class Executor:
         """One root tick (BT.CPP's tickExactlyOnce); a completed root is reset to IDLE."""
         self._wake = False
         self.ticks += 1
-        st = self.root.execute_tick()
+        try:
+            st = self.root.execute_tick()
+        except RecursionError:
+            raise ExecutorError(_TOO_DEEP) from None
         if st is SUCCESS or st is FAILURE:
             self.root.reset_status()
         return st
