@@ -128,3 +128,12 @@ def test_utf16_files_are_read_reported_and_fixed_to_utf8(tmp_path, files):
     r = tw("fix", "--palette", str(pal), "-o", str(out), str(wide))
     assert r.returncode == 0 and "fixed BT003: Save as UTF-8" in r.stderr
     assert out.read_bytes() == text.replace("UTF-16", "UTF-8").replace("moveTo", "MoveTo").encode("utf-8")
+
+
+def test_a_palette_model_that_names_a_builtin_of_another_category_is_warned_about(tmp_path, files):
+    bad, _pal = files
+    pal = tmp_path / "clash.xml"
+    pal.write_text('<root BTCPP_format="4"><TreeNodesModel><Action ID="Sequence"/><Action ID="MoveTo"/></TreeNodesModel></root>')
+    r = tw("check", "--palette", str(pal), str(bad))
+    assert f"warning: palette {pal}: Sequence is a built-in Control" in r.stderr
+    assert "BT042" not in r.stdout and "BT030" in r.stdout  # Sequence keeps its rules; moveTo is still unknown

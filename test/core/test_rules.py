@@ -62,6 +62,8 @@ CASES = [
      '<root BTCPP_format="4" main_tree_to_execute="M"><TreeNodesModel><Action ID="GoTo"/></TreeNodesModel><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree></root>', "Go To"),
     ("BT200", '<root BTCPP_format="4" main_tree_to_execute="M"><TreeNodesModel><Action ID="GoTo"><input_port name="2d"/></Action></TreeNodesModel><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree></root>',
      '<root BTCPP_format="4" main_tree_to_execute="M"><TreeNodesModel><Action ID="GoTo"><input_port name="d2"/></Action></TreeNodesModel><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree></root>', "2d"),
+    ("BT026", '<root BTCPP_format="4" main_tree_to_execute="M"><TreeNodesModel><Action ID="Fallback"/></TreeNodesModel><BehaviorTree ID="M"><Fallback><AlwaysSuccess/><AlwaysFailure/></Fallback></BehaviorTree></root>',
+     '<root BTCPP_format="4" main_tree_to_execute="M"><TreeNodesModel><Control ID="Fallback"/></TreeNodesModel><BehaviorTree ID="M"><Fallback><AlwaysSuccess/><AlwaysFailure/></Fallback></BehaviorTree></root>', "Fallback"),
     ("BT300", v4(S + '<SubTree ID="Nope"/>'), '<root BTCPP_format="4" main_tree_to_execute="M"><BehaviorTree ID="M"><SubTree ID="Yes"/></BehaviorTree><BehaviorTree ID="Yes"><AlwaysSuccess/></BehaviorTree></root>', "Nope"),
     ("BT301", '<root BTCPP_format="4" main_tree_to_execute="A"><BehaviorTree ID="A"><SubTree ID="B"/></BehaviorTree><BehaviorTree ID="B"><Sequence><SubTree ID="A"/></Sequence></BehaviorTree></root>',
      '<root BTCPP_format="4" main_tree_to_execute="A"><BehaviorTree ID="A"><SubTree ID="B"/></BehaviorTree><BehaviorTree ID="B"><Sequence><AlwaysSuccess/></Sequence></BehaviorTree></root>', "A"),
@@ -186,3 +188,14 @@ def test_includes_are_read_relative_to_the_file(tmp_path):
     ros = text.replace('path="lib/sub.xml"', 'ros_pkg="my_pkg" path="trees/sub.xml"')
     _doc, diags = check_text(ros, path=str(main))
     assert any(d.code == "BT018" and "ros_pkg" in d.message for d in diags)
+
+
+def test_a_model_named_like_a_builtin_of_another_category_is_ignored_and_one_of_the_same_refines_it():
+    """<Action ID="Fallback"> would turn every Fallback into a leaf: it is refused (BT026) and Fallback keeps
+    its rules; a Sleep model (same category) may declare the ports your own Sleep has."""
+    text = ('<root BTCPP_format="4" main_tree_to_execute="M"><TreeNodesModel><Action ID="Fallback"/>'
+            '<Action ID="Sleep"><input_port name="msec"/><input_port name="x"/></Action></TreeNodesModel>'
+            '<BehaviorTree ID="M"><Fallback><Sleep msec="1" x="2"/><AlwaysFailure/></Fallback></BehaviorTree></root>')
+    _doc, diags = check_text(text)
+    assert [d.code for d in diags] == ["BT026"]
+    assert "built-in Control" in diags[0].message and "another name" in diags[0].message

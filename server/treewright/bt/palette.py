@@ -140,18 +140,30 @@ def load_palette_file(path: str | Path) -> list[NodeModel]:
 
 
 class Palette:
-    """Built-ins of one format plus user models (later ones win)."""
+    """Built-ins of one format plus user models (later ones win). A user model may refine a built-in of
+    the same category (its own ports); one that names a built-in of another category is refused, as
+    BehaviorTree.CPP refuses to register an ID twice, and kept in `conflicts` for a warning."""
 
     def __init__(self, fmt: str = "4", models: list[NodeModel] | None = None):
         self.format = fmt
         self.nodes: dict[str, NodeModel] = dict(builtins(fmt))
         self.user: dict[str, NodeModel] = {}
+        self.conflicts: list[NodeModel] = []
         for m in models or []:
             self.add(m)
 
     def add(self, model: NodeModel) -> None:
+        have = self.nodes.get(model.name)
+        if have is not None and have.builtin and have.category != model.category:
+            self.conflicts.append(model)
+            return
         self.nodes[model.name] = model
         self.user[model.name] = model
+
+    def conflict_message(self, model: NodeModel) -> str:
+        b = self.nodes[model.name]
+        return (f"{model.name} is a built-in {b.category} of BehaviorTree.CPP {self.format}, so this {model.category} model "
+                "is ignored (BehaviorTree.CPP refuses to register a node ID twice): give your node another name.")
 
     def get(self, name: str) -> NodeModel | None:
         return self.nodes.get(name)

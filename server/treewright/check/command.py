@@ -34,9 +34,12 @@ def palette_from_args(args) -> Palette:
         except KeyError as e:
             raise UsageError(e.args[0]) from e
     try:
-        return Palette.from_files(files)
+        palette = Palette.from_files(files)
     except PaletteError as e:
         raise UsageError(str(e)) from e
+    for c in palette.conflicts:
+        print(f"treewright: warning: palette {c.source}: {palette.conflict_message(c)}", file=sys.stderr)
+    return palette
 
 
 def read_input(path: str):

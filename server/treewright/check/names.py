@@ -40,6 +40,10 @@ def check_models(ctx: CheckContext) -> None:
     """Names inside the document's <TreeNodesModel>."""
     from ..bt.palette import CATEGORIES, PORT_TAGS
 
+    conflicts: dict[str, list] = {}
+    for c in ctx.palette.conflicts:
+        if c.source == "document":
+            conflicts.setdefault(c.name, []).append(c)
     for tnm in ctx.doc.models_elements:
         for m in tnm:
             if not isinstance(m.tag, str):
@@ -57,6 +61,10 @@ def check_models(ctx: CheckContext) -> None:
                 ctx.report("BT031", Severity.ERROR, f"This <{m.tag}> model has no ID: add ID=\"NodeName\".", ctx.name_span(m))
             else:
                 check_name(ctx, m, "ID", mid, f"{m.tag} model ID")
+                for c in conflicts.get(mid, ()):
+                    if c.category == m.tag:
+                        ctx.report("BT026", Severity.WARNING, ctx.palette.conflict_message(c), ctx.attr_value_span(m, "ID"))
+                        break
             for p in m:
                 if isinstance(p.tag, str) and p.tag in PORT_TAGS:
                     pn = p.get("name")
