@@ -117,6 +117,25 @@ async def test_bad_palette_is_reported_not_fatal(client: LanguageClient):
     assert "BT032" in {d.code for d in diags}  # the file itself is still checked
 
 
+async def test_a_palette_model_clashing_with_a_builtin_is_reported(client: LanguageClient):
+    ed = client.editor
+    uri_in(client, "palettes/clash.xml", '<root BTCPP_format="4"><TreeNodesModel><Action ID="Sequence"/></TreeNodesModel></root>')
+    client.set_configuration({"palettes": ["palettes/clash.xml"]}, section="treewright")
+    client.workspace_did_change_configuration(lsp.DidChangeConfigurationParams(settings=None))
+    uri = uri_in(client, "clash-main.xml")
+    ed.open(uri, BROKEN)
+    await ed.diagnostics(uri)
+    pal = []
+    for _ in range(500):
+        diags = [p for p in ed.published if p.uri == uri][-1].diagnostics
+        pal = [d for d in diags if d.code == "palette"]
+        if pal:
+            break
+        await asyncio.sleep(0.01)
+    assert pal and "Sequence is a built-in Control" in pal[0].message and "clash.xml" in pal[0].message
+    assert "BT042" not in {d.code for d in diags}  # Sequence keeps its rules
+
+
 async def test_stale_results_never_overwrite_newer_versions(client: LanguageClient):
     ed = client.editor
     uri = uri_in(client, "main.xml")

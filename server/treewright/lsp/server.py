@@ -304,6 +304,7 @@ class TreewrightServer(LanguageServer):
                 except PaletteError as e:
                     errors.append(f"Palette not loaded: {e}")
             pal = Palette("4", models)
+            errors.extend(f"Palette {c.source}: {pal.conflict_message(c)}" for c in pal.conflicts)
             pal.errors = errors  # type: ignore[attr-defined]
             if len(self._palettes) > 32:
                 self._palettes.clear()
