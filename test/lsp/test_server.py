@@ -99,39 +99,35 @@ async def test_palette_setting_read_and_reread_on_change(client: LanguageClient)
     assert "BT030" not in {d.code for d in latest.diagnostics}
 
 
-async def test_bad_palette_is_reported_not_fatal(client: LanguageClient):
+async def palette_warnings(client: LanguageClient, palette: str, palette_text: str, doc: str):
+    """Configure one palette file, open BROKEN as doc: its 'palette' warnings (the setting arrives through
+    workspace/configuration, and the file is re-checked then) and all its diagnostics."""
     ed = client.editor
-    uri_in(client, "palettes/bad.xml", "<root><TreeNodesModel>")
-    client.set_configuration({"palettes": ["palettes/bad.xml"]}, section="treewright")
+    uri_in(client, palette, palette_text)
+    client.set_configuration({"palettes": [palette]}, section="treewright")
     client.workspace_did_change_configuration(lsp.DidChangeConfigurationParams(settings=None))
-    uri = uri_in(client, "main.xml")
+    uri = uri_in(client, doc)
     ed.open(uri, BROKEN)
     await ed.diagnostics(uri)
-    for _ in range(500):  # the setting arrives through workspace/configuration; the file is re-checked then
-        diags = [p for p in ed.published if p.uri == uri][-1].diagnostics
-        pal = [d for d in diags if d.code == "palette"]
-        if pal:
-            break
-        await asyncio.sleep(0.01)
-    assert pal and "bad.xml" in pal[0].message and pal[0].severity == lsp.DiagnosticSeverity.Warning
-    assert "BT032" in {d.code for d in diags}  # the file itself is still checked
-
-
-async def test_a_palette_model_clashing_with_a_builtin_is_reported(client: LanguageClient):
-    ed = client.editor
-    uri_in(client, "palettes/clash.xml", '<root BTCPP_format="4"><TreeNodesModel><Action ID="Sequence"/></TreeNodesModel></root>')
-    client.set_configuration({"palettes": ["palettes/clash.xml"]}, section="treewright")
-    client.workspace_did_change_configuration(lsp.DidChangeConfigurationParams(settings=None))
-    uri = uri_in(client, "clash-main.xml")
-    ed.open(uri, BROKEN)
-    await ed.diagnostics(uri)
-    pal = []
+    pal, diags = [], []
     for _ in range(500):
         diags = [p for p in ed.published if p.uri == uri][-1].diagnostics
         pal = [d for d in diags if d.code == "palette"]
         if pal:
             break
         await asyncio.sleep(0.01)
+    return pal, diags
+
+
+async def test_bad_palette_is_reported_not_fatal(client: LanguageClient):
+    pal, diags = await palette_warnings(client, "palettes/bad.xml", "<root><TreeNodesModel>", "main.xml")
+    assert pal and "bad.xml" in pal[0].message and pal[0].severity == lsp.DiagnosticSeverity.Warning
+    assert "BT032" in {d.code for d in diags}  # the file itself is still checked
+
+
+async def test_a_palette_model_clashing_with_a_builtin_is_reported(client: LanguageClient):
+    clash = '<root BTCPP_format="4"><TreeNodesModel><Action ID="Sequence"/></TreeNodesModel></root>'
+    pal, diags = await palette_warnings(client, "palettes/clash.xml", clash, "clash-main.xml")
     assert pal and "Sequence is a built-in Control" in pal[0].message and "clash.xml" in pal[0].message
     assert "BT042" not in {d.code for d in diags}  # Sequence keeps its rules
 
