@@ -29,7 +29,6 @@ from .text import Span, TextIndex
 MAX_BYTES = 20 * 1024 * 1024
 MAX_DEPTH = 256
 
-_OPENS = re.compile(r"<!--.*?-->|<!\[CDATA\[.*?\]\]>|<\?.*?\?>|(?P<open><)(?![/!?])", re.S)
 _NOT_START = ("/", "!", "?")
 _BLOCK = 1 << 15
 #: a comment, CDATA section or PI with a '<' inside
@@ -145,8 +144,7 @@ class ParsedXml:
         self._order: dict[int, int] | None = None
         self._pos_cache: dict[int, TagPos] = {}
         self._hint_el, self._hint_i = None, 0
-        self._starts: list[int] = []
-        self._scan = _OPENS.finditer(text)
+        self._starts: list[int] | None = None  # every start tag's offset, once listed
         self._ctext: str | None = None
         self._blocks: list[int] = [0]  # for _jump
         self._marks = False  # comments or PIs are left in the counting text
@@ -181,28 +179,14 @@ class ParsedXml:
         return self._order.get(id(el))
 
     def _start(self, i: int) -> int | None:
-        """Offset of the i-th start tag: every '<' outside comments, CDATA and PIs that does not
-        start '</', '<!' or '<?' opens one, in lxml's document order. Near the front it is scanned
-        incrementally; far ahead it is found by counting (_jump); after many jumps, every start
-        tag is listed in one go."""
-        starts = self._starts
-        if i < len(starts):
-            return starts[i]
-        if self._scan is not None and (i - len(starts) > 64 or len(starts) >= 2048):
-            if i - len(starts) > 64 and self._jumps < 256:  # a jump costs about a block's count
+        """Offset of the i-th start tag (in lxml's document order): found by counting (_jump); after
+        many jumps, every start tag is listed in one go (a few hundred jumps cost as much)."""
+        if self._starts is None:
+            if self._jumps < 256:
                 self._jumps += 1
                 return self._jump(i)
-            # many findings far in: list every start tag in one go (a few hundred jumps' worth)
-            starts[:] = self._all_starts()
-            self._scan = None
-            return starts[i] if i < len(starts) else None
-        while len(starts) <= i:
-            m = next(self._scan, None) if self._scan is not None else None
-            if m is None:
-                return None
-            if m.lastgroup == "open":
-                starts.append(m.start())
-        return starts[i]
+            self._starts = self._all_starts()
+        return self._starts[i] if i < len(self._starts) else None
 
     def _counting_text(self) -> str:
         """The text in which start tags are counted: the text itself when no comment, CDATA section or

@@ -60,19 +60,26 @@ def decode(data: bytes) -> Source:
     return Source(data.decode(encoding, errors="surrogateescape"), encoding)
 
 
-def encode(text: str, encoding: str) -> bytes:
-    """The bytes to write: the original bytes where the text kept them; characters the encoding lacks
+def _keep_or_reference(err: UnicodeEncodeError):
+    """Encoding error handler: surrogate escapes back to their bytes, other characters the encoding lacks
     (a fix may insert some) as XML character references."""
-    try:
-        return text.encode(encoding, errors="surrogateescape")
-    except UnicodeEncodeError:
-        out = []
-        for ch in text:
-            try:
-                out.append(ch.encode(encoding, errors="surrogateescape"))
-            except UnicodeEncodeError:
-                out.append(f"&#{ord(ch)};".encode(encoding))
-        return b"".join(out)
+    chunk = err.object[err.start:err.end]
+    if all("\udc80" <= c <= "\udcff" for c in chunk):
+        return bytes(ord(c) - 0xDC00 for c in chunk), err.end
+    return "".join(f"&#{ord(c)};" for c in chunk), err.end
+
+
+codecs.register_error("treewright.keep", _keep_or_reference)
+
+
+def encode(text: str, encoding: str) -> bytes:
+    """The bytes to write: the original bytes where the text kept them."""
+    return text.encode(encoding, errors="treewright.keep")
+
+
+def as_utf8(text: str) -> str:
+    """The text of a file re-encoded as UTF-8 (BT003's fix): its XML declaration says so too."""
+    return re.sub(r"""(<\?xml[^>]*?\bencoding\s*=\s*)(["'])[^"']*\2""", r"\1\2UTF-8\2", text, count=1)
 
 
 def read(path: str | Path) -> Source:

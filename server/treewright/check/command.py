@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import re
 import sys
 from pathlib import Path
 
@@ -140,7 +139,7 @@ def run_fix(args) -> int:
     result = fix_all(src.text, palette, profile=args.profile, only=only, path=None if args.file == "-" else args.file)
     text, encoding, applied = result.text, src.encoding, list(result.applied)
     if src.problem:  # BT003: BehaviorTree.CPP reads UTF-8 only; re-encoding loses nothing
-        text = re.sub(r"""(<\?xml[^>]*?\bencoding\s*=\s*)(["'])[^"']*\2""", r"\1\2UTF-8\2", text, count=1)
+        text = source.as_utf8(text)
         encoding = "utf-8"
         applied.insert(0, "BT003: Save as UTF-8")
     data = source.encode(text, encoding)  # the file's bytes, where no fix changed them

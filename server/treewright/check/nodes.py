@@ -179,12 +179,9 @@ def _node(ctx: CheckContext, el, index: int, tree_id: str, flow: Flow, v3: bool,
             _unknown(ctx, el, ntype, tag, ctx.doc.trees, v3)
             return
     # -- children ----------------------------------------------------------
-    lo, hi = model.children
     n = len(el)
-    if hi != 0 or n:
-        n -= misc.get(el, 0)
-        if n < lo or (hi is not None and n > hi) or (n == 1 and ntype in _FALLBACKS):
-            _children(ctx, el, ntype, model, n)
+    if model.children[1] != 0 or n:
+        _children(ctx, el, ntype, model, n - misc.get(el, 0))
     # -- SubTree calls, or ports -------------------------------------------
     if model.category == "SubTree" and ntype in ("SubTree", "SubTreePlus"):
         _subtree_call(ctx, el, tree_id, flow, v3, index)

@@ -70,15 +70,23 @@ def _tree_ended(outcome: Outcome, budget: float) -> str:
     return ""
 
 
+def _wrong_order(order: list[int], locs) -> str | None:
+    """Why visits (indices into locs, in visiting order) are out of the given order, or None."""
+    for a, b in zip(order, order[1:]):
+        if a > b:
+            return f"wrong order: visited {fmt(locs[a])} before {fmt(locs[b])}"
+    return None
+
+
 def rule_ordered_visits(task, world, outcome) -> Verdict:
     locs = [tuple(map(float, p)) for p in task["rule"]["locations"]]
     checks = ["visits every location once", "in the given order", "tree ends with SUCCESS"]
     order, why = _visit_problems(world, locs)
     if order is None:
         return Verdict(False, why, checks)
-    for a, b in zip(order, order[1:]):
-        if a > b:
-            return Verdict(False, f"wrong order: visited {fmt(locs[a])} before {fmt(locs[b])}", checks)
+    wrong = _wrong_order(order, locs)
+    if wrong:
+        return Verdict(False, wrong, checks)
     if outcome.status != "SUCCESS":
         return Verdict(False, f"all locations visited but the tree ended with {outcome.status}", checks)
     return Verdict(True, "visited " + " -> ".join(fmt(locs[i]) for i in order), checks)
@@ -119,9 +127,9 @@ def rule_skip_unreachable(task, world, outcome) -> Verdict:
     order, why = _visit_problems(world, locs, allowed_missing=() if blocked is None else (blocked,))
     if order is None:
         return Verdict(False, why, checks)
-    for a, b in zip(order, order[1:]):
-        if a > b:
-            return Verdict(False, f"wrong order: visited {fmt(locs[a])} before {fmt(locs[b])}", checks)
+    wrong = _wrong_order(order, locs)
+    if wrong:
+        return Verdict(False, wrong, checks)
     if outcome.status != "SUCCESS":
         if blocked is not None:
             return Verdict(False, f"{fmt(locs[blocked])} became unreachable and the tree ended with "

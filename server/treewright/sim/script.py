@@ -282,6 +282,14 @@ class Unary(Expr):
         raise ScriptError(f"operator [{self.op}] not supported for this operand")
 
 
+def _initialized(op: str, lv, rv) -> None:
+    """BT.CPP's error for a binary operator with an operand not set."""
+    if lv is None:
+        raise ScriptError(f"The left operand of the operator [{op}] is not initialized")
+    if rv is None:
+        raise ScriptError(f"The right operand of the operator [{op}] is not initialized")
+
+
 class Binary(Expr):
     __slots__ = ("op", "lhs", "rhs")
 
@@ -292,10 +300,7 @@ class Binary(Expr):
         op = self.op
         lv = self.lhs.evaluate(env)
         rv = self.rhs.evaluate(env)
-        if lv is None:
-            raise ScriptError(f"The left operand of the operator [{op}] is not initialized")
-        if rv is None:
-            raise ScriptError(f"The right operand of the operator [{op}] is not initialized")
+        _initialized(op, lv, rv)
         ln, rn = is_number(lv), is_number(rv)
         if ln and rn:
             if op == "+":
@@ -370,10 +375,7 @@ class Comparison(Expr):
         lv = self.operands[0].evaluate(env)
         for op, rexpr in zip(self.ops, self.operands[1:]):
             rv = rexpr.evaluate(env)
-            if lv is None:
-                raise ScriptError(f"The left operand of the operator [{op}] is not initialized")
-            if rv is None:
-                raise ScriptError(f"The right operand of the operator [{op}] is not initialized")
+            _initialized(op, lv, rv)
             ln, rn = is_number(lv), is_number(rv)
             if ln and rn:
                 ok = _cmp(op, float(lv), float(rv))
