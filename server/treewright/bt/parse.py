@@ -77,7 +77,7 @@ class TagPos:
     end_tag: Span | None = None  # the end tag, when not self-closing
     parent: int | None = None  # index of the parent tag
     _attrs: list[AttrPos] | None = field(default=None, repr=False)
-    _by_name: dict[str, AttrPos] | None = field(default=None, repr=False)
+    _by_name: dict[str, object] | None = field(default=None, repr=False)  # name -> re.Match, then AttrPos
 
     @property
     def end(self) -> int:
@@ -94,36 +94,34 @@ class TagPos:
     @property
     def attrs(self) -> list[AttrPos]:
         if self._attrs is None:
-            out = []
-            base = self.attrs_text_start
-            for m in _ATTR.finditer(self.attrs_text):
-                g = 2 if m.group(2) is not None else 3
-                if m.group(g) is None:
-                    vs = ve = base + m.end()
-                    value = ""
-                else:
-                    vs, ve = base + m.start(g), base + m.end(g)
-                    value = m.group(g)
-                out.append(
-                    AttrPos(
-                        m.group(1),
-                        value,
-                        Span(base + m.start(1), base + m.end(1)),
-                        Span(vs, ve),
-                        Span(base + m.start(), base + m.end()),
-                    )
-                )
-            self._attrs = out
+            self._attrs = [self._attr_pos(m) for m in _ATTR.finditer(self.attrs_text)]
         return self._attrs
 
     def attr(self, name: str) -> AttrPos | None:
-        """The first attribute of that name (a dict, made once: an element may have thousands)."""
+        """The first attribute of that name. Matches are indexed by name once (an element may have
+        thousands of attributes); only the one asked for is made into an AttrPos."""
         if self._by_name is None:
-            by: dict[str, AttrPos] = {}
-            for a in self.attrs:
-                by.setdefault(a.name, a)
+            by: dict[str, object] = {}
+            for m in _ATTR.finditer(self.attrs_text):
+                by.setdefault(m.group(1), m)
             self._by_name = by
-        return self._by_name.get(name)
+        m = self._by_name.get(name)
+        if m is None or isinstance(m, AttrPos):
+            return m
+        a = self._by_name[name] = self._attr_pos(m)
+        return a
+
+    def _attr_pos(self, m: re.Match) -> AttrPos:
+        base = self.attrs_text_start
+        g = 2 if m.group(2) is not None else 3
+        if m.group(g) is None:
+            vs = ve = base + m.end()
+            value = ""
+        else:
+            vs, ve = base + m.start(g), base + m.end(g)
+            value = m.group(g)
+        return AttrPos(m.group(1), value, Span(base + m.start(1), base + m.end(1)), Span(vs, ve),
+                       Span(base + m.start(), base + m.end()))
 
 
 @dataclass
