@@ -18,6 +18,13 @@ Built-ins whose values are scripts (Script, ScriptCondition, Precondition) or
 that only make sense with blackboard plumbing (Switch*, Loop*, SetBlackboard,
 UnsetBlackboard, *Updated*, SubTree) are left out by default: the generator
 cannot check a script's meaning, and the tasks do not need them.
+
+Grounded decoding: given a ``Grounding`` (gen/grounding.py: the numbers and strings a
+task description and the palette give), a palette input port's literal value is one
+of those values (or a blackboard key) instead of any text of its type, and the
+built-in counts (num_attempts, num_cycles) and millisecond ports (Timeout, Delay,
+Sleep) take grounded numbers; see gen/grounding.py for where the restriction does
+not apply. Without a grounding (or with ``grounded=False``) the grammar is the free one.
 """
 from __future__ import annotations
 
@@ -25,8 +32,10 @@ import json
 import re
 from dataclasses import dataclass
 
-from ..bt.palette import NodeModel, Palette
+from ..bt.palette import NodeModel, Palette, PortModel
 from ..check import types as T
+from . import grounding as G
+from .grounding import Grounding
 
 EXCLUDED_BUILTINS = frozenset([
     "Script", "ScriptCondition", "Precondition", "SetBlackboard", "UnsetBlackboard", "SubTree",
@@ -44,6 +53,7 @@ class GrammarOptions:
     max_ws: int = 40  # whitespace characters between tags
     include_builtin_leaves: bool = True
     exclude: frozenset = EXCLUDED_BUILTINS
+    grounded: bool = True  # restrict literal values to a grounding, when build_grammar is given one
 
 
 def _lit(s: str) -> str:
@@ -54,25 +64,67 @@ def _rule_name(prefix: str, name: str) -> str:
     return prefix + "_" + re.sub(r"[^A-Za-z0-9]", "_", name)
 
 
-def _value_rule(port, opts: GrammarOptions) -> str:
-    """The rule for one port's value (between the quotes)."""
-    if port.direction in ("output", "inout"):
-        return "bbkey"
+def _xml_attr(v: str) -> str:
+    return v.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace('"', "&quot;")
+
+
+def _free_rule(port: PortModel) -> str:
     k = T.kind(port.type)
     return {"int": "vint", "uint": "vuint", "double": "vnum", "bool": "vbool", "status": "vstatus"}.get(k, "vstr")
 
 
-def _attrs(model: NodeModel, opts: GrammarOptions) -> str:
+class _GroundedRules:
+    """The rules of grounded values (``gstr``, ``gint``, ...), made when a port first needs one."""
+
+    def __init__(self, grounding: Grounding, opts: GrammarOptions):
+        self.g = grounding
+        self.opts = opts
+        self.rules: dict[str, str | None] = {}  # name -> rule text, None: nothing fits (free rule)
+
+    def _rule(self, name: str, values: list[str]) -> str | None:
+        if name not in self.rules:
+            vals = list(dict.fromkeys(values))
+            self.rules[name] = (f"{name} ::= " + " | ".join([_lit(_xml_attr(v)) for v in vals] + ["bbkey"])
+                                if vals else None)
+        return name if self.rules[name] is not None else None
+
+    def for_port(self, model: NodeModel, port: PortModel) -> str | None:
+        """A grounded rule name for the port, or None to keep the free rule."""
+        k = T.kind(port.type)
+        if model.builtin:
+            if (model.name, port.name) in G.BUILTIN_COUNT_PORTS:
+                ints = G.numbers_for("int", self.g.numbers)
+                return self._rule("gcount", ints + ["-1"]) if ints else None
+            if (model.name, port.name) in G.BUILTIN_MSEC_PORTS:
+                return self._rule("gmsec", G.as_milliseconds(self.g.numbers))
+            return None
+        if k in ("int", "uint", "double"):
+            return self._rule({"int": "gint", "uint": "guint", "double": "gnum"}[k], G.numbers_for(k, self.g.numbers))
+        if G.is_stringish(port) and not G.is_free_text(port):
+            return self._rule("gstr", [v for v in self.g.strings if len(v) <= self.opts.max_value_chars])
+        return None
+
+
+def _value_rule(model: NodeModel, port: PortModel, opts: GrammarOptions, grounded: _GroundedRules | None) -> str:
+    """The rule for one port's value (between the quotes)."""
+    if port.direction in ("output", "inout"):
+        return "bbkey"
+    return (grounded and grounded.for_port(model, port)) or _free_rule(port)
+
+
+def _attrs(model: NodeModel, opts: GrammarOptions, grounded: _GroundedRules | None = None) -> str:
     parts = ['( " name=\\"" vname "\\"" )?']
     for p in model.ports.values():
-        a = f'" {p.name}=\\"" {_value_rule(p, opts)} "\\""'
+        a = f'" {p.name}=\\"" {_value_rule(model, p, opts, grounded)} "\\""'
         parts.append(a if p.required else f"( {a} )?")
     return " ".join(parts)
 
 
-def build_grammar(palette: Palette, opts: GrammarOptions | None = None) -> str:
-    """EBNF text for the palette (its built-ins plus user models)."""
+def build_grammar(palette: Palette, opts: GrammarOptions | None = None, grounding: Grounding | None = None) -> str:
+    """EBNF text for the palette (its built-ins plus user models); with a grounding (and
+    ``opts.grounded``), port values restricted to the grounded literals (see the module doc)."""
     opts = opts or GrammarOptions()
+    grounded = _GroundedRules(grounding, opts) if grounding is not None and opts.grounded else None
     nodes = palette.nodes
     controls = [m for n, m in nodes.items() if m.category == "Control" and n not in opts.exclude]
     decorators = [m for n, m in nodes.items() if m.category == "Decorator" and n not in opts.exclude]
@@ -98,13 +150,13 @@ def build_grammar(palette: Palette, opts: GrammarOptions | None = None) -> str:
     leaf_rules = []
     for m in leaves:
         r = _rule_name("leaf", m.name)
-        R.append(f'{r} ::= "<" {_lit(m.name)} {_attrs(m, opts)} ws "/>"')
+        R.append(f'{r} ::= "<" {_lit(m.name)} {_attrs(m, opts, grounded)} ws "/>"')
         leaf_rules.append(r)
     R.append("leaf ::= " + " | ".join(leaf_rules))
     heads = {}
     for m in controls + decorators:
         h = _rule_name("open", m.name)
-        R.append(f'{h} ::= "<" {_lit(m.name)} {_attrs(m, opts)} ws ">"')
+        R.append(f'{h} ::= "<" {_lit(m.name)} {_attrs(m, opts, grounded)} ws ">"')
         heads[m.name] = h
     for d in range(1, opts.max_depth + 1):
         alts = ["leaf"]
@@ -125,6 +177,8 @@ def build_grammar(palette: Palette, opts: GrammarOptions | None = None) -> str:
                 R.append(f'{r} ::= {heads[m.name]} ws {nxt} ws "</" {_lit(m.name)} ">"')
                 alts.append(r)
         R.append(f"node{d} ::= " + " | ".join(alts))
+    if grounded is not None:
+        R.extend(r for r in grounded.rules.values() if r is not None)
     return "\n".join(R) + "\n"
 
 
