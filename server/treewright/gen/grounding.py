@@ -47,9 +47,10 @@ from decimal import Decimal, InvalidOperation
 from ..bt.palette import Palette, PortModel
 from ..check import types as T
 
-#: tokens of a port name that mark a free-text port (matched against the name split at ``_``,
-#: ``-`` and camelCase, lowercase, so label_text, speechText, log_msg all match): values a model composes as prose (something to say, show
-#: or log), so grounding them to words of the description would only mangle the sentence.
+#: tokens of a port name that mark a free-text port (matched against the name split at ``_``, ``-``
+#: and camelCase, lowercase, so label_text, speechText, log_msg all match): values a model composes
+#: as prose (something to say, show or log), so grounding them to words of the description would
+#: only mangle the sentence.
 FREE_TEXT_WORDS = frozenset([
     "message", "msg", "text", "phrase", "speech", "sentence", "comment", "description", "desc", "prompt",
     "query", "question", "answer", "log", "note", "notes", "utterance", "say", "speak", "tts", "caption",
