@@ -18,7 +18,8 @@ def add_palette_args(p: argparse.ArgumentParser) -> None:
         metavar="FILE",
         help="TreeNodesModel file (as Groot2 writes) declaring your nodes and ports; repeat for several",
     )
-    p.add_argument("--task", metavar="ID", help="use the palette of a Treewright task (see tasks/), e.g. t1-navigation")
+    p.add_argument("--task", metavar="ID|DIR", help="use the palette of a Treewright task: an id (see tasks/, "
+                                                 "TREEWRIGHT_TASKS), e.g. t1-navigation, or a folder holding task.json")
 
 
 def palette_from_args(args) -> Palette:

@@ -15,7 +15,8 @@ def register(sub) -> None:
                     "built from the palette, then checked, fixed and repaired.",
     )
     src = g.add_mutually_exclusive_group(required=True)
-    src.add_argument("--task", metavar="ID", help="a task under tasks/ (its text, palette and one-shot example)")
+    src.add_argument("--task", metavar="ID|DIR", help="a task: an id (tasks/, TREEWRIGHT_TASKS) or a folder holding "
+                                                   "task.json (its text, palette and one-shot example)")
     src.add_argument("--description", metavar="TEXT", help="what the tree should do")
     g.add_argument("--palette", metavar="FILE", action="append", default=[],
                    help="TreeNodesModel file with the available nodes (repeatable)")

@@ -261,7 +261,7 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
             options.update(ls.settings["generateOptions"])  # e.g. {"max_new_tokens": 400, "repair": 1}
         options.update(_arg(args, "options") or {})
         result = await ls.run_long("Treewright: generating a tree", "treewright.lsp.longwork", "generate_job",
-                                   (description, palette_files, task, options, text), {},
+                                   (description, palette_files, task, options, text), {"task_folders": ls.task_folders()},
                                    timeout=float(ls.settings.get("generateTimeout") or 900))
         new_text = insertion(text, insert_at, result["xml"])
         if ls.workspace.get_text_document(uri).source != text:
@@ -293,7 +293,7 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
             raise ValueError(f"treewright.simulationSeeds must be a list of integers, not {seeds!r}")
         report_dir = _arg(args, "reportDir")
         report = await ls.run_long(f"Treewright: simulating {task}", "treewright.lsp.longwork", "simulate_job",
-                                   (text, task, seeds, report_dir), {},
+                                   (text, task, seeds, report_dir), {"task_folders": ls.task_folders()},
                                    timeout=float(ls.settings.get("simulateTimeout") or 900))
         st = ls.docs.get(uri)
         cur = ls.workspace.get_text_document(uri)

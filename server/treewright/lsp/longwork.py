@@ -33,12 +33,16 @@ def _jsonable(obj: Any) -> Any:
 
 
 def generate_job(description: str, palette_files: list[str], task: str | None, options: dict, text: str = "",
-                 progress=None, cancel=None):
+                 progress=None, cancel=None, task_folders: list[str] | None = None):
     """Generate from a description with the editor's palettes: the setting's files, the task's
-    palette (the generator adds it for task_id) and the document's own <TreeNodesModel>."""
+    palette (the generator adds it for task_id) and the document's own <TreeNodesModel>.
+    task_folders: the editor's treewright.tasks (this worker process does not share the server's)."""
     from ..bt.palette import Palette
     from ..gen import api
     from ..ide import Snapshot
+    from ..taskdir import set_search_path
+
+    set_search_path(task_folders)
 
     fields = _fields(api.GenerationRequest)
     kw: dict[str, Any] = {"description": description}
@@ -67,8 +71,12 @@ def generate_job(description: str, palette_files: list[str], task: str | None, o
     return out
 
 
-def simulate_job(text: str, task: str, seeds, report_dir, progress=None, cancel=None):
+def simulate_job(text: str, task: str, seeds, report_dir, progress=None, cancel=None,
+                 task_folders: list[str] | None = None):
     from ..sim import api
+    from ..taskdir import set_search_path
+
+    set_search_path(task_folders)
 
     report = api.simulate(text, task, seeds=seeds, progress=progress, cancel=cancel,
                           report_dir=Path(report_dir) if report_dir else None)

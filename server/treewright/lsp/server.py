@@ -322,6 +322,21 @@ class TreewrightServer(LanguageServer):
                     self.settings = res[0]
             except Exception as e:
                 log.warning("workspace/configuration failed: %s", e)
+        self.apply_task_folders()
+
+    def task_folders(self) -> list[str]:
+        """The setting treewright.tasks: folders of tasks (each holding <id>/task.json), relative ones
+        taken relative to the workspace folder."""
+        folders = self.settings.get("tasks") or []
+        if isinstance(folders, str):
+            folders = [folders]
+        base = self.workspace.root_path or os.getcwd()
+        return [os.path.join(base, os.path.expanduser(f)) for f in folders if isinstance(f, str) and f.strip()]
+
+    def apply_task_folders(self) -> None:
+        from ..taskdir import set_search_path
+
+        set_search_path(self.task_folders())
 
     def recheck_all(self) -> None:
         for uri in list(self.docs):

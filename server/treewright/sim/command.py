@@ -17,8 +17,10 @@ def register(sub) -> None:
             "(the validator's errors are printed and nothing is simulated)."
         ),
     )
-    p.add_argument("--task", metavar="ID", help="task id, e.g. t1-navigation (see tasks/); default: the task named "
-                                             "in the file by a comment <!-- treewright-task: ID -->")
+    p.add_argument("--task", metavar="ID|DIR",
+                   help="task id, e.g. t1-navigation (tasks/, then the folders in $TREEWRIGHT_TASKS), or a folder "
+                        "holding task.json; default: the task named in the file by a comment "
+                        "<!-- treewright-task: ID -->")
     p.add_argument("--seed", type=int, action="append", default=None, metavar="N",
                    help="run only this seed (repeat for several); default: the task's fixed seed set")
     p.add_argument("--json", action="store_true", help="print the whole report as JSON")
@@ -39,7 +41,7 @@ def run_simulate(args) -> int:
     text = read_input(args.file).text
     task_id = args.task or task_from_text(text)
     if not task_id:
-        raise UsageError("say which task: --task ID, or a comment <!-- treewright-task: ID --> in the file")
+        raise UsageError("say which task: --task ID or --task DIR, or a comment <!-- treewright-task: ID --> in the file")
     if args.time_budget is not None and args.time_budget <= 0:
         raise UsageError("--time-budget must be positive")
     progress = None

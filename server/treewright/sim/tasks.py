@@ -1,4 +1,5 @@
-"""Task definitions (tasks/<id>/task.json + palette.xml) and the world that simulates each."""
+"""Task definitions (a folder with task.json + palette.xml, named by ID or path; see taskdir) and the
+world that simulates each. task.json is checked against schemas/task.schema.json when loaded."""
 from __future__ import annotations
 
 import importlib
@@ -6,7 +7,7 @@ import json
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..taskdir import task_dir, task_ids, task_palette
+from ..taskdir import task_dir, task_ids
 
 #: task.json "world.kind" -> World class
 WORLD_KINDS = {
@@ -40,7 +41,7 @@ class Task:
 
     @property
     def palette_path(self) -> Path:
-        return task_palette(self.id)
+        return self.dir / "palette.xml"
 
     @property
     def name(self) -> str:
@@ -58,17 +59,41 @@ class Task:
         return self.world_class()(self.spec, seed)
 
 
-def load_task(task_id: str) -> Task:
+def load_task(name: str) -> Task:
+    """The task named by an ID (tasks/, TREEWRIGHT_TASKS, the editor's treewright.tasks) or by a folder
+    path holding task.json. Its id is the folder's name. Raises TaskError with a message that says
+    what is wrong: unknown task, task.json unreadable, not JSON, or not what the schema describes."""
     try:
-        d = task_dir(task_id)
+        d = task_dir(name)
     except KeyError as e:
         raise TaskError(str(e.args[0])) from None
+    spec = read_spec(d / "task.json", name)
+    spec.setdefault("id", d.name)
+    return Task(d.name, d, spec)
+
+
+def read_spec(path: Path, name: str) -> dict:
+    """task.json parsed and checked against the schema; TaskError 'task NAME: task.json: WHERE: WHAT'."""
+    from .taskschema import schema, validate
+
     try:
-        spec = json.loads((d / "task.json").read_text(encoding="utf-8"))
-    except (OSError, ValueError) as e:
-        raise TaskError(f"task {task_id}: cannot read task.json: {e}") from None
-    spec.setdefault("id", task_id)
-    return Task(task_id, d, spec)
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        raise TaskError(f"task {name}: task.json: cannot read {path}: {getattr(e, 'strerror', None) or e}") from None
+    try:
+        spec = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise TaskError(f"task {name}: task.json: line {e.lineno}, column {e.colno}: not valid JSON: {e.msg}") from None
+    try:
+        sch = schema()
+    except (OSError, ValueError):  # an installed copy without schemas/: load unchecked, as before
+        sch = None
+    problems = validate(spec, sch) if sch is not None else []
+    if problems:
+        where, what = problems[0]
+        more = f" (and {len(problems) - 1} more problem{'s' if len(problems) > 2 else ''})" if len(problems) > 1 else ""
+        raise TaskError(f"task {name}: task.json: {where or '(top level)'}: {what}{more}")
+    return spec
 
 
 def all_tasks() -> list[Task]:
