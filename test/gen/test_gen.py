@@ -145,7 +145,7 @@ def test_grammar_rejects_unknown_nodes(typed_palette):
 def test_unconstrained_random_model_goes_through_the_repair_loop(tiny_model_dir, typed_palette):
     pal = Palette.from_files([typed_palette])
     req = GenerationRequest(description="Pick the cup.", palette=pal, model=str(tiny_model_dir),
-                            constrain=False, repair=2, max_new_tokens=24)
+                            constrain=False, repair=2, max_new_tokens=24, samples=1)
     res = generate(req)
     assert not res.ok and len(res.attempts) == 3  # 1 try + 2 repairs, each with errors
     assert all(a.errors > 0 for a in res.attempts)
@@ -215,7 +215,7 @@ def test_cancel_before_and_during(tiny_model_dir, typed_palette):
 def test_time_budget_returns_best_so_far(tiny_model_dir, typed_palette):
     pal = Palette.from_files([typed_palette])
     res = generate(GenerationRequest(description="x", palette=pal, model=str(tiny_model_dir), constrain=False,
-                                     max_new_tokens=100000, repair=5, time_budget_s=0.5))
+                                     max_new_tokens=100000, repair=5, time_budget_s=0.5, samples=1))
     assert res.attempts and res.attempts[-1].stop == "time" and len(res.attempts) <= 2
     assert not res.ok
 
@@ -226,7 +226,11 @@ def test_samples_are_simulated_on_a_task(tiny_model_dir):
     res = generate(GenerationRequest(task_id="t1-navigation", model=str(tiny_model_dir), samples=2, sim_seeds=[1], shots=1,
                                      temperature=1.0, seed=5, grammar=SMALL, max_new_tokens=700, repair=1))
     sims = [a.simulation for a in res.attempts if a.simulation is not None]
-    assert len(res.attempts) == 2 and len(sims) == 2  # valid trees are not "repaired": a new sample is drawn
+    # two candidates in one batch, both simulated and failing; then one repair prompted with the
+    # simulation's verdict, simulated too
+    assert [(a.sample, a.repair) for a in res.attempts] == [(0, 0), (1, 0), (0, 1)]
+    assert len(sims) == 3 and all(a.errors == 0 for a in res.attempts)
     assert all(s["task"] == "t1-navigation" and s["passed"] is False for s in sims)
+    assert res.selection["of"] == 2 and "simulation passed 0/1 seeds" in res.selection["reason"]
     assert not res.ok and res.simulation is not None and res.to_dict()["simulation"]["passed"] is False
     assert "visit a sequence of locations" in res.prompt and '<MoveTo x="7" y="1"/>' in res.prompt  # one-shot

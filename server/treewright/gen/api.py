@@ -30,7 +30,9 @@ from typing import Callable
 from ..bt.palette import DEFAULT_CHILDREN, NodeModel, Palette, PaletteError
 from ..cancel import Cancelled
 from . import prompts as P
-from .grammar import GRAMMARS, GrammarOptions, build_grammar
+from .decode import decode_batch
+from .grammar import GrammarOptions, build_grammar
+from .grounding import ground
 
 Progress = Callable[[str, "float | None"], None]
 
@@ -52,8 +54,9 @@ class GenerationRequest:
     example: P.Example | None = None
     constrain: bool = True
     repair: int = 2
-    samples: int = 1
+    samples: int = 4  # K candidates decoded as one batch (row 0 greedy); 1: exactly one greedy sample
     simulate: bool = False
+    ground: bool = True  # restrict literal values to those of the description and palette (gen/grounding.py)
     sim_seeds: list[int] | None = None
     seed: int = 0
     temperature: float = 0.0
@@ -97,6 +100,7 @@ class GenerationResult:
     tokens: dict
     simulation: dict | None = None
     index: object = None
+    selection: dict | None = None  # which candidate won and why
 
     def to_dict(self) -> dict:
         return {
@@ -106,7 +110,7 @@ class GenerationResult:
                             for d in self.diagnostics],
             "attempts": [a.to_dict() for a in self.attempts], "prompt": self.prompt, "model": self.model,
             "palette_nodes": self.palette_nodes, "timing": self.timing, "tokens": self.tokens,
-            "simulation": self.simulation,
+            "simulation": self.simulation, "selection": self.selection,
         }
 
 
@@ -132,7 +136,8 @@ def request_from_args(args) -> GenerationRequest:
         model=args.model, adapter=args.adapter, shots=args.shots, constrain=not args.no_constrain,
         repair=max(0, args.repair), samples=max(1, args.samples), simulate=bool(args.task and (args.simulate or args.samples > 1)),
         seed=args.seed, temperature=args.temperature, max_new_tokens=args.max_new_tokens,
-        device=args.device, dtype=args.dtype, time_budget_s=args.time_budget,
+        device=args.device, dtype=args.dtype, time_budget_s=args.time_budget, ground=not args.no_ground,
+        sample_temperature=args.sample_temperature,
         grammar=GrammarOptions(max_depth=max(1, args.max_depth), max_children=max(1, args.max_children)),
     )
     if args.example:
@@ -194,71 +199,17 @@ def resolve_palette(req: GenerationRequest, description: str) -> tuple[Palette, 
 
 # --- decoding ------------------------------------------------------------------------------------
 
-def stop_token_ids(tokenizer, style: str) -> list[int]:
-    ids = []
-    if tokenizer.eos_token_id is not None:
-        ids.append(tokenizer.eos_token_id)
-    if style == "chat":
-        for t in ("<end_of_turn>", "<|eot_id|>", "<|im_end|>", "<|end|>"):
-            tid = tokenizer.convert_tokens_to_ids(t)
-            if isinstance(tid, int) and tid != tokenizer.unk_token_id and tid >= 0 and tid not in ids:
-                ids.append(tid)
-    return ids
-
-
-def _vocab_size(model) -> int:
-    emb = model.get_output_embeddings()
-    return int(emb.weight.shape[0]) if emb is not None else int(model.config.vocab_size)
+from .decode import stop_token_ids, vocab_size as _vocab_size  # noqa: E402  (kept importable from here)
 
 
 def decode(lm, prompt: str, *, ebnf: str | None, max_new_tokens: int, temperature: float, seed: int,
            cancel: threading.Event | None, deadline: float | None, progress: Progress | None) -> tuple[str, int, int, str]:
-    """(text, prompt tokens, new tokens, stop reason) for one completion."""
-    import torch
-    from transformers import LogitsProcessorList, StoppingCriteria, StoppingCriteriaList
-
-    tok, model = lm.tokenizer, lm.model
-    style = lm.prompt_style
-    ids = P.encode_prompt(tok, prompt)
-    input_ids = torch.tensor([ids], device=lm.device)
-    stops = stop_token_ids(tok, style)
-    procs = LogitsProcessorList()
-    if ebnf is not None:
-        procs.append(GRAMMARS.logits_processor(tok, _vocab_size(model), stops, ebnf))  # fresh per call
-    why = {"stop": "eos"}
-    n0 = len(ids)
-
-    class Watch(StoppingCriteria):
-        def __call__(self, input_ids, scores, **kw):
-            n = input_ids.shape[1] - n0
-            if progress and n and n % 32 == 0:
-                progress(f"generating: {n} tokens", None)
-            if cancel is not None and cancel.is_set():
-                why["stop"] = "cancelled"
-                return torch.ones(input_ids.shape[0], dtype=torch.bool, device=input_ids.device)
-            if deadline is not None and time.time() > deadline:
-                why["stop"] = "time"
-                return torch.ones(input_ids.shape[0], dtype=torch.bool, device=input_ids.device)
-            return torch.zeros(input_ids.shape[0], dtype=torch.bool, device=input_ids.device)
-
-    torch.manual_seed(seed)
-    gen_kwargs = dict(
-        max_new_tokens=max_new_tokens, logits_processor=procs, stopping_criteria=StoppingCriteriaList([Watch()]),
-        eos_token_id=stops or None, pad_token_id=tok.pad_token_id, attention_mask=torch.ones_like(input_ids),
-    )
-    if temperature and temperature > 0:
-        gen_kwargs.update(do_sample=True, temperature=temperature, top_p=0.95, top_k=0)
-    else:
-        gen_kwargs.update(do_sample=False, temperature=None, top_p=None, top_k=None)
-    with lm.lock, torch.no_grad():
-        out = model.generate(input_ids, **gen_kwargs)
-    new = out[0, n0:].tolist()
-    if why["stop"] == "eos" and (not new or new[-1] not in stops) and len(new) >= max_new_tokens:
-        why["stop"] = "max_tokens"
-    if why["stop"] == "cancelled":
-        raise Cancelled()
-    text = tok.decode([t for t in new if t not in stops], skip_special_tokens=True)
-    return text, n0, len(new), why["stop"]
+    """(text, prompt tokens, new tokens, stop reason) for one completion (greedy at temperature 0)."""
+    k = 2 if temperature and temperature > 0 else 1  # row 0 is greedy; a sampled row is row 1
+    outs, n_p = decode_batch(lm, prompt, k=k, ebnf=ebnf, max_new_tokens=max_new_tokens, temperature=temperature,
+                             seed=seed, cancel=cancel, deadline=deadline, progress=progress)
+    c = outs[-1]
+    return c.text, n_p, c.new_tokens, c.stop
 
 
 def extract_tree(raw: str) -> str:
@@ -337,80 +288,193 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
     if req.constrain:
         if progress:
             progress("Building the grammar from the palette", None)
-        ebnf = build_grammar(palette, req.grammar)
+        ebnf = build_grammar(palette, req.grammar, grounding=ground(description, palette) if req.ground else None)
+    grounded = ebnf is not None and req.ground
 
     do_sim = bool(req.task_id) and (req.simulate or req.samples > 1)
     attempts: list[Attempt] = []
-    best = None  # (score, text, diags)
-    first_prompt = None
     total_prompt_tokens = total_new = 0
-    final_sim = None
-    for k in range(max(1, req.samples)):
-        history: list[tuple[str, str]] = []
-        temp = req.temperature if k == 0 else (req.temperature or req.sample_temperature)
-        for r in range(req.repair + 1):
-            check_cancel()
-            if deadline is not None and time.time() > deadline:
-                break
-            parts = P.PromptParts(description, palette, shown, example, history, req.ports_in_prompt)
-            prompt = P.build_prompt(parts, style, lm.tokenizer)
-            first_prompt = first_prompt or prompt
-            if progress:
-                progress(f"Generating (sample {k + 1}/{req.samples}, attempt {r + 1}/{req.repair + 1})", None)
-            ta = time.time()
-            raw, n_p, n_new, stop = decode(lm, prompt, ebnf=ebnf, max_new_tokens=req.max_new_tokens,
-                                           temperature=temp, seed=req.seed + 1000 * k + r, cancel=cancel,
-                                           deadline=deadline, progress=progress)
-            total_prompt_tokens += n_p
-            total_new += n_new
-            text = extract_tree(raw)
-            _, diags = check_text(text, palette)
-            fixes: list[str] = []
-            if _errors(diags):
-                fr = fix_all(text, palette, profile="paper")
-                if len(_errors(fr.diagnostics)) < len(_errors(diags)):
-                    text, diags, fixes = fr.text, fr.diagnostics, fr.applied
-            att = Attempt(k, r, n_p, n_new, round(time.time() - ta, 3), raw, text, len(_errors(diags)), fixes, stop)
-            attempts.append(att)
-            n_err = len(_errors(diags))
-            sim_ok = None
-            if n_err == 0 and do_sim:
-                check_cancel()
-                sim = _simulate(text, req, progress, cancel)
-                att.simulation = sim
-                sim_ok = bool(sim and sim.get("passed"))
-                final_sim = sim
-            score = (n_err, 0 if sim_ok or sim_ok is None else 1, len(text))
-            if best is None or score < best[0]:
-                best = (score, text, diags, att.simulation)
-            if n_err == 0 and (sim_ok is None or sim_ok):
-                break
-            if n_err == 0:
-                break  # valid but the simulation failed: draw another sample instead of repairing
-            if r < req.repair:
-                doc_index = parse_xml(text).index
-                history = history + [(raw if stop == "eos" else text,
-                                      P.REPAIR_REQUEST.format(problems=P.format_problems(_errors(diags), doc_index)))]
-        if best and best[0][0] == 0 and (not do_sim or best[0][1] == 0):
-            break
+    k = max(1, req.samples)
+    parts = P.PromptParts(description, palette, shown, example, [], req.ports_in_prompt)
+    prompt = P.build_prompt(parts, style, lm.tokenizer)
+    if progress:
+        progress(f"Generating {k} candidate{'s' if k > 1 else ''} as one batch" if k > 1 else "Generating", None)
+    ta = time.time()
+    outs, n_p = decode_batch(lm, prompt, k=k, ebnf=ebnf, max_new_tokens=req.max_new_tokens,
+                             temperature=req.sample_temperature if req.temperature <= 0 else req.temperature,
+                             seed=req.seed, cancel=cancel, deadline=deadline, progress=progress,
+                             greedy_first=req.temperature <= 0)
+    dt = time.time() - ta
+    total_prompt_tokens += n_p
+    cands: list[Candidate] = []
+    seen: dict[str, Candidate] = {}
+    for i, c in enumerate(outs):
+        total_new += c.new_tokens
+        cand = _candidate(i, c.text, c.stop, description, palette)
+        att = Attempt(i, 0, n_p if i == 0 else 0, c.new_tokens, round(dt, 3), c.text, cand.text, len(cand.errors),
+                      cand.fixes, c.stop)
+        attempts.append(att)
+        cand.attempt = att
+        if cand.text in seen:
+            continue
+        seen[cand.text] = cand
+        cands.append(cand)
+    cands.sort(key=lambda c: c.key())
+    winner, why = _select(cands, do_sim, req, progress, cancel, deadline)
+    # repair: re-prompt with the validator's diagnostics (invalid tree) or the simulation's verdict
+    history: list[tuple[str, str]] = []
+    r = 0
+    while r < req.repair and not _good(winner, do_sim):
+        check_cancel()
         if deadline is not None and time.time() > deadline:
             break
-    if best is None:
-        raise GenerationError("time budget spent before any tree was generated")
-    _, text, diags, sim = best
-
+        r += 1
+        problems = _problems(winner)
+        history = history + [(winner.attempt.raw if winner.attempt.stop == "eos" else winner.text,
+                              P.REPAIR_REQUEST.format(problems=problems))]
+        rp = P.build_prompt(P.PromptParts(description, palette, shown, example, history, req.ports_in_prompt),
+                            style, lm.tokenizer)
+        if progress:
+            progress(f"Repairing (attempt {r}/{req.repair}): {problems.splitlines()[0][2:]}", None)
+        ta = time.time()
+        (c,), n_p = decode_batch(lm, rp, k=1, ebnf=ebnf, max_new_tokens=req.max_new_tokens, temperature=0.0,
+                                 seed=req.seed + r, cancel=cancel, deadline=deadline, progress=progress)
+        total_prompt_tokens += n_p
+        total_new += c.new_tokens
+        cand = _candidate(len(attempts), c.text, c.stop, description, palette)
+        att = Attempt(0, r, n_p, c.new_tokens, round(time.time() - ta, 3), c.text, cand.text, len(cand.errors),
+                      cand.fixes, c.stop)
+        attempts.append(att)
+        cand.attempt = att
+        if do_sim and not cand.errors:
+            cand.simulation = _simulate(cand.text, req, progress, cancel)
+            att.simulation = cand.simulation
+        if cand.key() < winner.key() or _good(cand, do_sim):
+            winner = cand
+            why = f"repair attempt {r} " + _reason(cand, do_sim)
+    text, diags = winner.text, winner.diags
+    sim = winner.simulation
     ok = not _errors(diags) and (not do_sim or bool(sim and sim.get("passed")))
+    if progress:
+        progress(f"Chosen: {why}", None)
     t_end = time.time()
     return GenerationResult(
-        text=text, ok=ok, diagnostics=diags, attempts=attempts, prompt=first_prompt or "",
+        text=text, ok=ok, diagnostics=diags, attempts=attempts, prompt=prompt,
         model=lm.spec.to_dict() | {"device": lm.device, "dtype": lm.dtype, "prompt_style": style,
-                                   "constrained": ebnf is not None},
+                                   "constrained": ebnf is not None, "grounded": grounded},
         palette_nodes=[m.name for m in palette.user.values()],
         timing={"load_s": round(t_loaded - t0, 3), "generate_s": round(t_end - t_loaded, 3), "total_s": round(t_end - t0, 3),
-                "tokens_per_s": round(total_new / max(1e-9, sum(a.seconds for a in attempts)), 2)},
+                "tokens_per_s": round(total_new / max(1e-9, sum(a.seconds for a in attempts if a.repair > 0) + dt), 2)},
         tokens={"prompt": total_prompt_tokens, "generated": total_new},
         simulation=sim if do_sim else None, index=parse_xml(text).index,
+        selection={"candidate": winner.index, "of": k, "reason": why, "coverage": winner.coverage.to_dict(),
+                   "candidates": [c.summary() for c in cands]},
     )
+
+
+@dataclass
+class Candidate:
+    """One decoded tree, checked (and fixed by the paper's static analysis when that helps)."""
+
+    index: int
+    text: str
+    diags: list
+    fixes: list[str]
+    coverage: object
+    stop: str
+    simulation: dict | None = None
+    attempt: Attempt | None = None
+
+    @property
+    def errors(self) -> list:
+        return _errors(self.diags)
+
+    def sim_rank(self) -> int:
+        if self.simulation is None:
+            return 1
+        return 0 if self.simulation.get("passed") else 2
+
+    def seeds_passed(self) -> float:
+        sims = (self.simulation or {}).get("seeds") or []
+        return sum(1 for s in sims if s.get("passed")) / len(sims) if sims else 0.0
+
+    def key(self):
+        """Validator first, then the simulation (passed < not run < failed, then seeds passed), then coverage."""
+        return (len(self.errors), self.sim_rank(), -self.seeds_passed(), -self.coverage.score, self.index)
+
+    def summary(self) -> dict:
+        d = {"candidate": self.index, "errors": len(self.errors), "coverage": round(self.coverage.score, 3)}
+        if self.simulation is not None:
+            d["simulation"] = "passed" if self.simulation.get("passed") else "failed"
+        return d
+
+
+def _candidate(i: int, raw: str, stop: str, description: str, palette: Palette) -> Candidate:
+    from ..check import check_text
+    from ..fix import fix_all
+    from .rank import coverage
+
+    text = extract_tree(raw)
+    _, diags = check_text(text, palette)
+    fixes: list[str] = []
+    if _errors(diags):
+        fr = fix_all(text, palette, profile="paper")
+        if len(_errors(fr.diagnostics)) < len(_errors(diags)):
+            text, diags, fixes = fr.text, fr.diagnostics, fr.applied
+    return Candidate(i, text, diags, fixes, coverage(description, palette, text), stop)
+
+
+def _good(c: Candidate, do_sim: bool) -> bool:
+    return not c.errors and (not do_sim or c.sim_rank() == 0)
+
+
+def _reason(c: Candidate, do_sim: bool) -> str:
+    bits = ["valid" if not c.errors else f"{len(c.errors)} error(s) left", f"covers {c.coverage.summary()}"]
+    if do_sim and c.simulation is not None:
+        sims = c.simulation.get("seeds") or []
+        n = sum(1 for s in sims if s.get("passed"))
+        bits.append(f"simulation passed {n}/{len(sims)} seeds" if sims else
+                    ("simulation passed" if c.simulation.get("passed") else "simulation failed"))
+    return ", ".join(bits)
+
+
+def _select(cands: list[Candidate], do_sim: bool, req: GenerationRequest, progress, cancel, deadline):
+    """The winner among the batch and why: ranked by the validator and coverage; with a task, the
+    valid candidates are simulated in that order and the first that passes every seed wins."""
+    if do_sim:
+        for c in cands:
+            if c.errors:
+                continue
+            if deadline is not None and time.time() > deadline:
+                break
+            if progress:
+                progress(f"Simulating candidate {c.index + 1} ({_reason(c, False)})", None)
+            c.simulation = _simulate(c.text, req, progress, cancel)
+            if c.attempt is not None:
+                c.attempt.simulation = c.simulation
+            if c.sim_rank() == 0:
+                break
+        cands.sort(key=lambda c: c.key())
+    w = cands[0]
+    head = f"candidate {w.index + 1} of {len(cands)} distinct" if len(cands) > 1 else "the only candidate"
+    return w, f"{head}: {_reason(w, do_sim)}"
+
+
+def _problems(c: Candidate) -> str:
+    if c.errors:
+        from ..bt.parse import parse_xml
+
+        return P.format_problems(c.errors, parse_xml(c.text).index)
+    lines = []
+    sim = c.simulation or {}
+    for s in sim.get("seeds") or []:
+        if not s.get("passed"):
+            reason = s.get("reason") or s.get("error") or "the task was not done"
+            lines.append(f"- in simulation (seed {s.get('seed')}): {reason}")
+            break
+    if not lines:
+        lines.append("- the tree does not do the task in simulation")
+    return "\n".join(lines)
 
 
 def _simulate(text: str, req: GenerationRequest, progress, cancel) -> dict | None:

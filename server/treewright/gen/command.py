@@ -31,9 +31,16 @@ def register(sub) -> None:
     g.add_argument("--example-description", metavar="TEXT")
     g.add_argument("--no-constrain", action="store_true", help="no grammar (the paper's unconstrained decoding)")
     g.add_argument("--repair", type=int, default=2, metavar="N", help="re-prompt with the diagnostics up to N times (default 2)")
-    g.add_argument("--samples", type=int, default=1, metavar="K",
-                   help="with --task: sample up to K trees and keep the first the simulator passes")
+    g.add_argument("--samples", type=int, default=4, metavar="K",
+                   help="decode K candidates as one batch (the first greedy, the others sampled) and keep the best: "
+                        "valid first, then the one that uses every action and value the description names, then, with "
+                        "--task, the first the simulator passes (default 4; 1: exactly one greedy sample, no simulation)")
     g.add_argument("--simulate", action="store_true", help="with --task: simulate the tree (implied by --samples > 1)")
+    g.add_argument("--no-ground", action="store_true",
+                   help="let the grammar take any literal value (default: numbers and names only from the description "
+                        "and the palette; free-text ports such as message stay free)")
+    g.add_argument("--sample-temperature", type=float, default=0.8, metavar="T",
+                   help="temperature of the sampled candidates (default 0.8)")
     g.add_argument("--max-new-tokens", type=int, default=768)
     g.add_argument("--max-depth", type=int, default=6, help="grammar: node levels under <BehaviorTree> (default 6)")
     g.add_argument("--max-children", type=int, default=12, help="grammar: children per control node (default 12)")
@@ -57,6 +64,12 @@ def register(sub) -> None:
                    help="training pairs {description, palette?, tree} (repeatable); default: build them")
     t.add_argument("--synthetic", type=int, default=2000, metavar="N", help="when building: N palette-driven pairs")
     t.add_argument("--no-btgenbot", action="store_true", help="when building: leave out the BTGenBot set")
+    t.add_argument("--engine", type=int, default=0, metavar="N",
+                   help="when building: N examples from the data engine's world idioms (treewright.gen.dataengine), "
+                        "each a task variant; with --verify, only those the simulator passes")
+    t.add_argument("--verify", action="store_true", help="with --engine: simulate every world example (first seed) and keep those that pass")
+    t.add_argument("--init-adapter", metavar="DIR",
+                   help="start a new run from this adapter's weights (e.g. models/embedded-adapter) instead of a fresh LoRA")
     t.add_argument("--out", required=True, metavar="DIR", help="run folder: checkpoints, best/, log, record")
     t.add_argument("--resume", action="store_true", help="continue from the newest checkpoint in --out")
     t.add_argument("--r", type=int, default=8)
@@ -153,6 +166,12 @@ def run_train(args) -> int:
     elif args.resume and data_file.is_file():
         exs = D.read_jsonl(data_file)
         stats = json.loads((out / "data_stats.json").read_text()) if (out / "data_stats.json").is_file() else {}
+    elif args.engine:
+        from . import dataengine as DE
+
+        exs, stats = DE.build(args.engine, args.synthetic, seed=args.seed, simulate=args.verify,
+                              progress=_progress(False))
+        D.write_jsonl(exs, data_file)
     else:
         exs, stats = D.build_dataset(args.synthetic, seed=args.seed, btgenbot=not args.no_btgenbot)
         D.write_jsonl(exs, data_file)
@@ -170,7 +189,10 @@ def run_train(args) -> int:
         time_budget_s=args.time_budget, seed=args.seed, threads=args.threads, device=lm.device,
     )
     extra = {"model": args.model, "data_sha256": stats["sha256"], "data_stats": stats, "note": args.note}
-    res = train(exs, lm, out, cfg, resume=args.resume, extra_record=extra)
+    if args.init_adapter and not Path(args.init_adapter, "adapter_config.json").is_file():
+        raise UsageError(f"--init-adapter {args.init_adapter}: no adapter_config.json there")
+    extra["init_adapter"] = args.init_adapter
+    res = train(exs, lm, out, cfg, resume=args.resume, extra_record=extra, init_adapter=args.init_adapter)
     write_record(out)
     if args.ship:
         from .train import ship_adapter

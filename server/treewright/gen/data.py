@@ -152,7 +152,7 @@ def _indent(lines: list[str], n: int = 1) -> list[str]:
 class _Builder:
     """Builds one (description, tree lines) pair from a random palette of skills."""
 
-    def __init__(self, rng: random.Random):
+    def _init(self, rng: random.Random):
         self.rng = rng
         rng_sk = rng.sample(SKILLS, len(SKILLS))
         self.names: dict[int, str] = {}
@@ -250,8 +250,47 @@ class _Builder:
         ms = self.rng.choice([500, 1000, 2000, 3000])
         return f"wait {ms / 1000:g} seconds", [f'<Sleep msec="{ms}"/>']
 
-    PATTERNS = ["p_action"] * 6 + ["p_guard", "p_fallback", "p_check_or_do", "p_not", "p_retry", "p_repeat",
-                                   "p_until", "p_timeout", "p_skip", "p_parallel", "p_wait", "p_seq_actions"]
+    def p_ifelse(self):
+        c, a, b = self.leaf(kind="Condition"), self.leaf(), self.leaf()
+        ph = self.rng.choice(["if {c}, {a}, otherwise {b}", "if {c} then {a}; otherwise {b}",
+                              "{a} if {c}, otherwise {b}", "when {c}, {a}; else {b}"])
+        ph = ph.format(c=c.phrase(self.rng), a=a.phrase(self.rng), b=b.phrase(self.rng))
+        if self.rng.random() < 0.5:
+            return ph, ["<IfThenElse>"] + _indent([c.xml(), a.xml(), b.xml()]) + ["</IfThenElse>"]
+        return ph, (["<Fallback>"] + _indent(["<Sequence>"] + _indent([c.xml(), a.xml()]) + ["</Sequence>", b.xml()])
+                    + ["</Fallback>"])
+
+    def p_attempts(self):
+        n = self.rng.choice([2, 3, 4, 5, 6, 7, 8, 10])
+        ph, inner = self.p_action() if self.rng.random() < 0.6 else self.p_seq_actions(2)
+        nw = {2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven", 8: "eight", 10: "ten"}[n]
+        w = nw if self.rng.random() < 0.4 else str(n)
+        ph = self.rng.choice(["{p}, up to {n} attempts", "try to {p} up to {n} times", "{p} (at most {n} tries)",
+                              "{p}; retry on failure, {n} attempts at most"]).format(p=ph, n=w)
+        return ph, [f'<RetryUntilSuccessful num_attempts="{n}">'] + _indent(inner) + ["</RetryUntilSuccessful>"]
+
+    def p_on_failure(self):
+        ph, main = self.p_seq_actions(self.rng.randint(2, 3))
+        r = self.leaf()
+        rp = self.rng.choice(["{m}; in case of failure, {r}", "{m}. If anything fails, {r}", "{m}; on failure {r}"])
+        return rp.format(m=ph, r=r.phrase(self.rng)), ["<Fallback>"] + _indent(main + [r.xml()]) + ["</Fallback>"]
+
+    def p_interrupt(self):
+        c, a, b = self.leaf(kind="Condition"), self.leaf(), self.leaf()
+        ph = self.rng.choice(["{a}, but whenever {c}, {b} instead", "{a}; if at any moment {c}, stop and {b}"])
+        ph = ph.format(a=a.phrase(self.rng), c=c.phrase(self.rng), b=b.phrase(self.rng))
+        return ph, (["<ReactiveFallback>"] + _indent(["<Sequence>"] + _indent([c.xml(), b.xml()]) + ["</Sequence>", a.xml()])
+                    + ["</ReactiveFallback>"])
+
+    #: the first adapter's patterns (its data must stay reproducible from its record)
+    PATTERNS_V1 = ["p_action"] * 6 + ["p_guard", "p_fallback", "p_check_or_do", "p_not", "p_retry", "p_repeat",
+                                      "p_until", "p_timeout", "p_skip", "p_parallel", "p_wait", "p_seq_actions"]
+    #: with the data engine's idioms: if/otherwise, up to N attempts, in case of failure, interrupts
+    PATTERNS = PATTERNS_V1 + ["p_ifelse", "p_attempts", "p_on_failure", "p_interrupt", "p_until", "p_repeat"]
+
+    def __init__(self, rng: random.Random, patterns: list[str] | None = None):
+        self._init(rng)
+        self.patterns = patterns or self.PATTERNS_V1
 
     def example(self) -> tuple[str, list[str], list[Skill]]:
         rng = self.rng
@@ -274,7 +313,7 @@ class _Builder:
             body_lines = ["<Fallback>"] + _indent(main + rec) + ["</Fallback>"]
         else:
             k = rng.choice([1, 2, 2, 3, 3, 4])
-            steps = [getattr(self, rng.choice(self.PATTERNS))() for _ in range(k)]
+            steps = [getattr(self, rng.choice(self.patterns))() for _ in range(k)]
             if k == 1:
                 what, body_lines = steps[0]
                 if body_lines[0].endswith("/>"):
@@ -331,13 +370,16 @@ def _case_variant(name: str, rng) -> str:
     return name
 
 
-def synthetic_examples(n: int, seed: int = 0) -> list[dict]:
+def synthetic_examples(n: int, seed: int = 0, extended: bool = False) -> list[dict]:
+    """n palette-driven pairs; ``extended`` adds the data engine's patterns (if/otherwise, up to N
+    attempts, in case of failure, interrupts) to the first adapter's."""
     rng = random.Random(seed)
+    patterns = _Builder.PATTERNS if extended else _Builder.PATTERNS_V1
     out, seen = [], set()
     tries = 0
     while len(out) < n and tries < n * 5:
         tries += 1
-        b = _Builder(rng)
+        b = _Builder(rng, patterns)
         desc, body, used = b.example()
         tree = wrap_tree(body)
         key = (desc, tree)
@@ -467,15 +509,29 @@ def eval_texts() -> tuple[list[str], list[str]]:
     return [t for t in texts if t], trees
 
 
+_ACTIONS_SENTENCE = re.compile(r"(the available actions are|available actions|use the actions|nodes you can use)\s*:?\s*"
+                               r"(\"[^\"]*\"[\s,.]*)+", re.I)
+
+
+def _task_words(text: str) -> str:
+    """A description without its list of action names: that list is the palette (which every variant of
+    a world shares), not the task's own text."""
+    return _ACTIONS_SENTENCE.sub(" ", text or "")
+
+
 class LeakGuard:
+    """Keeps the nine evaluation tasks out: an example leaks when its description shares an 8-word
+    sequence with a task text (the sentence listing the available actions left out on both sides) or its
+    tree equals a task's example or reference tree."""
+
     def __init__(self):
         texts, trees = eval_texts()
-        self.grams = set().union(*[_ngrams(t) for t in texts]) if texts else set()
+        self.grams = set().union(*[_ngrams(_task_words(t)) for t in texts]) if texts else set()
         self.trees = {_norm_xml(t) for t in trees}
         self.trees |= {_norm_xml(_body(t)) for t in trees}
 
     def leaks(self, ex: dict) -> bool:
-        if _ngrams(ex["description"]) & self.grams:
+        if _ngrams(_task_words(ex["description"])) & self.grams:
             return True
         return _norm_xml(ex["tree"]) in self.trees or _norm_xml(_body(ex["tree"])) in self.trees
 

@@ -168,6 +168,7 @@ def train(
     cancel: threading.Event | None = None,
     show_bar: bool = True,
     extra_record: dict | None = None,
+    init_adapter: Path | str | None = None,
 ) -> dict:
     import torch
     from peft import LoraConfig, PeftModel, get_peft_model
@@ -204,6 +205,8 @@ def train(
     model = lm.model
     if ck is not None:
         model = PeftModel.from_pretrained(model, str(ck / "adapter"), is_trainable=True)
+    elif init_adapter is not None:  # warm start: a new run that continues an adapter's weights
+        model = PeftModel.from_pretrained(model, str(init_adapter), is_trainable=True)
     else:
         lcfg = LoraConfig(r=cfg.r, lora_alpha=cfg.alpha, lora_dropout=cfg.dropout,
                           target_modules=list(cfg.target_modules), task_type="CAUSAL_LM", bias="none")
