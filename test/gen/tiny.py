@@ -75,3 +75,36 @@ def memorize(folder: Path, out: Path, prompt: str, answer: str, steps: int = 150
     model.save_pretrained(out)
     tok.save_pretrained(out)
     return Path(out)
+
+
+def memorize_pairs(folder: Path, out: Path, pairs: list[tuple[str, str]], steps: int = 300, lr: float = 1e-2) -> Path:
+    """Like ``memorize``, for several (prompt, answer) pairs at once."""
+    import torch
+    from transformers import AutoModelForCausalLM, AutoTokenizer
+
+    tok = AutoTokenizer.from_pretrained(folder)
+    model = AutoModelForCausalLM.from_pretrained(folder)
+    batch = []
+    for prompt, answer in pairs:
+        p = tok(prompt, add_special_tokens=not prompt.startswith(tok.bos_token))["input_ids"]
+        a = tok(answer, add_special_tokens=False)["input_ids"] + [tok.eos_token_id]
+        ids = torch.tensor([p + a])
+        labels = ids.clone()
+        labels[0, : len(p)] = -100
+        batch.append((ids, labels))
+    opt = torch.optim.Adam(model.parameters(), lr=lr)
+    model.train()
+    for _ in range(steps):
+        total = 0.0
+        for ids, labels in batch:
+            loss = model(input_ids=ids, labels=labels).loss
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            total = max(total, float(loss.detach()))
+        if total < 0.01:
+            break
+    model.eval()
+    model.save_pretrained(out)
+    tok.save_pretrained(out)
+    return Path(out)

@@ -82,6 +82,7 @@ class Attempt:
     fixes: list[str]
     stop: str  # eos | max_tokens | time | cancelled
     simulation: dict | None = None
+    prompt: str = ""  # the repair prompt (repair attempts only; the first prompt is GenerationResult.prompt)
 
     def to_dict(self) -> dict:
         return dict(self.__dict__)
@@ -343,7 +344,7 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
         total_new += c.new_tokens
         cand = _candidate(len(attempts), c.text, c.stop, description, palette)
         att = Attempt(0, r, n_p, c.new_tokens, round(time.time() - ta, 3), c.text, cand.text, len(cand.errors),
-                      cand.fixes, c.stop)
+                      cand.fixes, c.stop, prompt=rp)
         attempts.append(att)
         cand.attempt = att
         if do_sim and not cand.errors:

@@ -1,0 +1,75 @@
+"""The data engine: every tree valid for its palette, values taken from the description, the nine
+evaluation tasks kept out, the build reproducible from its seed, and each world idiom's tree doing
+the job of its task variant in the simulator."""
+import random
+import re
+
+import pytest
+
+from treewright.check import check_text
+from treewright.gen import dataengine as E
+from treewright.gen.data import LeakGuard, data_hash
+from treewright.gen.train import palette_from_xml
+
+
+def _errors(diags):
+    return [d for d in diags if int(d.severity) == 1]
+
+
+@pytest.fixture(scope="module")
+def world():
+    return E.world_examples(400, seed=11)
+
+
+def test_every_family_is_built_and_every_tree_is_valid(world):
+    fams = {e.family.split("+")[0] for e in world}
+    assert fams == set(E.WORLD_FAMILIES)
+    assert any(e.family.endswith("+renamed") for e in world)
+    assert {e.style for e in world} == {"paper", "short"}
+    for e in world:
+        d = e.to_dict()
+        _, diags = check_text(d["tree"], palette_from_xml(d["palette"]))
+        assert not _errors(diags), (e.family, d["tree"], _errors(diags)[0].message)
+
+
+def test_tree_values_come_from_the_description(world):
+    """Every coordinate, count and label in a tree is written in its description (digits or words)."""
+    words = {v: str(k) for k, v in E.NUMBER_WORDS.items()}
+    for e in world:
+        desc = e.description
+        nums = set(re.findall(r"-?\d+", desc)) | {words[w] for w in re.findall(r"[a-z]+", desc.lower()) if w in words}
+        for attr, val in re.findall(r'(\w+)="([^"]*)"', e.tree):
+            if attr in ("BTCPP_format", "main_tree_to_execute", "ID", "from", "to"):
+                continue
+            if re.fullmatch(r"-?\d+", val):
+                assert val in nums or val == "-1", (e.family, attr, val, desc)
+            else:
+                assert val.lower() in desc.lower(), (e.family, attr, val, desc)
+
+
+def test_the_evaluation_tasks_stay_out_and_the_build_is_reproducible():
+    guard = LeakGuard()
+    a, stats = E.build(120, 40, seed=3)
+    b, _ = E.build(120, 40, seed=3)
+    c, _ = E.build(120, 40, seed=4)
+    assert data_hash(a) == data_hash(b) != data_hash(c)
+    assert not any(guard.leaks(x) for x in a)
+    assert stats["total"] == len(a) and sum(stats["world"].values()) + 40 - stats["removed_as_eval_leak"] == len(a)
+    # the guard is not blind: a task's own text (its action list aside) or tree is caught
+    t1 = E._task_template("t1-navigation")
+    assert guard.leaks({"description": "Note. " + t1["zero_shot_task"], "tree": "<root/>"})
+
+
+def test_a_variant_of_each_world_idiom_passes_its_simulation():
+    rng = random.Random(2024)
+    exs = [fn(rng) for fn, _ in E.WORLD_FAMILIES.values()]
+    stats = E.verify_variants(exs, seeds_per_task=1)
+    assert stats == {f: [1, 1] for f in E.WORLD_FAMILIES}, stats
+    # and a wrong tree fails: the verification is not a rubber stamp
+    bad = E.f_visits(random.Random(1))
+    bad.tree = bad.tree.replace("<MoveTo", "<MoveTo", 1)
+    lines = bad.tree.splitlines()
+    moves = [i for i, ln in enumerate(lines) if "<MoveTo" in ln]
+    lines[moves[0]], lines[moves[-1]] = lines[moves[-1]], lines[moves[0]]
+    bad.tree = "\n".join(lines)
+    assert E.verify_variants([bad], seeds_per_task=1) == {"visits": [0, 1]}
