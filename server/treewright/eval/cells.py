@@ -18,15 +18,17 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 #: evaluation modes, in the order the report shows them
-MODES = ("raw", "fixed", "constrained", "repair")
+MODES = ("raw", "fixed", "constrained", "repair", "search")
 MODE_TEXT = {
     "raw": "unconstrained generation, no fixes (the paper's ZS / OS)",
     "fixed": "unconstrained + the paper's static analysis fixes (the paper's OS+SA)",
     "constrained": "grammar-constrained decoding, no fixes, no re-prompt",
     "repair": "grammar-constrained + check / fix / re-prompt with the diagnostics (up to 2 re-prompts)",
+    "search": "the default of `treewright generate --task`: 4 candidates in one batch under the grammar (the first "
+              "greedy), ranked by the validator, coverage and the simulator under the task's seeds, then repair",
 }
 #: modes that share one generation (raw/fixed: the unconstrained one; constrained/repair: the constrained one)
-GENERATION_OF = {"raw": "free", "fixed": "free", "constrained": "grammar", "repair": "grammar"}
+GENERATION_OF = {"raw": "free", "fixed": "free", "constrained": "grammar", "repair": "grammar", "search": "search"}
 
 CELL_FORMAT = 1
 

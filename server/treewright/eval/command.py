@@ -38,7 +38,7 @@ def register(sub) -> None:
                    help="tasks under tasks/ (ids, unique prefixes or the paper's numbers 1-9; default all)")
     e.add_argument("--shots", default="0,1", metavar="0,1", help="prompt styles: 0 zero-shot, 1 one-shot (default both)")
     e.add_argument("--modes", default="raw,fixed,constrained,repair", metavar="M,...",
-                   help="any of raw, fixed, constrained, repair (default all)")
+                   help="any of raw, fixed, constrained, repair, search (the default generate: 4 candidates ranked with the simulator; default: the first four)")
     e.add_argument("--seed", type=int, action="append", default=None, metavar="N",
                    help="generation seed (repeatable; default 0; matters with --temperature > 0)")
     e.add_argument("--sim-seeds", default=None, metavar="1,2,...",

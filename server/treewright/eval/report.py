@@ -391,7 +391,7 @@ def render_chart(rep: dict, path: Path) -> None:
     series = [(s, mo) for s in rep["shots"] for mo in rep["modes"]]
     tasks = rep["tasks"]
     fig = Figure(figsize=(max(7.0, 1.1 * len(tasks) + 2), 3.4 * len(models) + 1.0), dpi=100)
-    colours = {"raw": "#9e9e9e", "fixed": "#f0a030", "constrained": "#4a7bd0", "repair": "#2c9c4a"}
+    colours = {"raw": "#9e9e9e", "fixed": "#f0a030", "constrained": "#4a7bd0", "repair": "#2c9c4a", "search": "#8e44ad"}
     for i, m in enumerate(models):
         ax = fig.add_subplot(len(models), 1, i + 1)
         width = 0.8 / max(1, len(series))

@@ -37,6 +37,7 @@ class EvalOptions:
     seeds: list[int] = field(default_factory=lambda: [0])
     sim_seeds: list[int] | None = None  # None: each task's own seeds
     repair: int = 2
+    samples: int = 4  # candidates per search cell (mode "search")
     max_new_tokens: int = 768
     temperature: float = 0.0
     time_budget_s: float | None = None  # per generate() call
@@ -52,7 +53,7 @@ class EvalOptions:
 
     def settings(self) -> dict:
         """What changes a cell's result besides its key (part of the fingerprint)."""
-        return {"sim_seeds": self.sim_seeds, "repair": self.repair, "max_new_tokens": self.max_new_tokens,
+        return {"sim_seeds": self.sim_seeds, "repair": self.repair, "samples": self.samples, "max_new_tokens": self.max_new_tokens,
                 "temperature": self.temperature, "time_budget_s": self.time_budget_s,
                 "grammar": {"max_depth": self.max_depth, "max_children": self.max_children,
                             "max_value_chars": self.max_value_chars, "max_ws": self.max_ws}}
@@ -116,13 +117,15 @@ def _tb() -> str:
     return "".join(traceback.format_exc().splitlines(True)[-12:])
 
 
-def _request(cell: Cell, opts: EvalOptions, constrain: bool, repair: int):
+def _request(cell: Cell, opts: EvalOptions, constrain: bool, repair: int, samples: int = 1):
     from ..gen.api import GenerationRequest
     from ..gen.grammar import GrammarOptions
 
+    search = samples > 1
     return GenerationRequest(
         task_id=cell.task, model=cell.model, adapter=cell.adapter, shots=cell.shots, constrain=constrain,
-        repair=repair, seed=cell.seed, temperature=opts.temperature, max_new_tokens=opts.max_new_tokens,
+        repair=repair, seed=cell.seed, samples=samples, simulate=search, sim_seeds=opts.sim_seeds if search else None,
+        temperature=opts.temperature, max_new_tokens=opts.max_new_tokens,
         device=opts.device, dtype=opts.dtype, time_budget_s=opts.time_budget_s,
         grammar=GrammarOptions(max_depth=max(1, opts.max_depth), max_children=max(1, opts.max_children),
                                max_value_chars=max(1, opts.max_value_chars), max_ws=max(0, opts.max_ws)),
@@ -174,6 +177,8 @@ def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
         try:
             if kind == "free":
                 req = _request(cells[0], opts, constrain=False, repair=0)
+            elif kind == "search":
+                req = _request(cells[0], opts, constrain=True, repair=opts.repair, samples=opts.samples)
             else:
                 req = _request(cells[0], opts, constrain=True, repair=opts.repair if "repair" in want else 0)
             label = f"{cells[0].task} {cells[0].shots}shot {'unconstrained' if kind == 'free' else 'constrained'}"
@@ -190,7 +195,7 @@ def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
             gens[kind] = (None, f"{type(e).__name__}: {e}", _tb(), time.perf_counter() - t0)
         return gens[kind]
 
-    for mode in [m for m in ("raw", "fixed", "constrained", "repair") if m in want]:
+    for mode in [m for m in ("raw", "fixed", "constrained", "repair", "search") if m in want]:
         cell = want[mode]
         kind = GENERATION_OF[mode]
         rec = {
@@ -213,12 +218,14 @@ def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
                 used = res.attempts[:1]
                 raw = used[0].raw
                 tree = extract_tree(raw)
-            else:  # repair: the loop's final tree
+            else:  # repair and search: the loop's final tree
                 used = res.attempts
                 raw = res.attempts[-1].raw
                 tree = res.text
             gen = _generation_info(res, used, kind)
-            if mode != "repair":
+            if mode == "search" and res.selection:
+                gen["selection"] = {k: v for k, v in res.selection.items() if k != "candidates"}
+            if mode not in ("repair", "search"):
                 gen["extraction"] = _extraction(raw, tree)
             gen["shared_with"] = shared
             gen["model"] = res.model

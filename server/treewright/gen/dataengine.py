@@ -412,7 +412,7 @@ def f_vision(rng) -> Example:
         if key.endswith("_task") or key.startswith("one_shot"):
             task.pop(key)
     task["rule"] = {"kind": "pick_and_place", "max_observations": n}
-    task["world"]["n_viewpoints"] = n
+    task["world"]["n_viewpoints"] = max(5, n)  # the world's viewpoint ring; the rule allows n observations
     task["world"]["scenarios"] = {"1": {"grasp_at": 1}, "2": {"grasp_at": n}, "3": {"grasp_at": None},
                                   "4": {"grasp_at": max(1, n - 1)}}
     task["seeds"] = [1, 2, 3, 4]
