@@ -99,8 +99,9 @@ async function generate() {
       res = await serverCommand<any>("treewright.generate", { uri, position, description });
     }
     const problems = Array.isArray(res?.diagnostics) ? res.diagnostics.length : undefined;
+    const chosen = typeof res?.selection?.reason === "string" ? ` Chosen: ${res.selection.reason}.` : "";
     void vscode.window.showInformationMessage(
-      `Treewright: inserted a generated tree${problems !== undefined ? ` (${problems} remaining problem${problems === 1 ? "" : "s"})` : ""}.`,
+      `Treewright: inserted a generated tree${problems !== undefined ? ` (${problems} remaining problem${problems === 1 ? "" : "s"})` : ""}.${chosen}`,
     );
   } catch (err) {
     if (/cancelled/i.test(errorText(err))) void vscode.window.showInformationMessage("Treewright: generation cancelled.");

@@ -485,5 +485,6 @@ def _simulate(text: str, req: GenerationRequest, progress, cancel) -> dict | Non
         return {"passed": False, "error": f"simulator not available: {e}"}
     if progress:
         progress(f"Simulating the tree on task {req.task_id}", None)
-    rep = sim_api.simulate(text, req.task_id, seeds=req.sim_seeds, progress=progress, cancel=cancel)
+    rep = sim_api.simulate(text, req.task_id, seeds=req.sim_seeds, progress=progress, cancel=cancel,
+                           stop_on_failure=True)
     return rep.to_dict() if hasattr(rep, "to_dict") else {"passed": bool(getattr(rep, "passed", False))}

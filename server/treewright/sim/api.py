@@ -154,8 +154,11 @@ def _trace(e) -> dict:
 
 def simulate(text: str, task_id: str, seeds: list[int] | None = None, progress: Progress | None = None,
              cancel: threading.Event | None = None, report_dir: Path | str | None = None,
-             time_budget_s: float | None = None, wall_limit_s: float = WALL_LIMIT_S) -> SimulationReport:
+             time_budget_s: float | None = None, wall_limit_s: float = WALL_LIMIT_S,
+             stop_on_failure: bool = False) -> SimulationReport:
     """Run the tree under every seed (default: the task's fixed set). passed = all seeds passed.
+    With ``stop_on_failure`` the seeds after the first failing one are not run (a search ranking
+    candidates needs no more to reject one).
     An invalid tree is not simulated: the report has invalid=True and the validator's errors.
     Raises SimulationError (unknown task) and treewright.cancel.Cancelled."""
     try:
@@ -190,6 +193,8 @@ def simulate(text: str, task_id: str, seeds: list[int] | None = None, progress: 
         results.append(run_seed(doc, task, seed, cancel=cancel, image_dir=img_dir, time_budget_s=budget,
                                 progress=within if progress else None,
                                 wall_limit_s=min(20.0, wall_limit_s / len(seeds))))
+        if stop_on_failure and not results[-1].passed:
+            break
     if progress:
         progress(f"{task.id}: done", 1.0)
     rep = SimulationReport(task.id, task.name, all(r.passed for r in results), results, budget)
