@@ -12,7 +12,7 @@ from pathlib import Path
 from treewright.check import check_text
 
 here = Path(__file__).resolve().parents[1]
-zpath = Path(sys.argv[1]) if len(sys.argv) > 1 else here.parent / "shared/data/ghzouli/2022-filtered_models_dataset/behavior-trees-dataset/btcpp_final.zip"
+zpath = Path(sys.argv[1]) if len(sys.argv) > 1 else here / "test" / "data" / "ghzouli" / "btcpp_final.zip"
 z = zipfile.ZipFile(zpath)
 counts, files_with, samples = collections.Counter(), collections.Counter(), collections.defaultdict(list)
 sev = {}

@@ -150,7 +150,7 @@ def hard_shapes():
 
 def other_shapes(big: str):
     """The big file in the explicit form Groot writes, the big file with a comment in every Sequence,
-    and a real Nav2 tree repeated to 100,000 nodes, checked with Nav2's own palette (when shared/ is there)."""
+    and a real Nav2 tree repeated to 100,000 nodes, checked with Nav2's own palette (test/data/nav2)."""
     import re
     from pathlib import Path
 
@@ -158,7 +158,7 @@ def other_shapes(big: str):
                       lambda m: f'<{"Condition" if m.group(1) == "IsBatteryOk" else "Action"} ID="{m.group(1)}"', big)
     yield "100,000-node file, explicit form (<Action ID=...>)", explicit, PALETTE
     yield "100,000-node file, a comment in every Sequence", big.replace("<Sequence>", "<Sequence> <!-- step -->"), PALETTE
-    nav2 = Path(__file__).resolve().parents[3] / "shared" / "data" / "nav2"
+    nav2 = Path(__file__).resolve().parents[2] / "test" / "data" / "nav2"
     source = nav2 / "navigate_to_pose_w_replanning_and_recovery.xml"
     if source.exists():
         text = source.read_text()

@@ -6,7 +6,7 @@ same number of tokens, and their ratio), the time to a complete checked tree for
 task t1 through generate() (one-shot, constrained, repair loop), and peak RSS.
 llama.cpp on the same GGUF is compared only where llama-cpp-python is installed
 (it is not in this project's requirements: it builds from source for 14 min and
-crashes in the AMX path on these VMs, see ../shared/notes/stack.md).
+crashes in the AMX path on these VMs).
 
 Run: .venv/bin/python test/bench/bench_gen.py [--tokens 64] [--threads N] [--json OUT]
 A benchmark, not a test: nothing here fails on time.

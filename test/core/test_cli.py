@@ -6,6 +6,8 @@ import sys
 import pytest
 from lxml import etree
 
+from core_helpers import NAV2, NAV2_PALETTE
+
 BAD = '<root BTCPP_format="4" main_tree_to_execute="M">\n  <BehaviorTree ID="M">\n    <Sequence>\n      <moveTo x="1" y="2"/>\n    </Sequence>\n  </BehaviorTree>\n</root>\n'
 PALETTE = '<root BTCPP_format="4"><TreeNodesModel><Action ID="MoveTo"><input_port name="x" type="double"/><input_port name="y" type="double"/></Action></TreeNodesModel></root>'
 
@@ -78,10 +80,10 @@ def test_fix_exit_1_when_errors_remain(files):
 
 def test_schema_is_a_valid_xsd_that_validates_nav2(tmp_path):
     out = tmp_path / "nav2.xsd"
-    r = tw("schema", "--palette", "../shared/data/nav2/nav2_tree_nodes.xml", "-o", str(out))
+    r = tw("schema", "--palette", str(NAV2_PALETTE), "-o", str(out))
     assert r.returncode == 0
     schema = etree.XMLSchema(etree.parse(str(out)))
-    assert schema.validate(etree.parse("../shared/data/nav2/navigate_w_replanning_time.xml"))
+    assert schema.validate(etree.parse(str(NAV2 / "navigate_w_replanning_time.xml")))
     broken = etree.fromstring(b'<root BTCPP_format="4"><BehaviorTree ID="M"><Inverter><AlwaysSuccess/><AlwaysSuccess/></Inverter></BehaviorTree></root>')
     assert not schema.validate(broken)
     unknown_port = etree.fromstring(b'<root BTCPP_format="4"><BehaviorTree ID="M"><Wait wait_duration="1" speed="2"/></BehaviorTree></root>')

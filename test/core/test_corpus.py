@@ -1,6 +1,5 @@
 """The 594-tree Ghzouli corpus runs without a crash and gives real findings; Nav2's trees are clean with Nav2's palette."""
 import collections
-import glob
 import zipfile
 
 import pytest
@@ -9,7 +8,9 @@ from treewright.bt.palette import Palette
 from treewright.check import Severity, check_text
 from treewright.fix import fix_all
 
-ZIP = "../shared/data/ghzouli/2022-filtered_models_dataset/behavior-trees-dataset/btcpp_final.zip"
+from core_helpers import GHZOULI_ZIP, NAV2_PALETTE, NAV2_TREES
+
+ZIP = GHZOULI_ZIP
 
 
 @pytest.fixture(scope="module")
@@ -45,12 +46,12 @@ def test_corpus_fix_all_never_adds_errors(corpus):
         assert r.errors <= before, name
 
 
-NAV2 = sorted(f for f in glob.glob("../shared/data/nav2/*.xml") if "tree_nodes" not in f)
+NAV2 = NAV2_TREES
 
 
 @pytest.mark.parametrize("path", NAV2, ids=lambda p: p.rsplit("/", 1)[-1])
 def test_nav2_trees_have_no_errors_with_nav2_palette(path):
-    pal = Palette.from_files(["../shared/data/nav2/nav2_tree_nodes.xml"])
+    pal = Palette.from_files([NAV2_PALETTE])
     _doc, diags = check_text(open(path).read(), pal)
     assert [d for d in diags if d.severity == Severity.ERROR] == []
     # and without the palette, its Nav2-only nodes are reported

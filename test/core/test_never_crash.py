@@ -1,5 +1,4 @@
 """Whatever the text (what typing produces: any prefix, any byte flip), check and fix-all answer and never raise."""
-import glob
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -9,9 +8,11 @@ from treewright.bt.text import apply_edits
 from treewright.check import check_text
 from treewright.fix import fix_all
 
-FILES = sorted(glob.glob("../shared/data/nav2/*.xml"))
+from core_helpers import NAV2, NAV2_PALETTE
+
+FILES = sorted(str(p) for p in NAV2.glob("*.xml"))
 TEXTS = [open(f).read() for f in FILES]
-PALETTE = Palette.from_files(["../shared/data/nav2/nav2_tree_nodes.xml"])
+PALETTE = Palette.from_files([NAV2_PALETTE])
 NOISE = st.text(alphabet=st.sampled_from(list('<>/="{}&;!-?[] \nabcXYZ_0123456789\'\x00é𝄞')), max_size=8)
 
 

@@ -1,5 +1,4 @@
 """Property: on mutated real trees, fix-all never breaks well-formedness and never raises the error count."""
-import glob
 import random
 
 from hypothesis import HealthCheck, given, settings
@@ -10,8 +9,10 @@ from treewright.bt.palette import Palette
 from treewright.check import check_text, error_count
 from treewright.fix import fix_all
 
-NAV2 = sorted(f for f in glob.glob("../shared/data/nav2/*.xml") if "tree_nodes" not in f)
-PALETTE = Palette.from_files(["../shared/data/nav2/nav2_tree_nodes.xml"])
+from core_helpers import NAV2_PALETTE, NAV2_TREES
+
+NAV2 = NAV2_TREES
+PALETTE = Palette.from_files([NAV2_PALETTE])
 SEEDS = [open(f).read() for f in NAV2]
 NAMES = ["moveTo", "Sequence", "SequenceStar", "Fallback", "Inverter", "Teleport", "RetryUntilSuccesful", "IfThenElse", "ComputePathToPose", "Parallel"]
 ATTRS = ["goal", "num_attempts", "success_threshold", "x", "__shared_blackboard", "ID", "BTCPP_format"]

@@ -3,7 +3,7 @@ import pytest
 
 from treewright.check import Severity, check_text
 
-from core_helpers import v4
+from core_helpers import NAV2_PALETTE, v4
 
 S = "    "
 CASES = [
@@ -115,7 +115,7 @@ def test_v3_file_is_checked_against_v3_builtins():
 def test_nav2_palette_file_loads_with_81_models():
     from treewright.bt.palette import load_palette_file
 
-    models = load_palette_file("../shared/data/nav2/nav2_tree_nodes.xml")
+    models = load_palette_file(NAV2_PALETTE)
     assert len(models) == 81
     assert {"RecoveryNode", "PipelineSequence", "RateController"} <= {m.name for m in models}
 

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from treewright import ROOT
+from treewright import MODELS, ROOT
 from treewright.bt.palette import Palette
 from treewright.cancel import Cancelled
 from treewright.check import check_text
@@ -15,7 +15,7 @@ from treewright.gen.api import GenerationError, GenerationRequest, actions_named
 from treewright.gen.backend import ModelError, get_model, resolve_model
 from treewright.gen.grammar import GrammarOptions, build_grammar
 
-EVAL_PROMPTS = ROOT.parent / "shared" / "data" / "btgenbot" / "derived" / "eval_task_prompts.json"
+EVAL_PROMPTS = MODELS / "data" / "btgenbot" / "derived" / "eval_task_prompts.json"
 TYPED_PALETTE = """<root BTCPP_format="4"><TreeNodesModel>
   <Action ID="Pick"><input_port name="item" type="std::string"/><input_port name="force" type="double" default="1.0"/>
     <output_port name="pose" type="Pose"/></Action>

@@ -11,8 +11,7 @@ from pytest_lsp import ClientServerConfig, LanguageClient, client_capabilities
 from pytest_lsp.client import DEFAULT_CLIENT_FEATURES, default_converter, register_lsp_features
 
 ROOT = Path(__file__).resolve().parents[2]
-SHARED = ROOT.parent / "shared"
-NAV2 = SHARED / "data" / "nav2"
+NAV2 = ROOT / "test" / "data" / "nav2"  # shipped copy, with SOURCE.md and LICENSE
 SERVER = [sys.executable, "-m", "treewright", "serve", "--stdio"]
 
 

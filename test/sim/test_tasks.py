@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from treewright import ROOT
+from treewright import MODELS, ROOT
 from treewright.bt.palette import Palette
 from treewright.cancel import Cancelled
 from treewright.check import check_text
@@ -18,7 +18,7 @@ from treewright.sim.api import SimulationError, simulate
 from treewright.sim.tasks import all_tasks, load_task
 from treewright.taskdir import task_ids
 
-PROMPTS = ROOT.parent / "shared" / "data" / "btgenbot" / "derived" / "eval_task_prompts.json"
+PROMPTS = MODELS / "data" / "btgenbot" / "derived" / "eval_task_prompts.json"
 IDS = ["t1-navigation", "t2-priority-navigation", "t3-fallback-navigation", "t4-navigation-arm", "t5-exploration",
        "t6-manipulator-exploration", "t7-active-vision-picking", "t8-material-processing",
        "t9-multi-station-assembly"]

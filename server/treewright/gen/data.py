@@ -24,12 +24,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from .. import ROOT, TASKS
+from .. import MODELS, ROOT, TASKS
 from ..bt.palette import NodeModel, Palette, PortModel, DEFAULT_CHILDREN
 
-SHARED = ROOT.parent / "shared"
-EVAL_PROMPTS = SHARED / "data" / "btgenbot" / "derived" / "eval_task_prompts.json"
-BTGENBOT_SET = SHARED / "data" / "btgenbot" / "dataset" / "bt_dataset.json"
+BTGENBOT_DATA = MODELS / "data" / "btgenbot"  # shipped copies, with SOURCE.md and LICENSE
+EVAL_PROMPTS = BTGENBOT_DATA / "derived" / "eval_task_prompts.json"
+BTGENBOT_SET = BTGENBOT_DATA / "dataset" / "bt_dataset.json"
 
 
 # --- skills: node name spellings, ports, value makers, phrases ---------------------------
@@ -406,7 +406,7 @@ def synthetic_examples(n: int, seed: int = 0, extended: bool = False) -> list[di
 
 # --- BTGenBot set, migrated ---------------------------------------------------------------
 
-NAV2_PALETTE = SHARED / "data" / "nav2" / "nav2_tree_nodes.xml"
+NAV2_PALETTE = ROOT / "test" / "data" / "nav2" / "nav2_tree_nodes.xml"  # shipped copy, with SOURCE.md and LICENSE
 
 
 def infer_models(text: str, known: Palette | None = None) -> list[NodeModel]:

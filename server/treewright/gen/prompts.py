@@ -2,7 +2,7 @@
 own chat template for the others, and the palette rendered as text.
 
 About the ``\\n`` in the paper's prompts: the PDFs of AIRLab-POLIMI/BTGenBot
-(prompt/*.pdf, extracted in ../shared/data/btgenbot/derived/eval_task_prompts.json)
+(prompt/*.pdf, extracted in models/data/btgenbot/derived/eval_task_prompts.json)
 print the two characters backslash-n inside the Llama-2 chat markup
 ``<s>[INST] <<SYS>>\\n{system}\\n<</SYS>>\\n\\n{task} [/INST]``. That markup is
 Meta's Llama-2 chat format, whose reference code builds it from Python string
