@@ -65,8 +65,59 @@ def _sample(logits, temperature: float, top_p: float, gen):
     return int(torch.multinomial(probs, 1, generator=gen))
 
 
+class _Head:
+    """The output head computed only for the tokens the grammar allows at this step.
+
+    Gemma 3 270M's head is 168M of its 268M parameters (a 262,144-token vocabulary); under a grammar
+    most steps allow a handful of tokens (a tag name, a quote, a grounded value), so the decoder runs
+    as usual and the head multiplies the hidden state by the allowed rows only. When a step allows
+    more than ``max_rows`` tokens (free text) the full head runs and the mask is applied: the same
+    logits either way (up to float summation order), so greedy decoding picks the same tokens."""
+
+    def __init__(self, model, vocab: int, max_rows: int = 8192):
+        import numpy as np
+
+        base = model.get_base_model() if hasattr(model, "get_base_model") else model
+        self.decoder = base.model
+        lin = base.get_output_embeddings()
+        self.weight = lin.weight
+        self.bias = getattr(lin, "bias", None)
+        cfg = getattr(base, "config", None)
+        self.softcap = getattr(cfg, "final_logit_softcapping", None)
+        self.V = vocab
+        self.max_rows = max_rows
+        self._np = np
+
+    def _cap(self, x):
+        import torch
+
+        if self.softcap:
+            x = torch.tanh(x / self.softcap) * self.softcap
+        return x
+
+    def allowed_logits(self, h, mask_row):
+        """(token ids or None for all, logits over them) for one row's hidden state and bitmask."""
+        import torch
+
+        np = self._np
+        bits = np.unpackbits(mask_row.numpy().view(np.uint8), bitorder="little")[: self.V]
+        idx = np.flatnonzero(bits)
+        if len(idx) <= self.max_rows:
+            ti = torch.from_numpy(idx).to(self.weight.device)
+            x = self.weight.index_select(0, ti) @ h
+            if self.bias is not None:
+                x = x + self.bias.index_select(0, ti)
+            return ti, self._cap(x.float())
+        x = self.weight[: self.V] @ h
+        if self.bias is not None:
+            x = x + self.bias[: self.V]
+        x = self._cap(x.float())
+        x[torch.from_numpy(bits == 0)] = float("-inf")
+        return None, x
+
+
 def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_tokens: int, temperature: float,
-                 seed: int, top_p: float = 0.95, greedy_first: bool = True, cancel: threading.Event | None = None,
+                 seed: int, top_p: float = 0.95, greedy_first: bool = True, pruned_head: bool = True, cancel: threading.Event | None = None,
                  deadline: float | None = None, progress: Progress | None = None) -> tuple[list[Completion], int]:
     """K completions of one prompt (row 0 greedy) and the prompt's token count."""
     import torch
@@ -101,14 +152,20 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
         if cancel is not None and cancel.is_set():
             raise Cancelled()
 
+    head = _Head(model, V) if (ebnf is not None and pruned_head) else None
     with lm.lock, torch.no_grad():
         check()
-        out = model(input_ids=torch.tensor([ids], device=lm.device), use_cache=True)
+        inp = torch.tensor([ids], device=lm.device)
+        if head is not None:
+            out = head.decoder(input_ids=inp, use_cache=True)
+            hidden = out.last_hidden_state[:, -1, :]
+        else:
+            out = model(input_ids=inp, use_cache=True)
+            hidden = out.logits[:, -1, :].float()  # "hidden" is the logits themselves on the full-head path
         cache = out.past_key_values
-        logits = out.logits[:, -1, :].float()
         if k > 1:
             cache.batch_repeat_interleave(k)
-            logits = logits.expand(k, -1).clone()
+            hidden = hidden.expand(k, -1).clone()
         for step in range(max_new_tokens):
             check()
             if deadline is not None and time.time() > deadline:
@@ -116,18 +173,23 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                     why[i] = "time"
                 break
             if matchers is not None:
-                import xgrammar as xgr
-
                 for b, i in enumerate(live):
                     matchers[i].fill_next_token_bitmask(bitmask, b)
-                xgr.apply_token_bitmask_inplace(logits, bitmask[: len(live)].to(logits.device))
             chosen = []
             for b, i in enumerate(live):
-                row = logits[b, :V] if logits.shape[-1] > V else logits[b]
-                if (i == 0 and greedy_first) or temperature <= 0:
-                    t = int(torch.argmax(row))
+                greedy = (i == 0 and greedy_first) or temperature <= 0
+                if head is not None:
+                    idx, row = head.allowed_logits(hidden[b], bitmask[b])
+                    j = int(torch.argmax(row)) if greedy else _sample(row, temperature, top_p, gens[i])
+                    t = int(idx[j]) if idx is not None else j
                 else:
-                    t = _sample(row, temperature, top_p, gens[i])
+                    row = hidden[b:b + 1]
+                    if matchers is not None:
+                        import xgrammar as xgr
+
+                        xgr.apply_token_bitmask_inplace(row, bitmask[b:b + 1].to(row.device))
+                    row = row[0, :V]
+                    t = int(torch.argmax(row)) if greedy else _sample(row, temperature, top_p, gens[i])
                 chosen.append(t)
             keep = []
             for b, (i, t) in enumerate(zip(live, chosen)):
@@ -152,11 +214,15 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                 break
             if len(keep) < len(live):
                 cache.batch_select_indices(torch.tensor(keep, device=lm.device))
-            nxt = [chosen[b] for b in keep]
+            nxt = torch.tensor([chosen[b] for b in keep], device=lm.device)[:, None]
             live = [live[b] for b in keep]
-            out = model(input_ids=torch.tensor(nxt, device=lm.device)[:, None], past_key_values=cache, use_cache=True)
+            if head is not None:
+                out = head.decoder(input_ids=nxt, past_key_values=cache, use_cache=True)
+                hidden = out.last_hidden_state[:, -1, :]
+            else:
+                out = model(input_ids=nxt, past_key_values=cache, use_cache=True)
+                hidden = out.logits[:, -1, :].float()
             cache = out.past_key_values
-            logits = out.logits[:, -1, :].float()
     res = []
     for i in range(k):
         text = tok.decode([t for t in outs[i] if t not in stops and t != pad], skip_special_tokens=True)

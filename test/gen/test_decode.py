@@ -1,0 +1,55 @@
+"""Batched decoding: row 0 of a K-sample batch is the greedy decode, the pruned head (logits of the
+grammar's allowed tokens only) decodes the same tokens as the full head, and sampled rows are
+reproducible from the seed and differ from each other."""
+import pytest
+
+from treewright.bt.palette import Palette
+from treewright.gen import prompts as P
+from treewright.gen.backend import get_model
+from treewright.gen.decode import decode_batch
+from treewright.gen.grammar import GrammarOptions, build_grammar
+from treewright.gen.grounding import ground
+
+PAL = ('<root BTCPP_format="4"><TreeNodesModel><Action ID="MoveTo"><input_port name="x" type="double"/>'
+       '<input_port name="y" type="double"/></Action><Condition ID="IsFree"/><Action ID="Say">'
+       '<input_port name="message" type="std::string"/></Action></TreeNodesModel></root>')
+
+
+@pytest.fixture(scope="module")
+def setup(tmp_path_factory):
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from tiny import build_tiny_model
+
+    d = build_tiny_model(tmp_path_factory.mktemp("tinydec") / "m")
+    f = tmp_path_factory.mktemp("pal") / "p.xml"
+    f.write_text(PAL)
+    return get_model(str(d)), Palette.from_files([f])
+
+
+@pytest.mark.parametrize("desc", ["Go to (1, 2) then (3, 4).", "Say hello, then move to (0,0).", "Check it is free."])
+def test_pruned_head_decodes_what_the_full_head_decodes(setup, desc):
+    lm, pal = setup
+    ebnf = build_grammar(pal, GrammarOptions(max_depth=3, max_children=3), grounding=ground(desc, pal))
+    prompt = P.build_prompt(P.PromptParts(desc, pal), lm.prompt_style, lm.tokenizer)
+    kw = dict(ebnf=ebnf, max_new_tokens=160, temperature=0.0, seed=0)
+    (full,), _ = decode_batch(lm, prompt, k=1, pruned_head=False, **kw)
+    (pruned,), _ = decode_batch(lm, prompt, k=1, pruned_head=True, **kw)
+    assert full.new_tokens > 5 and pruned.text == full.text and pruned.stop == full.stop
+
+
+def test_row_zero_of_a_batch_is_the_greedy_decode_and_samples_are_seeded(setup):
+    lm, pal = setup
+    desc = "Go to (1, 2), say hi and go to (5, 6)."
+    ebnf = build_grammar(pal, GrammarOptions(max_depth=3, max_children=4), grounding=ground(desc, pal))
+    prompt = P.build_prompt(P.PromptParts(desc, pal), lm.prompt_style, lm.tokenizer)
+    kw = dict(ebnf=ebnf, max_new_tokens=160, temperature=1.0)
+    (one,), _ = decode_batch(lm, prompt, k=1, seed=0, **kw)
+    four, n_prompt = decode_batch(lm, prompt, k=4, seed=3, **kw)
+    again, _ = decode_batch(lm, prompt, k=4, seed=3, **kw)
+    assert n_prompt > 10 and len(four) == 4
+    assert four[0].greedy and four[0].text == one.text  # the greedy row does not depend on the batch
+    assert [c.text for c in four] == [c.text for c in again]  # reproducible
+    assert len({c.text for c in four[1:]}) > 1  # sampled rows differ
