@@ -171,6 +171,7 @@ def run_train(args) -> int:
 
         exs, stats = DE.build(args.engine, args.synthetic, seed=args.seed, simulate=args.verify,
                               progress=_progress(False))
+        stats["engine_build"] = {"n_world": args.engine, "n_palette": args.synthetic, "seed": args.seed}
         D.write_jsonl(exs, data_file)
     else:
         exs, stats = D.build_dataset(args.synthetic, seed=args.seed, btgenbot=not args.no_btgenbot)

@@ -421,6 +421,16 @@ def write_record(run: Path, adapter_dir: Path | None = None) -> dict:
             "rebuild": "treewright.gen.data.build_dataset(data_stats.synthetic, seed=settings.seed); the BTGenBot "
                        "trees depend on the fixer's version, the synthetic pairs do not",
         }
+        stats = settings.get("data_stats") or {}
+        if "world" in stats:  # built by the data engine
+            rec["data"]["rebuild"] = (
+                "treewright.gen.dataengine.build(engine_build.n_world, engine_build.n_palette, engine_build.seed) "
+                "reproduces data.jsonl (treewright.gen.data.data_hash == data_sha256); `treewright train --engine N "
+                "--synthetic M --seed S` builds and trains on it")
+            rec["data"]["engine_build"] = stats.get("engine_build")
+    init = settings.get("init_adapter")
+    if init and (Path(init) / "record.json").is_file():  # a warm start: keep the chain of records
+        rec["init_adapter_record"] = json.loads((Path(init) / "record.json").read_text())
     (dest / "record.json").write_text(json.dumps(rec, indent=2, default=str))
     plot_loss(log, dest / "loss_curve.png", title=f"LoRA on {settings.get('model', 'model')}")
     return rec
