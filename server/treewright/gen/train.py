@@ -422,7 +422,7 @@ def write_record(run: Path, adapter_dir: Path | None = None) -> dict:
                        "trees depend on the fixer's version, the synthetic pairs do not",
         }
         stats = settings.get("data_stats") or {}
-        if "world" in stats:  # built by the data engine
+        if "world" in stats or "engine_build" in stats:  # built by the data engine
             rec["data"]["rebuild"] = (
                 "treewright.gen.dataengine.build(engine_build.n_world, engine_build.n_palette, engine_build.seed) "
                 "reproduces data.jsonl (treewright.gen.data.data_hash == data_sha256); `treewright train --engine N "
