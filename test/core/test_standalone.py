@@ -15,9 +15,7 @@ SKIP_DIRS = {"__pycache__", "node_modules", ".pytest_cache", ".hypothesis"}
 PATTERNS = [re.compile(r"\.\./shared"), re.compile(r"""\.parents?(\[\d+\])?\s*/\s*["']shared\b""")]
 # Files that only name ../shared as where a figure was copied from by hand (never read at run time) and
 # that belong to another part of the project; reword them and drop them from here.
-KNOWN = {
-    "server/treewright/eval/paper_figures.json": "cites the paper's LaTeX source as the figures' provenance",
-}
+KNOWN: dict[str, str] = {}  # files allowed to name the reference folder (none)
 DATA_FOLDERS = [REPO / "test" / "data", REPO / "models" / "data"]
 
 
