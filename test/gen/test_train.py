@@ -56,20 +56,30 @@ def test_evaluation_tasks_stay_out_of_training_data():
 
 
 def test_the_shipped_adapter_was_trained_without_the_eval_tasks():
-    """The shipped adapter's record names its data by hash; rebuilding the data from the
-    recorded settings reproduces that hash, and no rebuilt pair leaks an evaluation task."""
+    """The shipped adapter's record names its data by hash and by the data engine's build; rebuilding the
+    data from the record reproduces that hash, and no rebuilt pair leaks an evaluation task. It was warm
+    started from the first adapter, whose own record (kept inside) is checked the same way."""
+    from treewright.gen import dataengine as DE
+
     d = ROOT / "models" / "embedded-adapter"
     rec = json.loads((d / "record.json").read_text())
     assert (d / "adapter_config.json").is_file() and (d / "loss_curve.png").stat().st_size > 1000
     s = rec["settings"]
-    assert (s["r"], s["alpha"], s["dropout"], s["lr"]) == (8, 16, 0.05, 3e-4)
+    assert (s["r"], s["alpha"], s["dropout"]) == (8, 16, 0.05)
     assert set(s["target_modules"]) == {"q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj"}
-    syn = D.synthetic_examples(s["data_stats"]["synthetic"], seed=s["seed"])
-    assert D.pairs_set_hash(syn) == rec["data"]["synthetic_pairs_set_sha256"]  # the generator reproduces its pairs
-    raw = json.loads(D.BTGENBOT_SET.read_text())
-    used = [{"description": raw[i]["input"], "tree": raw[i]["output"]} for i in rec["data"]["btgenbot_indices"]]
-    assert len(syn) + len(used) == rec["data"]["examples"]
+    build = s["data_stats"]["engine_build"]
+    exs, stats = DE.build(build["n_world"], build["n_palette"], seed=build["seed"])
+    assert D.data_hash(exs) == rec["data_sha256"] and len(exs) == rec["data"]["examples"]
     guard = D.LeakGuard()
+    assert not any(guard.leaks(e) for e in exs)
+    # the warm start: the first adapter's data, rebuilt from its own record
+    prev = rec["init_adapter_record"]
+    ps = prev["settings"]
+    syn = D.synthetic_examples(ps["data_stats"]["synthetic"], seed=ps["seed"])
+    assert D.pairs_set_hash(syn) == prev["data"]["synthetic_pairs_set_sha256"]
+    raw = json.loads(D.BTGENBOT_SET.read_text())
+    used = [{"description": raw[i]["input"], "tree": raw[i]["output"]} for i in prev["data"]["btgenbot_indices"]]
+    assert len(syn) + len(used) == prev["data"]["examples"]
     assert not any(guard.leaks(e) for e in syn + used)
 
 
