@@ -118,20 +118,14 @@ def coverage(description: str, palette, text: str) -> Coverage:
         return any(_same_number(v, x) for x in values)
     cov.values_missing = [v for v in vals if not used(v)]
     # structure cues
-    for mm in _CUE_RETRY.finditer(body):
-        n = _num(next(g for g in mm.groups() if g))
-        cue = f"RetryUntilSuccessful num_attempts={n}"
-        if cue not in cov.cues:
-            cov.cues.append(cue)
-            if n not in by.get(("RetryUntilSuccessful", "num_attempts"), []):
-                cov.cues_missing.append(cue)
-    for mm in _CUE_REPEAT.finditer(body):
-        n = _num(next(g for g in mm.groups() if g))
-        cue = f"Repeat num_cycles={n}"
-        if cue not in cov.cues:
-            cov.cues.append(cue)
-            if n not in by.get(("Repeat", "num_cycles"), []):
-                cov.cues_missing.append(cue)
+    for rx, tag, attr in ((_CUE_RETRY, "RetryUntilSuccessful", "num_attempts"), (_CUE_REPEAT, "Repeat", "num_cycles")):
+        for mm in rx.finditer(body):
+            n = _num(next(g for g in mm.groups() if g))
+            cue = f"{tag} {attr}={n}"
+            if cue not in cov.cues:
+                cov.cues.append(cue)
+                if n not in by.get((tag, attr), []):
+                    cov.cues_missing.append(cue)
     if _CUE_UNTIL.search(body):
         cov.cues.append("a loop for 'until'")
         if not any(t in _LOOPS for t in tags):

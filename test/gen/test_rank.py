@@ -1,0 +1,31 @@
+"""Coverage, the search's second ranking key: named actions, the description's values, and the
+structure its words ask for."""
+from treewright.bt.palette import Palette
+from treewright.gen.rank import coverage
+
+
+
+def _cov(desc, tree):
+    return coverage(desc, Palette("4"), tree)
+
+
+def test_actions_and_values_named_in_the_description():
+    desc = 'Go to (2, 1), then press "Button Q". The available actions are: "moveTo", "PressButton", "Dock"'
+    full = '<root><Sequence><MoveTo x="2" y="1"/><PressButton label="Button Q"/><Dock/></Sequence></root>'
+    part = '<root><Sequence><MoveTo x="2" y="1"/></Sequence></root>'
+    a, b = _cov(desc, full), _cov(desc, part)
+    assert a.score == 1.0 and not a.actions_missing and not a.values_missing
+    assert b.actions_missing == ["PressButton", "Dock"] and b.values_missing == ["Button Q"]
+    assert b.score < a.score
+
+
+def test_structure_cues():
+    desc = "Grasp the cup, up to five attempts; repeat the inspection 3 times; wait until the door is open; otherwise dock."
+    good = ('<root><Fallback><Sequence><RetryUntilSuccessful num_attempts="5"><Grasp/></RetryUntilSuccessful>'
+            '<Repeat num_cycles="3"><Inspect/></Repeat></Sequence><Dock/></Fallback></root>')
+    bad = '<root><Sequence><RetryUntilSuccessful num_attempts="12"><Grasp/></RetryUntilSuccessful><Inspect/></Sequence></root>'
+    g, b = _cov(desc, good), _cov(desc, bad)
+    assert g.cues_missing == [] and len(g.cues) == 4
+    assert set(b.cues_missing) == {"RetryUntilSuccessful num_attempts=5", "Repeat num_cycles=3",
+                                   "an alternative for 'otherwise/on failure'"}
+    assert g.score > b.score
