@@ -60,7 +60,7 @@ class GenerationRequest:
     sim_seeds: list[int] | None = None
     seed: int = 0
     temperature: float = 0.0
-    sample_temperature: float = 0.8
+    sample_temperature: float = 1.0
     max_new_tokens: int = 768
     device: str | None = None
     dtype: str | None = None
@@ -457,7 +457,9 @@ def _select(cands: list[Candidate], do_sim: bool, req: GenerationRequest, progre
                 break
         cands.sort(key=lambda c: c.key())
     w = cands[0]
-    head = f"candidate {w.index + 1} of {len(cands)} distinct" if len(cands) > 1 else "the only candidate"
+    n = len(cands)
+    head = (f"candidate {w.index + 1} of {req.samples} ({n} distinct)" if n > 1 else
+            ("the only candidate" if req.samples == 1 else f"candidate 1 of {req.samples} (all {req.samples} the same tree)"))
     return w, f"{head}: {_reason(w, do_sim)}"
 
 

@@ -39,8 +39,8 @@ def register(sub) -> None:
     g.add_argument("--no-ground", action="store_true",
                    help="let the grammar take any literal value (default: numbers and names only from the description "
                         "and the palette; free-text ports such as message stay free)")
-    g.add_argument("--sample-temperature", type=float, default=0.8, metavar="T",
-                   help="temperature of the sampled candidates (default 0.8)")
+    g.add_argument("--sample-temperature", type=float, default=1.0, metavar="T",
+                   help="temperature of the first sampled candidate; the next ones get 1.25 T, 1.5 T, ... (default 1.0)")
     g.add_argument("--max-new-tokens", type=int, default=768)
     g.add_argument("--max-depth", type=int, default=6, help="grammar: node levels under <BehaviorTree> (default 6)")
     g.add_argument("--max-children", type=int, default=12, help="grammar: children per control node (default 12)")

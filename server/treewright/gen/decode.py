@@ -6,7 +6,9 @@ The prompt is run once; its KV cache is then repeated for the K rows, so the sam
 cost and every further token costs one batched forward pass (on CPU a batch of 4 costs little more than
 one row: the weights are read once per step). Row 0 is greedy (argmax), so ``k=1`` is exactly the
 greedy decode; rows 1..K-1 are sampled at ``temperature`` with nucleus filtering (top-p), each from its
-own seeded generator, so a run is reproducible. Each row has its own xgrammar matcher: the bitmask of
+own seeded generator, so a run is reproducible; row i is sampled at temperature T * (1 + spread * (i - 1))
+over the tokens the grammar allows (no top-p cut by default: a fine-tuned model puts more than 0.95 on its
+top token at most steps, and a nucleus would make every row the greedy one). Each row has its own xgrammar matcher: the bitmask of
 the tokens the grammar allows is filled per row and applied to the batch's logits in place. A row ends
 at a stop token (or when its grammar is complete); finished rows are dropped from the batch.
 
@@ -117,7 +119,7 @@ class _Head:
 
 
 def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_tokens: int, temperature: float,
-                 seed: int, top_p: float = 0.95, greedy_first: bool = True, pruned_head: bool = True, cancel: threading.Event | None = None,
+                 seed: int, top_p: float = 1.0, spread: float = 0.25, greedy_first: bool = True, pruned_head: bool = True, cancel: threading.Event | None = None,
                  deadline: float | None = None, progress: Progress | None = None) -> tuple[list[Completion], int]:
     """K completions of one prompt (row 0 greedy) and the prompt's token count."""
     import torch
@@ -153,6 +155,12 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
             raise Cancelled()
 
     head = _Head(model, V) if (ebnf is not None and pruned_head) else None
+
+    def temp_of(i: int) -> float:
+        """Sampled rows get rising temperatures (T, T(1+spread), ...): a fine-tuned model is so sure
+        of itself that samples at one temperature mostly repeat the greedy tree."""
+        first = 1 if greedy_first else 0
+        return temperature * (1.0 + spread * max(0, i - first))
     with lm.lock, torch.no_grad():
         check()
         inp = torch.tensor([ids], device=lm.device)
@@ -180,7 +188,7 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                 greedy = (i == 0 and greedy_first) or temperature <= 0
                 if head is not None:
                     idx, row = head.allowed_logits(hidden[b], bitmask[b])
-                    j = int(torch.argmax(row)) if greedy else _sample(row, temperature, top_p, gens[i])
+                    j = int(torch.argmax(row)) if greedy else _sample(row, temp_of(i), top_p, gens[i])
                     t = int(idx[j]) if idx is not None else j
                 else:
                     row = hidden[b:b + 1]
@@ -189,7 +197,7 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
 
                         xgr.apply_token_bitmask_inplace(row, bitmask[b:b + 1].to(row.device))
                     row = row[0, :V]
-                    t = int(torch.argmax(row)) if greedy else _sample(row, temperature, top_p, gens[i])
+                    t = int(torch.argmax(row)) if greedy else _sample(row, temp_of(i), top_p, gens[i])
                 chosen.append(t)
             keep = []
             for b, (i, t) in enumerate(zip(live, chosen)):
