@@ -1,0 +1,12 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <ReactiveSequence>
+        <CheckForExplorationComplete/>
+        <GenerateNextDestination/>
+      </ReactiveSequence>
+      <MoveToDestination/>
+      <CheckForExplorationComplete/>
+    </Sequence>
+  </BehaviorTree>
+</root>

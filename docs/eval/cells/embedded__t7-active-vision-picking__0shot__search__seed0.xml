@@ -1,0 +1,20 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <Fallback>
+        <RetryUntilSuccessful num_attempts="5">
+          <Sequence>
+            <PerformObservation/>
+            <EstimateGrasp/>
+          </Sequence>
+        </RetryUntilSuccessful>
+        <ForceFailure>
+          <MoveToRestPosition/>
+        </ForceFailure>
+      </Fallback>
+      <Pick/>
+      <Drop/>
+      <MoveToRestPosition/>
+    </Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,11 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <GenerateNextDestination/>
+      <Sequence>
+        <MoveToDestination/>
+        <CheckForExplorationComplete/>
+      </Sequence>
+    </Sequence>
+  </BehaviorTree>
+</root>
