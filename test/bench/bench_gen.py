@@ -82,8 +82,27 @@ def main() -> int:
     base = (res["unconstrained"]["tokens_per_s"] + res["unconstrained_again"]["tokens_per_s"]) / 2
     out["grammar_speed_ratio"] = res["grammar"]["tokens_per_s"] / base
 
+    # the generator's own decoder (gen/decode.py): grounded grammar, head over the allowed tokens only,
+    # one row and a batch of 4 (row 0 greedy), against the full head in the same process
+    from treewright.gen.decode import decode_batch
+    from treewright.gen.grounding import ground
+
+    desc = "The robot visits (1,2) and (3,4)."
+    gebnf = build_grammar(pal, grounding=ground(desc, pal))
+    dec = {}
+    decode_batch(lm, prompt, k=1, ebnf=gebnf, max_new_tokens=4, temperature=0, seed=0)  # compile
+    for name, k, pruned in (("decode_full_head_k1", 1, False), ("decode_pruned_head_k1", 1, True),
+                            ("decode_pruned_head_k4", 4, True)):
+        t0 = time.perf_counter()
+        cs, _ = decode_batch(lm, prompt, k=k, ebnf=gebnf, max_new_tokens=a.tokens, temperature=1.0, seed=0,
+                             pruned_head=pruned)
+        dt = time.perf_counter() - t0
+        n = sum(c.new_tokens for c in cs)
+        dec[name] = {"tokens": n, "rows": k, "s": dt, "tokens_per_s": n / dt}
+    out["decode_batch"] = dec
+
     t = time.perf_counter()
-    r = generate(GenerationRequest(task_id=a.task))
+    r = generate(GenerationRequest(task_id=a.task, samples=1))
     out["t1_complete_tree"] = {"s": time.perf_counter() - t, "ok": r.ok, "attempts": len(r.attempts),
                                "generated_tokens": r.tokens["generated"], "prompt_tokens": r.tokens["prompt"]}
     out["peak_rss_mb"] = rss_mb()
@@ -94,8 +113,11 @@ def main() -> int:
     for k, v in res.items():
         print(f"{k:>20}: {v['tokens']} tokens in {v['s']:.2f} s = {v['tokens_per_s']:.1f} tokens/s")
     print(f"grammar / unconstrained speed: {out['grammar_speed_ratio']:.2f}x")
+    for k, v in out["decode_batch"].items():
+        print(f"{k:>22}: {v['tokens']} tokens ({v['rows']} rows) in {v['s']:.2f} s = {v['tokens_per_s']:.1f} tokens/s "
+              f"({v['tokens_per_s'] / base:.2f}x plain greedy)")
     c = out["t1_complete_tree"]
-    print(f"t1 complete checked tree: {c['s']:.1f} s, ok={c['ok']}, attempts={c['attempts']}, "
+    print(f"t1 complete checked tree (--samples 1): {c['s']:.1f} s, ok={c['ok']}, attempts={c['attempts']}, "
           f"{c['generated_tokens']} generated + {c['prompt_tokens']} prompt tokens")
     print(f"peak RSS {out['peak_rss_mb']:.0f} MB; {out['llama_cpp']}")
     if a.json:
