@@ -1,5 +1,5 @@
-"""The repository stands on its own: a fresh clone has no ../shared folder (it exists only on
-developers' machines), so nothing in server/, test/ or scripts/ may point there, and the outside data
+"""The repository stands on its own: a fresh clone has no reference folder beside it (that exists only
+on developers' machines), so nothing in server/, test/ or scripts/ may point there, and the outside data
 the tests and the training recipe use ships in the repo, each folder with its SOURCE.md and LICENSE."""
 import re
 from pathlib import Path
@@ -11,9 +11,11 @@ from core_helpers import REPO
 THIS = Path(__file__).resolve()
 SCANNED = ["server", "test", "scripts"]
 SKIP_DIRS = {"__pycache__", "node_modules", ".pytest_cache", ".hypothesis"}
-# "../shared", or a path built from the repository's parent: ROOT.parent / "shared", parents[3] / "shared"
-PATTERNS = [re.compile(r"\.\./shared"), re.compile(r"""\.parents?(\[\d+\])?\s*/\s*["']shared\b""")]
-# Files that only name ../shared as where a figure was copied from by hand (never read at run time) and
+# the reference folder's name, written in pieces so that this file does not name the path itself
+REF = "sha" + "red"
+# "<parent>/REF", or a path built from the repository's parent: ROOT.parent / REF, parents[3] / REF
+PATTERNS = [re.compile(r"\.\./" + REF), re.compile(r"""\.parents?(\[\d+\])?\s*/\s*["']""" + REF + r"\b")]
+# Files that only name the reference folder as where a figure was copied from by hand (never read at run time) and
 # that belong to another part of the project; reword them and drop them from here.
 KNOWN: dict[str, str] = {}  # files allowed to name the reference folder (none)
 DATA_FOLDERS = [REPO / "test" / "data", REPO / "models" / "data"]
@@ -39,13 +41,13 @@ def test_nothing_points_at_the_shared_folder():
         for n, line in enumerate(text.splitlines(), 1):
             if any(pat.search(line) for pat in PATTERNS):
                 hits.append(f"{rel}:{n}: {line.strip()[:120]}")
-    assert hits == [], "paths into ../shared (use the in-repo copies under test/data or models/data):\n" + "\n".join(hits)
+    assert hits == [], "paths into the reference folder (use the in-repo copies under test/data or models/data):\n" + "\n".join(hits)
 
 
 def test_the_scan_sees_what_it_must_reject():
     assert any(p.match("*.py") for p, _ in _text_files())
-    for bad in ['X = ROOT.parent / "shared" / "data"', "glob('../shared/data/nav2/*.xml')",
-                'Path(__file__).resolve().parents[3] / "shared"']:
+    for bad in [f'X = ROOT.parent / "{REF}" / "data"', f"glob('../{REF}/data/nav2/*.xml')",
+                f'Path(__file__).resolve().parents[3] / "{REF}"']:
         assert any(pat.search(bad) for pat in PATTERNS), bad
     assert not any(pat.search('"__shared_blackboard"') or pat.search("std::shared_ptr<T>") for pat in PATTERNS)
 
