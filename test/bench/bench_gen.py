@@ -40,7 +40,8 @@ def main() -> int:
 
     from treewright.bt.palette import Palette
     from treewright.gen import prompts as P
-    from treewright.gen.api import GenerationRequest, _vocab_size, generate, stop_token_ids
+    from treewright.gen.api import GenerationRequest, generate
+    from treewright.gen.decode import stop_token_ids, vocab_size as _vocab_size
     from treewright.gen.backend import ensure_embedded_cache, get_model
     from treewright.gen.grammar import GRAMMARS, build_grammar
     from treewright.taskdir import task_palette

@@ -30,6 +30,7 @@ from typing import Callable
 from ..bt.palette import DEFAULT_CHILDREN, NodeModel, Palette, PaletteError
 from ..cancel import Cancelled
 from . import prompts as P
+from .prompts import actions_named_in  # noqa: F401  (part of this module's API)
 from .decode import decode_batch
 from .grammar import GrammarOptions, build_grammar
 from .grounding import ground
@@ -154,15 +155,6 @@ def request_from_args(args) -> GenerationRequest:
     return req
 
 
-_NAMED_ACTIONS = re.compile(r"available actions are:?\s*(.+)$", re.I | re.S)
-
-
-def actions_named_in(text: str) -> list[str]:
-    """Names quoted after 'The available actions are:' (the paper's task texts)."""
-    m = _NAMED_ACTIONS.search(text or "")
-    return re.findall(r'"([^"]+)"', m.group(1)) if m else []
-
-
 def resolve_palette(req: GenerationRequest, description: str) -> tuple[Palette, list[str] | None]:
     """The palette the tree may use and the node names to show in the prompt."""
     files = list(req.palette_files)
@@ -198,20 +190,7 @@ def resolve_palette(req: GenerationRequest, description: str) -> tuple[Palette, 
     return pal, shown
 
 
-# --- decoding ------------------------------------------------------------------------------------
-
-from .decode import stop_token_ids, vocab_size as _vocab_size  # noqa: E402  (kept importable from here)
-
-
-def decode(lm, prompt: str, *, ebnf: str | None, max_new_tokens: int, temperature: float, seed: int,
-           cancel: threading.Event | None, deadline: float | None, progress: Progress | None) -> tuple[str, int, int, str]:
-    """(text, prompt tokens, new tokens, stop reason) for one completion (greedy at temperature 0)."""
-    k = 2 if temperature and temperature > 0 else 1  # row 0 is greedy; a sampled row is row 1
-    outs, n_p = decode_batch(lm, prompt, k=k, ebnf=ebnf, max_new_tokens=max_new_tokens, temperature=temperature,
-                             seed=seed, cancel=cancel, deadline=deadline, progress=progress)
-    c = outs[-1]
-    return c.text, n_p, c.new_tokens, c.stop
-
+# --- reading the answer ---------------------------------------------------------------------------
 
 def extract_tree(raw: str) -> str:
     """The XML tree inside a model's answer (prose and code fences around it dropped)."""

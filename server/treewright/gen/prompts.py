@@ -46,6 +46,14 @@ OUTPUT_HINT = "Answer with the BehaviorTree.CPP v4 XML only."
 
 _AVAILABLE_RE = re.compile(r"available actions", re.I)
 
+_NAMED_ACTIONS = re.compile(r"available actions are:?\s*(.+)$", re.I | re.S)
+
+
+def actions_named_in(text: str) -> list[str]:
+    """Names quoted after 'The available actions are:' (the paper's task texts)."""
+    m = _NAMED_ACTIONS.search(text or "")
+    return re.findall(r'"([^"]+)"', m.group(1)) if m else []
+
 
 def llama2_zero_shot(task: str, system: str = SYSTEM_ZERO_SHOT, literal_newlines: bool = False) -> str:
     s = LLAMA2_ZERO_SHOT.format(system=system, task=task)

@@ -19,6 +19,7 @@ import re
 from dataclasses import dataclass, field
 
 from . import grounding as G
+from .prompts import actions_named_in
 
 _LOOPS = ("RetryUntilSuccessful", "Repeat", "KeepRunningUntilFailure", "RetryUntilSuccesful")
 _ALTERNATIVES = ("Fallback", "ReactiveFallback", "IfThenElse", "WhileDoElse")
@@ -86,8 +87,6 @@ def _same_number(a: str, b: str) -> bool:
 
 
 def coverage(description: str, palette, text: str) -> Coverage:
-    from .api import actions_named_in
-
     desc = description or ""
     tags, values, by = _tree_facts(text)
     tagset = {t.lower() for t in tags}
