@@ -1,6 +1,8 @@
 """A BehaviorTree.CPP document: its trees, models and the palette it sees."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from lxml import etree
 
 from .palette import Palette, models_from_tree_nodes_model
@@ -63,6 +65,8 @@ class Document:
         self.includes: list[tuple[object, str | None, str | None]] = []
         #: tree ID -> file, for trees that come from included files
         self.included_trees: dict[str, str] = {}
+        #: every file read for <include> (real paths, nested ones too): a change to one of them changes this check
+        self.include_files: set[str] = set()
         included_models = self._load_includes() if self.root is not None else []
         doc_models = list(included_models)
         for t in self.models_elements:
@@ -106,22 +110,26 @@ class Document:
         return None
 
     def _load_includes(self, max_files: int = 64) -> list:
-        """Read <include path="..."/> files (relative to this file), recursively, for their trees and models."""
+        """Read <include path="..."/> files (relative to this file), recursively, for their trees and models.
+
+        Only regular files of at most 20 MB are read (a FIFO or device is reported, never waited on), and
+        what each file holds is cached until it changes (treewright.bt.files)."""
         import os
 
-        from .palette import models_from_tree_nodes_model as models_of
+        from ..cancel import checkpoint
 
         models = []
         seen = {os.path.realpath(self.path)} if self.path else set()
-        todo = [(c, os.path.dirname(os.path.realpath(self.path)) if self.path else None, True)
+        todo = [(c.get("path"), c.get("ros_pkg"), c, os.path.dirname(os.path.realpath(self.path)) if self.path else None, True)
                 for c in self.root if is_element(c) and c.tag == "include"]
         while todo and len(seen) < max_files:
-            el, base, top = todo.pop(0)
-            rel, problem, full = el.get("path"), None, None
+            checkpoint()
+            rel, ros_pkg, el, base, top = todo.pop(0)
+            problem, full = None, None
             if not rel:
                 problem = '<include> needs path="file.xml"'
-            elif el.get("ros_pkg"):
-                problem = f'ros_pkg="{el.get("ros_pkg")}" cannot be resolved outside ROS'
+            elif ros_pkg:
+                problem = f'ros_pkg="{ros_pkg}" cannot be resolved outside ROS'
             elif base is None and not os.path.isabs(rel):
                 problem = "the including file is not saved, so the relative path cannot be resolved"
             else:
@@ -131,28 +139,17 @@ class Document:
                 else:
                     seen.add(full)
                     try:
-                        with open(full, "rb") as f:
-                            data = f.read(20 * 1024 * 1024 + 1)
-                        from .source import decode
-
-                        src = decode(data)
-                        sub = parse_xml(src.text)
-                        if src.problem:
-                            problem = f"{rel}: {src.problem}"
-                        elif sub.root is None:
-                            problem = f"{rel}: {sub.problem.message}"
-                        else:
-                            for c in sub.root:
-                                if not is_element(c):
-                                    continue
-                                if c.tag == "BehaviorTree" and c.get("ID"):
-                                    self.included_trees.setdefault(c.get("ID"), full)
-                                elif c.tag == "TreeNodesModel":
-                                    models.extend(models_of(c, full))
-                                elif c.tag == "include":
-                                    todo.append((c, os.path.dirname(full), False))
+                        inc = read_included(full)
                     except OSError as e:
                         problem = f"cannot read {rel}: {e.strerror or e}"
+                    else:
+                        self.include_files.add(full)
+                        if inc.problem:
+                            problem = f"{rel}{inc.problem}"
+                        for tid in inc.trees:
+                            self.included_trees.setdefault(tid, full)
+                        models.extend(inc.models)
+                        todo.extend((p, r, None, os.path.dirname(full), False) for p, r in inc.includes)
             if top:
                 self.includes.append((el, full, problem))
         return models
@@ -166,6 +163,63 @@ class Document:
 
     def span(self, el):
         return self.parsed.element_span(el)
+
+
+@dataclass(frozen=True)
+class IncludedFile:
+    """What a document takes from a file it includes (cached per file version, see read_included)."""
+
+    trees: tuple[str, ...]  # IDs of its <BehaviorTree> elements
+    models: tuple  # NodeModels of its <TreeNodesModel>
+    includes: tuple[tuple[str | None, str | None], ...]  # (path, ros_pkg) of its own <include> elements
+    problem: str | None = None  # appended to the include's path in BT018: never text of the file itself
+
+
+def _problem_of_parse(src, sub) -> str | None:
+    """Why an included file gives nothing, in words that quote none of its content (only a position)."""
+    if src.problem:
+        return f": {src.problem}"
+    if sub.root is not None:
+        return None
+    p = sub.problem
+    what = {"BT001": "is not well-formed XML", "BT002": "holds a DOCTYPE or ENTITY declaration, which is never loaded",
+            "BT004": "nests deeper than 256 levels", "BT005": "is larger than 20 MB"}.get(p.code, "cannot be read as XML")
+    line, col = sub.index.position(p.span.start)
+    return f" {what} (line {line + 1}, column {col + 1})"
+
+
+def _read_included(full: str) -> IncludedFile:
+    from .files import read_regular
+    from .palette import models_from_tree_nodes_model as models_of
+    from .source import decode
+
+    data = read_regular(full)
+    try:
+        src = decode(data)
+    except Exception as e:  # an encoding Python has but that is not text (base64, zlib, ...)
+        return IncludedFile((), (), (), f": its encoding cannot be read ({type(e).__name__})")
+    sub = parse_xml(src.text)
+    problem = _problem_of_parse(src, sub)
+    trees, models, includes = [], [], []
+    if sub.root is not None and not src.problem:
+        for c in sub.root:
+            if not is_element(c):
+                continue
+            if c.tag == "BehaviorTree" and c.get("ID"):
+                trees.append(c.get("ID"))
+            elif c.tag == "TreeNodesModel":
+                models.extend(models_of(c, full))
+            elif c.tag == "include":
+                includes.append((c.get("path"), c.get("ros_pkg")))
+    return IncludedFile(tuple(trees), tuple(models), tuple(includes), problem)
+
+
+def read_included(full: str) -> IncludedFile:
+    """The trees, models and includes of an included file; cached until the file changes. Raises OSError
+    (FIFO, device, directory, over 20 MB, missing) with a clear strerror."""
+    from .files import FILES
+
+    return FILES.get(full, _read_included, "include")
 
 
 def is_bt_document(text: str) -> bool:

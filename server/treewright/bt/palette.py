@@ -107,15 +107,19 @@ def models_from_tree_nodes_model(tnm, source: str) -> list[NodeModel]:
     return out
 
 
-@lru_cache(maxsize=64)
-def _load_file_cached(path: str, mtime: float) -> tuple[NodeModel, ...]:
-    p = Path(path)
-    try:
-        from .source import read
+def _load_file(path: str) -> tuple[NodeModel, ...]:
+    """The models of one palette file (a regular file of at most 20 MB); PaletteError says what is wrong."""
+    from .files import read_regular
+    from .source import decode
 
-        text = read(p).text
+    try:
+        data = read_regular(path)
     except OSError as e:
         raise PaletteError(f"cannot read palette {path}: {e.strerror or e}") from e
+    try:
+        text = decode(data).text
+    except Exception as e:  # an XML declaration naming a codec that is not text (base64, zlib, rot13)
+        raise PaletteError(f"palette {path}: its encoding cannot be read ({type(e).__name__}: {e})") from e
     parsed = parse_xml(text)
     if parsed.root is None:
         line, col = parsed.index.position(parsed.problem.span.start)
@@ -126,17 +130,25 @@ def _load_file_cached(path: str, mtime: float) -> tuple[NodeModel, ...]:
         raise PaletteError(f"palette {path}: no <TreeNodesModel> found (expected <root><TreeNodesModel>...)")
     models = []
     for t in tnms:
-        models.extend(models_from_tree_nodes_model(t, str(p)))
+        models.extend(models_from_tree_nodes_model(t, path))
     return tuple(models)
 
 
 def load_palette_file(path: str | Path) -> list[NodeModel]:
+    """The models of a palette file, cached until the file changes (path, mtime, size: treewright.bt.files).
+    Only regular files are read: a FIFO, device or directory is a PaletteError, never a wait."""
+    from .files import FILES
+
     p = Path(path)
     try:
-        mtime = p.stat().st_mtime
+        full = str(p.resolve())
+        return list(FILES.get(full, _load_file, "palette"))
+    except PaletteError:
+        raise
     except OSError as e:
         raise PaletteError(f"cannot read palette {path}: {e.strerror or e}") from e
-    return list(_load_file_cached(str(p.resolve()), mtime))
+    except Exception as e:  # anything else a hostile file may cause is still the file's problem
+        raise PaletteError(f"palette {path} could not be read: {type(e).__name__}: {e}") from e
 
 
 class Palette:

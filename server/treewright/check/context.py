@@ -5,6 +5,7 @@ import difflib
 
 from ..bt.document import Document
 from ..bt.text import Span
+from ..cancel import checkpoint
 from .diagnostic import Diagnostic, Fix, Severity
 
 
@@ -21,6 +22,7 @@ class CheckContext:
 
     # -- reporting ---------------------------------------------------------
     def report(self, code: str, severity: Severity, message: str, span: Span, fixes: list[Fix] | None = None):
+        checkpoint()  # a check superseded by a newer text stops here (treewright.cancel.cancel_scope)
         d = Diagnostic(code, severity, message, span, fixes or [])
         self.diagnostics.append(d)
         return d
