@@ -73,3 +73,20 @@ def test_a_variant_of_each_world_idiom_passes_its_simulation():
     lines[moves[0]], lines[moves[-1]] = lines[moves[-1]], lines[moves[0]]
     bad.tree = "\n".join(lines)
     assert E.verify_variants([bad], seeds_per_task=1) == {"visits": [0, 1]}
+
+
+def test_family_weights_and_the_second_phrasing():
+    """Weights change the mix toward the named families; phrasing 2 adds the "tasked to" openings and
+    bare "explore X" descriptions while phrasing 1 (the default) stays exactly the first engine's."""
+    base = E.world_examples(300, seed=5)
+    heavy = E.world_examples(300, seed=5, weights={"explore": 20})
+    count = lambda xs, f: sum(e.family.split("+")[0] == f for e in xs)  # noqa: E731
+    assert count(heavy, "explore") > 3 * max(1, count(base, "explore"))
+    v1 = E.world_examples(300, seed=5, phrasing=1)
+    assert [e.description for e in v1] == [e.description for e in base]
+    v2 = E.world_examples(600, seed=5, phrasing=2)
+    assert any("tasked to" in e.description for e in v2) and not any("tasked to" in e.description for e in base)
+    bare = [e for e in v2 if e.family == "explore" and "until" not in e.description and "repeat" not in e.description]
+    assert bare and all("RetryUntilSuccessful" in e.tree for e in bare)  # no stated end: still explore until done
+    # the phrasing switch does not leak into later default builds
+    assert [e.description for e in E.world_examples(300, seed=5)] == [e.description for e in base]

@@ -58,6 +58,16 @@ def _task_values() -> set:
 _TASK_VALUES = _task_values()
 
 
+# Phrasing version of the world idioms: 1 reproduces the first engine build (the shipped adapter's data
+# is rebuilt from its record), 2 adds openings in the paper's "tasked to" style and bare "explore X"
+# descriptions (an exploration with no stated end still runs until the area is explored).
+_PHRASING = {"version": 1}
+
+
+def _v2(extra: list) -> list:
+    return extra if _PHRASING["version"] >= 2 else []
+
+
 def _coords(rng: random.Random, k: int) -> list[tuple[int, int]]:
     while True:
         pts = []
@@ -213,7 +223,8 @@ def f_visits(rng) -> Example:
             "The behavior tree represents a {r} that must go through the waypoints {L}.",
             "The {r} navigates to each of the locations {L}, in the given order.",
             "This tree drives a {r} through a series of waypoints: {L}.",
-        ])
+        ] + _v2(["The behavior tree represents a {r} tasked to visit a sequence of locations: {L}.",
+                 "The {r} is tasked to go to {L}, one after the other."]))
         desc = opening.format(r=robot, L=_list_pts(rng, pts))
     if rng.random() < 0.6:
         desc += " " + _actions_sentence(rng, act)
@@ -251,7 +262,8 @@ def f_priority(rng) -> Example:
             "The behavior tree represents a {r} that visits the locations {L}. The readings at these locations are {R}. Locations whose reading is {a} {t} are visited before the others.",
             "A {r} has to visit the locations {L}. Each one has a sensor reading: {R}. Any location with a reading {a} {t} has priority and must be visited first.",
             "The behavior tree makes a {r} go to the locations {L}, where the measured readings are {R}. First visit the locations reading {a} {t}, then the remaining ones.",
-        ]).format(r=robot, L=_list_pts(rng, pts), R=rd, a=above, t=thr)
+        ] + _v2(["The behavior tree represents a {r} tasked to visit a sequence of locations: {L}. Each location has a reading: {R}. A location with a reading {a} {t} must be visited first.",
+                 "A {r} is tasked to visit {L}. Their readings are {R}; locations reading {a} {t} come first."])).format(r=robot, L=_list_pts(rng, pts), R=rd, a=above, t=thr)
     if rng.random() < 0.6:
         desc += " " + _actions_sentence(rng, ["moveTo"])
     order = hi + lo
@@ -282,7 +294,8 @@ def f_skip(rng) -> Example:
     else:
         style = "paper"
         desc = rng.choice(["The behavior tree represents a {r} that visits the locations {L}.",
-                           "A {r} must go to {L}, in this order."]).format(r=robot, L=_list_pts(rng, pts)) + " " + skip
+                           "A {r} must go to {L}, in this order."]
+                          + _v2(["The behavior tree represents a {r} tasked to visit a sequence of locations: {L}."])).format(r=robot, L=_list_pts(rng, pts)) + " " + skip
     if rng.random() < 0.7:
         desc += " " + _actions_sentence(rng, ["moveTo", "CheckReachable", "Continue"])
     stops = [el("Fallback", [el("ReactiveSequence", [el("CheckReachable", x=x, y=y), el("MoveTo", x=x, y=y)]),
@@ -315,7 +328,7 @@ def f_visit_arm(rng) -> Example:
         desc = rng.choice([
             "The behavior tree represents a {r} that visits the locations {L}. At every location the robot {a}.",
             "A {r} moves through the locations {L} and, once it arrives at each one, {a}.",
-        ]).format(r=robot, L=_list_pts(rng, pts), a=act_words)
+        ] + _v2(["The behavior tree represents a {r} tasked to visit a sequence of locations: {L}. At each location it {a}."])).format(r=robot, L=_list_pts(rng, pts), a=act_words)
     if rng.random() < 0.7:
         desc += " " + _actions_sentence(rng, ["moveTo", "activateManipulator"])
     body = []
@@ -336,10 +349,12 @@ def f_explore(rng) -> Example:
             "The behavior tree makes a {r} explore {a}: it keeps choosing a new destination and driving there until the exploration is complete.",
             "A {r} has to explore {a}. It picks the next destination, moves to it, and repeats until everything is explored.",
             "The behavior tree represents a {r} that explores {a} until the exploration is complete.",
-        ]).format(r=robot, a=area)
+        ] + _v2(["The behavior tree represents a {r} tasked to explore {a}.", "A {r} explores {a}.",
+                 "The behavior tree makes a {r} explore {a}."])).format(r=robot, a=area)
     else:
         desc = rng.choice([f"Explore {area} until done.", f"Keep exploring {area} until exploration is complete.",
-                           f"Explore {area}: next destination, go there, repeat until complete."])
+                           f"Explore {area}: next destination, go there, repeat until complete."]
+                          + _v2([f"Explore {area}."]))
     desc += " " + _actions_sentence(rng, ["generateNextDestination", "moveToDestination", "CheckForExplorationComplete"])
     # explore until done: the loop ends when the check succeeds (a first check before the loop is optional)
     tree = wrap(el("RetryUntilSuccessful", [el("Sequence", [
@@ -579,19 +594,25 @@ def renamed(ex: Example, rng) -> Example | None:
 
 # --- building ------------------------------------------------------------------------------------
 
-def world_examples(n: int, seed: int) -> list[Example]:
+def world_examples(n: int, seed: int, weights: dict | None = None, phrasing: int = 1) -> list[Example]:
+    """``n`` world idioms; ``weights`` ({family: weight}) overrides WORLD_FAMILIES' default mix (e.g.
+    more of the idioms a model gets wrong); ``phrasing`` 2 adds the later openings (see _PHRASING)."""
     rng = random.Random(seed)
     fams = list(WORLD_FAMILIES)
-    weights = [WORLD_FAMILIES[f][1] for f in fams]
+    w = [float((weights or {}).get(f, WORLD_FAMILIES[f][1])) for f in fams]
     out = []
-    for _ in range(n):
-        f = rng.choices(fams, weights)[0]
-        ex = WORLD_FAMILIES[f][0](rng)
-        if rng.random() < 0.2:
-            alt = renamed(ex, rng)
-            if alt is not None:
-                ex = alt
-        out.append(ex)
+    _PHRASING["version"] = phrasing
+    try:
+        for _ in range(n):
+            f = rng.choices(fams, w)[0]
+            ex = WORLD_FAMILIES[f][0](rng)
+            if rng.random() < 0.2:
+                alt = renamed(ex, rng)
+                if alt is not None:
+                    ex = alt
+            out.append(ex)
+    finally:
+        _PHRASING["version"] = 1
     return out
 
 
@@ -628,14 +649,15 @@ def verify_variants(examples: list[Example], seeds_per_task: int = 1, progress=N
 
 
 def build(n_world: int, n_palette: int, seed: int = 0, simulate: bool = False, seeds_per_task: int = 1,
-          progress=None, verify_every: int = 1) -> tuple[list[dict], dict]:
+          progress=None, verify_every: int = 1, weights: dict | None = None,
+          phrasing: int = 1) -> tuple[list[dict], dict]:
     """Training examples (dicts as data.read_jsonl returns) and statistics. With ``simulate``, world
     examples whose variant fails in the simulator are dropped (every ``verify_every``-th is simulated)."""
     from .data import LeakGuard
 
     guard = LeakGuard()
-    wex = world_examples(n_world, seed)
-    stats: dict = {"seed": seed, "world": {}, "palette": n_palette}
+    wex = world_examples(n_world, seed, weights, phrasing)
+    stats: dict = {"seed": seed, "world": {}, "palette": n_palette, "weights": weights, "phrasing": phrasing}
     if simulate:
         stats["simulated"] = verify_variants(wex, seeds_per_task, progress, verify_every)
         wex = [e for e in wex if getattr(e, "verified", True)]
