@@ -68,6 +68,12 @@ def register(sub) -> None:
                    help="when building: N examples from the data engine's world idioms (treewright.gen.dataengine), "
                         "each a task variant; with --verify, only those the simulator passes")
     t.add_argument("--verify", action="store_true", help="with --engine: simulate every world example (first seed) and keep those that pass")
+    t.add_argument("--engine-weights", metavar="FAMILY=W,...", type=_weights,
+                   help="with --engine: the mix of world idioms, e.g. priority=3.5,skip=3 (others keep their default "
+                        "weight); families: " + ", ".join(_families()))
+    t.add_argument("--engine-seed", type=int, metavar="S", help="with --engine: the data's seed (default: --seed)")
+    t.add_argument("--phrasing", type=int, choices=(1, 2), default=1,
+                   help="with --engine: 1 the first engine's descriptions, 2 adds paper-style 'tasked to' openings")
     t.add_argument("--init-adapter", metavar="DIR",
                    help="start a new run from this adapter's weights (e.g. models/embedded-adapter) instead of a fresh LoRA")
     t.add_argument("--out", required=True, metavar="DIR", help="run folder: checkpoints, best/, log, record")
@@ -169,9 +175,11 @@ def run_train(args) -> int:
     elif args.engine:
         from . import dataengine as DE
 
-        exs, stats = DE.build(args.engine, args.synthetic, seed=args.seed, simulate=args.verify,
-                              progress=_progress(False))
-        stats["engine_build"] = {"n_world": args.engine, "n_palette": args.synthetic, "seed": args.seed}
+        dseed = args.seed if args.engine_seed is None else args.engine_seed
+        exs, stats = DE.build(args.engine, args.synthetic, seed=dseed, simulate=args.verify,
+                              progress=_progress(False), weights=args.engine_weights, phrasing=args.phrasing)
+        stats["engine_build"] = {"n_world": args.engine, "n_palette": args.synthetic, "seed": dseed,
+                                 "weights": args.engine_weights, "phrasing": args.phrasing}
         D.write_jsonl(exs, data_file)
     else:
         exs, stats = D.build_dataset(args.synthetic, seed=args.seed, btgenbot=not args.no_btgenbot)
@@ -202,3 +210,28 @@ def run_train(args) -> int:
         res["shipped"] = args.ship
     print(json.dumps(res, indent=2))
     return 0
+
+
+def _families() -> list[str]:
+    from .dataengine import WORLD_FAMILIES
+
+    return list(WORLD_FAMILIES)
+
+
+def _weights(text: str) -> dict:
+    """argparse type for --engine-weights: "priority=3.5,skip=3" -> {"priority": 3.5, "skip": 3.0}."""
+    import argparse
+
+    out, known = {}, set(_families())
+    for part in filter(None, (p.strip() for p in text.split(","))):
+        name, eq, val = part.partition("=")
+        if not eq or name.strip() not in known:
+            raise argparse.ArgumentTypeError(f"{part!r}: write FAMILY=WEIGHT with a family from {', '.join(sorted(known))}")
+        try:
+            w = float(val)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{part!r}: the weight must be a number") from None
+        if not (w >= 0 and w < float("inf")):
+            raise argparse.ArgumentTypeError(f"{part!r}: the weight must be a finite number >= 0")
+        out[name.strip()] = w
+    return out
