@@ -28,6 +28,9 @@ def check_document(doc: Document) -> list[Diagnostic]:
         flow.check_cycles(ctx, collected)
         flow.check_blackboard(ctx, collected)
     ctx.diagnostics.sort(key=lambda d: (d.span.start, d.code))
+    from ..fix.verify import drop_unparsable
+
+    drop_unparsable(doc.parsed, ctx.diagnostics)  # offer no fix whose result does not parse
     return ctx.diagnostics
 
 
@@ -39,12 +42,20 @@ def check_text(text: str, palette: Palette | None = None, path: str | None = Non
 
 def check_source(source, palette: Palette | None = None, path: str | None = None) -> tuple[Document, list[Diagnostic]]:
     """Check a file as read by treewright.bt.source: check_text, plus BT003 when BehaviorTree.CPP cannot
-    read the file's encoding."""
+    read the file's encoding, and BT001 (at the name) when its XML declaration names an encoding the file
+    cannot be read in."""
     doc, diags = check_text(source.text, palette, path=path)
     if source.problem:
         from ..bt.text import Span
 
         diags.insert(0, Diagnostic("BT003", Severity.ERROR, source.problem, Span(0, 0)))
+    declared = getattr(source, "declared", None)
+    if declared:
+        from ..bt.text import Span, TextEdit
+
+        start, end = source.declared_span or (0, 0)
+        fixes = [Fix('Declare encoding="UTF-8"', [TextEdit(start, end, "UTF-8")], kind="format")] if end > start else []
+        diags.insert(0, Diagnostic("BT001", Severity.ERROR, declared, Span(start, end), fixes))
     return doc, diags
 
 

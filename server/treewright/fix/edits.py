@@ -76,7 +76,8 @@ def rename_attr(parsed: ParsedXml, el, name: str, new: str) -> TextEdit:
 
 def set_attr_value(parsed: ParsedXml, el, name: str, value: str) -> TextEdit:
     a = parsed.attr_pos(el, name)
-    return TextEdit(a.value_span.start, a.value_span.end, escape_attr(value))
+    quote = parsed.text[a.value_span.start - 1] if a.value_span.start > a.name_span.end else '"'
+    return TextEdit(a.value_span.start, a.value_span.end, escape_attr(value, quote if quote in "'\"" else '"'))
 
 
 def insert_attr(parsed: ParsedXml, el, name: str, value: str) -> TextEdit:
@@ -86,5 +87,13 @@ def insert_attr(parsed: ParsedXml, el, name: str, value: str) -> TextEdit:
     return TextEdit(at, at, f' {name}="{escape_attr(value)}"')
 
 
-def escape_attr(value: str) -> str:
-    return value.replace("&", "&amp;").replace("<", "&lt;").replace('"', "&quot;")
+_ESCAPES = {"&": "&amp;", "<": "&lt;", "\n": "&#10;", "\r": "&#13;", "\t": "&#9;"}
+
+
+def escape_attr(value: str, quote: str = '"') -> str:
+    """The value as it must be written between `quote`s: &, < and that quote escaped, and the
+    blanks an XML parser would turn into spaces (newline, return, tab) written as references."""
+    table = {**_ESCAPES, quote: "&quot;" if quote == '"' else "&apos;"}
+    if not any(c in value for c in table):
+        return value
+    return "".join(table.get(c, c) for c in value)

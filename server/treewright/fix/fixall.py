@@ -8,9 +8,11 @@ Profiles choose which fixes run:
   fallbacks left with one child.
 - ``aggressive``: ``safe`` first, then the ``paper`` removals for what is left
   (what the generator's repair loop uses).
-A round never raises the error count: when applying all its fixes would, the fixes
-that the new errors follow are set aside (and not offered again) and the rest applied;
-only if that cannot tell are a few fixes tried one by one.
+A round never makes the file worse: never raises the error count, and never leaves a file that
+parsed one that does not (a parse error is worse than any number of findings, though it is
+reported as one BT001). When applying all its fixes would, the fixes that the new errors follow
+are set aside (and not offered again) and the rest applied; only if that cannot tell are a few
+fixes tried one by one.
 """
 from __future__ import annotations
 
@@ -103,19 +105,20 @@ def fix_all(text: str, palette: Palette | None = None, profile: str = "safe", on
     applied: list[str] = []
 
     def check(t):
-        return check_text(t, palette, path=path)
+        doc, found = check_text(t, palette, path=path)
+        return _Checked(found, doc.root is None)
 
-    _doc, diags = check(text)
+    diags = check(text)
     rejected: set[tuple[str, str, int]] = set()  # fixes that raised the error count, keyed in the current text
     rounds = 0
     for rounds in range(1, max_rounds + 1):
-        errors = error_count(diags)
+        errors = _badness(diags)
         chosen = [(d, f) for d in diags if (f := _pick(d, profile, only_set)) is not None and _key(d, f) not in rejected]
         if not chosen:
             break
         new_text, taken = _apply_round(text, chosen)
-        _doc, new_diags = check(new_text)
-        if error_count(new_diags) > errors:
+        new_diags = check(new_text)
+        if _badness(new_diags) > errors:
             new_text, taken, new_diags, bad = _without_blamed(text, diags, new_diags, taken, check)
             if bad is None:
                 new_text, taken, new_diags, bad = _one_by_one(text, diags, chosen, check)
@@ -129,7 +132,20 @@ def fix_all(text: str, palette: Palette | None = None, profile: str = "safe", on
             rejected = {(c, t, shift(s)) for c, t, s in rejected}
         text, diags = new_text, new_diags
         applied.extend(f"{d.code}: {f.title}" for d, f in taken)
-    return FixResult(text, diags, applied, rounds)
+    return FixResult(text, list(diags), applied, rounds)
+
+
+class _Checked(list):
+    """A check's diagnostics, and whether the text failed to parse."""
+
+    def __init__(self, diagnostics, unparsable: bool):
+        super().__init__(diagnostics)
+        self.unparsable = unparsable
+
+
+def _badness(diags) -> tuple[int, int]:
+    """How bad a checked text is: a text that does not parse is worse than any that does."""
+    return (1 if getattr(diags, "unparsable", False) else 0, error_count(diags))
 
 
 def _key(d: Diagnostic, f: Fix) -> tuple[str, str, int]:
@@ -176,8 +192,8 @@ def _without_blamed(text, diags, new_diags, taken, check):
     if not good:
         return text, [], diags, {_key(*df) for df in taken}
     cand = apply_edits(text, [e for _d, f in good for e in f.edits])
-    _doc, cand_diags = check(cand)
-    if error_count(cand_diags) > error_count(diags):
+    cand_diags = check(cand)
+    if _badness(cand_diags) > _badness(diags):
         return text, [], diags, None
     return cand, good, cand_diags, {_key(*taken[k]) for k in bad}
 
@@ -185,7 +201,7 @@ def _without_blamed(text, diags, new_diags, taken, check):
 def _one_by_one(text, diags, chosen, check, limit: int = 8):
     """Apply the first fix that does not raise the error count (the next round finds the rest), trying
     `limit` fixes at the most; those that raised it are set aside."""
-    errors = error_count(diags)
+    errors = _badness(diags)
     bad = set()
     for d, f in chosen[:limit]:
         try:
@@ -193,8 +209,8 @@ def _one_by_one(text, diags, chosen, check, limit: int = 8):
         except ValueError:
             bad.add(_key(d, f))
             continue
-        _doc, cd = check(cand)
-        if error_count(cd) <= errors and cand != text:
+        cd = check(cand)
+        if _badness(cd) <= errors and cand != text:
             return cand, [(d, f)], cd, bad
         bad.add(_key(d, f))
     return text, [], diags, bad
