@@ -40,6 +40,7 @@ class Editor:
         self.texts: dict[str, str] = {}
         self.versions: dict[str, int] = {}
         self.published: list[lsp.PublishDiagnosticsParams] = []
+        self.registrations: list[lsp.Registration] = []
 
     def open(self, uri: str, text: str, language: str = "xml") -> None:
         self.texts[uri] = text
@@ -94,8 +95,13 @@ def make_client() -> LanguageClient:
             editor.change(uri, list(edits))
         return lsp.ApplyWorkspaceEditResult(applied=True)
 
+    def register_capability(ls, params: lsp.RegistrationParams):
+        editor.registrations.extend(params.registrations)  # e.g. the server's file watchers
+        return None
+
     features[lsp.TEXT_DOCUMENT_PUBLISH_DIAGNOSTICS] = publish
     features[lsp.WORKSPACE_APPLY_EDIT] = apply_edit
+    features[lsp.CLIENT_REGISTER_CAPABILITY] = register_capability
     register_lsp_features(client, features)
     return client
 

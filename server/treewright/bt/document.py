@@ -1,6 +1,7 @@
 """A BehaviorTree.CPP document: its trees, models and the palette it sees."""
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 from lxml import etree
@@ -65,6 +66,8 @@ class Document:
         self.includes: list[tuple[object, str | None, str | None]] = []
         #: tree ID -> file, for trees that come from included files
         self.included_trees: dict[str, str] = {}
+        #: tree ID -> the SubTree IDs it calls, for trees that come from included files (BT301 across files)
+        self.included_calls: dict[str, tuple[str, ...]] = {}
         #: every file read for <include> (real paths, nested ones too): a change to one of them changes this check
         self.include_files: set[str] = set()
         included_models = self._load_includes() if self.root is not None else []
@@ -148,6 +151,9 @@ class Document:
                             problem = f"{rel}{inc.problem}"
                         for tid in inc.trees:
                             self.included_trees.setdefault(tid, full)
+                        for tid, callees in inc.calls:
+                            if self.included_trees.get(tid) == full:
+                                self.included_calls.setdefault(tid, callees)
                         models.extend(inc.models)
                         todo.extend((p, r, None, os.path.dirname(full), False) for p, r in inc.includes)
             if top:
@@ -173,6 +179,7 @@ class IncludedFile:
     models: tuple  # NodeModels of its <TreeNodesModel>
     includes: tuple[tuple[str | None, str | None], ...]  # (path, ros_pkg) of its own <include> elements
     problem: str | None = None  # appended to the include's path in BT018: never text of the file itself
+    calls: tuple[tuple[str, tuple[str, ...]], ...] = ()  # (tree ID, the SubTree IDs it calls), per tree
 
 
 def _problem_of_parse(src, sub) -> str | None:
@@ -180,6 +187,9 @@ def _problem_of_parse(src, sub) -> str | None:
     if src.problem:
         return f": {src.problem}"
     if sub.root is not None:
+        if getattr(src, "declared", None):  # read as UTF-8 all the same, so its trees still count
+            return (": its XML declaration names an encoding the file is not in (or no text encoding at all); "
+                    'it is read as UTF-8, as BehaviorTree.CPP reads it: declare encoding="UTF-8"')
         return None
     p = sub.problem
     what = {"BT001": "is not well-formed XML", "BT002": "holds a DOCTYPE or ENTITY declaration, which is never loaded",
@@ -200,18 +210,21 @@ def _read_included(full: str) -> IncludedFile:
         return IncludedFile((), (), (), f": its encoding cannot be read ({type(e).__name__})")
     sub = parse_xml(src.text)
     problem = _problem_of_parse(src, sub)
-    trees, models, includes = [], [], []
+    trees, models, includes, calls = [], [], [], []
     if sub.root is not None and not src.problem:
         for c in sub.root:
             if not is_element(c):
                 continue
             if c.tag == "BehaviorTree" and c.get("ID"):
                 trees.append(c.get("ID"))
+                callees = tuple(dict.fromkeys(s.get("ID") for s in c.iter("SubTree", "SubTreePlus") if s.get("ID")))
+                if callees:
+                    calls.append((c.get("ID"), callees))
             elif c.tag == "TreeNodesModel":
                 models.extend(models_of(c, full))
             elif c.tag == "include":
                 includes.append((c.get("path"), c.get("ros_pkg")))
-    return IncludedFile(tuple(trees), tuple(models), tuple(includes), problem)
+    return IncludedFile(tuple(trees), tuple(models), tuple(includes), problem, tuple(calls))
 
 
 def read_included(full: str) -> IncludedFile:
@@ -222,11 +235,18 @@ def read_included(full: str) -> IncludedFile:
     return FILES.get(full, _read_included, "include")
 
 
-def is_bt_document(text: str) -> bool:
-    """Cheap test: is this XML text a BehaviorTree.CPP file (root <root> with BT children)?"""
-    import re
+#: what may come before the root element: whitespace, a BOM, comments, PIs (the XML declaration) and a
+#: DOCTYPE (BT002 refuses it, but the file is still a behavior tree the editor should say that about)
+_PROLOG = re.compile(r"(?:[\s\ufeff]+|<!--.*?(?:-->|\Z)|<\?.*?(?:\?>|\Z)|<!DOCTYPE(?:[^\[>]|\[.*?(?:\]|\Z))*(?:>|\Z))*", re.S)
+_ROOT_START = re.compile(r"<root(?=[\s/>]|\Z)", re.I)
 
-    head = re.sub(r"<!--.*?-->|<\?.*?\?>", "", text[:20000], flags=re.S).lstrip()
-    if not head.startswith("<root"):
+
+def is_bt_document(text: str) -> bool:
+    """Cheap test: is this XML text a BehaviorTree.CPP file (root <root> with BT children)? As the CLI
+    checks any file it is given, the editor serves the same files: a BOM, an XML declaration, comments or a
+    DOCTYPE may come first, and <Root> (any case) counts, so BT002 and BT010 are shown there too."""
+    head = text[:20000]
+    m = _PROLOG.match(head)
+    if not _ROOT_START.match(head, m.end()):
         return False
     return "<BehaviorTree" in text or "<TreeNodesModel" in text

@@ -425,7 +425,28 @@ class Symbol:
     children: list["Symbol"] = field(default_factory=list)
 
 
-def _node_symbol(snap: Snapshot, i: int) -> Symbol:
+#: the most outline entries, and tree-graph nodes, answered for one text (a 20 MB file holds a million nodes)
+MAX_SYMBOLS = 10000
+MAX_GRAPH_NODES = 10000
+#: nesting below this is left out of the outline and the graph (BehaviorTree.CPP's own depth limit)
+MAX_NESTING = 256
+
+
+class _Budget:
+    """How many more entries may be made; `cut` once one was refused."""
+
+    def __init__(self, n: int):
+        self.left, self.cut = n, False
+
+    def take(self) -> bool:
+        if self.left <= 0:
+            self.cut = True
+            return False
+        self.left -= 1
+        return True
+
+
+def _node_symbol(snap: Snapshot, i: int, budget: _Budget, depth: int = 1) -> Symbol:
     t = snap.tags[i]
     nt = snap.node_type(i) or t.name
     cat = snap.category(i)
@@ -434,29 +455,56 @@ def _node_symbol(snap: Snapshot, i: int) -> Symbol:
     if t.name == "SubTree":
         a = t.attr("ID")
         nt = f"SubTree {a.value if a else ''}".strip()
-    kids = [_node_symbol(snap, c) for c in snap.children(i) if snap.tags[c].name not in PORT_TAGS]
+    kids = []
+    if depth < MAX_NESTING:
+        for c in snap.children(i):
+            if snap.tags[c].name in PORT_TAGS:
+                continue
+            if not budget.take():
+                break
+            kids.append(_node_symbol(snap, c, budget, depth + 1))
+    elif snap.children(i):
+        budget.cut = True
     return Symbol(nt, detail, (cat or "node").lower(), t.span, t.name_span, kids)
 
 
-def symbols(snap: Snapshot) -> list[Symbol]:
+def symbols(snap: Snapshot, limit: int = MAX_SYMBOLS) -> list[Symbol]:
+    """The outline: trees and their nodes, model declarations. At most `limit` entries; when some were left
+    out, a last entry says so."""
     out = []
+    budget = _Budget(limit)
     for i, t in enumerate(snap.tags):
         if t.name == "BehaviorTree":
+            if not budget.take():
+                break
             a = t.attr("ID")
+            kids = []
+            for c in snap.children(i):
+                if not budget.take():
+                    break
+                kids.append(_node_symbol(snap, c, budget))
             out.append(Symbol(a.value if a and a.value else "(tree without ID)", "BehaviorTree", "tree", t.span,
-                              a.value_span if a else t.name_span, [_node_symbol(snap, c) for c in snap.children(i)]))
+                              a.value_span if a else t.name_span, kids))
         elif t.name == "TreeNodesModel":
+            if not budget.take():
+                break
             kids = []
             for c in snap.children(i):
                 ct = snap.tags[c]
                 ca = ct.attr("ID")
                 if ct.name in CATEGORIES:
+                    if not budget.take():
+                        break
                     kids.append(Symbol(ca.value if ca else ct.name, ct.name, "model", ct.span, ct.name_span, []))
             out.append(Symbol("TreeNodesModel", f"{len(kids)} models", "models", t.span, t.name_span, kids))
+    if budget.cut:
+        end = Span(len(snap.text), len(snap.text))
+        out.append(Symbol(f"(outline cut at {limit} entries)", "the file has more nodes than the outline shows",
+                          "node", end, end, []))
     return out
 
 
-def _graph_node(snap: Snapshot, i: int) -> dict:
+def _graph_node(snap: Snapshot, i: int, budget: _Budget, depth: int = 1) -> dict:
     t = snap.tags[i]
     m = snap.model_of(i)
     ports = []
@@ -472,6 +520,14 @@ def _graph_node(snap: Snapshot, i: int) -> dict:
     if t.name == "SubTree":
         a = t.attr("ID")
         typ = a.value if a else "SubTree"
+    children = []
+    if depth < MAX_NESTING:
+        for c in snap.children(i):
+            if not budget.take():
+                break
+            children.append(_graph_node(snap, c, budget, depth + 1))
+    elif snap.children(i):
+        budget.cut = True
     return {
         "type": typ,
         "name": n.value if n else None,
@@ -479,19 +535,27 @@ def _graph_node(snap: Snapshot, i: int) -> dict:
         "known": m is not None,
         "ports": ports,
         "span": (t.start, t.end),
-        "children": [_graph_node(snap, c) for c in snap.children(i)],
+        "children": children,
     }
 
 
-def tree_graph(snap: Snapshot) -> dict:
-    """The trees as nested nodes for the tree view (spans are offsets)."""
+def tree_graph(snap: Snapshot, limit: int = MAX_GRAPH_NODES) -> dict:
+    """The trees as nested nodes for the tree view (spans are offsets); at most `limit` nodes, and
+    "truncated" says whether some were left out."""
     trees = []
+    budget = _Budget(limit)
     for i, t in enumerate(snap.tags):
         if t.name != "BehaviorTree":
             continue
+        if not budget.take():
+            break
         a = t.attr("ID")
-        trees.append({"id": a.value if a else None, "span": (t.start, t.end),
-                      "children": [_graph_node(snap, c) for c in snap.children(i)]})
+        children = []
+        for c in snap.children(i):
+            if not budget.take():
+                break
+            children.append(_graph_node(snap, c, budget))
+        trees.append({"id": a.value if a else None, "span": (t.start, t.end), "children": children})
     main = None
     for t in snap.tags:
         if t.name == "root":
@@ -500,7 +564,7 @@ def tree_graph(snap: Snapshot) -> dict:
             break
     if main is None and len(trees) == 1:
         main = trees[0]["id"]
-    return {"main": main, "trees": trees, "wellFormed": snap.parsed.root is not None}
+    return {"main": main, "trees": trees, "wellFormed": snap.parsed.root is not None, "truncated": budget.cut}
 
 
 # ---------------------------------------------------------------------------------------------

@@ -11,10 +11,15 @@ from .. import ide
 from ..ide.insert import failed_node_spans, insertion
 from ..fix import fix_all
 from pygls.uris import to_fs_path
-from .server import (CMD_FIX_ALL, CMD_GENERATE, CMD_SIMULATE, CMD_TASKS, CMD_TREE_GRAPH, FIX_ALL_KIND, SOURCE,
-                     _COMPLETION_KIND, _SYMBOL_KIND, TreewrightServer, make_edit, minimal_edit, module_available)
+from ..bt.parse import MAX_BYTES
+from .server import (CMD_FIX_ALL, CMD_GENERATE, CMD_SIMULATE, CMD_TASKS, CMD_TREE_GRAPH, FIX_ALL_KIND, MAX_CODE_ACTIONS,
+                     SOURCE, _COMPLETION_KIND, _SYMBOL_KIND, Positions, TreewrightServer, make_edit, minimal_edit,
+                     module_available, too_large)
 
 log = logging.getLogger("treewright.lsp")
+
+#: the most locations one definition request answers (a key written a million times)
+MAX_LOCATIONS = 1000
 
 
 def _arg(params: Any, name: str, default=None):
@@ -35,10 +40,10 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
     @server.feature(lsp.INITIALIZED)
     async def initialized(ls: TreewrightServer, params: lsp.InitializedParams):
         opts = ls.protocol.initialization_options if hasattr(ls.protocol, "initialization_options") else None
-        if isinstance(opts, dict) and isinstance(opts.get("settings"), dict):
-            ls.settings = opts["settings"]
-        await ls.load_settings()
+        initial = opts.get("settings") if isinstance(opts, dict) else None
+        await ls.load_settings(initial)
         ls.recheck_all()
+        asyncio.ensure_future(ls.register_file_watchers())
 
     @server.feature(lsp.SHUTDOWN)
     def shutdown(ls: TreewrightServer, params=None):
@@ -56,10 +61,12 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
     @server.feature(lsp.WORKSPACE_DID_CHANGE_CONFIGURATION)
     async def did_change_configuration(ls: TreewrightServer, params: lsp.DidChangeConfigurationParams):
         s = params.settings
-        if isinstance(s, dict) and isinstance(s.get("treewright"), dict):
-            ls.settings = s["treewright"]
-        await ls.load_settings()
+        await ls.load_settings(s.get("treewright") if isinstance(s, dict) else None)
         ls.recheck_all()
+
+    @server.feature(lsp.WORKSPACE_DID_CHANGE_WATCHED_FILES)
+    async def did_change_watched_files(ls: TreewrightServer, params: lsp.DidChangeWatchedFilesParams):
+        await ls.files_changed(list(params.changes or []))
 
     # ---- document sync ----------------------------------------------------------------------
     @server.feature(lsp.TEXT_DOCUMENT_DID_OPEN)
@@ -73,28 +80,34 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
     @server.feature(lsp.TEXT_DOCUMENT_DID_CLOSE)
     def did_close(ls: TreewrightServer, params: lsp.DidCloseTextDocumentParams):
         uri = params.text_document.uri
-        st = ls.docs.pop(uri, None)
-        if st is not None:
-            if st.worker is not None and not st.worker.done():
-                st.worker.cancel()
-            if st.published:
-                ls.text_document_publish_diagnostics(lsp.PublishDiagnosticsParams(uri, []))
+        st = ls.close(uri)
+        if st is not None and st.published:
+            ls.text_document_publish_diagnostics(lsp.PublishDiagnosticsParams(uri, []))
 
-    def snapshot(ls: TreewrightServer, uri: str):
-        doc = ls.workspace.get_text_document(uri)
-        if not ls.is_ours(uri, doc.source):
-            return None, None
-        snap = ide.Snapshot(doc.source, ls.palette_for(uri, doc.source))
-        return snap, ls.positions(uri, doc.source, snap.index)
+    async def on_snapshot(ls: TreewrightServer, uri: str, work, empty=None):
+        """work(snapshot, positions) in a feature thread, for an open BT document within the size limit;
+        `empty` for anything else (other XML, a file not open, a text over 20 MB)."""
+        opened = ls.open_text(uri)
+        if opened is None:
+            return empty
+        text, _version, codec = opened
+
+        def run():
+            snap = ls.snapshot_of(uri, text)
+            return work(snap, Positions(text, codec, snap.index))
+
+        return await ls.in_thread(run)
 
     # ---- code actions -------------------------------------------------------------------------
     @server.feature(lsp.TEXT_DOCUMENT_CODE_ACTION, lsp.CodeActionOptions(
         code_action_kinds=[lsp.CodeActionKind.QuickFix, lsp.CodeActionKind.SourceFixAll, FIX_ALL_KIND]))
     async def code_action(ls: TreewrightServer, params: lsp.CodeActionParams):
         uri = params.text_document.uri
-        doc = ls.workspace.get_text_document(uri)
-        if not ls.is_ours(uri, doc.source):
+        doc = ls.workspace.text_documents.get(uri)
+        if doc is None or not ls.is_ours(uri, doc.source):
             return None
+        if too_large(doc.source):
+            return []
         only = [str(getattr(k, "value", k)) for k in (params.context.only or [])]
 
         def wanted(kind: str) -> bool:  # LSP: a requested kind matches itself and its sub-kinds
@@ -105,11 +118,16 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
         text, core = await ls.current_result(uri)
         if text != ls.workspace.get_text_document(uri).source:
             return None  # the document moved on while we checked; the client will ask again
-        pos = ls.positions(uri, text)
-        actions: list[lsp.CodeAction] = []
-        if want_quick:
+        codec = doc.position_codec
+
+        def quick_fixes():
+            """At most MAX_CODE_ACTIONS quick fixes for the findings overlapping the range (compared as
+            offsets first: a file may hold a million findings, most far from the range)."""
+            pos = Positions(text, codec)
+            lo, hi = pos.offset(params.range.start), pos.offset(params.range.end)
+            out: list[lsp.CodeAction] = []
             for d in core:
-                if not d.fixes:
+                if not d.fixes or d.span.end < lo or d.span.start > hi:
                     continue
                 rng = pos.range(d.span)
                 if not _overlaps(rng, params.range):
@@ -117,47 +135,54 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
                 ldiag = next((x for x in params.context.diagnostics
                               if x.code == d.code and x.range == rng), None)
                 for k, f in enumerate(d.fixes):
-                    actions.append(lsp.CodeAction(
+                    out.append(lsp.CodeAction(
                         title=f.title, kind=lsp.CodeActionKind.QuickFix,
                         diagnostics=[ldiag] if ldiag else None,
                         is_preferred=(k == 0 and f.safe) or None,
                         edit=make_edit(uri, pos, f.edits)))
+                    if len(out) >= MAX_CODE_ACTIONS:
+                        return out
+            return out
+
+        actions: list[lsp.CodeAction] = await ls.in_thread(quick_fixes) if want_quick else []
         if want_all and any(d.fixes for d in core):
-            palette = ls.palette_for(uri, text)
+            palette = await ls.in_thread(ls.palette_for, uri, text)
             res = await asyncio.get_running_loop().run_in_executor(ls.check_pool, lambda: fix_all(text, palette, path=to_fs_path(uri) if uri.startswith("file:") else None))
             e = minimal_edit(text, res.text)
             if e is not None:
                 actions.append(lsp.CodeAction(
                     title=f"Fix all Treewright problems ({len(res.applied)} fixes)", kind=FIX_ALL_KIND,
-                    edit=make_edit(uri, pos, [e])))
+                    edit=make_edit(uri, ls.positions(uri, text), [e])))
         return actions
 
     # ---- completion, hover, symbols, definition ----------------------------------------------
     @server.feature(lsp.TEXT_DOCUMENT_COMPLETION, lsp.CompletionOptions(trigger_characters=["<", " ", '"', "{"]))
-    def completion(ls: TreewrightServer, params: lsp.CompletionParams):
-        snap, pos = snapshot(ls, params.text_document.uri)
-        if snap is None:
-            return None
-        items = []
-        for c in ide.complete(snap, pos.offset(params.position)):
-            items.append(lsp.CompletionItem(
-                label=c.label, kind=_COMPLETION_KIND.get(c.kind), detail=c.detail,
-                documentation=lsp.MarkupContent(lsp.MarkupKind.Markdown, c.documentation) if c.documentation else None,
-                sort_text=c.sort or None, filter_text=c.filter_text,
-                insert_text_format=lsp.InsertTextFormat.Snippet if c.snippet else lsp.InsertTextFormat.PlainText,
-                text_edit=lsp.TextEdit(pos.range(c.replace), c.insert_text)))
-        return lsp.CompletionList(is_incomplete=False, items=items)
+    async def completion(ls: TreewrightServer, params: lsp.CompletionParams):
+        def work(snap, pos):
+            items = []
+            for c in ide.complete(snap, pos.offset(params.position)):
+                items.append(lsp.CompletionItem(
+                    label=c.label, kind=_COMPLETION_KIND.get(c.kind), detail=c.detail,
+                    documentation=lsp.MarkupContent(lsp.MarkupKind.Markdown, c.documentation) if c.documentation else None,
+                    sort_text=c.sort or None, filter_text=c.filter_text,
+                    insert_text_format=lsp.InsertTextFormat.Snippet if c.snippet else lsp.InsertTextFormat.PlainText,
+                    text_edit=lsp.TextEdit(pos.range(c.replace), c.insert_text)))
+            return lsp.CompletionList(is_incomplete=False, items=items)
+
+        uri = params.text_document.uri
+        empty = lsp.CompletionList(is_incomplete=False, items=[]) if ls.is_open_but_too_large(uri) else None
+        return await on_snapshot(ls, uri, work, empty)
 
     @server.feature(lsp.TEXT_DOCUMENT_HOVER)
-    def hover(ls: TreewrightServer, params: lsp.HoverParams):
-        snap, pos = snapshot(ls, params.text_document.uri)
-        if snap is None:
-            return None
-        h = ide.hover(snap, pos.offset(params.position))
-        if h is None:
-            return None
-        md, span = h
-        return lsp.Hover(lsp.MarkupContent(lsp.MarkupKind.Markdown, md), pos.range(span))
+    async def hover(ls: TreewrightServer, params: lsp.HoverParams):
+        def work(snap, pos):
+            h = ide.hover(snap, pos.offset(params.position))
+            if h is None:
+                return None
+            md, span = h
+            return lsp.Hover(lsp.MarkupContent(lsp.MarkupKind.Markdown, md), pos.range(span))
+
+        return await on_snapshot(ls, params.text_document.uri, work)
 
     def to_symbol(pos, s: ide.Symbol) -> lsp.DocumentSymbol:
         return lsp.DocumentSymbol(
@@ -166,48 +191,60 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
             children=[to_symbol(pos, c) for c in s.children])
 
     @server.feature(lsp.TEXT_DOCUMENT_DOCUMENT_SYMBOL)
-    def document_symbol(ls: TreewrightServer, params: lsp.DocumentSymbolParams):
-        snap, pos = snapshot(ls, params.text_document.uri)
-        if snap is None:
-            return None
-        return [to_symbol(pos, s) for s in ide.symbols(snap)]
+    async def document_symbol(ls: TreewrightServer, params: lsp.DocumentSymbolParams):
+        uri = params.text_document.uri
+        return await on_snapshot(ls, uri, lambda snap, pos: [to_symbol(pos, s) for s in ide.symbols(snap)],
+                                 [] if ls.is_open_but_too_large(uri) else None)
 
     @server.feature(lsp.TEXT_DOCUMENT_DEFINITION)
-    def definition(ls: TreewrightServer, params: lsp.DefinitionParams):
-        snap, pos = snapshot(ls, params.text_document.uri)
-        if snap is None:
-            return None
-        spans = ide.definition(snap, pos.offset(params.position))
-        return [lsp.Location(params.text_document.uri, pos.range(s)) for s in spans] or None
+    async def definition(ls: TreewrightServer, params: lsp.DefinitionParams):
+        def work(snap, pos):
+            spans = ide.definition(snap, pos.offset(params.position))[:MAX_LOCATIONS]
+            return [lsp.Location(params.text_document.uri, pos.range(s)) for s in spans] or None
+
+        return await on_snapshot(ls, params.text_document.uri, work)
 
     # ---- commands -------------------------------------------------------------------------------
     @server.command(CMD_TREE_GRAPH)
-    def tree_graph(ls: TreewrightServer, args: Any = None):
+    async def tree_graph(ls: TreewrightServer, args: Any = None):
         uri = _arg(args, "uri") if not isinstance(args, str) else args
         if not uri:
             raise ValueError("treeGraph needs {uri}")
-        snap, pos = snapshot(ls, uri)
-        if snap is None:
+        if ls.is_open_but_too_large(uri):
+            return {"trees": [], "main": None, "wellFormed": False, "tooLarge": True,
+                    "message": f"The file is larger than {MAX_BYTES // 2 ** 20} MB: Treewright does not show it."}
+
+        def work(snap, pos):
+            g = ide.tree_graph(snap)
+
+            def conv(node):
+                s, e = node.pop("span")
+                node["range"] = _range_json(pos.range((s, e)))
+                for c in node.get("children", []):
+                    conv(c)
+
+            for t in g["trees"]:
+                conv(t)
+            return g
+
+        version = ls.workspace.text_documents[uri].version if uri in ls.workspace.text_documents else None
+        g = await on_snapshot(ls, uri, work)
+        if g is None:
             return {"trees": [], "main": None, "wellFormed": False, "notBehaviorTree": True}
-        g = ide.tree_graph(snap)
-
-        def conv(node):
-            s, e = node.pop("span")
-            node["range"] = _range_json(pos.range((s, e)))
-            for c in node.get("children", []):
-                conv(c)
-
-        for t in g["trees"]:
-            conv(t)
-        g["version"] = ls.workspace.get_text_document(uri).version
+        g["version"] = version
         return g
 
     @server.command(CMD_FIX_ALL)
     async def fix_all_command(ls: TreewrightServer, args: Any = None):
         uri = _arg(args, "uri") if not isinstance(args, str) else args
-        doc = ls.workspace.get_text_document(uri)
+        doc = ls.workspace.text_documents.get(uri) if isinstance(uri, str) else None
+        if doc is None:
+            return {"applied": [], "remaining": 0, "message": "The document is not open."}
         if not ls.is_ours(uri, doc.source):
             return {"applied": [], "remaining": 0, "message": "Not a BehaviorTree.CPP file."}
+        if too_large(doc.source):
+            return {"applied": [], "remaining": 1,
+                    "message": f"The file is larger than {MAX_BYTES // 2 ** 20} MB: Treewright does not fix it."}
         text = doc.source
         palette = ls.palette_for(uri, text)
         res = await asyncio.get_running_loop().run_in_executor(ls.check_pool, lambda: fix_all(text, palette, path=to_fs_path(uri) if uri.startswith("file:") else None))

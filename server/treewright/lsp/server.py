@@ -13,10 +13,10 @@ from __future__ import annotations
 
 import asyncio
 import contextvars
-import glob
 import importlib
 import logging
 import os
+import stat
 import threading
 import uuid
 from concurrent.futures import ThreadPoolExecutor
@@ -32,12 +32,14 @@ from pygls.uris import to_fs_path
 from .. import __version__
 from ..bt.document import is_bt_document
 from ..bt.palette import Palette, PaletteError
+from ..bt.parse import MAX_BYTES
 from ..bt.text import Span, TextEdit, TextIndex
-from ..cancel import Cancelled
+from ..cancel import Cancelled, cancel_scope
 from ..check import check_text
 from ..check.diagnostic import Severity
 from .. import ide
 from .jobs import JobError, run_job
+from .settings import MAX_PALETTE_BYTES, check_settings, expand_palette_globs
 
 log = logging.getLogger("treewright.lsp")
 
@@ -112,16 +114,38 @@ class Positions:
         return end
 
 
+#: the most findings published for one document; a last diagnostic says how many more there are
+MAX_FINDINGS = 1000
+#: the most quick fixes one textDocument/codeAction request answers
+MAX_CODE_ACTIONS = 100
+TOO_LARGE_CODE = "BT005"
+
+
+def text_size(text: str) -> int:
+    """The text's size in UTF-8 bytes as the checker counts them (characters where that decides as well)."""
+    if len(text) > MAX_BYTES or len(text) * 4 <= MAX_BYTES:
+        return len(text)
+    return len(text.encode("utf-8", "surrogatepass"))
+
+
+def too_large(text: str) -> bool:
+    """Over the checker's limit (20 MB): no editor feature looks at such a text, diagnostics say why."""
+    return text_size(text) > MAX_BYTES
+
+
 @dataclass
 class DocState:
     dirty: bool = False
     worker: asyncio.Task | None = None
+    cancel: threading.Event | None = None  # the check in flight; set when a newer text supersedes it
     result_version: int | None = None
     result_text: str | None = None
     diagnostics: list = field(default_factory=list)  # core Diagnostics of result_version
     lsp_diagnostics: list = field(default_factory=list)
     extra: list = field(default_factory=list)  # e.g. simulation findings, until the next change
     published: bool = False
+    include_files: frozenset = frozenset()  # the files the last check read for <include>
+    snap: tuple | None = None  # (text, palette, ide.Snapshot) the editor features last used
 
 
 #: the JSON-RPC id of the request being handled (each message runs in its own context)
@@ -151,11 +175,19 @@ class TreewrightServer(LanguageServer):
         self.cancel_events: dict[Any, threading.Event] = {}
         self.debounce = debounce
         self.settings: dict[str, Any] = {}
+        self.setting_problems: list[str] = []  # wrong-typed settings (they are ignored): said in every document
         self.docs: dict[str, DocState] = {}
-        self.check_pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="treewright-check")
+        # Checks run in threads; one document never has two in flight, and several threads let the other
+        # documents go on while one takes long (a huge file, a slow file system).
+        self.check_pool = ThreadPoolExecutor(max_workers=4, thread_name_prefix="treewright-check")
+        # outline, hover, completion, definition, tree graph, code actions: off the event loop
+        self.feature_pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="treewright-feature")
         self.job_pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="treewright-job")
+        self._lock = threading.Lock()  # the two caches below: read and filled from check and feature threads
         self._palettes: dict[tuple, Palette] = {}
-        self.palette_errors: list[str] = []
+        #: workspace folder -> (palette files, notes): treewright.palettes expanded once per settings change or
+        #: file event, never per check
+        self._palette_sets: dict[str, tuple[list[str], list[str]]] = {}
         self.jobs_running = 0
 
     # ---- documents -----------------------------------------------------------------------------
@@ -176,8 +208,19 @@ class TreewrightServer(LanguageServer):
         st = self.docs.setdefault(uri, DocState())
         st.dirty = True
         st.extra = []
+        if st.cancel is not None:
+            st.cancel.set()  # the check in flight is of an older text: stop it, check the newest instead
         if st.worker is None or st.worker.done():
             st.worker = asyncio.ensure_future(self._diagnose_loop(uri, st))
+
+    def close(self, uri: str) -> DocState | None:
+        st = self.docs.pop(uri, None)
+        if st is not None:
+            if st.cancel is not None:
+                st.cancel.set()
+            if st.worker is not None and not st.worker.done():
+                st.worker.cancel()
+        return st
 
     async def _diagnose_loop(self, uri: str, st: DocState) -> None:
         loop = asyncio.get_running_loop()
@@ -189,22 +232,34 @@ class TreewrightServer(LanguageServer):
             st.dirty = False
             if self.docs.get(uri) is not st:
                 return  # closed
-            doc = self.workspace.get_text_document(uri)
-            version, text = doc.version, doc.source
-            if not self.is_ours(uri, text):
-                if st.published:
-                    self.text_document_publish_diagnostics(lsp.PublishDiagnosticsParams(uri, [], version))
-                    st.published = False
-                st.result_version, st.result_text, st.diagnostics, st.lsp_diagnostics = version, text, [], []
-                continue
-            palette = self.palette_for(uri, text)
+            version, text = None, ""
             try:
-                core, diags = await loop.run_in_executor(self.check_pool, self._check, uri, text, palette)
-            except Exception as e:  # a bug in a rule must not stop diagnostics: say so in the file
-                log.exception("check failed")
-                core, diags = [], [lsp.Diagnostic(lsp.Range(lsp.Position(0, 0), lsp.Position(0, 0)),
-                                                  f"Treewright could not check this file: {type(e).__name__}: {e}",
-                                                  lsp.DiagnosticSeverity.Error, source=SOURCE, code="internal")]
+                doc = self.workspace.get_text_document(uri)
+                version, text = doc.version, doc.source
+                if not self.is_ours(uri, text):
+                    if st.published:
+                        self.text_document_publish_diagnostics(lsp.PublishDiagnosticsParams(uri, [], version))
+                        st.published = False
+                    st.result_version, st.result_text, st.diagnostics, st.lsp_diagnostics = version, text, [], []
+                    continue
+                cancel = st.cancel = threading.Event()
+                try:
+                    core, diags, includes = await loop.run_in_executor(
+                        self.check_pool, self._check, uri, text, doc.position_codec, cancel)
+                finally:
+                    if st.cancel is cancel:
+                        st.cancel = None
+            except Cancelled:
+                st.dirty = True  # superseded by a newer text (schedule set dirty too): check that one
+                continue
+            except asyncio.CancelledError:
+                raise
+            except Exception as e:  # a bug in a rule, a hostile file: say so in this file, go on with the others
+                log.exception("check of %s failed", uri)
+                core, diags, includes = [], [lsp.Diagnostic(
+                    lsp.Range(lsp.Position(0, 0), lsp.Position(0, 0)),
+                    f"Treewright could not check this file: {type(e).__name__}: {e}",
+                    lsp.DiagnosticSeverity.Error, source=SOURCE, code="internal")], frozenset()
             if self.docs.get(uri) is not st:
                 return
             cur = self.workspace.get_text_document(uri)
@@ -212,27 +267,52 @@ class TreewrightServer(LanguageServer):
                 st.dirty = True  # stale: never publish it; check the newer text
                 continue
             st.result_version, st.result_text, st.diagnostics, st.lsp_diagnostics = version, text, core, diags
-            self.publish(uri, st)
+            st.include_files = includes
+            try:
+                self.publish(uri, st)
+            except Exception:
+                log.exception("publishing diagnostics of %s failed", uri)
 
     def publish(self, uri: str, st: DocState) -> None:
         self.text_document_publish_diagnostics(
             lsp.PublishDiagnosticsParams(uri, list(st.lsp_diagnostics) + list(st.extra), st.result_version))
         st.published = True
 
-    def _check(self, uri: str, text: str, palette: Palette):
+    def _note(self, message: str, code: str, severity=lsp.DiagnosticSeverity.Warning) -> lsp.Diagnostic:
+        return lsp.Diagnostic(lsp.Range(lsp.Position(0, 0), lsp.Position(0, 0)), message, severity,
+                              code=code, source=SOURCE)
+
+    def _check(self, uri: str, text: str, codec=None, cancel: threading.Event | None = None):
+        """(core diagnostics, LSP diagnostics, included files) of text; runs in a check thread. At most
+        MAX_FINDINGS are converted; a file over the size limit gets its one BT005 and nothing else."""
         path = to_fs_path(uri) if uri.startswith("file:") else None  # resolves <include path=...> like the CLI
-        _, core = check_text(text, palette, path=path)
-        pos = self.positions(uri, text)
+        if too_large(text):
+            _, core = check_text(text)  # the parser refuses it at once: one BT005, at the start
+            return core, [self._note(d.message, d.code, _SEVERITY.get(d.severity, lsp.DiagnosticSeverity.Error))
+                          for d in core], frozenset()
+        palette = self.palette_for(uri, text)
+        with cancel_scope(cancel):
+            doc, core = check_text(text, palette, path=path)
+        if codec is None:
+            codec = self.workspace.get_text_document(uri).position_codec
+        pos = Positions(text, codec, doc.parsed.index)
         out = []
-        for k, d in enumerate(core):
+        for k, d in enumerate(core[:MAX_FINDINGS]):
             out.append(lsp.Diagnostic(
                 range=pos.range(d.span), message=d.message, severity=_SEVERITY.get(d.severity, lsp.DiagnosticSeverity.Error),
                 code=d.code, source=SOURCE, data={"index": k, "fixes": len(d.fixes)},
             ))
-        for msg in self.palette_errors:
-            out.append(lsp.Diagnostic(lsp.Range(lsp.Position(0, 0), lsp.Position(0, 0)), msg,
-                                      lsp.DiagnosticSeverity.Warning, code="palette", source=SOURCE))
-        return core, out
+        if len(core) > MAX_FINDINGS:
+            rest = core[MAX_FINDINGS:]
+            errors = sum(1 for d in rest if d.severity == Severity.ERROR)
+            out.append(lsp.Diagnostic(
+                range=pos.range(Span(rest[0].span.start, rest[0].span.start)),
+                message=f"{len(rest)} more findings not shown ({errors} of them errors): Treewright shows the first "
+                        f"{MAX_FINDINGS} of a file's {len(core)}; run `treewright check` for all of them.",
+                severity=lsp.DiagnosticSeverity.Information, code="truncated", source=SOURCE))
+        out.extend(self._note(msg, "palette") for msg in getattr(palette, "errors", []))
+        out.extend(self._note(msg, "setting") for msg in self.setting_problems)
+        return core, out, frozenset(doc.include_files)
 
     async def current_result(self, uri: str):
         """Core diagnostics of the document's current text (checked now if the last result is older)."""
@@ -241,9 +321,43 @@ class TreewrightServer(LanguageServer):
         if st.result_version == doc.version and st.result_text == doc.source:
             return doc.source, st.diagnostics
         text = doc.source
-        core, _ = await asyncio.get_running_loop().run_in_executor(
-            self.check_pool, self._check, uri, text, self.palette_for(uri, text))
+        core, _, _ = await asyncio.get_running_loop().run_in_executor(
+            self.check_pool, self._check, uri, text, doc.position_codec, None)
         return text, core
+
+    # ---- editor features -------------------------------------------------------------------------
+    def open_text(self, uri: str):
+        """(text, version, position codec) of an open BT document within the size limit, else None: editor
+        features answer nothing for other XML, for files not open (never read from disk here) and for texts
+        over the limit (their one diagnostic says why)."""
+        doc = self.workspace.text_documents.get(uri)
+        if doc is None:
+            return None
+        text = doc.source
+        if too_large(text) or not self.is_ours(uri, text):
+            return None
+        return text, doc.version, doc.position_codec
+
+    def is_open_but_too_large(self, uri: str) -> bool:
+        doc = self.workspace.text_documents.get(uri) if isinstance(uri, str) else None
+        return doc is not None and too_large(doc.source) and self.is_ours(uri, doc.source)
+
+    def snapshot_of(self, uri: str, text: str):
+        """The editor features' ide.Snapshot of text (its palette too), made once per text and palette;
+        runs in a feature thread."""
+        palette = self.palette_for(uri, text)
+        st = self.docs.get(uri)
+        hit = st.snap if st is not None else None
+        if hit is not None and hit[0] is text and hit[1] is palette:
+            return hit[2]
+        snap = ide.Snapshot(text, palette)
+        if st is not None:
+            st.snap = (text, palette, snap)
+        return snap
+
+    async def in_thread(self, fn, *args):
+        """fn(*args) in a feature thread: the event loop keeps reading messages meanwhile."""
+        return await asyncio.get_running_loop().run_in_executor(self.feature_pool, fn, *args)
 
     # ---- settings and palettes -----------------------------------------------------------------
     def folder_for(self, uri: str) -> str | None:
@@ -257,24 +371,48 @@ class TreewrightServer(LanguageServer):
             best = self.workspace.root_path
         return best
 
+    def _palette_base(self, uri: str) -> str:
+        return self.folder_for(uri) or (os.path.dirname(to_fs_path(uri) or "") or os.getcwd())
+
+    def _expand(self, base: str) -> tuple[list[str], list[str]]:
+        return expand_palette_globs(list(self.settings.get("palettes") or []), base)
+
+    def palette_set(self, uri: str) -> tuple[list[str], list[str]]:
+        """(files, notes) of treewright.palettes for uri's workspace folder: expanded when the settings or the
+        files change (refresh_palette_sets), here only for a folder not seen before."""
+        base = self._palette_base(uri)
+        with self._lock:
+            hit = self._palette_sets.get(base)
+        if hit is None:
+            hit = self._expand(base)
+            with self._lock:
+                self._palette_sets[base] = hit
+        return hit
+
     def palette_files(self, uri: str) -> list[str]:
-        globs = self.settings.get("palettes") or []
-        if isinstance(globs, str):
-            globs = [globs]
-        base = self.folder_for(uri) or (os.path.dirname(to_fs_path(uri) or "") or os.getcwd())
-        files: list[str] = []
-        for g in globs:
-            if not isinstance(g, str) or not g.strip():
-                continue
-            pattern = os.path.expanduser(g) if os.path.isabs(os.path.expanduser(g)) else os.path.join(base, g)
-            hits = sorted(glob.glob(pattern, recursive=True))
-            if not hits and not glob.has_magic(g):
-                hits = [pattern]  # a plain path that does not exist: PaletteError says so
-            files.extend(h for h in hits if h not in files)
-        return files
+        return list(self.palette_set(uri)[0])
+
+    async def refresh_palette_sets(self) -> bool:
+        """Expand treewright.palettes again for every workspace folder (in a thread, bounded in time and count);
+        True when some folder's files changed."""
+        bases = {to_fs_path(f.uri) for f in self.workspace.folders.values()} - {None, ""}
+        if self.workspace.root_path:
+            bases.add(self.workspace.root_path)
+        with self._lock:
+            bases |= set(self._palette_sets)
+            old = dict(self._palette_sets)
+        new = {}
+        for base in sorted(bases):
+            new[base] = await asyncio.get_running_loop().run_in_executor(self.feature_pool, self._expand, base)
+        with self._lock:
+            self._palette_sets = new
+        return any(old.get(b, ([], []))[0] != v[0] for b, v in new.items())
 
     def palette_for(self, uri: str, text: str) -> Palette:
-        files = self.palette_files(uri)
+        """The palette a document sees (treewright.palettes, its task's palette), with its problems in .errors;
+        made once per set of file versions. Never raises: a file that cannot be used is one of the errors."""
+        files, notes = self.palette_set(uri)
+        files = list(files)
         task = ide.task_comment(text)
         if task:
             try:
@@ -283,46 +421,81 @@ class TreewrightServer(LanguageServer):
                 tp = task_palette(task)
                 if tp.is_file():
                     files.append(str(tp))
-            except KeyError:
+            except Exception:  # an unknown task is the task comment's business, not the palette's
                 pass
-        key = []
+        key, total, skipped = [], 0, []
         for f in files:
             try:
-                key.append((f, os.stat(f).st_mtime_ns))
+                st = os.stat(f)
+                size = st.st_size if stat.S_ISREG(st.st_mode) else 0
+                if total + size > MAX_PALETTE_BYTES:
+                    skipped.append(f)
+                    continue
+                total += size
+                key.append((f, st.st_mtime_ns, st.st_size, st.st_ino))
             except OSError:
                 key.append((f, None))
+        key.append(tuple(notes))
         key = tuple(key)
-        pal = self._palettes.get(key)
-        if pal is None:
-            errors = []
-            models = []
-            from ..bt.palette import load_palette_file
+        with self._lock:
+            pal = self._palettes.get(key)
+        if pal is not None:
+            return pal
+        errors = list(notes)
+        models = []
+        from ..bt.palette import load_palette_file
 
-            for f in files:
-                try:
-                    models.extend(load_palette_file(f))
-                except PaletteError as e:
-                    errors.append(f"Palette not loaded: {e}")
-            pal = Palette("4", models)
-            errors.extend(f"Palette {c.source}: {pal.conflict_message(c)}" for c in pal.conflicts)
-            pal.errors = errors  # type: ignore[attr-defined]
+        for item in key[:-1]:
+            try:
+                models.extend(load_palette_file(item[0]))
+            except PaletteError as e:
+                errors.append(f"Palette not loaded: {e}")
+            except Exception as e:  # load_palette_file raises PaletteError only; this is a last guard
+                errors.append(f"Palette not loaded: {item[0]}: {type(e).__name__}: {e}")
+        if skipped:
+            errors.append(f"Palette files over {MAX_PALETTE_BYTES // 2 ** 20} MB in all: {len(skipped)} not loaded "
+                          f"({', '.join(os.path.basename(s) for s in skipped[:3])}{', ...' if len(skipped) > 3 else ''}).")
+        pal = Palette("4", models)
+        errors.extend(f"Palette {c.source}: {pal.conflict_message(c)}" for c in pal.conflicts)
+        pal.errors = errors  # type: ignore[attr-defined]
+        with self._lock:
             if len(self._palettes) > 32:
                 self._palettes.clear()
             self._palettes[key] = pal
-        self.palette_errors = list(getattr(pal, "errors", []))
         return pal
 
-    async def load_settings(self) -> None:
+    async def load_settings(self, initial: Any = None) -> None:
+        """Take the settings (initial ones from initializationOptions or a didChangeConfiguration, then
+        workspace/configuration), check their types, expand treewright.palettes, and say what was wrong."""
+        raw = initial if initial is not None else None
         caps = self.client_capabilities
         if caps and caps.workspace and caps.workspace.configuration:
             try:
                 res = await asyncio.wait_for(self.workspace_configuration_async(
                     lsp.ConfigurationParams(items=[lsp.ConfigurationItem(section="treewright")])), 10)
-                if res and isinstance(res[0], dict):
-                    self.settings = res[0]
+                if res and res[0] is not None:
+                    raw = res[0]
             except Exception as e:
                 log.warning("workspace/configuration failed: %s", e)
-        self.apply_task_folders()
+        if raw is not None:
+            self.settings, problems = check_settings(raw)
+        else:
+            problems = []
+        if problems and problems != self.setting_problems:
+            try:
+                self.window_show_message(lsp.ShowMessageParams(
+                    lsp.MessageType.Warning, "Treewright: " + " ".join(problems)))
+            except Exception:
+                log.exception("window/showMessage failed")
+        self.setting_problems = problems
+        try:
+            self.apply_task_folders()
+        except Exception:
+            log.exception("treewright.tasks not applied")
+        with self._lock:
+            self._palette_sets.clear()
+            self._palettes.clear()
+        await self.refresh_palette_sets()
 
     def task_folders(self) -> list[str]:
         """The setting treewright.tasks: folders of tasks (each holding <id>/task.json), relative ones
@@ -330,6 +503,8 @@ class TreewrightServer(LanguageServer):
         folders = self.settings.get("tasks") or []
         if isinstance(folders, str):
             folders = [folders]
+        if not isinstance(folders, list):
+            return []
         base = self.workspace.root_path or os.getcwd()
         return [os.path.join(base, os.path.expanduser(f)) for f in folders if isinstance(f, str) and f.strip()]
 
@@ -342,6 +517,41 @@ class TreewrightServer(LanguageServer):
         for uri in list(self.docs):
             if uri in self.workspace.text_documents:
                 self.schedule(uri)
+
+    async def files_changed(self, changes: list[lsp.FileEvent]) -> None:
+        """workspace/didChangeWatchedFiles: expand treewright.palettes again when files come or go, and check
+        again the documents that see a changed file (as a palette or an <include>)."""
+        paths = set()
+        for c in changes:
+            p = to_fs_path(c.uri) if c.uri.startswith("file:") else None
+            if p:
+                paths.add(os.path.realpath(p))
+                paths.add(p)
+        come_or_go = any(c.type in (lsp.FileChangeType.Created, lsp.FileChangeType.Deleted) for c in changes)
+        changed_set = await self.refresh_palette_sets() if come_or_go else False
+        with self._lock:
+            palettes = {os.path.realpath(f) for files, _ in self._palette_sets.values() for f in files}
+        if changed_set or paths & palettes:
+            self.recheck_all()
+            return
+        for uri, st in list(self.docs.items()):
+            if uri in self.workspace.text_documents and paths & st.include_files:
+                self.schedule(uri)
+
+    async def register_file_watchers(self) -> None:
+        """Ask the client to send workspace/didChangeWatchedFiles for XML files (palettes, included files)."""
+        caps = self.client_capabilities
+        dyn = caps and caps.workspace and caps.workspace.did_change_watched_files and \
+            caps.workspace.did_change_watched_files.dynamic_registration
+        if not dyn:
+            return
+        try:
+            await asyncio.wait_for(self.client_register_capability_async(lsp.RegistrationParams([lsp.Registration(
+                id="treewright-watch-xml", method=lsp.WORKSPACE_DID_CHANGE_WATCHED_FILES,
+                register_options=lsp.DidChangeWatchedFilesRegistrationOptions(
+                    watchers=[lsp.FileSystemWatcher(glob_pattern="**/*.xml")]))])), 10)
+        except Exception as e:
+            log.warning("file watching not available: %s", e)
 
     # ---- long requests ---------------------------------------------------------------------------
     async def run_long(self, title: str, module: str, function: str, args: tuple, kwargs: dict,
