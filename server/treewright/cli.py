@@ -15,10 +15,25 @@ COMMAND_MODULES = [
     "treewright.gen.command",
     "treewright.sim.command",
     "treewright.eval.command",
+    "treewright.monitor.command",
 ]
 
 
 from .errors import UsageError  # noqa: E402  (re-exported: front ends raise treewright.cli.UsageError)
+
+
+def positive_seconds(value: str) -> float:
+    """argparse type of every --time-budget: a finite number of seconds above 0 (nan or inf would
+    never stop a run, 0 or less would never start one)."""
+    import math
+
+    try:
+        v = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{value!r} is not a number of seconds") from None
+    if not math.isfinite(v) or v <= 0:
+        raise argparse.ArgumentTypeError(f"{value!r}: give a positive, finite number of seconds")
+    return v
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -43,20 +58,84 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class _Marked:
+    """Standard output (or its .buffer) as the commands see it: an OSError raised while writing to it is
+    marked, so main() can tell a full disk or a closed pipe on stdout from any other error."""
+
+    def __init__(self, stream):
+        self._stream = stream
+
+    def write(self, data):
+        try:
+            return self._stream.write(data)
+        except OSError as e:
+            e.treewright_stdout = True
+            raise
+
+    def flush(self):
+        try:
+            return self._stream.flush()
+        except OSError as e:
+            e.treewright_stdout = True
+            raise
+
+    @property
+    def buffer(self):
+        return _Marked(self._stream.buffer)
+
+    def __getattr__(self, name):
+        return getattr(self._stream, name)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
+    stdout = sys.stdout
+    if args.command != "serve":  # the language server owns its stdout (the LSP channel)
+        sys.stdout = _Marked(stdout)
     try:
-        return int(args.func(args) or 0)
+        rc = int(args.func(args) or 0)
+        sys.stdout.flush()  # here, where a failing write can still be reported
+        return rc
     except UsageError as e:
         print(f"treewright {args.command}: {e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except OSError as e:
+        if not getattr(e, "treewright_stdout", False):
+            raise
+        return _output_failed(args.command, e, stdout)
+    finally:
+        sys.stdout = stdout
+
+
+def _output_failed(command: str, e: OSError, stdout) -> int:
+    """The exit code after an error writing standard output.
+
+    A reader that stops early (`treewright check ... | head -1`) closes the pipe: exit quietly, with the
+    status a shell shows for a program stopped by SIGPIPE (141). A full device (`> /dev/full`), a quota or
+    an I/O error: say so in one line and exit 2. Either way standard output then points at /dev/null, so
+    the interpreter's last flush cannot fail again with a traceback."""
+    import errno
+    import os
+
+    if isinstance(e, BrokenPipeError) or e.errno == errno.EPIPE:
+        rc = 141
+    else:
+        print(f"treewright {command}: cannot write to standard output: {e.strerror or e}", file=sys.stderr)
+        rc = 2
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):
+        pass
+    return rc
 
 
 if __name__ == "__main__":

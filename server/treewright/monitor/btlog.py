@@ -1,0 +1,101 @@
+"""BehaviorTree.CPP's FileLogger2 log (``.btlog``, what Groot2 replays), read from the format its
+writer produces (``bt_file_logger_v2.cpp``, BT.CPP 4.x):
+
+- the 18 bytes ``BTCPP4-FileLogger2`` and one byte, the format version (1);
+- a little-endian int32 N, then N bytes: the tree XML (``WriteTreeToXML`` with ``_uid`` metadata);
+- a little-endian int64: the wall-clock time of the first transition's origin, microseconds since 1970;
+- then 9 bytes per transition: 6 bytes of microseconds since that origin (little-endian), a uint16
+  node uid, a uint8 NodeStatus (0 IDLE, 1 RUNNING, 2 SUCCESS, 3 FAILURE, 4 SKIPPED).
+
+A log that ends inside a transition (the writer was still running, or the file was cut) keeps its
+complete transitions and says how many bytes it left out; anything else that does not fit is a
+``BtlogError`` whose message says where the file stops making sense.
+"""
+from __future__ import annotations
+
+import struct
+from pathlib import Path
+
+from ..bt.files import read_regular
+from ..bt.status import name_of
+from .livetree import LiveTree, TreeXmlError
+from .timeline import Timeline, TransitionBuilder
+
+MAGIC = b"BTCPP4-FileLogger2"
+VERSION = 1
+RECORD = 9
+#: the largest log read (9 bytes per transition: about 28 million transitions; each one is kept in memory)
+MAX_BYTES = 256 * 1024**2
+
+
+class BtlogError(ValueError):
+    """A file that is not a FileLogger2 log or is damaged; the message says what and where."""
+
+
+def is_btlog(head: bytes) -> bool:
+    return head.startswith(MAGIC)
+
+
+def parse_btlog(data: bytes, name: str = "the log") -> Timeline:
+    if not data.startswith(MAGIC):
+        hint = ""
+        if data.startswith(b"\x00") or b"BTCPP" not in data[:64]:
+            hint = (" (Groot 1's .fbl logs and BT.CPP 3's FileLogger are another format; write a .btlog with "
+                    "BT::FileLogger2 of BehaviorTree.CPP 4)")
+        raise BtlogError(f"{name} is not a BehaviorTree.CPP FileLogger2 log: it does not start with "
+                         f"\"{MAGIC.decode()}\"{hint}")
+    pos = len(MAGIC)
+    if len(data) < pos + 1 + 4:
+        raise BtlogError(f"{name} is truncated: it ends in its header ({len(data)} bytes)")
+    version = data[pos]
+    if version != VERSION:
+        raise BtlogError(f"{name} is FileLogger2 format version {version}; Treewright reads version {VERSION} "
+                         "(BehaviorTree.CPP 4.x)")
+    (size,) = struct.unpack_from("<i", data, pos + 1)
+    pos += 5
+    if size <= 0:
+        raise BtlogError(f"{name} is damaged: its tree XML has length {size}")
+    if len(data) < pos + size:
+        raise BtlogError(f"{name} is truncated: it ends inside the tree XML ({len(data) - pos} of {size} bytes)")
+    try:
+        xml = data[pos:pos + size].decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise BtlogError(f"{name} is damaged: its tree XML is not UTF-8 (byte {pos + e.start})") from None
+    pos += size
+    try:
+        tree = LiveTree.from_xml(xml)
+    except TreeXmlError as e:
+        raise BtlogError(f"{name}: {e}") from None
+    if len(data) < pos + 8:
+        raise BtlogError(f"{name} is truncated: it ends before the time of its first transition")
+    (first_usec,) = struct.unpack_from("<q", data, pos)
+    pos += 8
+    body = len(data) - pos
+    whole = body - body % RECORD
+    notes = []
+    if body % RECORD:
+        notes.append(f"the log ends inside a transition: its last {body % RECORD} bytes are left out "
+                     "(the logger was still writing, or the file was cut)")
+    b = TransitionBuilder(tree)
+    out = []
+    for off in range(pos, pos + whole, RECORD):
+        usec = int.from_bytes(data[off:off + 6], "little")
+        uid, code = struct.unpack_from("<HB", data, off + 6)
+        k = (off - pos) // RECORD
+        try:
+            status = name_of(code)
+        except ValueError:
+            raise BtlogError(f"{name} is damaged: transition {k + 1} (byte {off}) has status code {code}") from None
+        if uid not in tree.nodes:
+            raise BtlogError(f"{name} is damaged: transition {k + 1} (byte {off}) names node uid {uid}, which its "
+                             f"tree does not have (uids {min(tree.nodes)}-{max(tree.nodes)})")
+        out.append(b.add(usec / 1e6, uid, status))
+    return Timeline(tree, out, "btlog", first_usec / 1e6, notes)
+
+
+def read_btlog(path: str | Path) -> Timeline:
+    try:
+        data = read_regular(str(path), MAX_BYTES)
+    except OSError as e:
+        raise BtlogError(f"cannot read {path}: {e.strerror or e}") from None
+    return parse_btlog(data, str(path))
