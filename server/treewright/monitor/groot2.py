@@ -4,9 +4,10 @@
 The publisher binds two ZeroMQ sockets: a REP server on port P (default 1667) and a PUB socket on
 P + 1. Every request is a multipart message whose first part is 6 bytes: the protocol (2), the
 request type (one character) and a random uint32 id (little-endian); some requests carry a second
-part. A reply repeats the 6 bytes and adds the 16-byte UUID of the publisher instance (a new one
-each time a publisher starts: a restarted robot, or a new tree), then the payload; a refused request
-is answered ``["error", message]``.
+part. A reply repeats the 6 bytes and adds the 16-byte UUID of the publisher instance (meant to be new
+each time a publisher starts; BT.CPP 4.8 as behaviortreepy builds it gives the same one in every
+process, so the client also watches the connection itself: ``peer_lost``), then the payload; a
+refused request is answered ``["error", message]``.
 
 - ``T`` full tree: the tree XML (``WriteTreeToXML`` with ``_uid`` on every node);
 - ``S`` status: 3 bytes per node, uint16 uid + uint8 status, where 10 + s means "IDLE after s";
@@ -19,6 +20,8 @@ is answered ``["error", message]``.
   once, desired_status, position 0 pre-tick}), ``R`` remove, ``U`` unlock a breakpoint that was
   reached (JSON {uid, desired_status, position, remove_when_done}; desired_status SKIPPED lets the
   node tick, SUCCESS or FAILURE replace its tick), ``D`` dump, ``A`` remove all, ``X`` disable all.
+  BT.CPP calls a pre-tick hook on every tick of a node that has not finished, so a breakpoint on a
+  node that stays RUNNING stops the tree again at its next tick (resume with remove=True to go on).
   A reached breakpoint blocks the tree's thread and is announced on the PUB socket as
   [6-byte header of type ``N``, the uid as text]. The publisher disables every hook when no request
   arrived for its heartbeat delay (5 s): a client keeps polling while it holds breakpoints.
@@ -79,6 +82,8 @@ class Groot2Client:
         self.endpoint = f"tcp://{host}:{self.port}"
         self._ctx = zmq.Context()
         self._sock = None
+        self._events = None  # the socket's connection events (zmq_socket_monitor)
+        self._lost = False
         self._lock = threading.Lock()
         self.uuid: str | None = None  # of the last reply: changes when the publisher restarts
 
@@ -89,14 +94,42 @@ class Groot2Client:
             s = self._ctx.socket(zmq.REQ)
             s.setsockopt(zmq.LINGER, 0)
             s.setsockopt(zmq.SNDTIMEO, int(self.timeout * 1000))
+            # connection events tell a restarted publisher from a running one: the instance UUID of
+            # BT.CPP 4.8 as built in behaviortreepy is the same in every process (a deterministic
+            # std::random_device), so a new process with the same tree would otherwise go unnoticed
+            self._events = s.get_monitor_socket(zmq.EVENT_CONNECTED | zmq.EVENT_DISCONNECTED)
             s.connect(self.endpoint)
             self._sock = s
         return self._sock
 
     def _drop_socket(self) -> None:
         if self._sock is not None:
+            try:
+                self._sock.disable_monitor()
+            except Exception:  # noqa: BLE001 - the socket is going away either way
+                pass
+            if self._events is not None:
+                self._events.close(linger=0)
+                self._events = None
             self._sock.close(linger=0)
             self._sock = None
+        self._lost = False
+
+    def peer_lost(self) -> bool:
+        """Whether the connection to the publisher dropped since the last call (its process ended or
+        restarted; ZeroMQ reconnects by itself). A new socket starts with none."""
+        zmq = _zmq()
+        with self._lock:
+            if self._events is None:
+                return False
+            from zmq.utils.monitor import parse_monitor_message
+
+            while self._events.poll(0, zmq.POLLIN):
+                ev = parse_monitor_message(self._events.recv_multipart())
+                if ev["event"] == zmq.EVENT_DISCONNECTED:
+                    self._lost = True
+            lost, self._lost = self._lost, False
+            return lost
 
     def request(self, kind: bytes, payload: bytes | None = None, timeout: float | None = None) -> list[bytes]:
         """Send one request and return the reply's payload parts; sets ``uuid``. Raises NoAnswer after

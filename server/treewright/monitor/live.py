@@ -5,9 +5,9 @@ server's event loop ever waits on the network.
 It asks for the tree and the status of every node, starts the publisher's recording and then fetches
 the recorded transitions every ``poll_interval`` (BT.CPP's own order and timestamps, not samples of
 the status), the blackboard when asked, and breakpoints as they are reached. When the publisher stops
-answering it says so and retries; when a publisher answers again with another instance UUID (the
-robot restarted, or the process built another tree) it reads the tree again and says whether it
-changed.
+answering it says so and retries; when the connection dropped and a publisher answers again, or one
+with another instance UUID answers (the robot restarted, or the process built another tree), it reads
+the tree again and says whether it changed.
 
 Events (``kind``):
 - ``connected``: {endpoint, uuid, graph, state: {uid: {status, last}}, changed (a different tree than
@@ -120,8 +120,14 @@ class Monitor:
             self.client.remove_hook(uid)
         return self.call(do)
 
-    def resume(self, uid: int, status: str = "SKIPPED") -> Future:
-        return self.call(lambda: self.client.resume(uid, status))
+    def resume(self, uid: int, status: str = "SKIPPED", remove: bool = False) -> Future:
+        """Let the tree go on from the breakpoint at ``uid``: SKIPPED ticks the node, SUCCESS or
+        FAILURE returns that instead; ``remove`` drops the breakpoint too."""
+        def do():
+            self.client.resume(uid, status, remove)
+            if remove:
+                self._breakpoints.discard(uid)
+        return self.call(do)
 
     def blackboard(self) -> Future:
         return self.call(self._blackboard)
@@ -135,6 +141,7 @@ class Monitor:
         except TreeXmlError as e:
             raise NotAPublisher(f"{self.endpoint} sent a tree that cannot be read: {e}") from None
         changed = self.tree is not None and tree.xml != self.tree.xml
+        self.client.peer_lost()  # what dropped before this contact is seen now
         status = self.client.status()
         rec = self.client.start_recording()
         if self._t0_usec is None:
@@ -203,7 +210,7 @@ class Monitor:
 
     def _poll(self) -> None:
         raw = self.client.transitions()
-        if self.client.uuid != self.uuid:  # another publisher instance answers on this port
+        if self.client.uuid != self.uuid or self.client.peer_lost():  # another publisher instance answers
             self.on_event(self._contact(reconnect=True))
             return
         if raw:
