@@ -15,7 +15,7 @@ __all__ = ["check_text", "check_source", "check_document", "Diagnostic", "Fix", 
 
 
 def check_document(doc: Document) -> list[Diagnostic]:
-    from . import flow, names, nodes, structure
+    from . import flow, names, nodes, size, structure
 
     ctx = CheckContext(doc)
     if doc.root is None:
@@ -26,6 +26,7 @@ def check_document(doc: Document) -> list[Diagnostic]:
         names.check_models(ctx)
         collected = nodes.check_nodes(ctx)
         flow.check_cycles(ctx, collected)
+        size.check_size(ctx)
         flow.check_blackboard(ctx, collected)
     ctx.diagnostics.sort(key=lambda d: (d.span.start, d.code))
     from ..fix.verify import drop_unparsable

@@ -284,8 +284,13 @@ def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
 
 # --- worker processes --------------------------------------------------------------------------
 
-def _init_worker(threads: int | None) -> None:
+def _init_worker(threads: int | None, parent_pid: int | None = None, from_main_thread: bool = False) -> None:
+    """Each pool process: dies with the evaluation (a killed `treewright eval` leaves no worker running)."""
     import warnings
+
+    from ..lifeline import die_with_parent
+
+    die_with_parent(parent_pid, kernel_signal=from_main_thread)
 
     warnings.filterwarnings("ignore")
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
@@ -402,7 +407,9 @@ def run_eval(opts: EvalOptions, progress: bool = True, log: Callable[[str], None
             threads = opts.threads or max(1, (os.cpu_count() or 1) // n)
             opts_d = asdict(opts)
             with ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn"),
-                                     initializer=_init_worker, initargs=(threads,)) as pool:
+                                     initializer=_init_worker,
+                                     initargs=(threads, os.getpid(),
+                                               threading.current_thread() is threading.main_thread())) as pool:
                 futs = {pool.submit(_worker_group, [c.to_dict() for c in g], opts_d, fps[g[0].model],
                                     identities[g[0].model]): g for g in groups.values()}
                 try:

@@ -13,7 +13,7 @@ from ..bt.palette import Palette, PaletteError
 from ..cancel import Cancelled
 from ..check import check_text
 from ..check.diagnostic import Severity
-from .executor import Clock, Executor, ExecutorError
+from .executor import Clock, Executor, ExecutorError, WallTimeExceeded
 from .report import SeedResult, SimulationReport, plot_path, write_report
 from .rules import Outcome, judge
 from .tasks import Task, TaskError, load_task
@@ -62,19 +62,24 @@ def validate(text: str, task: Task):
 def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
              image_dir: Path | None = None, time_budget_s: float | None = None,
              progress: Callable[[float], None] | None = None, wall_limit_s: float = 20.0) -> SeedResult:
-    """One seeded run: build the world, tick the tree with physics in between, judge the result."""
+    """One seeded run: build the world, tick the tree with physics in between, judge the result.
+    ``wall_limit_s`` bounds every phase together: the world's and the tree's construction count."""
     budget = float(time_budget_s if time_budget_s is not None else task.time_budget_s)
     t0 = time.perf_counter()
+    deadline = t0 + wall_limit_s
     world = task.make_world(seed)
     try:
         error = None
         try:
-            ex = Executor(doc, world.leaves(), clock=Clock())
+            ex = Executor(doc, world.leaves(), clock=Clock(), deadline=deadline, max_records=MAX_TRACE)
         except ExecutorError as e:
             return SeedResult(seed, False, f"the tree cannot run: {e}", [], "IDLE", False, 0.0,
                               time.perf_counter() - t0, 0, world.scenario, error=str(e))
+        except WallTimeExceeded as e:
+            msg = f"stopped after {wall_limit_s:g} s of wall time (the limit per seed): {e}"
+            return SeedResult(seed, False, msg, [], "IDLE", True, 0.0, time.perf_counter() - t0, 0,
+                              world.scenario, error=msg)
         mark = [0.0]
-        deadline = time.perf_counter() + wall_limit_s
 
         def step(dt):
             world.step(dt)
@@ -85,12 +90,12 @@ def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
                 progress(min(1.0, world.time / budget))
 
         try:
-            res = ex.run(step=step, dt=TICK_DT, max_time=budget, cancel=cancel)
+            res = ex.run(step=step, dt=TICK_DT, max_time=budget, cancel=cancel, deadline=deadline)
             outcome = Outcome(res.status.value, res.time, res.timed_out, res.ticks)
         except ExecutorError as e:  # BT.CPP would throw at tick time (missing port, script error)
             error = str(e)
             outcome = Outcome("FAILURE", world.time, False, ex.ticks)
-        except _WallLimit:
+        except (_WallLimit, WallTimeExceeded):
             ex.halt()
             error = (f"stopped after {wall_limit_s:g} s of wall time (the limit per seed), {world.time:.1f} of "
                      f"{budget:g} s simulated, {ex.ticks} ticks: the tree did not finish")
@@ -112,6 +117,7 @@ def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
                                    "t": round(e.t, 3), "count": 1}
         failed = list(failed.values())
         trace, omitted = _capped_trace(ex.trace)
+        omitted += ex.trace_omitted  # dropped from the middle while the run went on
         result = SeedResult(
             seed, passed, reason, verdict.checks, outcome.status, outcome.timed_out, world.time,
             time.perf_counter() - t0, outcome.ticks, world.scenario,

@@ -21,9 +21,12 @@ Interface (stable; the PyBullet worlds build on it)::
     class LeafContext: get_input(port), set_output(port, value), now, blackboard, info
     class Clock: now; advance(dt); call_at(t, fn) -> handle; cancel(handle)   # timers fire in advance()
     class Executor(document, leaves, clock=None, tree_id=None, blackboard=None, record=True,
-                   max_wakeups=100, enums=None);  Executor.from_text(text, leaves, palette=None, **kw)
-        tick_once() -> Status; halt(); run(step=None, dt=0.1, max_time=600.0, cancel=None) -> RunResult
+                   max_wakeups=100, enums=None, max_nodes=MAX_TREE_NODES, deadline=None,
+                   max_records=None);  Executor.from_text(text, leaves, palette=None, **kw)
+        tick_once() -> Status; halt(); run(step=None, dt=0.1, max_time=600.0, cancel=None,
+                                          deadline=None) -> RunResult
         trace: list[TraceEvent]; status_changes: list[(time, uid, prev, new)]
+        trace_omitted, changes_omitted: how many records max_records left out of the middle
         nodes: list[Node] (uid order); root_blackboard: Blackboard
 
 ``leaves`` maps a node name to a factory ``(NodeInfo, LeafContext) -> Leaf`` (a
@@ -39,6 +42,13 @@ fails at tick time the way BT.CPP throws (a required port missing, a script
 error, wrong child count); ``PortError`` (a subclass) from ``LeafContext``.
 ``run`` raises ``treewright.cancel.Cancelled`` when ``cancel`` is set (the tree
 is halted first).
+
+Bounded: a tree that would instantiate more than ``max_nodes`` nodes (SubTree copies
+included, counted before anything is built: see treewright.check.size, BT304) is an
+ExecutorError; ``deadline`` (a ``time.perf_counter()`` value) bounds the wall time of
+construction and of ``run`` (``WallTimeExceeded``, checked every few hundred nodes built
+and before every tick); ``max_records`` keeps the trace and the status changes to their
+first and last records (the middle is dropped as the run goes, and counted).
 
 Semantics worth knowing:
 - a tick is BT.CPP's ``tickExactlyOnce``; ``run`` re-ticks at once (without
@@ -66,6 +76,7 @@ import heapq
 import math
 import re
 import threading
+import time
 from collections import deque
 from dataclasses import dataclass
 from enum import Enum
@@ -74,6 +85,7 @@ from typing import Any, Callable
 from ..bt.document import Document, element_children, node_type
 from ..bt.palette import RESERVED_ATTRS, NodeModel
 from ..cancel import Cancelled
+from ..check.size import MAX_TREE_NODES, Sizes
 from .script import (
     STRING_TYPES,
     Script,
@@ -95,6 +107,8 @@ __all__ = [
     "Executor",
     "ExecutorError",
     "PortError",
+    "WallTimeExceeded",
+    "MAX_TREE_NODES",
     "TraceEvent",
     "RunResult",
     "Blackboard",
@@ -136,6 +150,14 @@ class ExecutorError(Exception):
 
 class PortError(ExecutorError):
     """A port is missing or its value cannot be converted to the port's type."""
+
+
+class WallTimeExceeded(Exception):
+    """The executor's wall-clock deadline passed (while building the tree or between two ticks)."""
+
+    def __init__(self, message: str, phase: str):
+        super().__init__(message)
+        self.phase = phase  # "build" or "run"
 
 
 # ---------------------------------------------------------------------------
@@ -2045,7 +2067,9 @@ class Executor:
     def __init__(self, document: Document, leaves: dict[str, Any] | None = None,
                  clock: Clock | None = None, tree_id: str | None = None,
                  blackboard: dict | Blackboard | None = None, record: bool = True,
-                 max_wakeups: int = 100, enums: dict[str, int] | None = None):
+                 max_wakeups: int = 100, enums: dict[str, int] | None = None,
+                 max_nodes: int | None = MAX_TREE_NODES, deadline: float | None = None,
+                 max_records: int | None = None):
         if not isinstance(document, Document):
             raise TypeError("Executor needs a treewright.bt.document.Document")
         if document.root is None:
@@ -2056,6 +2080,11 @@ class Executor:
         self.clock = clock or Clock()
         self.record = record
         self.max_wakeups = max_wakeups
+        self.max_nodes = max_nodes
+        self.deadline = deadline
+        self.max_records = max_records
+        self.trace_omitted = 0
+        self.changes_omitted = 0
         # one compact log (time, uid, prev, new) of status changes and skips (prev None);
         # trace and status_changes are built from it when read
         self._log: list[tuple] = []
@@ -2094,6 +2123,10 @@ class Executor:
         else:
             raise ExecutorError(f"Can't find a tree with name: {tid}")
         self.tree_id = tid
+        if max_nodes is not None:
+            sizes = Sizes(document.trees, max_nodes)
+            if tid in document.trees and sizes.too_big(tid):
+                raise ExecutorError(f"BT304: {sizes.message(tid)}")
         try:
             self.root = self._build_tree(tree_el, tid, self.root_blackboard, tid or "BehaviorTree", [tid] if tid else [])
         except RecursionError:
@@ -2256,6 +2289,18 @@ class Executor:
         node.pre = pre
         node.post = post
         self.nodes.append(node)
+        n = len(self.nodes)
+        if n & 255 == 0:
+            if self.max_nodes is not None and n > self.max_nodes:
+                raise ExecutorError(f"the tree has more than {self.max_nodes:,} nodes: the simulator "
+                                    "refuses trees that big (BT304)")
+            self._check_deadline("build")
+
+    def _check_deadline(self, phase: str) -> None:
+        if self.deadline is not None and time.perf_counter() > self.deadline:
+            what = "building the tree" if phase == "build" else "running the tree"
+            raise WallTimeExceeded(f"the wall-time limit ran out while {what} ({len(self.nodes):,} nodes, "
+                                   f"{self.ticks} ticks)", phase)
 
     def _parse_attr(self, src, attr, ntype, line):
         if src is None:
@@ -2346,22 +2391,31 @@ class Executor:
         self.root.reset_status()
 
     def run(self, step: Callable[[float], None] | None = None, dt: float = 0.1,
-            max_time: float = 600.0, cancel: threading.Event | None = None) -> RunResult:
+            max_time: float = 600.0, cancel: threading.Event | None = None,
+            deadline: float | None = None) -> RunResult:
         """Tick until the root is not RUNNING; between ticks ``step(dt)`` then
         ``clock.advance(dt)``. Stops at ``max_time`` (halts, timed_out=True) or on
-        ``cancel`` (halts, raises Cancelled)."""
+        ``cancel`` (halts, raises Cancelled); past ``deadline`` (perf_counter; default the
+        executor's) halts and raises WallTimeExceeded."""
         if dt <= 0:
             raise ValueError("dt must be positive")
+        if deadline is not None:
+            self.deadline = deadline
         ticks = 0
         clock = self.clock
         while True:
             if cancel is not None and cancel.is_set():
                 self.halt()
                 raise Cancelled("simulation cancelled")
+            self._between_ticks()
             st = self.tick_once()
             ticks += 1
             wakes = 0
             while st is RUNNING and self._wake and wakes < self.max_wakeups:
+                if cancel is not None and cancel.is_set():
+                    self.halt()
+                    raise Cancelled("simulation cancelled")
+                self._between_ticks()
                 st = self.tick_once()
                 ticks += 1
                 wakes += 1
@@ -2373,6 +2427,31 @@ class Executor:
             if step is not None:
                 step(dt)
             clock.advance(dt)
+
+    def _between_ticks(self) -> None:
+        """The wall-clock deadline, and the records kept to max_records."""
+        if self.deadline is not None and time.perf_counter() > self.deadline:
+            try:
+                self.halt()
+            finally:
+                self._check_deadline("run")
+        if self.max_records is not None and len(self._log) - self._seen > max(4 * self.max_records, 65536):
+            self._compact()
+
+    def _compact(self) -> None:
+        """Digest the log so far and keep the first and last records of the trace and the status changes
+        (3/4 and 1/4 of max_records, what a report shows), dropping the middle."""
+        self._digest()
+        del self._log[:]
+        self._seen = 0
+        keep = self.max_records
+        head, tail = keep * 3 // 4, keep - keep * 3 // 4
+        for name, omitted in (("_trace", "trace_omitted"), ("_changes", "changes_omitted")):
+            records = getattr(self, name)
+            if len(records) > keep + tail:
+                drop = len(records) - head - tail
+                del records[head:head + drop]
+                setattr(self, omitted, getattr(self, omitted) + drop)
 
     # -- reporting ----------------------------------------------------------------
     def _digest(self) -> None:

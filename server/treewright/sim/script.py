@@ -324,12 +324,25 @@ class Binary(Expr):
                 return float(bool(lv) or bool(rv))
         ls, rs = isinstance(lv, str), isinstance(rv, str)
         if ls and rs and op == "+":
-            return lv + rv
+            return _concat(lv, rv)
         if op == ".." and ((ls and rs) or (ls and rn) or (ln and rs)):
-            return format_value(lv) + format_value(rv)
+            return _concat(format_value(lv), format_value(rv))
         raise ScriptError(
             f"Operation [{op}] not permitted between {type_name(lv)} and {type_name(rv)}"
         )
+
+
+#: the longest string a script may build (characters): a script that doubles a string on every tick
+#: would otherwise take all memory within a few dozen ticks
+MAX_STRING = 1 << 20
+
+
+def _concat(a: str, b: str) -> str:
+    n = len(a) + len(b)
+    if n > MAX_STRING:
+        raise ScriptError(f"the string would be {n:,} characters long: Treewright's simulator caps strings a "
+                          f"script builds at {MAX_STRING:,} characters (does the script grow a string on every tick?)")
+    return a + b
 
 
 def type_name(v) -> str:
@@ -454,7 +467,7 @@ class Assignment(Expr):
             elif isinstance(value, str):
                 if op != "+=":
                     raise ScriptError("Operator not supported for strings")
-                tmp = format_value(cur) + value
+                tmp = _concat(format_value(cur), value)
             else:
                 raise ScriptError(f"operator [{op}] not supported for {type_name(value)}")
             new = coerce_like(cur, tmp, key)
