@@ -342,6 +342,9 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
             ls.publish(uri, st)
         return report
 
+    from .live import register as register_live  # live monitor and replay commands
+
+    register_live(server)
     return server
 
 
