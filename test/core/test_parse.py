@@ -77,7 +77,7 @@ def test_fifty_megabytes_is_refused_quickly_and_cheaply():
     elapsed = time.perf_counter() - t0
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
-    assert d.code == "BT005" and "MB" in d.message
+    assert d.code == "BT005" and "up to 20 MiB (20,971,520 bytes)" in d.message
     assert elapsed < 5 and peak < 200 * 1024 * 1024  # bounds, not a benchmark: it never parses the file
 
 

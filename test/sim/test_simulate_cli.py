@@ -60,7 +60,6 @@ def test_invalid_tree_exits_2_with_the_validators_diagnostics(tmp_path, capsys):
 @pytest.mark.parametrize("argv", [
     ["simulate", "--task", "t0-none", str(REF)],
     ["simulate", "--task", "t6-manipulator-exploration", "/nonexistent/tree.xml"],
-    ["simulate", "--task", "t6-manipulator-exploration", "--time-budget", "0", str(REF)],
     ["simulate", "--task", "t6-manipulator-exploration", "--report", "/proc/no/such/dir", str(REF)],
 ])
 def test_usage_errors_exit_2(argv, capsys):

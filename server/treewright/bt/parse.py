@@ -26,7 +26,9 @@ from lxml import etree
 
 from .text import Span, TextIndex
 
+#: the largest file checked: 20 MiB (20 x 2**20 = 20,971,520 bytes); BT005 beyond
 MAX_BYTES = 20 * 1024 * 1024
+MIB = 1024 * 1024
 MAX_DEPTH = 256
 
 _NOT_START = ("/", "!", "?")
@@ -342,7 +344,8 @@ def parse_xml(text: str, max_bytes: int = MAX_BYTES) -> ParsedXml:
             None,
             SyntaxProblem(
                 "BT005",
-                f"File is {size / 1e6:.1f} MB; Treewright checks files up to {max_bytes / 1e6:.0f} MB. "
+                f"File is {size / MIB:.1f} MiB (at least {size:,} bytes); Treewright checks files up to "
+                f"{max_bytes / MIB:g} MiB ({max_bytes:,} bytes). "
                 "Split it into several files (BehaviorTree.CPP can include them) or raise the limit.",
                 Span(0, 0),
             ),

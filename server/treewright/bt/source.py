@@ -7,12 +7,17 @@
   unchecked), and writing the text back restores the original bytes.
 - UTF-16 and UTF-32 (a BOM, or the NULs of '<' in those encodings) are decoded, and `problem`
   says that BehaviorTree.CPP cannot read them: tinyxml2 reads UTF-8 only.
+- A declaration naming something that is not a text encoding (base64, rot13, zlib, ...), or an
+  encoding the bytes are not valid in where its decoder cannot keep them (UTF-7's shift sequences),
+  is read as UTF-8, the way tinyxml2 reads every file, and `declared` says so (BT001, at the name).
+  So is a declared encoding that would not write the same bytes back (UTF-7 again): a file is never
+  rewritten differently from how it was read.
 """
 from __future__ import annotations
 
 import codecs
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 _DECL_ENCODING = re.compile(rb"""\A(?:\xef\xbb\xbf)?\s*<\?xml[^>]*?\bencoding\s*=\s*["']([A-Za-z][A-Za-z0-9._-]*)["']""")
@@ -41,23 +46,59 @@ def _wide_codec(data: bytes) -> str | None:
 class Source:
     text: str
     encoding: str  # a Python codec name, used again to write the text back
-    problem: str | None = None  # the file is in an encoding BehaviorTree.CPP cannot read
+    problem: str | None = None  # the file is in an encoding BehaviorTree.CPP cannot read (BT003)
+    declared: str | None = None  # the XML declaration names an encoding the file cannot be read in (BT001)
+    declared_span: tuple[int, int] | None = None  # where that encoding's name sits in text
+    raw: bytes | None = field(default=None, repr=False, compare=False)  # the bytes decoded
+
+
+_DECL_ENCODING_TEXT = re.compile(r"""\A\ufeff?\s*<\?xml[^>]*?\bencoding\s*=\s*["']([^"']*)["']""")
+_AS_UTF8 = "it is read as UTF-8, as BehaviorTree.CPP (tinyxml2) reads every file: declare encoding=\"UTF-8\""
+
+
+def _utf8(data: bytes, declared: str | None = None) -> Source:
+    text = data.decode("utf-8", errors="surrogateescape")
+    span = None
+    if declared:
+        m = _DECL_ENCODING_TEXT.match(text)
+        span = (m.start(1), m.end(1)) if m else (0, 0)
+    return Source(text, "utf-8", None, declared, span, data)
 
 
 def decode(data: bytes) -> Source:
+    """The text of a file's bytes. Never raises: whatever the bytes or the declaration, a text comes out."""
     codec = _wide_codec(data)
     if codec:
         return Source(data.decode(codec, errors="replace"), codec,
                       f"The file is {codec[:6].upper()} encoded; BehaviorTree.CPP (tinyxml2) reads UTF-8 only: "
-                      "save it as UTF-8.")
-    encoding = "utf-8"
+                      "save it as UTF-8.", raw=data)
     m = _DECL_ENCODING.match(data)
-    if m:
-        try:
-            encoding = codecs.lookup(m.group(1).decode("ascii")).name
-        except LookupError:
-            encoding = "utf-8"  # an encoding Python does not know: read it as UTF-8, bytes kept
-    return Source(data.decode(encoding, errors="surrogateescape"), encoding)
+    if not m:
+        return _utf8(data)
+    name = m.group(1).decode("ascii")
+    try:
+        info = codecs.lookup(name)
+    except LookupError:
+        return _utf8(data)  # an encoding Python does not know: read it as UTF-8, bytes kept
+    if not getattr(info, "_is_text_encoding", True):
+        return _utf8(data, f'The XML declaration names encoding="{name}", which is not a text encoding '
+                           f"(it transforms bytes): {_AS_UTF8}.")
+    if info.name == "utf-8":
+        return _utf8(data)
+    try:
+        text = data.decode(info.name, errors="surrogateescape")
+    except (UnicodeError, ValueError, LookupError, TypeError) as e:
+        if isinstance(e, UnicodeDecodeError):
+            return _utf8(data, f"The file is not valid {name} ({e.reason} at byte {e.start}), the encoding "
+                               f"its XML declaration names: {_AS_UTF8}.")
+        return _utf8(data, f'The XML declaration names encoding="{name}", which cannot read this file: {_AS_UTF8}.')
+    try:
+        same = encode(text, info.name) == data
+    except (UnicodeError, ValueError, LookupError, TypeError):
+        same = False
+    if not same:  # this codec would not give the same bytes back: read the bytes as tinyxml2 does
+        return _utf8(data)
+    return Source(text, info.name, raw=data)
 
 
 def _keep_or_reference(err: UnicodeEncodeError):
@@ -88,4 +129,7 @@ def read(path: str | Path) -> Source:
 
 
 def write(path: str | Path, text: str, encoding: str) -> None:
-    Path(path).write_bytes(encode(text, encoding))
+    """Write the text back in its encoding, atomically (treewright.atomic)."""
+    from ..atomic import write_bytes
+
+    write_bytes(path, encode(text, encoding))

@@ -143,15 +143,17 @@ def run_fix(args) -> int:
         text = source.as_utf8(text)
         encoding = "utf-8"
         applied.insert(0, "BT003: Save as UTF-8")
-    data = source.encode(text, encoding)  # the file's bytes, where no fix changed them
+    elif src.declared:  # BT001: the declaration names no encoding the file is in; it was read as UTF-8
+        text = source.as_utf8(text)
+        applied.insert(0, 'BT001: Declare encoding="UTF-8"')
+    if text == src.text and src.raw is not None:
+        data = src.raw  # nothing fixed: the very bytes read, whatever the encoding does on the way back
+    else:
+        data = source.encode(text, encoding)  # the file's bytes, where no fix changed them
     target = args.file if args.write else args.output
     if target and target != "-":
-        from ..cli import UsageError
-
-        try:
-            Path(target).write_bytes(data)
-        except OSError as e:
-            raise UsageError(f"cannot write {target}: {e.strerror or e}") from e
+        if not (args.write and data == src.raw):  # --write with nothing to change leaves the file alone
+            _write_file(target, data)
     else:
         sys.stdout.flush()
         sys.stdout.buffer.write(data)
@@ -167,10 +169,21 @@ def run_fix(args) -> int:
     return 1 if result.errors else 0
 
 
+def _write_file(target: str, data: bytes) -> None:
+    """Write a whole file atomically (the original stays intact if the write fails); I/O errors exit 2."""
+    from .. import atomic
+    from ..cli import UsageError
+
+    try:
+        atomic.write_bytes(target, data)
+    except OSError as e:
+        raise UsageError(f"cannot write {target}: {e.strerror or e}") from e
+
+
 def run_schema(args) -> int:
     from ..bt.xsd import write_xsd
 
     palette = palette_from_args(args)
-    Path(args.output).write_text(write_xsd(palette), encoding="utf-8")
+    _write_file(args.output, write_xsd(palette).encode("utf-8"))
     print(f"wrote {args.output} ({len(palette.nodes)} node types)", file=sys.stderr)
     return 0

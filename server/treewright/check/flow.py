@@ -1,6 +1,8 @@
 """Whole-file rules: SubTree recursion (BT301) and blackboard flow (BT104, BT105)."""
 from __future__ import annotations
 
+import os
+
 from .context import CheckContext
 from .diagnostic import Severity
 from .nodes import Flow
@@ -8,17 +10,26 @@ from .nodes import Flow
 
 def check_cycles(ctx: CheckContext, flow: Flow) -> None:
     """BT301: a SubTree call that closes a cycle. Depth-first over the call graph without recursion
-    (a file may chain thousands of trees), reporting each call that leads back onto the current path."""
-    graph: dict[str, list[tuple[str, object, int]]] = {}
+    (a file may chain thousands of trees), reporting each call that leads back onto the current path.
+    Trees of included files take part (BehaviorTree.CPP loads them into the same factory): a cycle through
+    them is reported at a call of this file on it, else at the call of this file that leads into it."""
+    graph: dict[str, list[tuple[str, object, int | None]]] = {}
     for caller, callee, el, index in flow.calls:
         graph.setdefault(caller, []).append((callee, el, index))
+    local = list(graph)
+    doc = ctx.doc
+    included = getattr(doc, "included_trees", {})
+    for tid, callees in getattr(doc, "included_calls", {}).items():
+        if tid not in doc.trees:  # a tree of this file wins over an included one of the same ID
+            graph[tid] = [(c, None, None) for c in callees]
     done: set[str] = set()
     reported = set()
-    for start in list(graph):
+    for start in local:
         if start in done:
             continue
         path = [start]  # the trees on the current call path, and where each sits in it
         at = {start: 0}
+        via: list[tuple[object, int | None]] = [(None, None)]  # the call that led to each tree on the path
         stack = [iter(graph.get(start, ()))]
         while stack:
             step = next(stack[-1], None)
@@ -26,22 +37,32 @@ def check_cycles(ctx: CheckContext, flow: Flow) -> None:
                 stack.pop()
                 done.add(path[-1])
                 del at[path.pop()]
+                via.pop()
                 continue
             callee, el, index = step
             if callee in at:
-                if id(el) not in reported:
-                    reported.add(id(el))
-                    ctx.parsed.hint(el, index)
+                first = at[callee]
+                on_cycle = via[first + 1:] + [(el, index)]
+                here = next((c for c in reversed(on_cycle) if c[0] is not None), None) \
+                    or next((c for c in reversed(via[: first + 1]) if c[0] is not None), None)
+                if here is not None and id(here[0]) not in reported:
+                    at_el, at_index = here
+                    reported.add(id(at_el))
+                    cycle = path[first:] + [callee]
+                    where = sorted({t for t in cycle if t not in doc.trees and t in included})
+                    note = (" (" + ", ".join(f"{t} from {os.path.basename(included[t])}" for t in where) + ")") if where else ""
+                    ctx.parsed.hint(at_el, at_index)
                     ctx.report(
                         "BT301",
                         Severity.ERROR,
-                        f"Recursive SubTree: {_cycle_text(path[at[callee]:] + [callee])}. "
+                        f"Recursive SubTree: {_cycle_text(cycle)}{note}. "
                         "BehaviorTree.CPP refuses trees that call themselves; break the cycle.",
-                        ctx.attr_value_span(el, "ID"),
+                        ctx.attr_value_span(at_el, "ID"),
                     )
-            elif callee not in done and callee in ctx.doc.trees:
+            elif callee not in done and (callee in doc.trees or callee in included):
                 at[callee] = len(path)
                 path.append(callee)
+                via.append((el, index))
                 stack.append(iter(graph.get(callee, ())))
 
 

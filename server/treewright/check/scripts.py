@@ -17,19 +17,29 @@ SCRIPT_PORTS = {"Script": ("code",), "ScriptCondition": ("code",), "Precondition
 
 
 def _walk(node, out: list[str]) -> None:
-    cls = type(node).__name__
-    if cls == "Assignment":
-        target = getattr(node, "target", None)
-        if type(target).__name__ == "Name":
-            out.append(target.name.lstrip("@"))
-    for slot in getattr(type(node), "__slots__", ()):
-        child = getattr(node, slot, None)
-        if isinstance(child, list):
-            for c in child:
-                if hasattr(c, "evaluate"):
-                    _walk(c, out)
-        elif hasattr(child, "evaluate"):
-            _walk(child, out)
+    """The entries assignments under node write, in source order; iterative (an AST may be wide or deep)."""
+    todo = [node]
+    while todo:
+        node = todo.pop()
+        if type(node).__name__ == "Assignment":
+            target = getattr(node, "target", None)
+            if type(target).__name__ == "Name":
+                out.append(target.name.lstrip("@"))
+        kids = []
+        for slot in getattr(type(node), "__slots__", ()):
+            child = getattr(node, slot, None)
+            if isinstance(child, list):
+                kids.extend(c for c in child if hasattr(c, "evaluate"))
+            elif hasattr(child, "evaluate"):
+                kids.append(child)
+        todo.extend(reversed(kids))
+
+
+def _shown(code: str, limit: int = 80) -> str:
+    """The script as a message quotes it: whole when short, its ends when long."""
+    if len(code) <= limit:
+        return repr(code)
+    return repr(code[: limit * 3 // 4]) + f" ... ({len(code):,} characters) ... " + repr(code[-limit // 4 :])
 
 
 def script_writes(code: str) -> list[str]:
@@ -57,7 +67,7 @@ def check_script(ctx: CheckContext, el, attr: str, code: str, what: str) -> list
         ctx.report(
             "BT107",
             Severity.ERROR,
-            f"The {what} {code!r} is not a valid BehaviorTree.CPP script: {e}. "
+            f"The {what} {_shown(code)} is not a valid BehaviorTree.CPP script: {e}. "
             "Scripts use := to create an entry, == to compare, && and || for logic, 'single quotes' for strings.",
             span,
         )

@@ -13,7 +13,6 @@ import hashlib
 import json
 import os
 import re
-import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -99,18 +98,11 @@ def plan(models: list[str], tasks: list[str], shots: list[int], modes: list[str]
 
 
 def write_atomic(path: Path, text: str) -> None:
+    """Write a cell file whole or not at all (treewright.atomic: temporary file, fsync, rename; mode kept)."""
+    from ..atomic import write_text
+
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    write_text(path, text)
 
 
 class CellStore:

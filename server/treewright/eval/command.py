@@ -19,6 +19,8 @@ def _names(text: str) -> list[str]:
 
 
 def register(sub) -> None:
+    from ..cli import positive_seconds
+
     e = sub.add_parser(
         "eval", help="reproduce the BTGenBot paper's tables: generate, judge and simulate per cell",
         description="For each model x task x prompt style (zero/one-shot) x mode x seed: generate a tree, judge "
@@ -48,7 +50,7 @@ def register(sub) -> None:
     e.add_argument("--max-depth", type=int, default=6, help="grammar: node levels under <BehaviorTree> (default 6)")
     e.add_argument("--max-children", type=int, default=12, help="grammar: children per control node (default 12)")
     e.add_argument("--temperature", type=float, default=0.0, help="0: greedy (default)")
-    e.add_argument("--time-budget", type=float, default=None, metavar="S",
+    e.add_argument("--time-budget", type=positive_seconds, default=None, metavar="S",
                    help="seconds per generation call (the best tree so far is judged)")
     e.add_argument("--device", default=None, help="cpu, cuda, cuda:N (default: cuda if present)")
     e.add_argument("--dtype", default=None, help="float32, bfloat16, float16, 8bit")

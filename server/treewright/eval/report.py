@@ -419,7 +419,10 @@ def render_chart(rep: dict, path: Path) -> None:
     fig.text(0.01, 0.005, "x on the axis: run, no seed passed; no bar or mark: not run yet", fontsize=7)
     fig.tight_layout(rect=(0, 0.03, 1, 1))
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
+    from ..atomic import open_for_write
+
+    with open_for_write(path) as fh:
+        fig.savefig(fh, format="png")
 
 
 # --- the whole report ------------------------------------------------------------------------------

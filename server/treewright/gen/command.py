@@ -8,6 +8,8 @@ from pathlib import Path
 
 
 def register(sub) -> None:
+    from ..cli import positive_seconds
+
     g = sub.add_parser(
         "generate", help="generate a behavior tree from a description with a local model",
         description="Generate a BehaviorTree.CPP v4 tree from a task description with a local model "
@@ -48,7 +50,7 @@ def register(sub) -> None:
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--device", default="auto", help="cpu, cuda, cuda:N (default: cuda if present)")
     g.add_argument("--dtype", default="auto", help="float32, bfloat16, float16, 8bit (default: fp32 on CPU, bf16 on CUDA)")
-    g.add_argument("--time-budget", type=float, default=None, metavar="S", help="stop after S seconds")
+    g.add_argument("--time-budget", type=positive_seconds, default=None, metavar="S", help="stop after S seconds")
     g.add_argument("-o", "--output", metavar="OUT", help="write the tree here instead of stdout")
     g.add_argument("--json", action="store_true", help="print a JSON record: tree, prompt, timing, tokens, attempts, diagnostics")
     g.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
@@ -90,7 +92,7 @@ def register(sub) -> None:
     t.add_argument("--max-len", type=int, default=512, help="drop examples longer than this many tokens")
     t.add_argument("--val-fraction", type=float, default=0.05)
     t.add_argument("--save-every", type=float, default=300.0, metavar="S", help="checkpoint every S seconds")
-    t.add_argument("--time-budget", type=float, default=None, metavar="S", help="stop (with a checkpoint) after S seconds")
+    t.add_argument("--time-budget", type=positive_seconds, default=None, metavar="S", help="stop (with a checkpoint) after S seconds")
     t.add_argument("--threads", type=int, default=None, help="torch CPU threads")
     t.add_argument("--device", default="auto")
     t.add_argument("--dtype", default="auto")
@@ -126,7 +128,9 @@ def run_generate(args) -> int:
         raise UsageError(str(e)) from e
     if args.output:
         try:
-            Path(args.output).write_text(res.text + ("\n" if not res.text.endswith("\n") else ""), encoding="utf-8")
+            from ..atomic import write_text
+
+            write_text(args.output, res.text + ("\n" if not res.text.endswith("\n") else ""))
         except OSError as e:
             raise UsageError(f"cannot write {args.output}: {e.strerror or e}") from e
     if args.json:
@@ -185,7 +189,9 @@ def run_train(args) -> int:
         exs, stats = D.build_dataset(args.synthetic, seed=args.seed, btgenbot=not args.no_btgenbot)
         D.write_jsonl(exs, data_file)
     stats["sha256"] = D.data_hash(exs)
-    (out / "data_stats.json").write_text(json.dumps(stats, indent=2))
+    from ..atomic import write_text
+
+    write_text(out / "data_stats.json", json.dumps(stats, indent=2))
     print(f"[treewright] {len(exs)} examples, data sha256 {stats['sha256'][:16]}...", file=sys.stderr)
     try:
         lm = get_model(args.model, adapter="none", device=args.device, dtype=args.dtype, progress=_progress(False))

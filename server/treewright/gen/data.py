@@ -581,8 +581,10 @@ def pairs_set_hash(examples: list[dict]) -> str:
 
 
 def write_jsonl(examples: list[dict], path: Path) -> None:
+    from ..atomic import open_for_write
+
     path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "w", encoding="utf-8") as fh:
+    with open_for_write(path, "w", encoding="utf-8") as fh:
         for e in examples:
             fh.write(json.dumps(e, ensure_ascii=False) + "\n")
 

@@ -11,7 +11,7 @@ from typing import Callable
 
 from ..bt.palette import Palette, PaletteError
 from ..cancel import Cancelled
-from ..check import check_text
+from ..check import check_source, check_text
 from ..check.diagnostic import Severity
 from .executor import Clock, Executor, ExecutorError, WallTimeExceeded
 from .report import SeedResult, SimulationReport, plot_path, write_report
@@ -52,11 +52,42 @@ def task_palette(task: Task) -> Palette:
         raise SimulationError(str(e)) from None
 
 
-def validate(text: str, task: Task):
-    """(Document, error diagnostics as dicts) for the text against the task's palette."""
-    doc, diags = check_text(text, task_palette(task))
+def validate(text, task: Task, path: str | None = None):
+    """(Document, error diagnostics as dicts) for the tree against the task's palette, exactly as
+    `treewright check` sees it: ``text`` may be a treewright.bt.source.Source (a file as read: BT003 for
+    UTF-16, BT001 for a declaration naming no text encoding), and ``path`` resolves its <include>s."""
+    if isinstance(text, str):
+        doc, diags = check_text(text, task_palette(task), path=path)
+    else:
+        doc, diags = check_source(text, task_palette(task), path=path)
     errors = [d for d in diags if d.severity == Severity.ERROR]
     return doc, [d.to_dict(doc.parsed.index) for d in errors]
+
+
+def _attach_included_trees(doc) -> None:
+    """Give the executor the <BehaviorTree> elements of the included files (check knows only their IDs),
+    as BehaviorTree.CPP's factory loads every included file before it creates the tree. Read as check
+    reads them (regular files, size-capped); a file that cannot be read leaves its trees missing, and the
+    run then fails with BT.CPP's own "Can't find a tree"."""
+    from ..bt.files import read_regular
+    from ..bt.parse import parse_xml
+    from ..bt.source import decode
+
+    files: dict[str, list[str]] = {}
+    for tid, full in getattr(doc, "included_trees", {}).items():
+        if tid not in doc.trees:
+            files.setdefault(full, []).append(tid)
+    for full, ids in files.items():
+        try:
+            sub = parse_xml(decode(read_regular(full)).text)
+        except OSError:
+            continue
+        if sub.root is None:
+            continue
+        want = set(ids)
+        for c in sub.root:
+            if isinstance(c.tag, str) and c.tag == "BehaviorTree" and c.get("ID") in want:
+                doc.trees.setdefault(c.get("ID"), c)
 
 
 def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
@@ -158,13 +189,15 @@ def _trace(e) -> dict:
     return d
 
 
-def simulate(text: str, task_id: str, seeds: list[int] | None = None, progress: Progress | None = None,
+def simulate(text, task_id: str, seeds: list[int] | None = None, progress: Progress | None = None,
              cancel: threading.Event | None = None, report_dir: Path | str | None = None,
              time_budget_s: float | None = None, wall_limit_s: float = WALL_LIMIT_S,
-             stop_on_failure: bool = False) -> SimulationReport:
+             stop_on_failure: bool = False, path: str | None = None) -> SimulationReport:
     """Run the tree under every seed (default: the task's fixed set). passed = all seeds passed.
     With ``stop_on_failure`` the seeds after the first failing one are not run (a search ranking
     candidates needs no more to reject one).
+    ``text`` is the tree's text, or the file as treewright.bt.source read it (then its encoding is judged
+    as check judges it); ``path``, the file's path, resolves <include path="..."/> as check does.
     An invalid tree is not simulated: the report has invalid=True and the validator's errors.
     Raises SimulationError (unknown task) and treewright.cancel.Cancelled."""
     try:
@@ -178,12 +211,13 @@ def simulate(text: str, task_id: str, seeds: list[int] | None = None, progress: 
         except OSError as e:
             raise SimulationError(f"cannot write the report to {report_dir}: {e.strerror or e}") from None
     budget = float(time_budget_s if time_budget_s is not None else task.time_budget_s)
-    doc, errors = validate(text, task)
+    doc, errors = validate(text, task, path=path)
     if errors:
         rep = SimulationReport(task.id, task.name, False, [], budget, diagnostics=errors, invalid=True)
         if report_dir is not None:
             write_report(rep, Path(report_dir))
         return rep
+    _attach_included_trees(doc)
     results: list[SeedResult] = []
     img_dir = Path(report_dir) if report_dir is not None else None
     for i, seed in enumerate(seeds):
@@ -216,4 +250,4 @@ def simulate(text: str, task_id: str, seeds: list[int] | None = None, progress: 
 def simulate_file(path: str | Path, task_id: str, **kw) -> SimulationReport:
     from ..bt.source import read
 
-    return simulate(read(path).text, task_id, **kw)
+    return simulate(read(path), task_id, path=str(path), **kw)

@@ -7,6 +7,8 @@ from pathlib import Path
 
 
 def register(sub) -> None:
+    from ..cli import positive_seconds
+
     p = sub.add_parser(
         "simulate",
         help="run a tree in a task's PyBullet world and say whether the robot did the job",
@@ -26,7 +28,7 @@ def register(sub) -> None:
     p.add_argument("--json", action="store_true", help="print the whole report as JSON")
     p.add_argument("--report", metavar="DIR",
                    help="write report.json, path.png (top-down path) and camera.png (snapshot), per seed too")
-    p.add_argument("--time-budget", type=float, metavar="S",
+    p.add_argument("--time-budget", type=positive_seconds, metavar="S",
                    help="simulated seconds before a tree that never ends is stopped (default: the task's)")
     p.add_argument("--progress", action="store_true", help="print progress to stderr")
     p.add_argument("file", metavar="FILE", help="the tree ('-' reads standard input)")
@@ -38,21 +40,29 @@ def run_simulate(args) -> int:
     from ..cli import UsageError
     from .api import SimulationError, simulate, task_from_text
 
-    text = read_input(args.file).text
-    task_id = args.task or task_from_text(text)
+    src = read_input(args.file)
+    task_id = args.task or task_from_text(src.text)
     if not task_id:
         raise UsageError("say which task: --task ID or --task DIR, or a comment <!-- treewright-task: ID --> in the file")
-    if args.time_budget is not None and args.time_budget <= 0:
-        raise UsageError("--time-budget must be positive")
+    if not args.task:
+        from ..taskdir import is_id
+
+        if not is_id(task_id):  # a file names a task by ID only: never a path it could climb out with
+            raise UsageError(f"the comment <!-- treewright-task: {task_id} --> must name a task ID (a folder name, "
+                             "without '/' or '..'); give a task folder with --task DIR")
     progress = None
     if args.progress:
         def progress(msg, frac):
             print(f"[{'' if frac is None else f'{frac:4.0%}'}] {msg}", file=sys.stderr)
     try:
-        rep = simulate(text, task_id, seeds=args.seed, progress=progress,
+        rep = simulate(src, task_id, seeds=args.seed, progress=progress, path=None if args.file == "-" else args.file,
                        report_dir=Path(args.report) if args.report else None, time_budget_s=args.time_budget)
     except SimulationError as e:
         raise UsageError(str(e)) from None
+    except OSError as e:  # the report could not be written (disk full, quota, ...)
+        if args.report and (e.filename is None or str(e.filename).startswith(str(Path(args.report)))):
+            raise UsageError(f"cannot write the report to {args.report}: {e.strerror or e}") from None
+        raise
     if args.json:
         print(json.dumps(rep.to_dict(), indent=1))
     elif rep.invalid:

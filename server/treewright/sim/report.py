@@ -4,7 +4,6 @@ else the first)."""
 from __future__ import annotations
 
 import json
-import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -130,16 +129,22 @@ def plot_path(world, path: Path, title: str) -> None:
     ax.set_title(title, fontsize=9)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path)
+    from ..atomic import open_for_write
+
+    with open_for_write(path) as fh:
+        fig.savefig(fh, format="png")
 
 
 def write_report(report: SimulationReport, directory: Path, headline_images: dict[str, Path] | None = None) -> Path:
+    """report.json (and the headline images) in directory, each written atomically (treewright.atomic)."""
+    from ..atomic import copy_file, write_text
+
     directory.mkdir(parents=True, exist_ok=True)
     if headline_images:
         for name, src in headline_images.items():
             if src and Path(src).is_file():
-                shutil.copyfile(src, directory / name)
+                copy_file(src, directory / name)
     report.report_dir = str(directory)
     out = directory / "report.json"
-    out.write_text(json.dumps(report.to_dict(), indent=1), encoding="utf-8")
+    write_text(out, json.dumps(report.to_dict(), indent=1))
     return out

@@ -21,6 +21,12 @@ include/behaviortree_cpp/scripting/operators.hpp):
 Values are Python ``int`` (int64), ``float`` (double), ``bool`` and ``str``;
 anything else a leaf put on the blackboard is passed through untouched.
 
+Bounded: a script nests at most ``MAX_NESTING`` levels (parentheses, prefix operators, chained
+``:=`` and ``?:``), past which it is refused as a syntax error, so neither the parser nor the
+interpreter can exhaust Python's stack; runs of one operator level (``1+1+...+1``) are one flat
+node, evaluated in a loop, whatever their length. Integer literals are int64, as in BT.CPP: a
+literal that does not fit is a syntax error.
+
 Public API: ``parse_script(text) -> Script`` (raises ``ScriptSyntaxError``),
 ``Script.evaluate(env)`` (raises ``ScriptError``), ``validate_script(text)``,
 ``to_bool(value)``, ``format_value(value)``. ``env`` is anything with the
@@ -291,45 +297,58 @@ def _initialized(op: str, lv, rv) -> None:
 
 
 class Binary(Expr):
-    __slots__ = ("op", "lhs", "rhs")
+    """A left-associative run of operators of one binding power: ``a + b - c`` is
+    ``Binary(["+", "-"], [a, b, c])``, evaluated left to right exactly as nested pairs would be,
+    but in a loop (a thousand-term sum needs no deep recursion)."""
 
-    def __init__(self, op, lhs, rhs):
-        self.op, self.lhs, self.rhs = op, lhs, rhs
+    __slots__ = ("ops", "operands")
+
+    def __init__(self, ops, operands):
+        self.ops, self.operands = ops, operands
+
+    @property
+    def op(self):
+        return self.ops[-1]
 
     def evaluate(self, env):
-        op = self.op
-        lv = self.lhs.evaluate(env)
-        rv = self.rhs.evaluate(env)
-        _initialized(op, lv, rv)
-        ln, rn = is_number(lv), is_number(rv)
-        if ln and rn:
-            if op == "+":
-                return float(lv) + float(rv)
-            if op == "-":
-                return float(lv) - float(rv)
-            if op == "*":
-                return float(lv) * float(rv)
-            if op == "/":
-                d = float(rv)
-                if d == 0.0:
-                    n = float(lv)
-                    return math.nan if n == 0 else math.copysign(math.inf, n) * math.copysign(1.0, d)
-                return float(lv) / d
-            if op in ("&", "|", "^"):
-                a, b = _to_int64(lv), _to_int64(rv)
-                return float(a & b if op == "&" else a | b if op == "|" else a ^ b)
-            if op == "&&":
-                return float(bool(lv) and bool(rv))
-            if op == "||":
-                return float(bool(lv) or bool(rv))
-        ls, rs = isinstance(lv, str), isinstance(rv, str)
-        if ls and rs and op == "+":
-            return _concat(lv, rv)
-        if op == ".." and ((ls and rs) or (ls and rn) or (ln and rs)):
-            return _concat(format_value(lv), format_value(rv))
-        raise ScriptError(
-            f"Operation [{op}] not permitted between {type_name(lv)} and {type_name(rv)}"
-        )
+        operands = self.operands
+        lv = operands[0].evaluate(env)
+        for op, rexpr in zip(self.ops, operands[1:]):
+            lv = _binary(op, lv, rexpr.evaluate(env))
+        return lv
+
+
+def _binary(op, lv, rv):
+    _initialized(op, lv, rv)
+    ln, rn = is_number(lv), is_number(rv)
+    if ln and rn:
+        if op == "+":
+            return float(lv) + float(rv)
+        if op == "-":
+            return float(lv) - float(rv)
+        if op == "*":
+            return float(lv) * float(rv)
+        if op == "/":
+            d = float(rv)
+            if d == 0.0:
+                n = float(lv)
+                return math.nan if n == 0 else math.copysign(math.inf, n) * math.copysign(1.0, d)
+            return float(lv) / d
+        if op in ("&", "|", "^"):
+            a, b = _to_int64(lv), _to_int64(rv)
+            return float(a & b if op == "&" else a | b if op == "|" else a ^ b)
+        if op == "&&":
+            return float(bool(lv) and bool(rv))
+        if op == "||":
+            return float(bool(lv) or bool(rv))
+    ls, rs = isinstance(lv, str), isinstance(rv, str)
+    if ls and rs and op == "+":
+        return _concat(lv, rv)
+    if op == ".." and ((ls and rs) or (ls and rn) or (ln and rs)):
+        return _concat(format_value(lv), format_value(rv))
+    raise ScriptError(
+        f"Operation [{op}] not permitted between {type_name(lv)} and {type_name(rv)}"
+    )
 
 
 #: the longest string a script may build (characters): a script that doubles a string on every tick
@@ -553,12 +572,18 @@ _LBP = {
 }
 _PREFIX_BP = 20
 
+#: how deeply a script may nest (parentheses, prefix operators, chained := and ?:, operator levels);
+#: real scripts nest a handful of levels, and a bound keeps parser and interpreter off Python's stack limit
+MAX_NESTING = 100
+_INT64_MAX = 2 ** 63 - 1
+
 
 class _Parser:
     def __init__(self, src: str):
         self.src = src
         self.toks = tokenize(src)
         self.i = 0
+        self.depth = 0
 
     def peek(self) -> Token:
         return self.toks[self.i]
@@ -580,17 +605,29 @@ class _Parser:
                 self.advance()
                 continue
             before = self.i
-            stmts.append(self.expr(0))
+            stmts.append(self.expr(0)[0])
             if self.i == before:  # pragma: no cover - prefix() always consumes or raises
                 self.error("Unexpected token", self.peek())
         return stmts
 
-    def prefix(self) -> Expr:
+    def _tall(self, height: int, at: Token) -> int:
+        """height, unless a node that tall would nest deeper than MAX_NESTING."""
+        if height > MAX_NESTING:
+            raise ScriptSyntaxError(
+                f"the script nests too deeply at position {at.pos}: more than {MAX_NESTING} levels of "
+                "parentheses, operators, := or ?:", at.pos)
+        return height
+
+    # prefix() and expr() return (node, height): the number of nodes on the longest path down from it,
+    # which is how deep evaluate() recurses; both are kept within MAX_NESTING (parse depth included)
+
+    def prefix(self) -> tuple[Expr, int]:
         t = self.peek()
         if t.kind == "op":
             if t.text in ("-", "~", "!"):
                 self.advance()
-                return Unary(t.text, self.expr(_PREFIX_BP))
+                rhs, h = self.expr(_PREFIX_BP)
+                return Unary(t.text, rhs), self._tall(h + 1, t)
             if t.text == "(":
                 self.advance()
                 e = self.expr(0)
@@ -601,26 +638,37 @@ class _Parser:
                 return e
         elif t.kind == "bool":
             self.advance()
-            return Literal(1.0 if t.text == "true" else 0.0)
+            return Literal(1.0 if t.text == "true" else 0.0), 1
         elif t.kind == "int":
             self.advance()
-            v = int(t.text[2:], 16) if t.text[:2] in ("0x", "0X") else int(t.text)
-            return Literal(v)
+            hexa = t.text[:2] in ("0x", "0X")
+            digits = t.text[2:].lstrip("0") if hexa else t.text.lstrip("0")
+            # int64, as BT.CPP: the length test first, so a 5,000-digit literal costs no conversion
+            v = None if len(digits) > (16 if hexa else 19) else int(digits or "0", 16 if hexa else 10)
+            if v is None or (not hexa and v > _INT64_MAX):
+                shown = t.text if len(t.text) <= 24 else t.text[:12] + "..." + t.text[-4:]
+                raise ScriptSyntaxError(
+                    f"the integer {shown} at position {t.pos} does not fit in 64 bits ({len(t.text):,} characters)",
+                    t.pos)
+            return Literal(v), 1
         elif t.kind == "real":
             self.advance()
-            return Literal(float(t.text))
+            return Literal(float(t.text)), 1
         elif t.kind == "str":
             self.advance()
-            return Literal(t.text)
+            return Literal(t.text), 1
         elif t.kind == "ident":
             self.advance()
-            return Name(t.text)
+            return Name(t.text), 1
         elif t.kind == "error":
             raise ScriptSyntaxError(f"Invalid token '{t.text}' at position {t.pos}", t.pos)
         self.error("Expected operand", t)
 
-    def expr(self, min_bp: int) -> Expr:
-        left = self.prefix()
+    def expr(self, min_bp: int) -> tuple[Expr, int]:
+        self.depth += 1  # the parser's own recursion (parentheses nest without adding nodes)
+        self._tall(self.depth, self.peek())
+        left, height = self.prefix()
+        run_bp = None  # the binding power of the flat Binary run `left` is, if any
         while True:
             t = self.peek()
             if t.kind != "op":
@@ -635,27 +683,40 @@ class _Parser:
                     raise ScriptSyntaxError(
                         f"the left side of [{op}] at position {t.pos} must be a blackboard entry", t.pos
                     )
-                left = Assignment(op, left, self.expr(0))
+                rhs, h = self.expr(0)
+                left, height = Assignment(op, left, rhs), self._tall(max(height, h) + 1, t)
                 break
             if op == "?":
                 self.advance()
-                then = self.expr(0)
+                then, h1 = self.expr(0)
                 c = self.peek()
                 if not (c.kind == "op" and c.text == ":"):
                     self.error("expected ':' in ternary expression", c)
                 self.advance()
-                left = Ternary(left, then, self.expr(4))
+                other, h2 = self.expr(4)
+                left, height = Ternary(left, then, other), self._tall(max(height, h1, h2) + 1, t)
                 break
             if op in _COMPARE:
-                ops, operands = [], [left]
+                ops, operands, h = [], [left], height
                 while self.peek().kind == "op" and self.peek().text in _COMPARE:
                     ops.append(self.advance().text)
-                    operands.append(self.expr(11))
-                left = Comparison(ops, operands)
+                    rhs, hr = self.expr(11)
+                    operands.append(rhs)
+                    h = max(h, hr)
+                left, height = Comparison(ops, operands), self._tall(h + 1, t)
+                run_bp = None
                 continue
             self.advance()
-            left = Binary(op, left, self.expr(lbp + 1))
-        return left
+            rhs, h = self.expr(lbp + 1)
+            if run_bp == lbp:  # same level as the run so far: extend it (left-associative)
+                left.ops.append(op)
+                left.operands.append(rhs)
+                height = self._tall(max(height, h + 1), t)
+            else:
+                left, height = Binary([op], [left, rhs]), self._tall(max(height, h) + 1, t)
+                run_bp = lbp
+        self.depth -= 1
+        return left, height
 
 
 class Script:
@@ -676,6 +737,8 @@ class Script:
             raise ScriptError(f"Error in script [{self.source}]: {e}") from None
         except (TypeError, ValueError, OverflowError) as e:
             raise ScriptError(f"Error in script [{self.source}]: {e}") from None
+        except RecursionError:  # deep in a deep tree: the script's own nesting is bounded by the parser
+            raise ScriptError(f"Error in script [{self.source}]: nested too deeply to evaluate here") from None
         return result
 
     def __repr__(self):
@@ -685,7 +748,10 @@ class Script:
 @lru_cache(maxsize=1024)
 def parse_script(source: str) -> Script:
     """Parse a script; raises ScriptSyntaxError (with .pos) when it is not valid."""
-    stmts = _Parser(source).parse_all()
+    try:
+        stmts = _Parser(source).parse_all()
+    except RecursionError:  # called deep in a deep stack already: the script's own nesting is bounded
+        raise ScriptSyntaxError("the script is nested too deeply to be parsed here", 0) from None
     if not stmts:
         raise ScriptSyntaxError("Empty Script", 0)
     return Script(source, stmts)

@@ -250,7 +250,10 @@ class World:
 
         eye, target, w, h = self.camera_view()
         rgb, _, _ = self.render(eye, target, w, h)
-        Image.fromarray(rgb).save(path)
+        from ...atomic import open_for_write
+
+        with open_for_write(path) as fh:
+            Image.fromarray(rgb).save(fh, format="PNG")
 
     def close(self) -> None:
         try:

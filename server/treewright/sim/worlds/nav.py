@@ -45,10 +45,11 @@ def husky_urdf() -> str:
             etree.SubElement(inertial, "mass", value="0.05")
             etree.SubElement(inertial, "inertia", ixx="1e-4", ixy="0", ixz="0", iyy="1e-4", iyz="0", izz="1e-4")
     try:
+        from ...atomic import open_for_write
+
         os.makedirs(out_dir, exist_ok=True)
-        tmp = out + f".{os.getpid()}.tmp"
-        tree.write(tmp)
-        os.replace(tmp, out)
+        with open_for_write(out) as fh:
+            tree.write(fh)
     except OSError:  # no writable temp dir: the original (it prints importer warnings on stdout)
         return src
     return out
