@@ -10,6 +10,14 @@
   const titleEl = document.getElementById("title");
   const legend = document.getElementById("legend");
   legend.innerHTML = CATS.map((c) => `<span class="chip cat-${c}">${c}</span>`).join("");
+  // Live monitor and replay (the "Live tree" panel): node status colours, breakpoints, blackboard, timeline.
+  const STATUSES = ["IDLE", "RUNNING", "SUCCESS", "FAILURE", "SKIPPED"];
+  const byUid = new Map(); // uid -> <g> of the drawn node
+  let status = {}; // uid -> {status, last}
+  let live = false;
+  let timeline = null; // {transitions, duration, robot_path}
+  let cursor = 0, playing = null, speed = 1;
+  const breakpoints = new Set();
 
   function el(tag, attrs, parent) {
     const e = document.createElementNS(SVG, tag);
@@ -63,6 +71,11 @@
     const cat = n.category === "Tree" || CATS.includes(n.category) ? n.category : "Unknown";
     const node = el("g", { class: `node cat-${cat}${n.known === false ? " unknown" : ""}`, transform: `translate(${n._x},${n._y})`, tabindex: "0" }, g);
     node.dataset.type = n.type;
+    if (n.uid !== undefined) {
+      node.dataset.uid = String(n.uid);
+      byUid.set(n.uid, node);
+      if (breakpoints.has(n.uid)) node.classList.add("bp");
+    }
     el("rect", { width: n._w, height: n._h, rx: 5, class: "box" }, node);
     el("rect", { width: n._w, height: HEAD, rx: 5, class: "head" }, node);
     const t = el("text", { x: 8, y: 14, class: "title" }, node);
@@ -73,8 +86,18 @@
     });
     const tip = el("title", {}, node);
     tip.textContent = `${n.category}${n.known === false ? " (not in any palette)" : ""}: ${label(n)}`;
-    const reveal = () => vscode.postMessage({ type: "reveal", range: n.range });
+    const reveal = () => n.range ? vscode.postMessage({ type: "reveal", range: n.range }) :
+      live && (stateEl.textContent = `${label(n)} is not in the open file (no element with the same tree and node IDs)`);
     node.addEventListener("click", reveal);
+    if (live && n.uid !== undefined && !timeline) {
+      node.addEventListener("contextmenu", (e) => {
+        e.preventDefault();
+        const on = !breakpoints.has(n.uid);
+        if (on) breakpoints.add(n.uid); else breakpoints.delete(n.uid);
+        node.classList.toggle("bp", on);
+        vscode.postMessage({ type: "breakpoint", uid: n.uid, action: on ? "set" : "clear" });
+      });
+    }
     node.addEventListener("keydown", (e) => { if (e.key === "Enter") reveal(); });
   }
   function render(graph, file) {
@@ -107,9 +130,140 @@
       graphEl.appendChild(section);
     }
   }
+  function paint(uid) {
+    const node = byUid.get(uid);
+    if (!node) return;
+    const s = status[uid] || { status: "IDLE", last: null };
+    STATUSES.forEach((k) => node.classList.remove("st-" + k));
+    node.classList.remove("faded");
+    if (s.status !== "IDLE") node.classList.add("st-" + s.status);
+    else if (s.last) node.classList.add("st-" + s.last, "faded");
+    node.dataset.status = s.status + (s.last ? "/" + s.last : "");
+  }
+  function setState(st) {
+    status = {};
+    for (const k in st || {}) status[Number(k)] = st[k];
+    byUid.forEach((_, uid) => paint(uid));
+  }
+  function apply(t) {
+    const s = status[t.uid] || (status[t.uid] = { status: "IDLE", last: null });
+    s.last = t.status === "IDLE" && (t.previous === "SUCCESS" || t.previous === "FAILURE") ? t.previous : null;
+    s.status = t.status;
+    paint(t.uid);
+  }
+  function stateAt(t) { // replay: every node's status after the transitions at or before t
+    status = {};
+    for (const x of timeline.transitions) {
+      if (x.t > t) break;
+      apply(x);
+    }
+    byUid.forEach((_, uid) => paint(uid));
+    const slider = document.getElementById("cursor");
+    if (slider) slider.value = String(t);
+    const tl = document.getElementById("time");
+    if (tl) tl.textContent = `${t.toFixed(3)} s / ${timeline.duration.toFixed(3)} s`;
+    drawRobot(t);
+  }
+  function drawRobot(t) {
+    const plot = document.getElementById("plot");
+    const path = (timeline && timeline.robot_path) || [];
+    if (!plot || !path.length) return;
+    plot.hidden = false;
+    if (!plot.firstChild) {
+      const xs = path.map((p) => p[1]), ys = path.map((p) => p[2]);
+      const x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
+      const sc = 180 / Math.max(x1 - x0, y1 - y0, 1e-6);
+      plot._map = (p) => [10 + (p[1] - x0) * sc, 190 - (p[2] - y0) * sc];
+      const svg = el("svg", { width: 200, height: 200, class: "robot" }, plot);
+      el("polyline", { points: path.map((p) => plot._map(p).join(",")).join(" "), class: "robot-path" }, svg);
+      plot._dot = el("circle", { r: 5, class: "robot-dot" }, svg);
+    }
+    let k = 0;
+    while (k + 1 < path.length && path[k + 1][0] <= t) k++;
+    const [cx, cy] = plot._map(path[k]);
+    plot._dot.setAttribute("cx", cx);
+    plot._dot.setAttribute("cy", cy);
+  }
+  function step(dir) {
+    const tr = timeline.transitions;
+    if (dir > 0) {
+      const nx = tr.find((x) => x.t > cursor + 1e-9);
+      cursor = nx ? nx.t : timeline.duration;
+    } else {
+      let pv = 0;
+      for (const x of tr) { if (x.t < cursor - 1e-9) pv = x.t; else break; }
+      cursor = pv;
+    }
+    stateAt(cursor);
+  }
+  function play(on) {
+    const btn = document.getElementById("play");
+    if (playing) { clearInterval(playing); playing = null; }
+    if (btn) btn.textContent = on ? "Pause" : "Play";
+    if (!on) return;
+    if (cursor >= timeline.duration) cursor = 0;
+    let last = performance.now();
+    playing = setInterval(() => {
+      const now = performance.now();
+      cursor = Math.min(timeline.duration, cursor + ((now - last) / 1000) * speed);
+      last = now;
+      stateAt(cursor);
+      if (cursor >= timeline.duration) play(false);
+    }, 50);
+  }
+  function setupTimeline(m) {
+    timeline = { transitions: m.transitions || [], duration: m.duration || 0, robot_path: m.robot_path || [] };
+    const c = document.getElementById("controls");
+    if (!c) return;
+    c.hidden = false;
+    const slider = document.getElementById("cursor");
+    slider.max = String(timeline.duration);
+    slider.step = String(Math.max(timeline.duration / 2000, 0.0005));
+    slider.oninput = () => { play(false); cursor = Number(slider.value); stateAt(cursor); };
+    document.getElementById("play").onclick = () => play(!playing);
+    document.getElementById("back").onclick = () => { play(false); step(-1); };
+    document.getElementById("fwd").onclick = () => { play(false); step(1); };
+    document.getElementById("speed").onchange = (e) => { speed = Number(e.target.value) || 1; };
+    cursor = 0;
+    stateAt(0);
+  }
+  function showBreakpoint(m) {
+    const bar = document.getElementById("break");
+    if (!bar) return;
+    bar.hidden = false;
+    bar.textContent = "";
+    const msg = document.createElement("span");
+    msg.textContent = `Stopped before [${m.uid}] ${m.name}: `;
+    bar.appendChild(msg);
+    for (const [action, text] of [["continue", "Continue"], ["success", "Return SUCCESS"], ["failure", "Return FAILURE"]]) {
+      const b = document.createElement("button");
+      b.textContent = text;
+      b.onclick = () => { bar.hidden = true; vscode.postMessage({ type: "breakpoint", uid: m.uid, action }); };
+      bar.appendChild(b);
+    }
+  }
   window.addEventListener("message", (e) => {
     const m = e.data;
-    if (m.type === "graph") render(m.graph, m.file);
+    if (m.type === "graph") {
+      live = !!m.live;
+      if (live && timeline) {
+        play(false);
+        timeline = null;
+        const c = document.getElementById("controls");
+        if (c) c.hidden = true;
+      }
+      byUid.clear();
+      render(m.graph, m.file);
+      if (m.state) setState(m.state);
+      else byUid.forEach((_, uid) => paint(uid));
+      if (m.note !== undefined) stateEl.textContent = m.note;
+    } else if (m.type === "transitions") m.items.forEach(apply);
+    else if (m.type === "timeline") setupTimeline(m);
+    else if (m.type === "blackboard") {
+      const bb = document.getElementById("bb");
+      if (bb) { bb.hidden = false; bb.querySelector("pre").textContent = JSON.stringify(m.data, null, 1); }
+    } else if (m.type === "breakpoint") showBreakpoint(m);
+    else if (m.type === "note") stateEl.textContent = m.message;
     else if (m.type === "error") stateEl.textContent = "error: " + m.message;
   });
   vscode.postMessage({ type: "ready" });

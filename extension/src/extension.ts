@@ -5,6 +5,7 @@ import { ExecuteCommandRequest, LanguageClient, State } from "vscode-languagecli
 import { createClient } from "./server";
 import { TreeViewPanel } from "./treeView";
 import { showReport } from "./report";
+import { LivePanel, connectMonitor, disconnectMonitor, openReplay } from "./live";
 
 let client: LanguageClient | undefined;
 let status: vscode.StatusBarItem;
@@ -23,6 +24,7 @@ async function startClient(context: vscode.ExtensionContext) {
     setStatus("$(error) Treewright", "Treewright: the server keeps stopping; see the output channel", true),
   );
   client = c;
+  c.onNotification("treewright/monitor", (ev) => LivePanel.onEvent(ev));
   c.onDidChangeState((e) => {
     if (e.newState === State.Running) setStatus("$(check) Treewright", "Treewright: language server running");
     else if (e.newState === State.Starting) setStatus("$(sync~spin) Treewright", "Treewright: starting the language server");
@@ -131,7 +133,7 @@ async function simulate(context: vscode.ExtensionContext) {
       if (!task) return;
       res = await serverCommand<any>("treewright.simulate", { uri, task, reportDir: reportDir.fsPath });
     }
-    showReport(context, res, reportDir, path.basename(ed.document.fileName));
+    showReport(context, res, reportDir, path.basename(ed.document.fileName), ed.document.uri);
     void vscode.window.showInformationMessage(`Treewright: simulation ${res?.passed ? "passed" : "failed"}.`);
   } catch (err) {
     if (/cancelled/i.test(errorText(err))) void vscode.window.showInformationMessage("Treewright: simulation cancelled.");
@@ -154,6 +156,18 @@ export async function activate(context: vscode.ExtensionContext) {
     }),
     vscode.commands.registerCommand("treewright.generateTree", generate),
     vscode.commands.registerCommand("treewright.simulateTree", () => simulate(context)),
+    vscode.commands.registerCommand("treewright.monitorConnect", (args?: { host?: string; port?: number }) =>
+      connectMonitor(context, serverCommand, args),
+    ),
+    vscode.commands.registerCommand("treewright.monitorDisconnect", () => disconnectMonitor(serverCommand)),
+    vscode.commands.registerCommand("treewright.openReplay", (file?: vscode.Uri | string, doc?: vscode.Uri | string) =>
+      openReplay(
+        context,
+        serverCommand,
+        typeof file === "string" ? vscode.Uri.file(file) : file,
+        typeof doc === "string" ? vscode.Uri.parse(doc) : doc,
+      ),
+    ),
     vscode.commands.registerCommand("treewright.restartServer", async () => {
       if (client) {
         try {

@@ -19,12 +19,12 @@ function runsOf(report: any): any[] {
   return [];
 }
 
-export function showReport(context: vscode.ExtensionContext, report: any, reportDir: vscode.Uri, file: string) {
+export function showReport(context: vscode.ExtensionContext, report: any, reportDir: vscode.Uri, file: string, doc?: vscode.Uri) {
   const panel = vscode.window.createWebviewPanel(
     "treewright.report",
     `Simulation: ${file}`,
     { viewColumn: vscode.ViewColumn.Beside, preserveFocus: true },
-    { enableScripts: false, localResourceRoots: [reportDir, context.globalStorageUri] },
+    { enableScripts: false, enableCommandUris: ["treewright.openReplay"], localResourceRoots: [reportDir, context.globalStorageUri] },
   );
   const nonce = crypto.randomBytes(16).toString("base64");
   const w = panel.webview;
@@ -44,14 +44,21 @@ export function showReport(context: vscode.ExtensionContext, report: any, report
       )}</figcaption></figure>`;
     })
     .join("");
+  // "Replay": the trace of the headline seed in the Live tree panel, with the robot's path on the same time cursor
+  const replayArgs = encodeURIComponent(JSON.stringify([vscode.Uri.joinPath(reportDir, "report.json").fsPath, doc?.toString()]));
+  const replay = runsOf(report).some((r: any) => Array.isArray(r?.trace) && r.trace.length)
+    ? `<p><a id="replay" class="button" href="command:treewright.openReplay?${replayArgs}" title="Replay the run in the tree view, with a timeline">Replay</a></p>`
+    : "";
   w.html = `<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">
 <meta http-equiv="Content-Security-Policy" content="default-src 'none'; img-src ${w.cspSource}; style-src 'nonce-${nonce}';">
 <style nonce="${nonce}">
 body{font-family:var(--vscode-font-family);color:var(--vscode-foreground);padding:1em}
 .ok{color:#3fb950}.bad{color:#f85149}table{border-collapse:collapse}td,th{padding:.2em .8em;border-bottom:1px solid #8884;text-align:left}
+.button{display:inline-block;padding:.3em 1em;background:var(--vscode-button-background);color:var(--vscode-button-foreground);text-decoration:none;border-radius:2px}
 figure{display:inline-block;margin:.5em}img{max-width:320px;border:1px solid #8886}pre{white-space:pre-wrap;font-size:90%}
 </style><title>Simulation report</title></head><body>
 <h2 id="verdict" class="${report?.passed ? "ok" : "bad"}">${report?.passed ? "PASSED" : "FAILED"} — ${esc(report?.task ?? report?.task_id ?? "")}</h2>
+${replay}
 ${rows ? `<table><tr><th>seed</th><th>verdict</th><th>reason</th></tr>${rows}</table>` : ""}
 ${imgs ? `<h3>Snapshots</h3>${imgs}` : ""}
 <details><summary>Full report (JSON)</summary><pre>${esc(JSON.stringify(report, null, 2))}</pre></details>

@@ -1,0 +1,165 @@
+// "Live tree": a running BehaviorTree.CPP tree (Groot2 publisher) or a replay (.btlog, report.json), drawn
+// by the same webview script as "Show tree" (media/tree.js) with node status colours, breakpoints, the
+// blackboard and a timeline. The server does the protocol work; this file only moves messages.
+import * as crypto from "crypto";
+import * as vscode from "vscode";
+
+type ServerCommand = <T = any>(command: string, arg: unknown) => Promise<T>;
+
+export class LivePanel {
+  private static current: LivePanel | undefined;
+  private docUri: vscode.Uri | undefined;
+  private ready: Promise<void>;
+  private markReady!: () => void;
+
+  static get(context: vscode.ExtensionContext, run: ServerCommand, title: string): LivePanel {
+    if (LivePanel.current) {
+      LivePanel.current.panel.title = title;
+      LivePanel.current.panel.reveal(vscode.ViewColumn.Beside, true);
+      return LivePanel.current;
+    }
+    const media = vscode.Uri.joinPath(context.extensionUri, "extension", "media");
+    const panel = vscode.window.createWebviewPanel(
+      "treewright.live",
+      title,
+      { viewColumn: vscode.ViewColumn.Beside, preserveFocus: true },
+      { enableScripts: true, localResourceRoots: [media], retainContextWhenHidden: true },
+    );
+    LivePanel.current = new LivePanel(panel, media, run);
+    return LivePanel.current;
+  }
+
+  private constructor(
+    readonly panel: vscode.WebviewPanel,
+    media: vscode.Uri,
+    private readonly run: ServerCommand,
+  ) {
+    this.ready = new Promise((r) => (this.markReady = r));
+    const nonce = crypto.randomBytes(16).toString("base64");
+    const w = panel.webview;
+    const script = w.asWebviewUri(vscode.Uri.joinPath(media, "tree.js"));
+    const style = w.asWebviewUri(vscode.Uri.joinPath(media, "tree.css"));
+    w.html = `<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8">
+<meta http-equiv="Content-Security-Policy" content="default-src 'none'; img-src ${w.cspSource} data:; style-src ${w.cspSource}; script-src 'nonce-${nonce}';">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<link rel="stylesheet" href="${style}"><title>Live tree</title></head>
+<body><div id="toolbar"><span id="title"></span><span id="state"></span></div>
+<div id="break" hidden></div>
+<div id="controls" hidden><button id="back" title="previous transition">◀ Step</button><button id="play">Play</button>
+<button id="fwd" title="next transition">Step ▶</button><input id="cursor" type="range" min="0" value="0">
+<span id="time"></span><select id="speed" title="playback speed"><option value="0.25">0.25×</option><option value="1" selected>1×</option><option value="4">4×</option><option value="16">16×</option></select></div>
+<div id="legend"></div><div id="side"><div id="plot" hidden></div><div id="bb" hidden><h3>Blackboard</h3><pre></pre></div></div><div id="graph"></div>
+<script nonce="${nonce}" src="${script}"></script></body></html>`;
+    w.onDidReceiveMessage((m) => this.onMessage(m));
+    panel.onDidDispose(() => {
+      if (LivePanel.current === this) LivePanel.current = undefined;
+    });
+  }
+
+  async post(msg: unknown) {
+    await this.ready;
+    await this.panel.webview.postMessage(msg);
+  }
+
+  setDocument(uri: vscode.Uri | undefined) {
+    this.docUri = uri;
+  }
+
+  private async onMessage(msg: any) {
+    if (msg.type === "ready") this.markReady();
+    else if (msg.type === "reveal" && msg.range && this.docUri) {
+      const r = msg.range;
+      const doc = await vscode.workspace.openTextDocument(this.docUri);
+      const visible = vscode.window.visibleTextEditors.find((e) => e.document.uri.toString() === this.docUri!.toString());
+      const ed = await vscode.window.showTextDocument(doc, { viewColumn: visible?.viewColumn ?? vscode.ViewColumn.One });
+      const range = new vscode.Range(r.start.line, r.start.character, r.end.line, r.end.character);
+      ed.selection = new vscode.Selection(range.start, range.start);
+      ed.revealRange(range, vscode.TextEditorRevealType.InCenterIfOutsideViewport);
+    } else if (msg.type === "breakpoint") {
+      try {
+        await this.run("treewright.monitor.breakpoint", { uid: msg.uid, action: msg.action });
+      } catch (err) {
+        void vscode.window.showErrorMessage(`Treewright: breakpoint: ${(err as Error)?.message ?? err}`);
+      }
+    }
+  }
+
+  /** A `treewright/monitor` notification from the server. */
+  static onEvent(ev: any) {
+    const p = LivePanel.current;
+    if (!p || !ev) return;
+    if (ev.kind === "transitions") void p.post({ type: "transitions", items: ev.items });
+    else if (ev.kind === "connected")
+      void p.post({ type: "graph", graph: ev.graph, state: ev.state, live: true, file: ev.endpoint, note: connectedNote(ev) });
+    else if (ev.kind === "blackboard") void p.post({ type: "blackboard", data: ev.data });
+    else if (ev.kind === "breakpoint") void p.post({ type: "breakpoint", uid: ev.uid, name: ev.name });
+    else if (ev.kind === "disconnected" || ev.kind === "note") void p.post({ type: "note", message: ev.message });
+    else if (ev.kind === "stopped") void p.post({ type: "note", message: "monitor stopped" });
+  }
+}
+
+function connectedNote(ev: any): string {
+  const n = Object.keys(ev.state ?? {}).length;
+  const mapped = ev.graph?.mapped ?? 0;
+  const what = ev.changed ? "a new tree" : ev.reconnect ? "reconnected" : "live";
+  return `${what}: ${n} nodes${mapped ? `, ${mapped} found in the open file` : ""} (right-click a node for a breakpoint)`;
+}
+
+function btDocument(): vscode.Uri | undefined {
+  const ed = vscode.window.activeTextEditor;
+  return ed && /\.(xml|btproj)$/i.test(ed.document.fileName) ? ed.document.uri : undefined;
+}
+
+export async function connectMonitor(context: vscode.ExtensionContext, run: ServerCommand, args?: { host?: string; port?: number }) {
+  const cfg = vscode.workspace.getConfiguration("treewright.monitor");
+  const host = args?.host ?? cfg.get<string>("host") ?? "localhost";
+  const port = args?.port ?? cfg.get<number>("port") ?? 1667;
+  const doc = btDocument();
+  try {
+    const res = await vscode.window.withProgress(
+      { location: vscode.ProgressLocation.Window, title: `Treewright: connecting to ${host}:${port}` },
+      () => run<any>("treewright.monitor.connect", { host, port, uri: doc?.toString() }),
+    );
+    const p = LivePanel.get(context, run, `Live: ${host}:${port}`);
+    p.setDocument(doc);
+    await p.post({ type: "graph", graph: res.graph, state: res.state, live: true, file: `${host}:${port}`, note: connectedNote(res) });
+    return res;
+  } catch (err) {
+    void vscode.window.showErrorMessage(`Treewright: live monitor: ${(err as Error)?.message ?? err}`);
+    return undefined;
+  }
+}
+
+export async function disconnectMonitor(run: ServerCommand) {
+  try {
+    await run("treewright.monitor.disconnect", {});
+    await LivePanel.onEvent({ kind: "stopped" });
+  } catch (err) {
+    void vscode.window.showErrorMessage(`Treewright: ${(err as Error)?.message ?? err}`);
+  }
+}
+
+export async function openReplay(context: vscode.ExtensionContext, run: ServerCommand, file?: vscode.Uri, doc?: vscode.Uri) {
+  if (!file) {
+    const pick = await vscode.window.showOpenDialog({
+      title: "Treewright: replay a BehaviorTree.CPP log or a simulation report",
+      filters: { "BT.CPP log or Treewright report": ["btlog", "json"] },
+    });
+    if (!pick?.length) return undefined;
+    file = pick[0];
+  }
+  doc = doc ?? btDocument();
+  try {
+    const res = await run<any>("treewright.replay.open", { path: file.fsPath, uri: doc?.toString() });
+    const p = LivePanel.get(context, run, `Replay: ${file.path.split("/").pop()}`);
+    p.setDocument(doc);
+    const notes = (res.notes ?? []).join("; ");
+    await p.post({ type: "graph", graph: res.graph, live: false, file: file.path.split("/").pop(), note: notes });
+    await p.post({ type: "timeline", transitions: res.transitions, duration: res.duration, robot_path: res.robot_path });
+    return res;
+  } catch (err) {
+    void vscode.window.showErrorMessage(`Treewright: replay: ${(err as Error)?.message ?? err}`);
+    return undefined;
+  }
+}
