@@ -143,7 +143,7 @@ def check_trees(ctx: CheckContext) -> None:
     main = root.get("main_tree_to_execute")
     ids = [t.get("ID") for t in trees if t.get("ID")]
     if main is not None:
-        if main not in doc.trees:
+        if main not in doc.trees and main not in doc.included_trees:  # BT.CPP runs an included tree too
             opts = suggest(main, ids)
             ctx.report(
                 "BT015",
