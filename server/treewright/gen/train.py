@@ -283,9 +283,12 @@ def train(
         if vloss is not None and (state["best_val"] is None or vloss <= state["best_val"]):
             state["best_val"], state["best_step"] = vloss, tag_step
             b = out / "best"
+            bt = b.with_name(b.name + ".tmp")  # the new best is complete before the old one goes
+            shutil.rmtree(bt, ignore_errors=True)
+            shutil.copytree(d / "adapter", bt)
+            atomic.write_text(bt / "treewright-checkpoint.json", json.dumps({"step": tag_step, "val_loss": vloss}))
             shutil.rmtree(b, ignore_errors=True)
-            shutil.copytree(d / "adapter", b)
-            atomic.write_text(b / "treewright-checkpoint.json", json.dumps({"step": tag_step, "val_loss": vloss}))
+            os.replace(bt, b)
         cks = sorted((p for p in (out / "checkpoints").glob("step-*") if not p.name.endswith(".tmp")),
                      key=lambda p: int(p.name.split("-")[1]))
         for old in cks[: -cfg.keep_checkpoints]:
