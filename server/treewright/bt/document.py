@@ -115,7 +115,7 @@ class Document:
     def _load_includes(self, max_files: int = 64) -> list:
         """Read <include path="..."/> files (relative to this file), recursively, for their trees and models.
 
-        Only regular files of at most 20 MB are read (a FIFO or device is reported, never waited on), and
+        Only regular files of at most 20 MiB are read (a FIFO or device is reported, never waited on), and
         what each file holds is cached until it changes (treewright.bt.files)."""
         import os
 
@@ -193,7 +193,7 @@ def _problem_of_parse(src, sub) -> str | None:
         return None
     p = sub.problem
     what = {"BT001": "is not well-formed XML", "BT002": "holds a DOCTYPE or ENTITY declaration, which is never loaded",
-            "BT004": "nests deeper than 256 levels", "BT005": "is larger than 20 MB"}.get(p.code, "cannot be read as XML")
+            "BT004": "nests deeper than 256 levels", "BT005": "is larger than 20 MiB"}.get(p.code, "cannot be read as XML")
     line, col = sub.index.position(p.span.start)
     return f" {what} (line {line + 1}, column {col + 1})"
 
@@ -229,7 +229,7 @@ def _read_included(full: str) -> IncludedFile:
 
 def read_included(full: str) -> IncludedFile:
     """The trees, models and includes of an included file; cached until the file changes. Raises OSError
-    (FIFO, device, directory, over 20 MB, missing) with a clear strerror."""
+    (FIFO, device, directory, over 20 MiB, missing) with a clear strerror."""
     from .files import FILES
 
     return FILES.get(full, _read_included, "include")

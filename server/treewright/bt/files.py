@@ -39,7 +39,7 @@ def _not_regular(path: str, mode: int) -> OSError:
 
 
 def _too_large(path: str, size: int, limit: int) -> OSError:
-    return OSError(errno.EFBIG, f"it is {size / 2 ** 20:.1f} MB, more than the {limit // 2 ** 20} MB Treewright reads",
+    return OSError(errno.EFBIG, f"it is {size / 2 ** 20:.1f} MiB, more than the {limit // 2 ** 20} MiB Treewright reads",
                    path)
 
 
