@@ -48,6 +48,52 @@ function freePort() {
   });
 }
 
+async function freePortPair() {
+  const canListen = (p) => new Promise((resolve) => {
+    const s = net.createServer();
+    s.once("error", () => resolve(false));
+    s.listen(p, "0.0.0.0", () => s.close(() => resolve(true)));
+  });
+  for (let i = 0; i < 50; i++) {
+    const p = 20000 + Math.floor(Math.random() * 40000);
+    if ((await canListen(p)) && (await canListen(p + 1))) return p;
+  }
+  throw new Error("no free port pair for the live monitor");
+}
+
+/** test/monitor/bt_runner.py: a BehaviorTree.CPP tree with a Groot2Publisher; send(cmd) answers a line. */
+function startRunner(tree, port) {
+  const proc = spawn(python, ["-u", path.join(repo, "test", "monitor", "bt_runner.py"), tree, String(port), "-"],
+    { stdio: ["pipe", "pipe", "ignore"] });
+  let buf = "";
+  const waiters = [];
+  proc.stdout.on("data", (d) => {
+    buf += d.toString();
+    let k;
+    while ((k = buf.indexOf("\n")) >= 0) {
+      const line = buf.slice(0, k);
+      buf = buf.slice(k + 1);
+      const w = waiters.findIndex((x) => line.startsWith(x.prefix));
+      if (w >= 0) waiters.splice(w, 1)[0].resolve(line);
+    }
+  });
+  const expect = (prefix, ms = 20_000) => new Promise((resolve) => {
+    const w = { prefix, resolve };
+    waiters.push(w);
+    setTimeout(() => resolve(null), ms);
+  });
+  const ready = expect("ready");
+  return {
+    ready,
+    send: (cmd, answer) => {
+      const p = answer ? expect(answer) : Promise.resolve(null);
+      proc.stdin.write(cmd + "\n");
+      return p;
+    },
+    stop: () => { try { proc.stdin.write("quit\n"); } catch { /* gone */ } setTimeout(() => proc.kill("SIGKILL"), 2000).unref(); },
+  };
+}
+
 async function waitHealthy(port, ms) {
   const end = Date.now() + ms;
   while (Date.now() < end) {
@@ -92,6 +138,11 @@ async function main() {
   settings["treewright.model"] = tiny;
   settings["treewright.generateOptions"] = { max_new_tokens: 160, repair: 0 };
   settings["treewright.simulationSeeds"] = [1, 2];
+  // live monitor: a real BehaviorTree.CPP process (behaviortreepy) with a Groot2 publisher on a free port pair
+  const livePort = await freePortPair();
+  settings["treewright.monitor.host"] = "127.0.0.1";
+  settings["treewright.monitor.port"] = livePort;
+  fs.copyFileSync(path.join(repo, "test", "monitor", "data", "tree1.xml"), path.join(ws, "live.xml"));
   fs.writeFileSync(settingsFile, JSON.stringify(settings, null, 2));
   const userData = path.join(tmp, "user-data");
   const extDir = path.join(tmp, "extensions");
@@ -326,6 +377,70 @@ async function main() {
     ok = await info.first().waitFor({ timeout: 20_000 }).then(() => true, () => false);
     await snap("simulation-diagnostics");
     record("failed nodes get information diagnostics", ok);
+
+    // 6b. live monitor: a running BT.CPP tree coloured by status in the Live tree panel, mapped onto the open file
+    const runner = startRunner(path.join(ws, "live.xml"), livePort);
+    try {
+      const up = await runner.ready;
+      await openFile("live.xml");
+      await runCommand("Treewright: Connect live monitor");
+      const liveTab = page.locator(".tab", { hasText: `Live: 127.0.0.1:${livePort}` });
+      ok = !!up && (await liveTab.first().waitFor({ timeout: 30_000 }).then(() => true, () => false));
+      const classesOf = async (uid) => {
+        for (const f of page.frames()) {
+          try {
+            const n = f.locator(`svg.graph g.node[data-uid="${uid}"]`);
+            if (await n.count()) return (await n.first().getAttribute("class")) ?? "";
+          } catch {
+            /* frame gone */
+          }
+        }
+        return null;
+      };
+      let drawn = null;
+      for (let i = 0; i < 100 && drawn === null; i++) {
+        drawn = await classesOf(3);
+        if (drawn === null) await page.waitForTimeout(200);
+      }
+      record("Connect live monitor draws the running tree", ok && drawn !== null, drawn ?? "no live node drawn");
+      await runner.send("tick", "ticked");
+      let seq = "", script = "";
+      for (let i = 0; i < 50 && !(/st-RUNNING/.test(seq) && /st-SUCCESS/.test(script)); i++) {
+        await page.waitForTimeout(200);
+        seq = (await classesOf(1)) ?? "";
+        script = (await classesOf(2)) ?? "";
+      }
+      await snap("live-running");
+      record("live colours: a running node and a finished one", /st-RUNNING/.test(seq) && /st-SUCCESS/.test(script) && !/faded/.test(script),
+        `seq "${seq}", Script "${script}"`);
+      await runner.send("run", "done");
+      let fail = "", root = "";
+      for (let i = 0; i < 50 && !(/st-FAILURE faded|faded.*st-FAILURE/.test(fail) && /st-SUCCESS/.test(root) && /faded/.test(root)); i++) {
+        await page.waitForTimeout(200);
+        fail = (await classesOf(9)) ?? "";
+        root = (await classesOf(1)) ?? "";
+      }
+      await snap("live-done");
+      record("live colours: nodes gone IDLE keep their last result, faded", /st-FAILURE/.test(fail) && /faded/.test(fail) && /st-SUCCESS/.test(root) && /faded/.test(root),
+        `Fail "${fail}", seq "${root}"`);
+      for (const f of page.frames()) {
+        try {
+          const n = f.locator('svg.graph g.node[data-uid="3"]');
+          if (await n.count()) { await n.first().click({ timeout: 5000 }); break; }
+        } catch {
+          /* frame gone */
+        }
+      }
+      let at = "";
+      for (let i = 0; i < 50 && !/Ln 5,/.test(at); i++) {
+        at = (await cursor.innerText({ timeout: 1000 }).catch(() => "")) ?? "";
+        await page.waitForTimeout(200);
+      }
+      record("clicking a live node reveals it in the open XML", /Ln 5,/.test(at), at);
+      await runCommand("Treewright: Disconnect live monitor");
+    } finally {
+      runner.stop();
+    }
 
     // 7. Generate BT from description: the tree goes below the <!-- Generate: ... --> comment, as one edit
     await openFile("gen.xml");
