@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import logging
+import os
 import sys
 
 
@@ -23,7 +24,21 @@ def run(args) -> int:
     logging.basicConfig(stream=sys.stderr, level=getattr(logging, args.log_level),
                         format="%(asctime)s %(name)s %(levelname)s %(message)s")
     from .handlers import create_server
+    from .jobs import stop_all
+    from .protocol import serve
 
     server = create_server(debounce=max(0.0, args.debounce_ms) / 1000.0)
-    server.start_io()
-    return 0
+    code = serve(server, sys.stdin.buffer, sys.stdout.buffer)
+    # exit now: a check still running (a slow file system) or a blocked read must not keep the process
+    # alive once the client asked it to go (LSP: 0 after shutdown, else 1; 1 on a broken stream)
+    try:
+        stop_all()
+    finally:
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):
+                pass
+        logging.shutdown()
+        os._exit(code)
+    return code  # pragma: no cover

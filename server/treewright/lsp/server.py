@@ -39,6 +39,7 @@ from ..check import check_text
 from ..check.diagnostic import Severity
 from .. import ide
 from .jobs import JobError, run_job
+from .protocol import HygieneProtocol
 from .settings import MAX_PALETTE_BYTES, check_settings, expand_palette_globs
 
 log = logging.getLogger("treewright.lsp")
@@ -152,7 +153,7 @@ class DocState:
 REQUEST_ID: contextvars.ContextVar = contextvars.ContextVar("treewright_request_id", default=None)
 
 
-class TreewrightProtocol(LanguageServerProtocol):
+class TreewrightProtocol(HygieneProtocol):
     """pygls 2.1 runs workspace/executeCommand through a built-in that awaits the command in a
     separate task, so $/cancelRequest cancels only the outer future and never reaches a running
     command. This records each request's id and forwards a cancel to the long job it started."""
