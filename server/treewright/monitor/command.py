@@ -59,13 +59,10 @@ def run_replay(args) -> int:
         raise UsageError(str(e)) from None
     for n in tl.notes:
         print(f"treewright replay: note: {n}", file=sys.stderr)
-    out = sys.stdout
-    try:
-        for x in tl.transitions:
-            out.write(_line(x.to_dict(), args.json) + "\n")
-        out.flush()
-    except BrokenPipeError:  # `treewright replay x.btlog | head`
-        sys.stderr.close()
+    out = sys.stdout  # a closed pipe (`| head`) is cli.main's to handle, as for every command
+    for x in tl.transitions:
+        out.write(_line(x.to_dict(), args.json) + "\n")
+    out.flush()
     return 0
 
 
