@@ -198,7 +198,11 @@ def drop_unparsable(parsed: ParsedXml, diagnostics, full_parse_below: int | None
     """Remove, in place, every fix whose result would not parse (see the module docstring)."""
     if parsed.root is None or not any(d.fixes for d in diagnostics):
         return
+    from ..cancel import checkpoint
+
     v = FixVerifier(parsed, full_parse_below)
-    for d in diagnostics:
+    for k, d in enumerate(diagnostics):
         if d.fixes:
             d.fixes = [f for f in d.fixes if v.ok(f.edits)]
+        if k & 1023 == 0:
+            checkpoint()  # a newer text superseded this check: stop here too
