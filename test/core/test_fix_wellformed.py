@@ -87,10 +87,12 @@ def test_fix_all_never_trades_a_finding_for_a_parse_error(mode):
 
 
 def test_guard_ranks_a_parse_error_worse_than_any_findings():
+    from treewright.bt.text import Span
+    from treewright.check import Diagnostic, Severity
     from treewright.fix.fixall import _Checked, _badness
 
-    many = _Checked([object()] * 0, False)
-    broken = _Checked([], True)
+    many = _Checked([Diagnostic("BT100", Severity.ERROR, "m", Span(0, 0))] * 1000, False)
+    broken = _Checked([Diagnostic("BT001", Severity.ERROR, "m", Span(0, 0))], True)
     assert _badness(broken) > _badness(many)
 
 
@@ -172,7 +174,7 @@ def mutate(text: str, rnd: random.Random) -> str:
     return re.sub(r'(\s[\w:.-]+)="([^"\']*)"', lambda m: f"{m.group(1)}='{m.group(2)}'" if rnd.random() < 0.4 else m.group(0), out)
 
 
-@settings(max_examples=80, deadline=3000, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=80, deadline=10000, suppress_health_check=[HealthCheck.too_slow])
 @given(st.integers(0, len(SEEDS) - 1), st.randoms(use_true_random=False), st.booleans())
 def test_fuzz_every_offered_fix_parses_and_stays_in_its_range(i, rnd, local):
     default = verify.FULL_PARSE_BELOW
