@@ -189,6 +189,7 @@ class TreewrightServer(LanguageServer):
         #: workspace folder -> (palette files, notes): treewright.palettes expanded once per settings change or
         #: file event, never per check
         self._palette_sets: dict[str, tuple[list[str], list[str]]] = {}
+        self._palette_gen = 0  # bumped when the settings change: an expansion of older settings is not kept
         self.jobs_running = 0
 
     # ---- documents -----------------------------------------------------------------------------
@@ -331,7 +332,7 @@ class TreewrightServer(LanguageServer):
         """(text, version, position codec) of an open BT document within the size limit, else None: editor
         features answer nothing for other XML, for files not open (never read from disk here) and for texts
         over the limit (their one diagnostic says why)."""
-        doc = self.workspace.text_documents.get(uri)
+        doc = self.workspace.text_documents.get(uri) if isinstance(uri, str) else None
         if doc is None:
             return None
         text = doc.source
@@ -384,10 +385,12 @@ class TreewrightServer(LanguageServer):
         base = self._palette_base(uri)
         with self._lock:
             hit = self._palette_sets.get(base)
+            gen = self._palette_gen
         if hit is None:
             hit = self._expand(base)
             with self._lock:
-                self._palette_sets[base] = hit
+                if gen == self._palette_gen:
+                    self._palette_sets.setdefault(base, hit)
         return hit
 
     def palette_files(self, uri: str) -> list[str]:
@@ -402,10 +405,13 @@ class TreewrightServer(LanguageServer):
         with self._lock:
             bases |= set(self._palette_sets)
             old = dict(self._palette_sets)
+            gen = self._palette_gen
         new = {}
-        for base in sorted(bases):
-            new[base] = await asyncio.get_running_loop().run_in_executor(self.feature_pool, self._expand, base)
+        for base in sorted(bases):  # the default executor: not behind editor features or checks
+            new[base] = await asyncio.get_running_loop().run_in_executor(None, self._expand, base)
         with self._lock:
+            if gen != self._palette_gen:
+                return False  # the settings changed meanwhile: their own refresh counts
             self._palette_sets = new
         return any(old.get(b, ([], []))[0] != v[0] for b, v in new.items())
 
@@ -468,7 +474,9 @@ class TreewrightServer(LanguageServer):
     async def load_settings(self, initial: Any = None) -> None:
         """Take the settings (initial ones from initializationOptions or a didChangeConfiguration, then
         workspace/configuration), check their types, expand treewright.palettes, and say what was wrong."""
-        raw = initial if initial is not None else None
+        raw = initial
+        if initial is not None:  # usable at once, by checks of documents opened meanwhile
+            self.settings, _ = check_settings(initial)
         caps = self.client_capabilities
         if caps and caps.workspace and caps.workspace.configuration:
             try:
@@ -496,7 +504,11 @@ class TreewrightServer(LanguageServer):
         with self._lock:
             self._palette_sets.clear()
             self._palettes.clear()
-        await self.refresh_palette_sets()
+            self._palette_gen += 1
+        try:
+            await self.refresh_palette_sets()
+        except Exception:  # checks expand lazily then, with the same bounds
+            log.exception("expanding treewright.palettes failed")
 
     def task_folders(self) -> list[str]:
         """The setting treewright.tasks: folders of tasks (each holding <id>/task.json), relative ones
