@@ -125,3 +125,16 @@ def test_simulate_refuses_an_exponential_tree_as_invalid():
     rep = simulate(chain(30).replace("<AlwaysSuccess/>", '<MoveTo x="0" y="0"/>'), "t1-navigation", seeds=[1])
     assert time.perf_counter() - t0 < 10
     assert rep.invalid and [d["code"] for d in rep.diagnostics] == ["BT304"]
+
+
+def test_a_single_tree_without_id_calling_included_trees_is_measured_too():
+    """A file's one tree without ID, whose SubTrees come from an included file (simulate attaches
+    those trees to the document before it builds the executor)."""
+    included = Document(chain(30))
+    doc = Document('<root BTCPP_format="4"><BehaviorTree><Sequence><SubTree ID="T0"/></Sequence>'
+                   "</BehaviorTree></root>")
+    doc.trees.update(included.trees)
+    t0 = time.perf_counter()
+    with pytest.raises(ExecutorError, match="BT304: Tree \\(the tree without ID\\) .*\\(it calls T0 1 time, T0 calls T1"):
+        Executor(doc, {})
+    assert time.perf_counter() - t0 < 5

@@ -75,6 +75,13 @@ class Sizes:
                 stack.append((c, iter(self.shape(c)[1])))
         return self.size[start]
 
+    def of_element(self, tree_el) -> int:
+        """The count for a <BehaviorTree> that is not in `trees` (a file's one tree without ID)."""
+        n, calls = tree_shape(tree_el)
+        for c in calls:
+            n = min(n + self.of(c), self.cap)
+        return n
+
     def too_big(self, tid: str) -> bool:
         return self.of(tid) > self.limit
 
@@ -83,7 +90,7 @@ class Sizes:
         parts = []
         seen = {tid}
         while len(parts) < steps:
-            _n, calls = self.shape(tid)
+            _n, calls = self.shape(tid) if tid in self.trees else (0, [])
             counts: dict[str, int] = {}
             for c in calls:
                 if c in self.trees:
@@ -100,9 +107,15 @@ class Sizes:
             parts.append("...")
         return ", ".join(parts)
 
-    def message(self, tid: str) -> str:
+    def message(self, tid: str, tree_el=None) -> str:
         shown = tid or "(the tree without ID)"
         why = self.explain(tid)
+        if tree_el is not None and not why:  # a tree outside `trees`: say what it calls
+            calls = [c for c in tree_shape(tree_el)[1] if c in self.trees]
+            if calls:
+                best = max(set(calls), key=lambda c: (calls.count(c) * self.of(c), c))
+                n = calls.count(best)
+                why = f"it calls {best} {n} time{'s' if n != 1 else ''}, " + self.explain(best)
         return (f"Tree {shown} expands to more than {self.limit:,} nodes when instantiated: every <SubTree> call "
                 f"builds its own copy of the tree it calls" + (f" ({why})" if why else "") + ". "
                 "BehaviorTree.CPP would try to build them all, and Treewright's simulator refuses trees that big. "
@@ -116,6 +129,11 @@ def check_size(ctx: CheckContext, limit: int = MAX_TREE_NODES) -> None:
         return
     sizes = Sizes(doc.trees, limit)
     main = doc.main_tree_id
+    if main == "" and len(doc.tree_elements) == 1 and "" not in doc.trees:  # one tree, no ID
+        el = doc.tree_elements[0]
+        if sizes.of_element(el) > limit:
+            ctx.report("BT304", Severity.ERROR, sizes.message("", el), ctx.name_span(el))
+        return
     if main is not None and main in doc.trees:
         report = [main] if sizes.too_big(main) else []
     else:

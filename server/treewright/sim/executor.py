@@ -2125,8 +2125,11 @@ class Executor:
         self.tree_id = tid
         if max_nodes is not None:
             sizes = Sizes(document.trees, max_nodes)
-            if tid in document.trees and sizes.too_big(tid):
-                raise ExecutorError(f"BT304: {sizes.message(tid)}")
+            if document.trees.get(tid) is tree_el:
+                if sizes.too_big(tid):
+                    raise ExecutorError(f"BT304: {sizes.message(tid)}")
+            elif sizes.of_element(tree_el) > max_nodes:
+                raise ExecutorError(f"BT304: {sizes.message(tid, tree_el)}")
         try:
             self.root = self._build_tree(tree_el, tid, self.root_blackboard, tid or "BehaviorTree", [tid] if tid else [])
         except RecursionError:
