@@ -103,7 +103,10 @@
   function render(graph, file) {
     graphEl.textContent = "";
     titleEl.textContent = file || "";
-    stateEl.textContent = graph.notBehaviorTree ? "not a BehaviorTree.CPP file" : graph.wellFormed ? "" : "the XML is not well-formed: showing what could be read";
+    stateEl.textContent = graph.tooLarge ? (graph.message || "the file is too large to show")
+      : graph.notBehaviorTree ? "not a BehaviorTree.CPP file"
+      : (graph.wellFormed ? "" : "the XML is not well-formed: showing what could be read")
+        + (graph.truncated ? (graph.wellFormed ? "" : "; ") + "a large file: showing its first 10,000 nodes" : "");
     if (!graph.trees || !graph.trees.length) {
       const p = document.createElement("p");
       p.className = "empty";
