@@ -84,7 +84,7 @@ class FileCache:
 
     Thread-safe; at most `entries` files are kept (least recently used ones go first)."""
 
-    def __init__(self, entries: int = 256):
+    def __init__(self, entries: int = 1024):
         self.entries = entries
         self._lock = threading.Lock()
         self._data: OrderedDict[tuple, tuple[tuple, bool, Any]] = OrderedDict()
@@ -122,4 +122,4 @@ class FileCache:
 
 
 #: included files and palette files, shared by check, fix and the language server
-FILES = FileCache()
+FILES = FileCache(1024)
