@@ -12,6 +12,7 @@ A task is named either by an ID or by a folder path:
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 from . import TASKS
@@ -56,6 +57,17 @@ def _ids_in(folder: Path) -> list[str]:
 def task_ids() -> list[str]:
     """Every ID the search path holds (tasks/ and the extra folders), sorted."""
     return sorted({i for f in search_path() for i in _ids_in(f)})
+
+
+#: the comment a tree file names its task with: <!-- treewright-task: t1-navigation -->
+TASK_COMMENT = re.compile(r"<!--\s*treewright-task\s*:\s*([A-Za-z0-9_.\-]+)\s*-->")
+
+
+def task_from_text(text: str) -> str | None:
+    """The task a file's first ``<!-- treewright-task: ID -->`` comment names, or None. The name is
+    returned as written (callers refuse one that is not an ID: a file never names a path)."""
+    m = TASK_COMMENT.search(text)
+    return m.group(1) if m else None
 
 
 def is_id(name: str) -> bool:

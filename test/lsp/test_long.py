@@ -61,6 +61,29 @@ async def test_simulate_reports_progress_and_failed_nodes(client: LanguageClient
     assert not [d for d in await ed.diagnostics(uri, v) if d.code == "simulation"]
 
 
+async def test_simulate_runs_the_trees_of_included_files(client: LanguageClient):
+    """The editor's simulate resolves <include> against the document's folder, as check and the CLI do:
+    a main tree that lives in an included file runs (it reaches (0, 0) and fails at (200, 3))."""
+    ed = client.editor
+    inc = client.workspace_root / "parts.xml"
+    inc.write_text(NAV.split("\n", 1)[1].replace('main_tree_to_execute="MainTree"', ""))
+    uri = (client.workspace_root / "main.xml").as_uri()
+    ed.open(uri, '<!-- treewright-task: t1-navigation -->\n<root BTCPP_format="4" main_tree_to_execute="MainTree">\n'
+                 '  <include path="parts.xml"/>\n</root>\n')
+    await ed.diagnostics(uri)
+    res = await _cmd(client, "treewright.simulate", {"uri": uri, "seeds": [1]})
+    assert res["passed"] is False and not res.get("invalid"), res.get("reason")
+    assert "unreachable" in res["seeds"][0]["reason"] or "(200, 3)" in res["seeds"][0]["reason"], res["seeds"][0]
+
+
+async def test_a_task_comment_naming_a_path_is_not_a_task(client: LanguageClient):
+    ed = client.editor
+    uri = (client.workspace_root / "climb.xml").as_uri()
+    ed.open(uri, NAV.replace("t1-navigation", "../tasks/t1-navigation"))
+    res = await _cmd(client, "treewright.simulate", {"uri": uri})
+    assert res["needTask"] is True
+
+
 async def test_simulate_asks_for_a_task(client: LanguageClient):
     ed = client.editor
     uri = (client.workspace_root / "plain.xml").as_uri()

@@ -249,4 +249,4 @@ def is_bt_document(text: str) -> bool:
     m = _PROLOG.match(head)
     if not _ROOT_START.match(head, m.end()):
         return False
-    return "<BehaviorTree" in text or "<TreeNodesModel" in text
+    return "<BehaviorTree" in text or "<TreeNodesModel" in text or "<include" in text  # a file of includes only

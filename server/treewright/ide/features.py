@@ -571,7 +571,6 @@ def tree_graph(snap: Snapshot, limit: int = MAX_GRAPH_NODES) -> dict:
 # comments the commands read
 
 _GENERATE = re.compile(r"<!--\s*Generate\s*:\s*(.*?)\s*-->", re.S | re.I)
-_TASK = re.compile(r"<!--\s*treewright-task\s*:\s*([A-Za-z0-9_.\-]+)\s*-->")
 
 
 def generate_comment(text: str, offset: int) -> tuple[str, int] | None:
@@ -593,5 +592,9 @@ def generate_comment(text: str, offset: int) -> tuple[str, int] | None:
 
 
 def task_comment(text: str) -> str | None:
-    m = _TASK.search(text)
-    return m.group(1) if m else None
+    """The task ID the file's treewright-task comment names; None without one or when it names a path
+    (a file names a task by ID only, never a folder it could climb out with)."""
+    from ..taskdir import is_id, task_from_text
+
+    t = task_from_text(text)
+    return t if t is not None and is_id(t) else None

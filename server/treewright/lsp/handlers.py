@@ -86,7 +86,7 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
 
     async def on_snapshot(ls: TreewrightServer, uri: str, work, empty=None):
         """work(snapshot, positions) in a feature thread, for an open BT document within the size limit;
-        `empty` for anything else (other XML, a file not open, a text over 20 MB)."""
+        `empty` for anything else (other XML, a file not open, a text over 20 MiB)."""
         opened = ls.open_text(uri)
         if opened is None:
             return empty
@@ -212,7 +212,7 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
             raise ValueError("treeGraph needs {uri}")
         if ls.is_open_but_too_large(uri):
             return {"trees": [], "main": None, "wellFormed": False, "tooLarge": True,
-                    "message": f"The file is larger than {MAX_BYTES // 2 ** 20} MB: Treewright does not show it."}
+                    "message": f"The file is larger than {MAX_BYTES // 2 ** 20} MiB: Treewright does not show it."}
 
         def work(snap, pos):
             g = ide.tree_graph(snap)
@@ -244,7 +244,7 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
             return {"applied": [], "remaining": 0, "message": "Not a BehaviorTree.CPP file."}
         if too_large(doc.source):
             return {"applied": [], "remaining": 1,
-                    "message": f"The file is larger than {MAX_BYTES // 2 ** 20} MB: Treewright does not fix it."}
+                    "message": f"The file is larger than {MAX_BYTES // 2 ** 20} MiB: Treewright does not fix it."}
         text = doc.source
         palette = ls.palette_for(uri, text)
         res = await asyncio.get_running_loop().run_in_executor(ls.check_pool, lambda: fix_all(text, palette, path=to_fs_path(uri) if uri.startswith("file:") else None))
@@ -330,7 +330,9 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
             raise ValueError(f"treewright.simulationSeeds must be a list of integers, not {seeds!r}")
         report_dir = _arg(args, "reportDir")
         report = await ls.run_long(f"Treewright: simulating {task}", "treewright.lsp.longwork", "simulate_job",
-                                   (text, task, seeds, report_dir), {"task_folders": ls.task_folders()},
+                                   (text, task, seeds, report_dir),
+                                   {"task_folders": ls.task_folders(),
+                                    "path": to_fs_path(uri) if uri.startswith("file:") else None},
                                    timeout=float(ls.settings.get("simulateTimeout") or 900))
         st = ls.docs.get(uri)
         cur = ls.workspace.get_text_document(uri)

@@ -72,13 +72,13 @@ def generate_job(description: str, palette_files: list[str], task: str | None, o
 
 
 def simulate_job(text: str, task: str, seeds, report_dir, progress=None, cancel=None,
-                 task_folders: list[str] | None = None):
+                 task_folders: list[str] | None = None, path: str | None = None):
     from ..sim import api
     from ..taskdir import set_search_path
 
     set_search_path(task_folders)
 
-    report = api.simulate(text, task, seeds=seeds, progress=progress, cancel=cancel,
+    report = api.simulate(text, task, seeds=seeds, progress=progress, cancel=cancel, path=path,  # <include>s resolve
                           report_dir=Path(report_dir) if report_dir else None)
     out = _jsonable(report)
     if isinstance(out, dict) and "passed" not in out:

@@ -3,7 +3,6 @@ PyBullet world under each seed and judge the whole job. The CLI (`treewright sim
 language server ("Treewright: Simulate tree") both call this."""
 from __future__ import annotations
 
-import re
 import threading
 import time
 from pathlib import Path
@@ -13,6 +12,7 @@ from ..bt.palette import Palette, PaletteError
 from ..cancel import Cancelled
 from ..check import check_source, check_text
 from ..check.diagnostic import Severity
+from ..taskdir import task_from_text  # noqa: F401  (the task comment; re-exported for callers of sim.api)
 from .executor import Clock, Executor, ExecutorError, WallTimeExceeded
 from .report import SeedResult, SimulationReport, plot_path, write_report
 from .rules import Outcome, judge
@@ -21,13 +21,6 @@ from .tasks import Task, TaskError, load_task
 #: simulated seconds between two ticks of the tree (physics runs at 60 Hz in between)
 TICK_DT = 0.1
 
-_TASK_COMMENT = re.compile(r"<!--\s*treewright-task\s*:\s*([A-Za-z0-9_.-]+)\s*-->")
-
-
-def task_from_text(text: str) -> str | None:
-    """The task named by a comment such as <!-- treewright-task: t1-navigation --> (first one), or None."""
-    m = _TASK_COMMENT.search(text)
-    return m.group(1) if m else None
 
 
 #: wall-clock seconds a whole seed set may take (a tree that spins without letting simulated time
