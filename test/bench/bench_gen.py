@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import json
+import os
 import resource
 import sys
 import time
@@ -102,6 +103,47 @@ def main() -> int:
         dec[name] = {"tokens": n, "rows": k, "s": dt, "tokens_per_s": n / dt}
     out["decode_batch"] = dec
 
+    # the decoding levers of issue 16, each against plain transformers + peft greedy (above), same prompt:
+    # the adapter merged into the weights (same tokens), int8 decoder weights (approximate), on the
+    # threads the policy picks; then the default path with CPU burners on every core (load)
+    from treewright.gen.backend import load_model
+
+    fast = {"fp (merged)": load_model(lm.spec, quantize="fp"), "int8 (merged)": load_model(lm.spec, quantize="int8")}
+    unmerged = load_model(lm.spec, merge=False)
+    lev = {}
+    texts = {}
+    for name, l in [("peft unmerged", unmerged), *fast.items()]:
+        decode_batch(l, prompt, k=1, ebnf=gebnf, max_new_tokens=4, temperature=0, seed=0)
+        for k in (1, 4):
+            t0 = time.perf_counter()
+            cs, _ = decode_batch(l, prompt, k=k, ebnf=gebnf, max_new_tokens=a.tokens, temperature=0 if k == 1 else 1.0,
+                                 seed=0)
+            dt = time.perf_counter() - t0
+            n = sum(c.new_tokens for c in cs)
+            lev[f"{name} k{k}"] = {"tokens": n, "rows": k, "s": dt, "tokens_per_s": n / dt, "vs_plain": n / dt / base}
+            if k == 1:
+                texts[name] = cs[0].text
+    out["levers"] = lev
+    out["same_tokens_as_unmerged"] = {n: texts[n] == texts["peft unmerged"] for n in fast}
+
+    import subprocess
+
+    burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(os.cpu_count() or 1)]
+    try:
+        time.sleep(2.0)
+        loaded = {}
+        for name, l in fast.items():
+            t0 = time.perf_counter()
+            cs, _ = decode_batch(l, prompt, k=1, ebnf=gebnf, max_new_tokens=a.tokens, temperature=0, seed=0)
+            dt = time.perf_counter() - t0
+            loaded[name] = {"tokens": cs[0].new_tokens, "s": dt, "tokens_per_s": cs[0].new_tokens / dt,
+                            "vs_quiet": cs[0].new_tokens / dt / lev[f"{name} k1"]["tokens_per_s"]}
+    finally:
+        for b in burners:
+            b.kill()
+    out["under_load"] = loaded
+    del unmerged, fast
+
     t = time.perf_counter()
     r = generate(GenerationRequest(task_id=a.task, samples=1))
     out["t1_complete_tree"] = {"s": time.perf_counter() - t, "ok": r.ok, "attempts": len(r.attempts),
@@ -117,6 +159,12 @@ def main() -> int:
     for k, v in out["decode_batch"].items():
         print(f"{k:>22}: {v['tokens']} tokens ({v['rows']} rows) in {v['s']:.2f} s = {v['tokens_per_s']:.1f} tokens/s "
               f"({v['tokens_per_s'] / base:.2f}x plain greedy)")
+    for k, v in out["levers"].items():
+        print(f"{k:>22}: {v['tokens']} tokens ({v['rows']} rows) in {v['s']:.2f} s = {v['tokens_per_s']:.1f} tokens/s "
+              f"({v['vs_plain']:.2f}x plain greedy)")
+    print("same greedy tokens as peft unmerged: " + ", ".join(f"{k} {v}" for k, v in out["same_tokens_as_unmerged"].items()))
+    for k, v in out["under_load"].items():
+        print(f"{k:>22} with {os.cpu_count()} CPU burners: {v['tokens_per_s']:.1f} tokens/s ({v['vs_quiet']:.2f}x its quiet figure)")
     c = out["t1_complete_tree"]
     print(f"t1 complete checked tree (--samples 1): {c['s']:.1f} s, ok={c['ok']}, attempts={c['attempts']}, "
           f"{c['generated_tokens']} generated + {c['prompt_tokens']} prompt tokens")

@@ -14,7 +14,7 @@ def test_embedded_default_converts_once_and_generates_valid_trees():
     lm = get_model("embedded", progress=lambda m, f=None: msgs.append(m))  # fresh TREEWRIGHT_CACHE (conftest)
     assert any("converting GGUF to safetensors" in m for m in msgs)
     assert (embedded_cache_dir() / "model.safetensors").is_file()
-    assert type(lm.model).__name__.startswith("Peft") and lm.prompt_style == "chat"
+    assert lm.spec.adapter is not None and lm.prompt_style == "chat"  # the shipped adapter, merged for decoding
     for task in ("t1-navigation", "t3-fallback-navigation", "t9-multi-station-assembly"):
         res = generate(GenerationRequest(task_id=task, repair=1, max_new_tokens=600))
         _, diags = check_text(res.text, Palette.from_files([task_palette(task)]))

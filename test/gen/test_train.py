@@ -118,7 +118,11 @@ def test_train_checkpoint_resume_and_adapter_roundtrip(tiny_model_dir, tmp_path)
         a = base.model(input_ids=ids).logits
         b = tuned.model(input_ids=ids).logits
     assert not torch.allclose(a, b)
-    assert type(tuned.model).__name__.startswith("Peft")
+    # loaded through peft for training and inspection, merged into the weights for inference
+    raw = load_model(resolve_model(str(tiny_model_dir), adapter=str(best)), merge=False)
+    assert type(raw.model).__name__.startswith("Peft") and not type(tuned.model).__name__.startswith("Peft")
+    with torch.no_grad():
+        assert torch.allclose(raw.model(input_ids=ids).logits, b, atol=1e-5)
 
 
 def test_memorized_tree_goes_through_static_fix(tiny_model_dir, tmp_path):

@@ -65,6 +65,7 @@ class GenerationRequest:
     max_new_tokens: int = 768
     device: str | None = None
     dtype: str | None = None
+    quantize: str | None = None  # fp | int8 (CPU); None: TREEWRIGHT_QUANTIZE, else fp
     time_budget_s: float | None = None
     grammar: GrammarOptions = field(default_factory=GrammarOptions)
     ports_in_prompt: bool | None = None
@@ -139,6 +140,7 @@ def request_from_args(args) -> GenerationRequest:
         repair=max(0, args.repair), samples=max(1, args.samples), simulate=bool(args.task and (args.simulate or args.samples > 1)),
         seed=args.seed, temperature=args.temperature, max_new_tokens=args.max_new_tokens,
         device=args.device, dtype=args.dtype, time_budget_s=args.time_budget, ground=not args.no_ground,
+        quantize=getattr(args, "quantize", None),
         sample_temperature=args.sample_temperature,
         grammar=GrammarOptions(max_depth=max(1, args.max_depth), max_children=max(1, args.max_children)),
     )
@@ -243,7 +245,7 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
     palette, shown = resolve_palette(req, description)
     check_cancel()
     try:
-        lm = get_model(req.model, req.adapter, req.device, req.dtype, progress, cancel)
+        lm = get_model(req.model, req.adapter, req.device, req.dtype, progress, cancel, quantize=req.quantize)
     except ModelError as e:
         raise GenerationError(str(e)) from e
     if shots is None:

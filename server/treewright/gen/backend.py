@@ -216,6 +216,7 @@ class LoadedModel:
     dtype: str
     load_s: float = 0.0
     lock: threading.Lock = field(default_factory=threading.Lock)
+    quantize: str = "fp"
 
     @property
     def prompt_style(self) -> str:
@@ -252,14 +253,51 @@ def pick_dtype(dtype: str | None, device: str) -> str:
     return dtype
 
 
+#: weight formats for inference: "fp" keeps the loaded dtype; "int8" quantizes the decoder's linear layers
+#: (torch dynamic quantization, CPU only; the output head stays in full precision)
+QUANTIZE = ("fp", "int8")
+
+
+def default_quantize() -> str:
+    """TREEWRIGHT_QUANTIZE (fp | int8), else fp."""
+    q = os.environ.get("TREEWRIGHT_QUANTIZE", "fp").strip().lower() or "fp"
+    if q not in QUANTIZE:
+        raise ModelError(f"TREEWRIGHT_QUANTIZE={q!r}: use one of {', '.join(QUANTIZE)}")
+    return q
+
+
+def prepare_for_inference(model, device: str, quantize: str = "fp"):
+    """The loaded model made fast for decoding: a LoRA adapter merged into its base weights (the same
+    function: W + BA is computed once instead of at every layer of every token), then, with
+    ``quantize="int8"`` on CPU, the decoder's linear layers as dynamically quantized int8 (an
+    approximation: the eval says whether it costs task success). The output head and embeddings stay
+    as they are (decode.py computes the head only for the tokens the grammar allows)."""
+    import torch
+
+    if hasattr(model, "merge_and_unload"):
+        model = model.merge_and_unload()
+    if quantize == "int8":
+        if device != "cpu":
+            raise ModelError("int8 quantization is for CPU inference (use --dtype on a GPU)")
+        inner = getattr(model, "model", None)
+        if inner is None:
+            raise ModelError("int8: the model has no decoder stack (.model) to quantize")
+        model.model = torch.ao.quantization.quantize_dynamic(inner, {torch.nn.Linear}, dtype=torch.qint8)
+    model.eval()
+    return model
+
+
 def load_model(
     spec: ModelSpec,
     device: str | None = None,
     dtype: str | None = None,
     progress: Progress | None = None,
     cancel: threading.Event | None = None,
+    quantize: str | None = None,
+    merge: bool = True,
 ) -> LoadedModel:
-    """Load the base model and tokenizer (never from a hub) and apply the adapter."""
+    """Load the base model and tokenizer (never from a hub) and apply the adapter; for inference
+    (``merge``) the adapter is merged into the weights and ``quantize`` applied (prepare_for_inference)."""
     progress = progress or _noop
     t0 = time.time()
     import torch
@@ -297,12 +335,19 @@ def load_model(
         except (OSError, ValueError, RuntimeError) as e:
             raise ModelError(f"cannot apply adapter {spec.adapter}: {e}") from e
         model.to(device)
+    quantize = quantize or "fp"
+    if quantize not in QUANTIZE:
+        raise ModelError(f"quantize={quantize!r}: use one of {', '.join(QUANTIZE)}")
+    if merge and dtype != "8bit":
+        model = prepare_for_inference(model, device, quantize)
+    elif quantize != "fp":
+        raise ModelError("int8 needs the adapter merged (merge=True) and a float model")
     model.eval()
     if tok.pad_token_id is None:
         tok.pad_token = tok.eos_token
     if spec.chat_template and not getattr(tok, "chat_template", None):
         tok.chat_template = spec.chat_template
-    return LoadedModel(spec, model, tok, device, dtype, time.time() - t0)
+    return LoadedModel(spec, model, tok, device, dtype, time.time() - t0, quantize=quantize)
 
 
 _CACHE: dict[tuple, LoadedModel] = {}
@@ -316,14 +361,17 @@ def get_model(
     dtype: str | None = None,
     progress: Progress | None = None,
     cancel: threading.Event | None = None,
+    quantize: str | None = None,
 ) -> LoadedModel:
-    """Load once per process and keep (the language server calls this for every request)."""
+    """Load once per process and keep (the language server calls this for every request).
+    ``quantize`` None: TREEWRIGHT_QUANTIZE, else fp."""
     spec = resolve_model(name_or_path, adapter)
-    key = (spec.kind, str(spec.base), str(spec.adapter), device or "auto", dtype or "auto")
+    q = quantize or default_quantize()
+    key = (spec.kind, str(spec.base), str(spec.adapter), device or "auto", dtype or "auto", q)
     with _CACHE_LOCK:
         if key in _CACHE:
             return _CACHE[key]
-        lm = load_model(spec, device, dtype, progress, cancel)
+        lm = load_model(spec, device, dtype, progress, cancel, quantize=q)
         _CACHE[key] = lm
         return lm
 

@@ -17,6 +17,7 @@ row stops with reason "time".
 """
 from __future__ import annotations
 
+import os
 import threading
 import time
 from dataclasses import dataclass
@@ -118,6 +119,30 @@ class _Head:
         return None, x
 
 
+def step_threads(cores: int | None = None, load: float | None = None) -> int | None:
+    """Torch threads for the token-by-token steps (None: leave torch's setting).
+
+    One token's matrix-vector products are too small to share well between cores, and with
+    another CPU-bound process on the machine torch's threads wait on each other at every layer
+    (measured on 2 cores under load: 0.3 tokens/s with 2 threads, 1.2 with 1). So the steps run on
+    one thread when the machine is busy (1-minute load average above 3/4 of the cores), and on
+    torch's setting otherwise; TREEWRIGHT_DECODE_THREADS (a number) overrides both."""
+    env = os.environ.get("TREEWRIGHT_DECODE_THREADS", "").strip()
+    if env:
+        try:
+            n = int(env)
+        except ValueError:
+            n = 0
+        return n if n > 0 else None
+    cores = cores or os.cpu_count() or 1
+    if load is None:
+        try:
+            load = os.getloadavg()[0]
+        except OSError:
+            return None
+    return 1 if cores > 1 and load > 0.75 * cores else None
+
+
 def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_tokens: int, temperature: float,
                  seed: int, top_p: float = 1.0, spread: float = 0.25, greedy_first: bool = True, pruned_head: bool = True, cancel: threading.Event | None = None,
                  deadline: float | None = None, progress: Progress | None = None) -> tuple[list[Completion], int]:
@@ -161,76 +186,83 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
         of itself that samples at one temperature mostly repeat the greedy tree."""
         first = 1 if greedy_first else 0
         return temperature * (1.0 + spread * max(0, i - first))
-    with lm.lock, torch.no_grad():
-        check()
-        inp = torch.tensor([ids], device=lm.device)
-        if head is not None:
-            out = head.decoder(input_ids=inp, use_cache=True)
-            hidden = out.last_hidden_state[:, -1, :]
-        else:
-            out = model(input_ids=inp, use_cache=True)
-            hidden = out.logits[:, -1, :].float()  # "hidden" is the logits themselves on the full-head path
-        cache = out.past_key_values
-        if k > 1:
-            cache.batch_repeat_interleave(k)
-            hidden = hidden.expand(k, -1).clone()
-        for step in range(max_new_tokens):
+    threads_before = torch.get_num_threads()
+    steps_threads = step_threads() if lm.device == "cpu" else None
+    try:
+        with lm.lock, torch.no_grad():
             check()
-            if deadline is not None and time.time() > deadline:
-                for i in live:
-                    why[i] = "time"
-                break
-            if matchers is not None:
-                for b, i in enumerate(live):
-                    matchers[i].fill_next_token_bitmask(bitmask, b)
-            chosen = []
-            for b, i in enumerate(live):
-                greedy = (i == 0 and greedy_first) or temperature <= 0
-                if head is not None:
-                    idx, row = head.allowed_logits(hidden[b], bitmask[b])
-                    j = int(torch.argmax(row)) if greedy else _sample(row, temp_of(i), top_p, gens[i])
-                    t = int(idx[j]) if idx is not None else j
-                else:
-                    row = hidden[b:b + 1]
-                    if matchers is not None:
-                        import xgrammar as xgr
-
-                        xgr.apply_token_bitmask_inplace(row, bitmask[b:b + 1].to(row.device))
-                    row = row[0, :V]
-                    t = int(torch.argmax(row)) if greedy else _sample(row, temp_of(i), top_p, gens[i])
-                chosen.append(t)
-            keep = []
-            for b, (i, t) in enumerate(zip(live, chosen)):
-                if matchers is not None and not matchers[i].accept_token(t):
-                    why[i] = "grammar"  # cannot happen under the mask; stop the row rather than loop
-                    continue
-                if t in stops:
-                    why[i] = "eos"
-                    continue
-                outs[i].append(t)
-                if matchers is not None and matchers[i].is_terminated():
-                    why[i] = "eos"
-                    continue
-                keep.append(b)
-            if progress and (step + 1) % 32 == 0:
-                dt = max(1e-6, time.time() - t0)
-                n = sum(len(o) for o in outs)
-                progress(f"generating: {max(len(o) for o in outs)} tokens, {len(live)} of {k} samples, "
-                         f"{n / dt:.1f} tokens/s", None)
-            if not keep:
-                live = []
-                break
-            if len(keep) < len(live):
-                cache.batch_select_indices(torch.tensor(keep, device=lm.device))
-            nxt = torch.tensor([chosen[b] for b in keep], device=lm.device)[:, None]
-            live = [live[b] for b in keep]
+            inp = torch.tensor([ids], device=lm.device)
             if head is not None:
-                out = head.decoder(input_ids=nxt, past_key_values=cache, use_cache=True)
+                out = head.decoder(input_ids=inp, use_cache=True)
                 hidden = out.last_hidden_state[:, -1, :]
             else:
-                out = model(input_ids=nxt, past_key_values=cache, use_cache=True)
-                hidden = out.logits[:, -1, :].float()
+                out = model(input_ids=inp, use_cache=True)
+                hidden = out.logits[:, -1, :].float()  # "hidden" is the logits themselves on the full-head path
             cache = out.past_key_values
+            if k > 1:
+                cache.batch_repeat_interleave(k)
+                hidden = hidden.expand(k, -1).clone()
+            if steps_threads:
+                torch.set_num_threads(steps_threads)  # the prompt ran on all threads; the steps on what suits the load
+            for step in range(max_new_tokens):
+                check()
+                if deadline is not None and time.time() > deadline:
+                    for i in live:
+                        why[i] = "time"
+                    break
+                if matchers is not None:
+                    for b, i in enumerate(live):
+                        matchers[i].fill_next_token_bitmask(bitmask, b)
+                chosen = []
+                for b, i in enumerate(live):
+                    greedy = (i == 0 and greedy_first) or temperature <= 0
+                    if head is not None:
+                        idx, row = head.allowed_logits(hidden[b], bitmask[b])
+                        j = int(torch.argmax(row)) if greedy else _sample(row, temp_of(i), top_p, gens[i])
+                        t = int(idx[j]) if idx is not None else j
+                    else:
+                        row = hidden[b:b + 1]
+                        if matchers is not None:
+                            import xgrammar as xgr
+
+                            xgr.apply_token_bitmask_inplace(row, bitmask[b:b + 1].to(row.device))
+                        row = row[0, :V]
+                        t = int(torch.argmax(row)) if greedy else _sample(row, temp_of(i), top_p, gens[i])
+                    chosen.append(t)
+                keep = []
+                for b, (i, t) in enumerate(zip(live, chosen)):
+                    if matchers is not None and not matchers[i].accept_token(t):
+                        why[i] = "grammar"  # cannot happen under the mask; stop the row rather than loop
+                        continue
+                    if t in stops:
+                        why[i] = "eos"
+                        continue
+                    outs[i].append(t)
+                    if matchers is not None and matchers[i].is_terminated():
+                        why[i] = "eos"
+                        continue
+                    keep.append(b)
+                if progress and (step + 1) % 32 == 0:
+                    dt = max(1e-6, time.time() - t0)
+                    n = sum(len(o) for o in outs)
+                    progress(f"generating: {max(len(o) for o in outs)} tokens, {len(live)} of {k} samples, "
+                             f"{n / dt:.1f} tokens/s", None)
+                if not keep:
+                    live = []
+                    break
+                if len(keep) < len(live):
+                    cache.batch_select_indices(torch.tensor(keep, device=lm.device))
+                nxt = torch.tensor([chosen[b] for b in keep], device=lm.device)[:, None]
+                live = [live[b] for b in keep]
+                if head is not None:
+                    out = head.decoder(input_ids=nxt, past_key_values=cache, use_cache=True)
+                    hidden = out.last_hidden_state[:, -1, :]
+                else:
+                    out = model(input_ids=nxt, past_key_values=cache, use_cache=True)
+                    hidden = out.logits[:, -1, :].float()
+                cache = out.past_key_values
+    finally:
+        torch.set_num_threads(threads_before)
     res = []
     for i in range(k):
         text = tok.decode([t for t in outs[i] if t not in stops and t != pad], skip_special_tokens=True)

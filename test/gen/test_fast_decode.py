@@ -1,0 +1,89 @@
+"""Decoding speed levers that must not change what is generated: the adapter merged into the weights
+(same tokens as peft's unmerged layers at temperature 0), int8 decoder weights (still inside the
+grammar), the token steps' thread count under load, and clear errors for bad settings."""
+import pytest
+import torch
+
+from treewright.gen import prompts as P
+from treewright.gen.backend import ModelError, get_model, load_model, resolve_model
+from treewright.gen.decode import decode_batch, step_threads
+from treewright.gen.grammar import build_grammar
+from treewright.gen.train import palette_from_xml
+
+PAL = palette_from_xml('<root BTCPP_format="4"><TreeNodesModel><Action ID="MoveTo"><input_port name="x" type="int"/>'
+                       '<input_port name="y" type="int"/></Action><Condition ID="IsClear"/></TreeNodesModel></root>')
+PROMPTS = ["Go to (1, 2) then (3, 4).", "Check it is clear, then move to (5, 6).", "Visit 7 7."]
+
+
+@pytest.fixture(scope="module")
+def random_adapter(tiny_model_dir, tmp_path_factory):
+    """A LoRA adapter with random (not no-op) weights on every projection of the tiny model."""
+    from peft import LoraConfig, get_peft_model
+    from transformers import AutoModelForCausalLM
+
+    torch.manual_seed(3)
+    base = AutoModelForCausalLM.from_pretrained(tiny_model_dir)
+    cfg = LoraConfig(r=4, lora_alpha=8, init_lora_weights=False, task_type="CAUSAL_LM",
+                     target_modules=["q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj"])
+    m = get_peft_model(base, cfg)
+    out = tmp_path_factory.mktemp("adapter") / "lora"
+    m.save_pretrained(out)
+    return out
+
+
+def _decode(lm, desc, k=1):
+    prompt = P.build_prompt(P.PromptParts(desc, PAL), lm.prompt_style, lm.tokenizer)
+    outs, _ = decode_batch(lm, prompt, k=k, ebnf=build_grammar(PAL), max_new_tokens=48, temperature=0.0 if k == 1 else 1.0,
+                           seed=0)
+    return outs
+
+
+def test_the_merged_adapter_decodes_the_same_tokens_as_peft(tiny_model_dir, random_adapter):
+    spec = resolve_model(str(tiny_model_dir), adapter=str(random_adapter))
+    ref = load_model(spec, merge=False)
+    fast = load_model(spec)
+    assert type(ref.model).__name__.startswith("Peft") and not type(fast.model).__name__.startswith("Peft")
+    plain = load_model(resolve_model(str(tiny_model_dir), adapter="none"))
+    seen_effect = False
+    for desc in PROMPTS:
+        a, b = _decode(ref, desc)[0], _decode(fast, desc)[0]
+        assert a.text == b.text and a.new_tokens == b.new_tokens > 0, desc
+        seen_effect |= _decode(plain, desc)[0].text != a.text
+        # a batch's greedy row is the same tree too
+        assert _decode(fast, desc, k=3)[0].text == a.text
+    assert seen_effect  # the adapter is not a no-op, so the comparison means something
+
+
+def test_int8_weights_quantize_the_decoder_and_stay_inside_the_grammar(tiny_model_dir, random_adapter):
+    from treewright.check import check_text
+
+    lm = load_model(resolve_model(str(tiny_model_dir), adapter=str(random_adapter)), quantize="int8")
+    kinds = {type(m).__module__ for m in lm.model.model.modules()}
+    assert any("quantized" in k for k in kinds)
+    assert type(lm.model.get_output_embeddings()).__name__ == "Linear"  # the head stays full precision
+    for desc in PROMPTS:
+        out = _decode(lm, desc)[0]
+        if out.stop == "eos":  # a finished tree under the grammar parses and uses only the palette's nodes
+            _, diags = check_text(out.text, PAL)
+            assert not [d for d in diags if d.code in ("BT001", "BT030", "BT100")], out.text
+
+
+def test_bad_quantize_settings_are_clear_errors(tiny_model_dir, monkeypatch):
+    monkeypatch.setenv("TREEWRIGHT_QUANTIZE", "int4")
+    with pytest.raises(ModelError, match="TREEWRIGHT_QUANTIZE='int4': use one of fp, int8"):
+        get_model(str(tiny_model_dir))
+    with pytest.raises(ModelError, match="use one of fp, int8"):
+        load_model(resolve_model(str(tiny_model_dir)), quantize="fp16")
+
+
+def test_token_steps_use_one_thread_on_a_busy_machine_and_restore_the_setting(tiny_model_dir, monkeypatch):
+    assert step_threads(cores=2, load=3.5) == 1
+    assert step_threads(cores=2, load=0.3) is None
+    assert step_threads(cores=1, load=9.0) is None
+    monkeypatch.setenv("TREEWRIGHT_DECODE_THREADS", "3")
+    assert step_threads(cores=2, load=0.0) == 3
+    monkeypatch.setenv("TREEWRIGHT_DECODE_THREADS", "1")
+    before = torch.get_num_threads()
+    lm = load_model(resolve_model(str(tiny_model_dir)))
+    assert _decode(lm, PROMPTS[0])[0].new_tokens > 0
+    assert torch.get_num_threads() == before
