@@ -133,6 +133,29 @@ def test_breakpoint_stops_before_the_node_then_continue_or_force_a_result(port, 
         m.stop()
 
 
+def test_connected_says_which_breakpoints_the_publisher_holds(port, runner_factory):
+    """The editor marks these nodes again after a reconnect (and none after the monitor removed them)."""
+    runner_factory(DATA / "tree1.xml", port)
+    m, _ = monitor(port)
+    assert m.connect()["breakpoints"] == []
+    m.start()
+    try:
+        m.set_breakpoint(3).result(5)
+        m.set_breakpoint(9).result(5)
+        other, _ = monitor(port)
+        assert other.connect()["breakpoints"] == [3, 9]
+        other.client.close()
+        other.listener.close()
+        m.clear_breakpoint(9).result(5)
+    finally:
+        m.stop()  # removes the monitor's breakpoints from the publisher
+    again, _ = monitor(port)
+    try:
+        assert again.connect()["breakpoints"] == []
+    finally:
+        again.stop()
+
+
 def test_tree_that_changes_while_connected(port, runner_factory):
     r = runner_factory(DATA / "tree1.xml", port)
     m, ev = monitor(port)

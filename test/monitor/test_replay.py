@@ -94,6 +94,27 @@ def test_truncated_log_keeps_complete_transitions_and_says_so(real_log):
         parse_btlog(data[:len(MAGIC) + 5 + xml_len + 3])
 
 
+def test_a_block_the_logger_wrote_twice_is_left_out(real_log):
+    """BT.CPP 4.8's FileLogger2: flush() and the writer thread share the stream without a lock, and a
+    block of records can land in the file a second time (seen with bt_runner's `tick` x3 then `run`):
+    the same records again, their times going back. Replay keeps BT.CPP's transitions once."""
+    data = real_log.read_bytes()
+    again = data + data[-10 * 9:]
+    tl = parse_btlog(again)
+    assert [(x.uid, x.previous, x.status) for x in tl.transitions] == TREE1
+    assert len(tl.notes) == 1 and "10 transitions the logger wrote a second time" in tl.notes[0]
+    ts = [x.t for x in tl.transitions]
+    assert ts == sorted(ts)
+    # a repeat in the middle: the records after it are kept
+    middle = len(data) - 10 * 9
+    tl = parse_btlog(data[:middle] + data[middle - 3 * 9:middle] + data[middle:])
+    assert [(x.uid, x.previous, x.status) for x in tl.transitions] == TREE1 and "3 transitions" in tl.notes[0]
+    # a record whose time goes back and that repeats nothing is kept where it is, with a note
+    first = len(MAGIC) + 5 + struct.unpack_from("<i", data, len(MAGIC) + 1)[0] + 8
+    tl = parse_btlog(data[:middle] + data[first:first + 6] + struct.pack("<HB", 3, 1) + data[middle:])
+    assert len(tl.transitions) == len(TREE1) + 1 and "go back" in tl.notes[0]
+
+
 def test_foreign_and_damaged_logs_are_refused_with_a_reason(real_log, tmp_path):
     data = real_log.read_bytes()
     with pytest.raises(BtlogError, match="not a BehaviorTree.CPP FileLogger2 log"):

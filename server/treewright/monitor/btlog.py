@@ -8,7 +8,9 @@ writer produces (``bt_file_logger_v2.cpp``, BT.CPP 4.x):
   node uid, a uint8 NodeStatus (0 IDLE, 1 RUNNING, 2 SUCCESS, 3 FAILURE, 4 SKIPPED).
 
 A log that ends inside a transition (the writer was still running, or the file was cut) keeps its
-complete transitions and says how many bytes it left out; anything else that does not fit is a
+complete transitions and says how many bytes it left out; records written a second time (BT.CPP 4.8's
+writer thread and ``flush()`` share the file stream without a lock: a block of records appears again,
+its times going back) are left out and counted in a note; anything else that does not fit is a
 ``BtlogError`` whose message says where the file stops making sense.
 """
 from __future__ import annotations
@@ -76,21 +78,61 @@ def parse_btlog(data: bytes, name: str = "the log") -> Timeline:
     if body % RECORD:
         notes.append(f"the log ends inside a transition: its last {body % RECORD} bytes are left out "
                      "(the logger was still writing, or the file was cut)")
-    b = TransitionBuilder(tree)
-    out = []
+    records: list[tuple[int, int, int]] = []  # (usec, uid, status code), a repeated block left out
+    repeated = 0
+    copy_at: int | None = None  # in a repeated block: the index of the record the next one would repeat
+    back = 0  # records whose time goes back and that repeat nothing
     for off in range(pos, pos + whole, RECORD):
         usec = int.from_bytes(data[off:off + 6], "little")
         uid, code = struct.unpack_from("<HB", data, off + 6)
         k = (off - pos) // RECORD
         try:
-            status = name_of(code)
+            name_of(code)
         except ValueError:
             raise BtlogError(f"{name} is damaged: transition {k + 1} (byte {off}) has status code {code}") from None
         if uid not in tree.nodes:
             raise BtlogError(f"{name} is damaged: transition {k + 1} (byte {off}) names node uid {uid}, which its "
                              f"tree does not have (uids {min(tree.nodes)}-{max(tree.nodes)})")
-        out.append(b.add(usec / 1e6, uid, status))
+        rec = (usec, uid, code)
+        if copy_at is not None:
+            if copy_at < len(records) and records[copy_at] == rec:
+                copy_at += 1
+                repeated += 1
+                continue
+            copy_at = None
+        if records and usec < records[-1][0]:
+            j = _repeats(records, rec)
+            if j is not None:
+                copy_at, repeated = j + 1, repeated + 1
+                continue
+            back += 1
+        records.append(rec)
+    if repeated:
+        notes.append(f"{repeated} transition{'s' if repeated != 1 else ''} the logger wrote a second time (the same "
+                     "records again, their times going back, as BT.CPP 4.8's FileLogger2 does when flush() runs "
+                     "while its writer thread writes) are left out")
+    if back:
+        notes.append(f"the times of {back} transition{'s' if back != 1 else ''} go back; they are kept in the "
+                     "log's order")
+    b = TransitionBuilder(tree)
+    out = [b.add(usec / 1e6, uid, name_of(code)) for usec, uid, code in records]
     return Timeline(tree, out, "btlog", first_usec / 1e6, notes)
+
+
+#: how far back a record whose time goes back is looked for among the ones already read
+_REPEAT_WINDOW = 4096
+
+
+def _repeats(records: list[tuple[int, int, int]], rec: tuple[int, int, int]) -> int | None:
+    """The index of the latest record equal to ``rec`` (same time, node and status) among those at or
+    after its time, within the last _REPEAT_WINDOW records; None when it repeats none."""
+    stop = max(-1, len(records) - 1 - _REPEAT_WINDOW)
+    for j in range(len(records) - 1, stop, -1):
+        if records[j][0] < rec[0]:
+            return None
+        if records[j] == rec:
+            return j
+    return None
 
 
 def read_btlog(path: str | Path) -> Timeline:

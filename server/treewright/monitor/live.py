@@ -10,8 +10,8 @@ with another instance UUID answers (the robot restarted, or the process built an
 the tree again and says whether it changed.
 
 Events (``kind``):
-- ``connected``: {endpoint, uuid, graph, state: {uid: {status, last}}, changed (a different tree than
-  before), reconnect (not the first contact)}
+- ``connected``: {endpoint, uuid, graph, state: {uid: {status, last}}, breakpoints (the uids the publisher
+  holds a breakpoint for), changed (a different tree than before), reconnect (not the first contact)}
 - ``transitions``: {items: [Transition.to_dict()]} in BT.CPP's order
 - ``blackboard``: {data: {instance: {key: value}}}
 - ``breakpoint``: {uid, name}: the tree stopped before this node; ``resume`` lets it go on
@@ -155,6 +155,7 @@ class Monitor:
         self._breakpoints = {h.get("uid") for h in self._hooks() if isinstance(h, dict)}
         state = {u: {"status": s, "last": last} for u, (s, last) in status.items()}
         return {"kind": "connected", "endpoint": self.endpoint, "uuid": uuid, "graph": tree.graph(), "state": state,
+                "breakpoints": sorted(u for u in self._breakpoints if isinstance(u, int)),
                 "changed": changed, "reconnect": reconnect, "t": self._now()}
 
     def _hooks(self) -> list:
