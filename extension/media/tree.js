@@ -17,6 +17,7 @@
   let live = false;
   let timeline = null; // {transitions, duration, robot_path}
   let cursor = 0, playing = null, speed = 1;
+  const SLIDER = 10000; // slider positions over a replay's duration
   const breakpoints = new Set();
 
   function el(tag, attrs, parent) {
@@ -162,7 +163,10 @@
     }
     byUid.forEach((_, uid) => paint(uid));
     const slider = document.getElementById("cursor");
-    if (slider) slider.value = String(t);
+    if (slider) {
+      slider.value = String(timeline.duration > 0 ? Math.round((t / timeline.duration) * SLIDER) : 0);
+      slider.dataset.t = String(t); // the exact time cursor (the slider's position is rounded)
+    }
     const tl = document.getElementById("time");
     if (tl) tl.textContent = `${t.toFixed(3)} s / ${timeline.duration.toFixed(3)} s`;
     drawRobot(t);
@@ -177,7 +181,7 @@
       const x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
       const sc = 180 / Math.max(x1 - x0, y1 - y0, 1e-6);
       plot._map = (p) => [10 + (p[1] - x0) * sc, 190 - (p[2] - y0) * sc];
-      const svg = el("svg", { width: 200, height: 200, class: "robot" }, plot);
+      const svg = el("svg", { width: 200, height: 200, viewBox: "0 0 200 200", class: "robot" }, plot);
       el("polyline", { points: path.map((p) => plot._map(p).join(",")).join(" "), class: "robot-path" }, svg);
       plot._dot = el("circle", { r: 5, class: "robot-dot" }, svg);
     }
@@ -215,21 +219,46 @@
     }, 50);
   }
   function setupTimeline(m) {
+    play(false);
     timeline = { transitions: m.transitions || [], duration: m.duration || 0, robot_path: m.robot_path || [] };
     const c = document.getElementById("controls");
     if (!c) return;
     c.hidden = false;
+    // The slider runs over whole positions 0..SLIDER, so its end is the log's end exactly (a range in
+    // seconds snaps to its step and stopped short of the last transitions of a short log).
     const slider = document.getElementById("cursor");
-    slider.max = String(timeline.duration);
-    slider.step = String(Math.max(timeline.duration / 2000, 0.0005));
-    slider.oninput = () => { play(false); cursor = Number(slider.value); stateAt(cursor); };
+    slider.min = "0";
+    slider.max = String(SLIDER);
+    slider.step = "1";
+    slider.oninput = () => {
+      play(false);
+      const v = Number(slider.value);
+      cursor = v >= SLIDER ? timeline.duration : (v / SLIDER) * timeline.duration;
+      stateAt(cursor);
+    };
+    const plot = document.getElementById("plot");
+    if (plot) { plot.textContent = ""; plot.hidden = true; } // a new replay draws its own robot path (or none)
     document.getElementById("play").onclick = () => play(!playing);
     document.getElementById("back").onclick = () => { play(false); step(-1); };
     document.getElementById("fwd").onclick = () => { play(false); step(1); };
     document.getElementById("speed").onchange = (e) => { speed = Number(e.target.value) || 1; };
     cursor = 0;
     stateAt(0);
+    placeSide();
   }
+  // The robot plot and the blackboard float on the right, below the toolbar, the breakpoint bar and the
+  // timeline (over them they took the clicks meant for the speed menu or a breakpoint's buttons).
+  function placeSide() {
+    const side = document.getElementById("side");
+    if (!side) return;
+    let y = 0;
+    for (const id of ["toolbar", "break", "controls", "legend"]) {
+      const e = document.getElementById(id);
+      if (e && !e.hidden) y = Math.max(y, e.getBoundingClientRect().bottom);
+    }
+    side.style.top = `${Math.round(y + 8)}px`;
+  }
+  window.addEventListener("resize", placeSide);
   function showBreakpoint(m) {
     const bar = document.getElementById("break");
     if (!bar) return;
@@ -241,9 +270,10 @@
     for (const [action, text] of [["continue", "Continue"], ["success", "Return SUCCESS"], ["failure", "Return FAILURE"]]) {
       const b = document.createElement("button");
       b.textContent = text;
-      b.onclick = () => { bar.hidden = true; vscode.postMessage({ type: "breakpoint", uid: m.uid, action }); };
+      b.onclick = () => { bar.hidden = true; placeSide(); vscode.postMessage({ type: "breakpoint", uid: m.uid, action }); };
       bar.appendChild(b);
     }
+    placeSide();
   }
   window.addEventListener("message", (e) => {
     const m = e.data;
@@ -254,12 +284,20 @@
         timeline = null;
         const c = document.getElementById("controls");
         if (c) c.hidden = true;
+        const plot = document.getElementById("plot");
+        if (plot) { plot.textContent = ""; plot.hidden = true; }
       }
+      // breakpoints: the ones the publisher holds (a reconnect, another tree); a replay has none
+      breakpoints.clear();
+      if (live) (m.breakpoints || []).forEach((u) => breakpoints.add(Number(u)));
+      const bar = document.getElementById("break");
+      if (bar && !live) bar.hidden = true;
       byUid.clear();
       render(m.graph, m.file);
       if (m.state) setState(m.state);
       else byUid.forEach((_, uid) => paint(uid));
       if (m.note !== undefined) stateEl.textContent = m.note;
+      placeSide();
     } else if (m.type === "transitions") m.items.forEach(apply);
     else if (m.type === "timeline") setupTimeline(m);
     else if (m.type === "blackboard") {

@@ -9,6 +9,8 @@ type ServerCommand = <T = any>(command: string, arg: unknown) => Promise<T>;
 export class LivePanel {
   private static current: LivePanel | undefined;
   private docUri: vscode.Uri | undefined;
+  /** What the panel shows: a monitor's events are drawn only while it shows the live tree, not a replay. */
+  mode: "live" | "replay" = "live";
   private ready: Promise<void>;
   private markReady!: () => void;
 
@@ -88,10 +90,10 @@ export class LivePanel {
   /** A `treewright/monitor` notification from the server. */
   static onEvent(ev: any) {
     const p = LivePanel.current;
-    if (!p || !ev) return;
+    if (!p || !ev || p.mode !== "live") return;
     if (ev.kind === "transitions") void p.post({ type: "transitions", items: ev.items });
     else if (ev.kind === "connected")
-      void p.post({ type: "graph", graph: ev.graph, state: ev.state, live: true, file: ev.endpoint, note: connectedNote(ev) });
+      void p.post({ type: "graph", graph: ev.graph, state: ev.state, breakpoints: ev.breakpoints, live: true, file: ev.endpoint, note: connectedNote(ev) });
     else if (ev.kind === "blackboard") void p.post({ type: "blackboard", data: ev.data });
     else if (ev.kind === "breakpoint") void p.post({ type: "breakpoint", uid: ev.uid, name: ev.name });
     else if (ev.kind === "disconnected" || ev.kind === "note") void p.post({ type: "note", message: ev.message });
@@ -123,7 +125,8 @@ export async function connectMonitor(context: vscode.ExtensionContext, run: Serv
     );
     const p = LivePanel.get(context, run, `Live: ${host}:${port}`);
     p.setDocument(doc);
-    await p.post({ type: "graph", graph: res.graph, state: res.state, live: true, file: `${host}:${port}`, note: connectedNote(res) });
+    p.mode = "live";
+    await p.post({ type: "graph", graph: res.graph, state: res.state, breakpoints: res.breakpoints, live: true, file: `${host}:${port}`, note: connectedNote(res) });
     return res;
   } catch (err) {
     void vscode.window.showErrorMessage(`Treewright: live monitor: ${(err as Error)?.message ?? err}`);
@@ -154,6 +157,7 @@ export async function openReplay(context: vscode.ExtensionContext, run: ServerCo
     const res = await run<any>("treewright.replay.open", { path: file.fsPath, uri: doc?.toString() });
     const p = LivePanel.get(context, run, `Replay: ${file.path.split("/").pop()}`);
     p.setDocument(doc);
+    p.mode = "replay"; // a connected monitor's events no longer reach the panel (Connect shows them again)
     const notes = (res.notes ?? []).join("; ");
     await p.post({ type: "graph", graph: res.graph, live: false, file: file.path.split("/").pop(), note: notes });
     await p.post({ type: "timeline", transitions: res.transitions, duration: res.duration, robot_path: res.robot_path });
