@@ -128,3 +128,32 @@ def test_an_idle_worker_is_stopped():
         assert w.proc is None and wait_for(lambda: not running(pid), 5)
     finally:
         w.stop()
+
+
+def test_the_model_idle_setting_sets_how_long_the_generation_worker_keeps_its_model():
+    """treewright.modelIdleMinutes: checked like the other settings, applied to the generate worker's
+    policy (also to a worker already running), 0 keeps the model loaded."""
+    from treewright.lsp.settings import check_settings
+
+    ok, problems = check_settings({"modelIdleMinutes": 5})
+    assert ok["modelIdleMinutes"] == 5 and not problems
+    bad, problems = check_settings({"modelIdleMinutes": -1})
+    assert "modelIdleMinutes" not in bad and "0 or more" in problems[0]
+    assert jobs.policy_for("generate_job").idle_s == 1800.0  # the default: 30 minutes
+    try:
+        jobs.set_idle("generate_job", 300)
+        assert jobs.policy_for("generate_job").idle_s == 300
+        jobs.set_idle("generate_job", 0)
+        assert jobs.policy_for("generate_job").idle_s is None  # kept
+        w = jobs.worker("generate_job")
+        jobs.set_idle("generate_job", 60)
+        assert w.policy.idle_s == 60
+        w.last_used -= 120
+        w.run("worker_jobs", "pid_job")  # a job resets the idle clock
+        assert not w.stop_if_idle()
+        w.last_used -= 120
+        assert w.stop_if_idle() and w.proc is None
+    finally:
+        jobs.set_idle("generate_job", None)
+        jobs.stop_all()
+    assert jobs.policy_for("generate_job").idle_s == 1800.0

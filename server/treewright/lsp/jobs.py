@@ -16,6 +16,7 @@ after a job is retired, and one left idle is stopped (the next job starts a fres
 """
 from __future__ import annotations
 
+import dataclasses
 import importlib
 import multiprocessing as mp
 import os
@@ -60,7 +61,31 @@ class Policy:
     idle_s: float | None = None
 
 
+#: idle times set by the editor's settings (treewright.modelIdleMinutes for generate_job); 0: never stopped
+_IDLE_OVERRIDES: dict[str, float] = {}
+
+
+def set_idle(name: str, seconds: float | None) -> None:
+    """How long a worker kind may sit idle before it is stopped (None: its default; 0: kept). Applies to
+    a running worker too (its policy is updated in place)."""
+    with _WORKERS_LOCK:
+        if seconds is None:
+            _IDLE_OVERRIDES.pop(name, None)
+        else:
+            _IDLE_OVERRIDES[name] = float(seconds)
+        w = _WORKERS.get(name)
+        if w is not None:
+            w.policy = dataclasses.replace(w.policy, idle_s=policy_for(name).idle_s)
+
+
 def policy_for(name: str) -> Policy:
+    pol = _policy_for(name)
+    if name in _IDLE_OVERRIDES:
+        pol = dataclasses.replace(pol, idle_s=_IDLE_OVERRIDES[name] or None)
+    return pol
+
+
+def _policy_for(name: str) -> Policy:
     if name == "simulate_job":
         return Policy(memory_headroom_mb=_env_mb("TREEWRIGHT_SIM_MEMORY_MB", 3072),
                       preload=("treewright.lsp.longwork", "treewright.sim.api"),

@@ -497,6 +497,13 @@ class TreewrightServer(LanguageServer):
             except Exception:
                 log.exception("window/showMessage failed")
         self.setting_problems = problems
+        try:  # the generation worker keeps its model loaded this long between requests
+            from . import jobs
+            from .settings import DEFAULT_MODEL_IDLE_MIN
+
+            jobs.set_idle("generate_job", 60.0 * float(self.settings.get("modelIdleMinutes", DEFAULT_MODEL_IDLE_MIN)))
+        except Exception:
+            log.exception("treewright.modelIdleMinutes not applied")
         try:
             self.apply_task_folders()
         except Exception:

@@ -23,6 +23,9 @@ GLOB_SECONDS = 2.0
 #: the most bytes of palette files loaded for one document (each file is also capped at 20 MB)
 MAX_PALETTE_BYTES = 64 * 2 ** 20
 
+#: minutes a loaded generation model stays in memory without a request (treewright.modelIdleMinutes)
+DEFAULT_MODEL_IDLE_MIN = 30.0
+
 _LISTS = ("palettes", "tasks")
 _STRINGS = ("model", "python")
 _NUMBERS = ("generateTimeout", "simulateTimeout")
@@ -69,6 +72,11 @@ def check_settings(raw: Any) -> tuple[dict, list[str]]:
             problems.append(f"treewright.{name} must be a positive number of seconds, not {json_text(v)}: "
                             "the default is used.")
             out.pop(name)
+    v = raw.get("modelIdleMinutes")
+    if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0):
+        problems.append(f"treewright.modelIdleMinutes must be a number of minutes, 0 or more (0: keep the model "
+                        f"loaded), not {json_text(v)}: the default ({DEFAULT_MODEL_IDLE_MIN:g}) is used.")
+        out.pop("modelIdleMinutes")
     v = raw.get("generateOptions")
     if v is not None and not isinstance(v, dict):
         problems.append(f"treewright.generateOptions must be an object, not {_type_name(v)}: it is ignored.")
