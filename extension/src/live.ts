@@ -17,7 +17,8 @@ export class LivePanel {
   static get(context: vscode.ExtensionContext, run: ServerCommand, title: string): LivePanel {
     if (LivePanel.current) {
       LivePanel.current.panel.title = title;
-      LivePanel.current.panel.reveal(vscode.ViewColumn.Beside, true);
+      // in its own column: Beside would move it next to the active group, a new group each time it has focus
+      LivePanel.current.panel.reveal(LivePanel.current.panel.viewColumn, true);
       return LivePanel.current;
     }
     const media = vscode.Uri.joinPath(context.extensionUri, "extension", "media");
