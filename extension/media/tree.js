@@ -292,6 +292,8 @@
       if (live) (m.breakpoints || []).forEach((u) => breakpoints.add(Number(u)));
       const bar = document.getElementById("break");
       if (bar && !live) bar.hidden = true;
+      const bb = document.getElementById("bb");
+      if (bb && !live) bb.hidden = true; // a replay has no blackboard (the live one would be stale)
       byUid.clear();
       render(m.graph, m.file);
       if (m.state) setState(m.state);
