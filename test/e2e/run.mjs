@@ -5,7 +5,7 @@
 //
 // Prints one line per check and closes with "N passed, N failed"; exits 1 on any failure.
 // Screenshots of each step land in DIR for people to look at.
-import { execFileSync, spawn } from "node:child_process";
+import { execFileSync, spawn, spawnSync } from "node:child_process";
 import fs from "node:fs";
 import net from "node:net";
 import os from "node:os";
@@ -61,9 +61,10 @@ async function freePortPair() {
   throw new Error("no free port pair for the live monitor");
 }
 
-/** test/monitor/bt_runner.py: a BehaviorTree.CPP tree with a Groot2Publisher; send(cmd) answers a line. */
-function startRunner(tree, port) {
-  const proc = spawn(python, ["-u", path.join(repo, "test", "monitor", "bt_runner.py"), tree, String(port), "-"],
+/** test/monitor/bt_runner.py: a BehaviorTree.CPP tree with a Groot2Publisher (and a FileLogger2 writing `log`
+ * unless it is "-"); send(cmd) answers a line. */
+function startRunner(tree, port, log = "-") {
+  const proc = spawn(python, ["-u", path.join(repo, "test", "monitor", "bt_runner.py"), tree, String(port), log],
     { stdio: ["pipe", "pipe", "ignore"] });
   let buf = "";
   const waiters = [];
@@ -80,18 +81,57 @@ function startRunner(tree, port) {
   const expect = (prefix, ms = 20_000) => new Promise((resolve) => {
     const w = { prefix, resolve };
     waiters.push(w);
-    setTimeout(() => resolve(null), ms);
+    setTimeout(() => {
+      const k = waiters.indexOf(w); // a waiter that timed out takes no later line
+      if (k >= 0) waiters.splice(k, 1);
+      resolve(null);
+    }, ms);
   });
   const ready = expect("ready");
   return {
     ready,
-    send: (cmd, answer) => {
-      const p = answer ? expect(answer) : Promise.resolve(null);
+    send: (cmd, answer, ms) => {
+      const p = answer ? expect(answer, ms) : Promise.resolve(null);
       proc.stdin.write(cmd + "\n");
       return p;
     },
     stop: () => { try { proc.stdin.write("quit\n"); } catch { /* gone */ } setTimeout(() => proc.kill("SIGKILL"), 2000).unref(); },
+    exited: new Promise((resolve) => proc.on("exit", resolve)),
   };
+}
+
+/** A real FileLogger2 log of data/tree1.xml: four single ticks 0.8 s apart (a replay that lasts 2.4 s), then
+ * quit (the logger's destructor writes what is left; no flush() racing its writer thread). */
+async function writeBtlog(file) {
+  const r = startRunner(path.join(repo, "test", "monitor", "data", "tree1.xml"), await freePortPair(), file);
+  try {
+    if (!(await r.ready)) throw new Error("bt_runner did not start");
+    for (let i = 0; i < 4; i++) {
+      if (i) await new Promise((res) => setTimeout(res, 800));
+      if (!(await r.send("tick", "ticked"))) throw new Error("bt_runner did not tick");
+    }
+  } finally {
+    r.stop();
+  }
+  await r.exited;
+}
+
+/** What the server's Timeline says each node's status is at each time of a replay (0, every transition's
+ * time, the end), as the panel writes it in data-status ("STATUS" or "IDLE/LAST"), and the robot path. */
+function replaySpecs(files) {
+  const code = `
+import json, sys
+from treewright.monitor import open_replay
+out = {}
+for p in sys.argv[1:]:
+    tl = open_replay(p)
+    js = tl.to_json()
+    times = sorted({0.0, js["duration"]} | {x["t"] for x in js["transitions"]})
+    st = lambda t: {str(u): s["status"] + ("/" + s["last"] if s["last"] else "") for u, s in tl.state_at(t + 5e-7).items()}
+    out[p] = {"duration": js["duration"], "times": times, "states": [st(t) for t in times], "path": js["robot_path"],
+              "transitions": len(js["transitions"]), "notes": js["notes"]}
+print(json.dumps(out))`;
+  return JSON.parse(execFileSync(python, ["-c", code, ...files]).toString());
 }
 
 async function waitHealthy(port, ms) {
@@ -143,6 +183,17 @@ async function main() {
   settings["treewright.monitor.host"] = "127.0.0.1";
   settings["treewright.monitor.port"] = livePort;
   fs.copyFileSync(path.join(repo, "test", "monitor", "data", "tree1.xml"), path.join(ws, "live.xml"));
+  // replay: a real .btlog of the same tree, and a simulation report.json from the CLI (seed 2; the editor's own
+  // simulation below shows seed 1, so a robot path left over from that replay would have the wrong length)
+  const btlog = path.join(ws, "replay.btlog");
+  await writeBtlog(btlog);
+  const simDir = path.join(ws, "sim");
+  const sim = spawnSync(python, ["-m", "treewright", "simulate", path.join(ws, "nav.xml"), "--seed", "2", "--report", simDir],
+    { encoding: "utf8" });
+  if (!fs.existsSync(path.join(simDir, "report.json"))) throw new Error(`treewright simulate wrote no report: ${sim.stderr}`);
+  const specs = replaySpecs([btlog, path.join(simDir, "report.json")]);
+  const logSpec = specs[btlog], simSpec = specs[path.join(simDir, "report.json")];
+  console.log(`replay fixtures: ${logSpec.transitions} transitions in ${logSpec.duration} s; report ${simSpec.transitions} transitions, ${simSpec.path.length} path samples`);
   fs.writeFileSync(settingsFile, JSON.stringify(settings, null, 2));
   const userData = path.join(tmp, "user-data");
   const extDir = path.join(tmp, "extensions");
@@ -359,6 +410,88 @@ async function main() {
       return null;
     };
 
+    // the Live tree panel (live monitor and replay): the one webview with a timeline slider
+    const liveFrame = async () => {
+      for (const f of page.frames()) {
+        try {
+          if (await f.locator("#cursor").count()) return f;
+        } catch {
+          /* frame gone */
+        }
+      }
+      return null;
+    };
+    const waitLiveFrame = async (ms = 20_000) => {
+      const end = Date.now() + ms;
+      for (;;) {
+        const f = await liveFrame();
+        if (f && (await f.locator("svg.graph g.node[data-uid]").count().catch(() => 0))) return f;
+        if (Date.now() > end) return null;
+        await page.waitForTimeout(200);
+      }
+    };
+    /** uid -> data-status ("RUNNING", "IDLE/SUCCESS", ...) of every drawn node */
+    const statusMap = async (f) => f.locator("svg.graph g.node[data-uid]").evaluateAll(
+      (els) => Object.fromEntries(els.map((e) => [e.dataset.uid, e.dataset.status ?? ""])));
+    const differences = (got, want) => Object.keys(want).filter((u) => got[u] !== want[u]).map((u) => `[${u}] ${got[u]} != ${want[u]}`);
+    /** polls until the panel shows `want` (or ms pass); the differences left, [] when it does */
+    const waitStatus = async (f, want, ms = 3000) => {
+      const end = Date.now() + ms;
+      for (;;) {
+        const d = differences(await statusMap(f).catch(() => ({})), want);
+        if (!d.length || Date.now() > end) return d;
+        await page.waitForTimeout(150);
+      }
+    };
+    const expectedAt = (spec, t) => {
+      let i = 0;
+      while (i + 1 < spec.times.length && spec.times[i + 1] <= t + 1e-9) i++;
+      return spec.states[i];
+    };
+    const cursorAt = async (f) => Number(await f.locator("#cursor").getAttribute("data-t"));
+    const dot = async (f) => {
+      const c = f.locator("#plot circle.robot-dot");
+      return (await c.count()) ? `${await c.getAttribute("cx")},${await c.getAttribute("cy")}` : null;
+    };
+    /** drags on the timeline with the mouse: press at a fraction of the track (0: the start, 1: the end; the
+     * thumb jumps there), move a few pixels (further out at the ends), release */
+    const dragTo = async (f, frac) => {
+      const slider = f.locator("#cursor");
+      await slider.scrollIntoViewIfNeeded().catch(() => {});
+      const box = await slider.boundingBox();
+      const y = box.y + box.height / 2;
+      const x = box.x + 2 + (box.width - 4) * Math.min(1, Math.max(0, frac));
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      await page.mouse.move(frac <= 0 ? x - 3 : x + 3, y, { steps: 3 });
+      await page.mouse.up();
+      await page.waitForTimeout(200);
+    };
+    /** code-server's own file dialog (a quick input): type the path and accept. When the dialog only went to
+     * the file's folder (it does, at times, as the path is typed), pick the file from its list. */
+    const pickFile = async (file) => {
+      const widget = page.locator(".quick-input-widget");
+      const input = widget.locator("input").first();
+      for (let i = 0; i < 100; i++) {
+        if ((await input.isVisible().catch(() => false)) && (await input.inputValue().catch(() => "")).startsWith("/")) break;
+        await page.waitForTimeout(200);
+      }
+      for (let attempt = 0; attempt < 3; attempt++) {
+        await input.fill(file);
+        await page.waitForTimeout(1000);
+        if ((await input.inputValue().catch(() => file)) !== file) {
+          const row = widget.locator(".monaco-list-row", { hasText: path.basename(file) }).first();
+          if (await row.count().catch(() => 0)) await row.click({ timeout: 5000 }).catch(() => {});
+          await page.waitForTimeout(1000);
+          if (!(await widget.isVisible().catch(() => false))) return;
+        }
+        await page.keyboard.press("Enter");
+        await page.waitForTimeout(1000);
+        if (!(await widget.isVisible().catch(() => false))) return;
+      }
+    };
+    const fmt = (m) => Object.entries(m).map(([u, st]) => `${u}:${st}`).join(" ");
+
     // 6. Simulate tree: the task comes from the file's comment; a report panel; info diagnostics on failed nodes
     await page.locator(".notifications-toasts .codicon-notifications-clear-all, .notifications-toasts .codicon-close").first().click({ timeout: 2000 }).catch(() => {});
     await openFile("nav.xml");
@@ -377,6 +510,36 @@ async function main() {
     ok = await info.first().waitFor({ timeout: 20_000 }).then(() => true, () => false);
     await snap("simulation-diagnostics");
     record("failed nodes get information diagnostics", ok);
+
+    // 6a. the report panel's Replay button: the run's trace in the Live tree panel, mapped onto nav.xml
+    await simTab.first().click().catch(() => {});
+    let replayLink = null;
+    for (let i = 0; i < 50 && !replayLink; i++) {
+      for (const f of page.frames()) {
+        try {
+          if (await f.locator("a#replay").count()) replayLink = f.locator("a#replay").first();
+        } catch {
+          /* frame gone */
+        }
+      }
+      if (!replayLink) await page.waitForTimeout(200);
+    }
+    if (replayLink) await replayLink.click({ timeout: 10_000 }).catch(() => {});
+    const reportTab = page.locator(".tab", { hasText: "Replay: report.json" });
+    ok = !!replayLink && (await reportTab.first().waitFor({ timeout: 30_000 }).then(() => true, () => false));
+    let lf = ok ? await waitLiveFrame() : null;
+    const simNodes = lf ? await statusMap(lf) : {};
+    const plotShown = lf ? await lf.locator("#plot").isVisible() : false;
+    await snap("replay-button");
+    record("the report's Replay button opens the run in the Live tree panel", ok && Object.keys(simNodes).length === 3 && plotShown
+      && /RUNNING/.test(simNodes["2"] ?? ""), replayLink ? `nodes ${fmt(simNodes)}, robot path ${plotShown ? "drawn" : "missing"}` : "no Replay button");
+    if (lf) await lf.locator('svg.graph g.node[data-uid="3"]').first().click({ timeout: 5000 }).catch(() => {});
+    where = "";
+    for (let i = 0; i < 50 && !/Ln 6,/.test(where); i++) {
+      where = (await cursor.innerText({ timeout: 1000 }).catch(() => "")) ?? "";
+      await page.waitForTimeout(200);
+    }
+    record("clicking a replayed node reveals it in nav.xml", /Ln 6,/.test(where), where);
 
     // 6b. live monitor: a running BT.CPP tree coloured by status in the Live tree panel, mapped onto the open file
     const runner = startRunner(path.join(ws, "live.xml"), livePort);
@@ -400,6 +563,9 @@ async function main() {
       let drawn = null;
       for (let i = 0; i < 100 && drawn === null; i++) {
         drawn = await classesOf(3);
+        // the panel showed the report's replay just before: wait for the live tree (uid 3 is w1, a Work)
+        const lfr = drawn === null ? null : await liveFrame();
+        if (lfr && (await lfr.locator('svg.graph g.node[data-uid="3"]').first().getAttribute("data-type").catch(() => "")) !== "Work") drawn = null;
         if (drawn === null) await page.waitForTimeout(200);
       }
       record("Connect live monitor draws the running tree", ok && drawn !== null, drawn ?? "no live node drawn");
@@ -437,9 +603,168 @@ async function main() {
         await page.waitForTimeout(200);
       }
       record("clicking a live node reveals it in the open XML", /Ln 5,/.test(at), at);
+
+      // 6c. breakpoints: right-click w1, the tree stops before it; Continue ticks it (Work: RUNNING) and BT.CPP
+      // stops again at its next tick; Return SUCCESS finishes it without a tick and the run goes on
+      lf = await waitLiveFrame();
+      const w1 = lf.locator('svg.graph g.node[data-uid="3"]').first();
+      await w1.click({ button: "right", timeout: 5000 }).catch(() => {});
+      const marked = /\bbp\b/.test((await w1.getAttribute("class").catch(() => "")) ?? "");
+      await page.waitForTimeout(1500); // the hook reaches the publisher (the monitor's next poll)
+      let finished = null;
+      const runDone = runner.send("run", "done", 90_000).then((line) => (finished = line));
+      const bar = lf.locator("#break");
+      const barText = async () => ((await bar.isVisible().catch(() => false)) ? ((await bar.innerText().catch(() => "")) ?? "") : "");
+      let stopped = "";
+      for (let i = 0; i < 100 && !/Stopped before \[3\] w1/.test(stopped); i++) {
+        await page.waitForTimeout(200);
+        stopped = await barText();
+      }
+      await page.waitForTimeout(1000); // it stays stopped
+      let st1 = await statusMap(lf);
+      await snap("breakpoint-hit");
+      record("a breakpoint set by right-click stops the tree before the node", marked && /Stopped before \[3\] w1/.test(stopped)
+        && /^IDLE/.test(st1["3"] ?? "") && st1["1"] === "RUNNING" && st1["2"] === "SUCCESS" && finished === null,
+        `marked ${marked}, bar "${stopped.replace(/\s+/g, " ").trim()}", ${fmt(st1)}, runner ${finished ?? "waiting"}`);
+      await bar.locator("button", { hasText: "Continue" }).click({ timeout: 5000 }).catch(() => {});
+      let again = "";
+      for (let i = 0; i < 100 && !(st1["3"] === "RUNNING" && /Stopped before \[3\] w1/.test(again)); i++) {
+        await page.waitForTimeout(200);
+        st1 = await statusMap(lf);
+        again = await barText();
+      }
+      record("Continue ticks the node (RUNNING) and it stops again at its next tick", st1["3"] === "RUNNING"
+        && /Stopped before \[3\] w1/.test(again) && finished === null, `${fmt(st1)}, bar "${again.replace(/\s+/g, " ").trim()}"`);
+      await bar.locator("button", { hasText: "Return SUCCESS" }).click({ timeout: 5000 }).catch(() => {});
+      await Promise.race([runDone, new Promise((r) => setTimeout(r, 20_000))]);
+      st1 = await statusMap(lf);
+      for (let i = 0; i < 50 && !(st1["1"] === "IDLE/SUCCESS" && st1["3"] === "IDLE/SUCCESS"); i++) {
+        await page.waitForTimeout(200);
+        st1 = await statusMap(lf);
+      }
+      await snap("breakpoint-done");
+      record("Return SUCCESS finishes the node and the run goes on", finished === "done SUCCESS" && st1["1"] === "IDLE/SUCCESS"
+        && st1["3"] === "IDLE/SUCCESS" && !(await bar.isVisible()), `runner "${finished}", ${fmt(st1)}`);
+      await w1.click({ button: "right", timeout: 5000 }).catch(() => {}); // clear it
+      const cleared = !/\bbp\b/.test((await w1.getAttribute("class").catch(() => "")) ?? "");
+      await page.waitForTimeout(1000);
+
+      // 6d. replay of a real .btlog (opened while the monitor is still connected: its events stay out of the replay)
+      await openFile("live.xml");
+      await runCommand("Treewright: Replay a .btlog or simulation report");
+      await pickFile(btlog);
+      const logTab = page.locator(".tab", { hasText: "Replay: replay.btlog" });
+      ok = await logTab.first().waitFor({ timeout: 30_000 }).then(() => true, () => false);
+      lf = ok ? await waitLiveFrame() : null;
+      let d = lf ? await waitStatus(lf, expectedAt(logSpec, 0)) : ["no panel"];
+      const noPlot = lf ? !(await lf.locator("#plot").isVisible()) && !(await lf.locator("#bb").isVisible()) : false;
+      await snap("replay-btlog");
+      record("Replay opens a .btlog: the tree at the start of the log, all IDLE", ok && !d.length && noPlot,
+        d.length ? d.join(", ") : `${logSpec.transitions} transitions, ${noPlot ? "no robot plot, no blackboard" : "a robot plot or the live blackboard left over"}`);
+      // step: from transition to transition, the colours as the log says
+      const steps = [];
+      if (lf) {
+        const before = (await statusMap(lf))["1"];
+        for (let k = 1; k <= 3; k++) {
+          await lf.locator("#fwd").click({ timeout: 5000 });
+          const t = await cursorAt(lf);
+          steps.push({ t, want: logSpec.times[k], d: await waitStatus(lf, expectedAt(logSpec, logSpec.times[k])) });
+        }
+        const after = await statusMap(lf);
+        await lf.locator("#back").click({ timeout: 5000 });
+        const tb = await cursorAt(lf);
+        const db = await waitStatus(lf, expectedAt(logSpec, logSpec.times[2]));
+        await snap("replay-btlog-steps");
+        record("Step moves the cursor from transition to transition, colours as the log says",
+          steps.every((x) => Math.abs(x.t - x.want) < 1e-9 && !x.d.length) && Math.abs(tb - logSpec.times[2]) < 1e-9 && !db.length
+          && before === "IDLE" && after["1"] === "RUNNING" && /st-RUNNING/.test((await lf.locator('g.node[data-uid="1"]').getAttribute("class")) ?? ""),
+          `seq ${before} -> ${after["1"]}; ${steps.map((x) => `t=${x.t} ${x.d.join(",") || "ok"}`).join("; ")}; back t=${tb} ${db.join(",") || "ok"}`);
+        // drag: to the middle (the state at the cursor), then to the end (every node's final status)
+        await dragTo(lf, 0.5);
+        const tm = await cursorAt(lf);
+        const dm = await waitStatus(lf, expectedAt(logSpec, tm));
+        await dragTo(lf, 1);
+        const te = await cursorAt(lf);
+        const de = await waitStatus(lf, logSpec.states[logSpec.states.length - 1]);
+        const fin = await statusMap(lf);
+        await snap("replay-btlog-end");
+        record("dragging the timeline: the middle, then the end shows the final statuses",
+          tm > 0 && tm < logSpec.duration && !dm.length && te === logSpec.duration && !de.length && fin["9"] === "IDLE/FAILURE",
+          `middle t=${tm.toFixed(3)} ${dm.join(",") || "ok"}; end t=${te} ${de.join(",") || fmt(fin)}`);
+        // play at 0.25x from the start, pause: the cursor moved by itself, at that speed, and stays
+        await dragTo(lf, 0);
+        await lf.locator("#speed").selectOption("0.25");
+        const t0p = Date.now();
+        await lf.locator("#play").click();
+        await page.waitForTimeout(1200);
+        const playing = (await lf.locator("#play").innerText()).trim();
+        await lf.locator("#play").click();
+        const elapsed = (Date.now() - t0p) / 1000;
+        const tp = await cursorAt(lf);
+        const paused = (await lf.locator("#play").innerText()).trim();
+        await page.waitForTimeout(1000);
+        const tp2 = await cursorAt(lf);
+        const dp = await waitStatus(lf, expectedAt(logSpec, tp));
+        record("Play advances the cursor by itself (at the chosen speed), Pause stops it",
+          playing === "Pause" && paused === "Play" && tp > 0 && tp <= 0.25 * elapsed + 0.15 && tp2 === tp && !dp.length,
+          `${tp.toFixed(3)} s of log in ${elapsed.toFixed(2)} s at 0.25x, then ${tp2.toFixed(3)} s; ${dp.join(",") || "colours ok"}`);
+        // play to the end at 16x: it stops there by itself
+        await lf.locator("#speed").selectOption("16");
+        await lf.locator("#play").click();
+        let tEnd = 0, label2 = "";
+        for (let i = 0; i < 50 && !(tEnd === logSpec.duration && label2 === "Play"); i++) {
+          await page.waitForTimeout(200);
+          tEnd = await cursorAt(lf);
+          label2 = (await lf.locator("#play").innerText()).trim();
+        }
+        const dEnd = await waitStatus(lf, logSpec.states[logSpec.states.length - 1]);
+        record("Play runs to the end of the log and stops", tEnd === logSpec.duration && label2 === "Play" && !dEnd.length,
+          `t=${tEnd}, button "${label2}" ${dEnd.join(",")}`);
+        // the monitor is still connected: a live run of the same tree does not paint the replay
+        await dragTo(lf, 0);
+        const atStart = await statusMap(lf);
+        const liveRun = await runner.send("run", "done");
+        await page.waitForTimeout(1500);
+        const dl = differences(await statusMap(lf), atStart);
+        record("a connected monitor's events stay out of a replay", cleared && liveRun === "done SUCCESS" && !dl.length
+          && Object.values(atStart).every((x) => x === "IDLE"), `breakpoint cleared ${cleared}, live run "${liveRun}", ${dl.join(", ") || "replay unchanged"}`);
+      }
+      await openFile("live.xml");
       await runCommand("Treewright: Disconnect live monitor");
     } finally {
       runner.stop();
+    }
+
+    // 6e. replay of a simulation report.json (the CLI's): the robot's path with a dot on the same time cursor
+    await openFile("nav.xml");
+    await runCommand("Treewright: Replay a .btlog or simulation report");
+    await pickFile(path.join(simDir, "report.json"));
+    ok = await page.locator(".tab", { hasText: "Replay: report.json" }).first().waitFor({ timeout: 30_000 }).then(() => true, () => false);
+    lf = ok ? await waitLiveFrame() : null;
+    if (lf) {
+      const points = ((await lf.locator("#plot polyline").getAttribute("points").catch(() => "")) ?? "").trim().split(/\s+/).filter(Boolean).length;
+      const d0 = await waitStatus(lf, expectedAt(simSpec, 0));
+      const p0 = await dot(lf);
+      await lf.locator("#fwd").click({ timeout: 5000 });
+      const t1 = await cursorAt(lf);
+      const d1 = await waitStatus(lf, expectedAt(simSpec, simSpec.times[1]));
+      const p1 = await dot(lf);
+      await snap("replay-report-step");
+      record("Replay opens a report.json: its robot path, colours as its trace says", points === simSpec.path.length && !d0.length
+        && Math.abs(t1 - simSpec.times[1]) < 1e-9 && !d1.length, `${points} of ${simSpec.path.length} path points; t=${t1} ${[...d0, ...d1].join(",") || "ok"}`);
+      await dragTo(lf, 0.5);
+      const pm = await dot(lf);
+      const tm = await cursorAt(lf);
+      await dragTo(lf, 1);
+      const pe = await dot(lf);
+      const de = await waitStatus(lf, simSpec.states[simSpec.states.length - 1]);
+      await dragTo(lf, 0);
+      const pz = await dot(lf);
+      await snap("replay-report-dot");
+      record("the robot's dot follows the time cursor", !!p0 && p0 !== p1 && pm !== p0 && pm !== pe && pz === p0 && !de.length,
+        `t=0 (${p0}), t=${t1} (${p1}), t=${tm.toFixed(2)} (${pm}), end (${pe}), back at 0 (${pz}) ${de.join(",")}`);
+    } else {
+      record("Replay opens a report.json: its robot path, colours as its trace says", false, "no Replay tab");
     }
 
     // 7. Generate BT from description: the tree goes below the <!-- Generate: ... --> comment, as one edit
@@ -503,7 +828,7 @@ async function main() {
 
 let crashed = null;
 // a watchdog: whatever hangs, the run ends with its summary line
-const limitS = Number(process.env.TREEWRIGHT_E2E_TIMEOUT_S ?? 480);
+const limitS = Number(process.env.TREEWRIGHT_E2E_TIMEOUT_S ?? 600);
 const watchdog = setTimeout(() => {
   record("e2e run completed", false, `stopped by the ${limitS} s watchdog`);
   const passed = results.filter((r) => r.ok).length;
