@@ -242,7 +242,8 @@ def test_interrupt_keeps_finished_cells_and_rerun_resumes(tmp_path, tiny_model_d
     out = tmp_path / "o"
     argv = [sys.executable, "-m", "treewright", "eval", "-q", "--model", str(tiny_model_dir), "--tasks",
             ",".join(TASKS), "--shots", "0,1", "--modes", "constrained", "--sim-seeds", "1", "--max-new-tokens", "160",
-            "--max-depth", "2", "--max-children", "2", "-o", str(out)]
+            "--max-depth", "2", "--max-children", "2", "--seed", "0", "--seed", "1", "-o", str(out)]
+    planned = 2 * 2 * len(TASKS)  # tasks x shots x seeds: enough that the interrupt lands while cells remain
     env = dict(os.environ, PYTHONPATH=str(ROOT / "server"))
     p = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 120
@@ -252,10 +253,10 @@ def test_interrupt_keeps_finished_cells_and_rerun_resumes(tmp_path, tiny_model_d
     _, err = p.communicate(timeout=60)
     assert p.returncode == 130, err
     done = list((out / "cells").glob("*.json"))
-    assert 1 <= len(done) < 4
+    assert 1 <= len(done) < planned
     md = (out / "report.md").read_text()
-    assert f"PARTIAL: {len(done)} of 4 planned cells done" in md
+    assert f"PARTIAL: {len(done)} of {planned} planned cells done" in md
     p2 = subprocess.run(argv, env=env, capture_output=True, text=True, timeout=300)
     assert p2.returncode == 0, p2.stderr
-    assert f"{4 - len(done)} cell(s) run (0 failed), {len(done)} already done" in p2.stdout
-    assert "complete: 4 of 4 planned cells done" in (out / "report.md").read_text()
+    assert f"{planned - len(done)} cell(s) run (0 failed), {len(done)} already done" in p2.stdout
+    assert f"complete: {planned} of {planned} planned cells done" in (out / "report.md").read_text()
