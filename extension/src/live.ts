@@ -1,8 +1,8 @@
 // "Live tree": a running BehaviorTree.CPP tree (Groot2 publisher) or a replay (.btlog, report.json), drawn
 // by the same webview script as "Show tree" (media/tree.js) with node status colours, breakpoints, the
 // blackboard and a timeline. The server does the protocol work; this file only moves messages.
-import * as crypto from "crypto";
 import * as vscode from "vscode";
+import { treePageHtml } from "./treeView";
 
 type ServerCommand = <T = any>(command: string, arg: unknown) => Promise<T>;
 
@@ -38,22 +38,13 @@ export class LivePanel {
     private readonly run: ServerCommand,
   ) {
     this.ready = new Promise((r) => (this.markReady = r));
-    const nonce = crypto.randomBytes(16).toString("base64");
     const w = panel.webview;
-    const script = w.asWebviewUri(vscode.Uri.joinPath(media, "tree.js"));
-    const style = w.asWebviewUri(vscode.Uri.joinPath(media, "tree.css"));
-    w.html = `<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8">
-<meta http-equiv="Content-Security-Policy" content="default-src 'none'; img-src ${w.cspSource} data:; style-src ${w.cspSource}; script-src 'nonce-${nonce}';">
-<meta name="viewport" content="width=device-width, initial-scale=1">
-<link rel="stylesheet" href="${style}"><title>Live tree</title></head>
-<body><div id="toolbar"><span id="title"></span><span id="state"></span></div>
+    w.html = treePageHtml(w, media, "Live tree", `
 <div id="break" hidden></div>
 <div id="controls" hidden><button id="back" title="previous transition">◀ Step</button><button id="play">Play</button>
 <button id="fwd" title="next transition">Step ▶</button><input id="cursor" type="range" min="0" value="0">
 <span id="time"></span><select id="speed" title="playback speed"><option value="0.25">0.25×</option><option value="1" selected>1×</option><option value="4">4×</option><option value="16">16×</option></select></div>
-<div id="legend"></div><div id="side"><div id="plot" hidden></div><div id="bb" hidden><h3>Blackboard</h3><pre></pre></div></div><div id="graph"></div>
-<script nonce="${nonce}" src="${script}"></script></body></html>`;
+<div id="legend"></div><div id="side"><div id="plot" hidden></div><div id="bb" hidden><h3>Blackboard</h3><pre></pre></div></div><div id="graph"></div>`);
     w.onDidReceiveMessage((m) => this.onMessage(m));
     panel.onDidDispose(() => {
       if (LivePanel.current === this) LivePanel.current = undefined;

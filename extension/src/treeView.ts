@@ -10,6 +10,21 @@ interface LspRange {
   end: { line: number; character: number };
 }
 
+/** The page of a tree panel (this one and the Live tree): tree.js and tree.css from media/, a strict
+ * content security policy with a fresh nonce, the shared toolbar, then ``body``. */
+export function treePageHtml(w: vscode.Webview, media: vscode.Uri, title: string, body: string): string {
+  const nonce = crypto.randomBytes(16).toString("base64");
+  const script = w.asWebviewUri(vscode.Uri.joinPath(media, "tree.js"));
+  const style = w.asWebviewUri(vscode.Uri.joinPath(media, "tree.css"));
+  return `<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8">
+<meta http-equiv="Content-Security-Policy" content="default-src 'none'; img-src ${w.cspSource} data:; style-src ${w.cspSource}; script-src 'nonce-${nonce}';">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<link rel="stylesheet" href="${style}"><title>${title}</title></head>
+<body><div id="toolbar"><span id="title"></span><span id="state"></span></div>${body}
+<script nonce="${nonce}" src="${script}"></script></body></html>`;
+}
+
 export class TreeViewPanel {
   private static panels = new Map<string, TreeViewPanel>();
   private timer: NodeJS.Timeout | undefined;
@@ -39,17 +54,8 @@ export class TreeViewPanel {
     media: vscode.Uri,
     private readonly run: ServerCommand,
   ) {
-    const nonce = crypto.randomBytes(16).toString("base64");
     const webview = panel.webview;
-    const script = webview.asWebviewUri(vscode.Uri.joinPath(media, "tree.js"));
-    const style = webview.asWebviewUri(vscode.Uri.joinPath(media, "tree.css"));
-    webview.html = `<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8">
-<meta http-equiv="Content-Security-Policy" content="default-src 'none'; img-src ${webview.cspSource} data:; style-src ${webview.cspSource}; script-src 'nonce-${nonce}';">
-<meta name="viewport" content="width=device-width, initial-scale=1">
-<link rel="stylesheet" href="${style}"><title>Behavior tree</title></head>
-<body><div id="toolbar"><span id="title"></span><span id="state"></span></div><div id="legend"></div><div id="graph"></div>
-<script nonce="${nonce}" src="${script}"></script></body></html>`;
+    webview.html = treePageHtml(webview, media, "Behavior tree", `<div id="legend"></div><div id="graph"></div>`);
     this.disposables.push(
       webview.onDidReceiveMessage((msg) => this.onMessage(msg)),
       vscode.workspace.onDidChangeTextDocument((e) => {

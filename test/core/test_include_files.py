@@ -2,7 +2,6 @@
 limit, once per file version; the palette globs and settings of the language server are bounded."""
 from __future__ import annotations
 
-import contextlib
 import os
 import subprocess
 import sys
@@ -18,6 +17,8 @@ from treewright.bt.palette import PaletteError, load_palette_file
 from treewright.check import check_text
 from treewright.lsp.settings import check_settings, expand_palette_globs
 
+from core_helpers import fifo
+
 MAIN = """<root BTCPP_format="4" main_tree_to_execute="Main">
   <include path="{inc}"/>
   <BehaviorTree ID="Main"><SubTree ID="Sub"/></BehaviorTree>
@@ -26,19 +27,6 @@ MAIN = """<root BTCPP_format="4" main_tree_to_execute="Main">
 SUB = '<root BTCPP_format="4"><BehaviorTree ID="{id}"><AlwaysSuccess/></BehaviorTree></root>\n'
 
 
-@contextlib.contextmanager
-def fifo(path: Path):
-    """A FIFO at path; afterwards a reader still waiting on it (a server that opens FIFOs) is let go and
-    the path becomes a regular file, so that no later open waits either and the test always ends."""
-    os.mkfifo(path)
-    try:
-        yield path
-    finally:
-        with contextlib.suppress(OSError):
-            os.close(os.open(path, os.O_WRONLY | os.O_NONBLOCK))
-        with contextlib.suppress(OSError):
-            os.unlink(path)
-            path.write_text("")
 
 
 def codes(diags) -> list[str]:

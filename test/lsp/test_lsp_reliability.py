@@ -3,13 +3,16 @@ for the others; huge documents get bounded answers; every BT file the CLI checks
 from __future__ import annotations
 
 import asyncio
-import contextlib
 import os
+import sys
 import time
 from pathlib import Path
 
 from lsprotocol import types as lsp
 from pytest_lsp import LanguageClient
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "core"))
+from core_helpers import fifo  # noqa: E402  (shared with test/core/test_include_files.py)
 
 TREE = """<root BTCPP_format="4" main_tree_to_execute="Main">
   <BehaviorTree ID="Main">
@@ -65,19 +68,6 @@ async def another_document_is_checked(client: LanguageClient, name: str = "other
     assert any(d.code in ("BT030", "BT032") and "Sequnce" in d.message for d in diags), diags
 
 
-@contextlib.contextmanager
-def fifo(path: Path):
-    """A FIFO at path; afterwards a reader still waiting on it (a server that opens FIFOs) is let go and
-    the path becomes a regular file, so that no later open waits either and the test always ends."""
-    os.mkfifo(path)
-    try:
-        yield path
-    finally:
-        with contextlib.suppress(OSError):
-            os.close(os.open(path, os.O_WRONLY | os.O_NONBLOCK))
-        with contextlib.suppress(OSError):
-            os.unlink(path)
-            path.write_text("")
 
 
 # ---- part 2: files, palettes and settings -----------------------------------------------------------

@@ -239,8 +239,9 @@ def test_the_schema_describes_all_nine_tasks():
     assert all(f"rule_{k}" in sch["$defs"] for k in RULES)
 
 
-def test_the_schema_with_jsonschema_when_it_is_installed():
-    jsonschema = pytest.importorskip("jsonschema")
+def test_the_schema_is_valid_json_schema_and_every_task_follows_it():
+    import jsonschema
+
     jsonschema.Draft202012Validator.check_schema(schema())
     for f in sorted((ROOT / "tasks").glob("*/task.json")):
         jsonschema.validate(json.loads(f.read_text()), schema(), cls=jsonschema.Draft202012Validator)
