@@ -3,7 +3,6 @@ for the others; huge documents get bounded answers; every BT file the CLI checks
 from __future__ import annotations
 
 import asyncio
-import os
 import sys
 import time
 from pathlib import Path
