@@ -55,32 +55,43 @@ def test_evaluation_tasks_stay_out_of_training_data():
     assert guard.leaks({"description": "unrelated words here", "tree": ref})
 
 
-def test_the_shipped_adapter_was_trained_without_the_eval_tasks():
-    """The shipped adapter's record names its data by hash and by the data engine's build; rebuilding the
-    data from the record reproduces that hash, and no rebuilt pair leaks an evaluation task. It was warm
-    started from the first adapter, whose own record (kept inside) is checked the same way."""
+def _check_record_data(rec: dict, guard) -> int:
+    """Rebuild a training record's data from what the record names (the data engine's build, or the
+    palette-driven set plus BTGenBot indices), compare it with the record's hash, and check that no pair
+    leaks an evaluation task; then the same for the adapter it was warm started from. Returns how many
+    records were checked."""
     from treewright.gen import dataengine as DE
 
+    s = rec["settings"]
+    build = (s.get("data_stats") or {}).get("engine_build")
+    if build:
+        exs, _ = DE.build(build["n_world"], build["n_palette"], seed=build["seed"], weights=build.get("weights"),
+                          phrasing=build.get("phrasing", 1))
+        assert D.data_hash(exs) == rec["data_sha256"] and len(exs) == rec["data"]["examples"]
+        assert not any(guard.leaks(e) for e in exs)
+    else:  # the first adapter: palette-driven pairs and BTGenBot rows
+        syn = D.synthetic_examples(s["data_stats"]["synthetic"], seed=s["seed"])
+        assert D.pairs_set_hash(syn) == rec["data"]["synthetic_pairs_set_sha256"]
+        raw = json.loads(D.BTGENBOT_SET.read_text())
+        used = [{"description": raw[i]["input"], "tree": raw[i]["output"]} for i in rec["data"]["btgenbot_indices"]]
+        assert len(syn) + len(used) == rec["data"]["examples"]
+        assert not any(guard.leaks(e) for e in syn + used)
+    prev = rec.get("init_adapter_record")
+    return 1 + (_check_record_data(prev, guard) if prev else 0)
+
+
+def test_the_shipped_adapter_was_trained_without_the_eval_tasks():
+    """The shipped adapter's record names its data by hash and by how it was built; rebuilding the data
+    from the record reproduces that hash, and no rebuilt pair leaks an evaluation task. Every adapter it
+    was warm started from (their records are kept inside, down to the first one) is checked the same way."""
     d = ROOT / "models" / "embedded-adapter"
     rec = json.loads((d / "record.json").read_text())
     assert (d / "adapter_config.json").is_file() and (d / "loss_curve.png").stat().st_size > 1000
     s = rec["settings"]
     assert (s["r"], s["alpha"], s["dropout"]) == (8, 16, 0.05)
     assert set(s["target_modules"]) == {"q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj"}
-    build = s["data_stats"]["engine_build"]
-    exs, stats = DE.build(build["n_world"], build["n_palette"], seed=build["seed"])
-    assert D.data_hash(exs) == rec["data_sha256"] and len(exs) == rec["data"]["examples"]
-    guard = D.LeakGuard()
-    assert not any(guard.leaks(e) for e in exs)
-    # the warm start: the first adapter's data, rebuilt from its own record
-    prev = rec["init_adapter_record"]
-    ps = prev["settings"]
-    syn = D.synthetic_examples(ps["data_stats"]["synthetic"], seed=ps["seed"])
-    assert D.pairs_set_hash(syn) == prev["data"]["synthetic_pairs_set_sha256"]
-    raw = json.loads(D.BTGENBOT_SET.read_text())
-    used = [{"description": raw[i]["input"], "tree": raw[i]["output"]} for i in prev["data"]["btgenbot_indices"]]
-    assert len(syn) + len(used) == prev["data"]["examples"]
-    assert not any(guard.leaks(e) for e in syn + used)
+    assert s["data_stats"]["engine_build"]  # the shipped one comes from the data engine
+    assert _check_record_data(rec, D.LeakGuard()) >= 2  # it and the adapter it started from
 
 
 def test_train_checkpoint_resume_and_adapter_roundtrip(tiny_model_dir, tmp_path):
