@@ -52,7 +52,8 @@ def register(sub) -> None:
     g.add_argument("--dtype", default="auto", help="float32, bfloat16, float16, 8bit (default: fp32 on CPU, bf16 on CUDA)")
     g.add_argument("--quantize", choices=("fp", "int8"), default=None,
                    help="CPU weights for decoding: fp (default; the adapter merged into the weights, same output) or "
-                        "int8 (the decoder's linear layers quantized: faster, approximate); env TREEWRIGHT_QUANTIZE")
+                        "int8 (the decoder's linear layers quantized: about 1.5x faster, but it changes the trees and solved 3 of 19 "
+                        "held-out tasks against 8 of 19); env TREEWRIGHT_QUANTIZE")
     g.add_argument("--time-budget", type=positive_seconds, default=None, metavar="S", help="stop after S seconds")
     g.add_argument("-o", "--output", metavar="OUT", help="write the tree here instead of stdout")
     g.add_argument("--json", action="store_true", help="print a JSON record: tree, prompt, timing, tokens, attempts, diagnostics")
