@@ -244,8 +244,17 @@ def test_interrupt_keeps_finished_cells_and_rerun_resumes(tmp_path, tiny_model_d
             ",".join(TASKS), "--shots", "0,1", "--modes", "constrained", "--sim-seeds", "1", "--max-new-tokens", "160",
             "--max-depth", "2", "--max-children", "2", "--seed", "0", "--seed", "1", "-o", str(out)]
     planned = 2 * 2 * len(TASKS)  # tasks x shots x seeds: enough that the interrupt lands while cells remain
-    env = dict(os.environ, PYTHONPATH=str(ROOT / "server"))
-    p = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # a clean environment and signal state for the child: nothing an earlier test left in this process
+    # (variables, an ignored or blocked SIGINT) may change how the evaluation takes Ctrl-C
+    keep = ("PATH", "HOME", "TREEWRIGHT_CACHE", "HF_HUB_OFFLINE", "TMPDIR", "LANG")
+    env = {k: os.environ[k] for k in keep if k in os.environ} | {"PYTHONPATH": str(ROOT / "server")}
+
+    def fresh_signals():
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, [signal.SIGINT])
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+    p = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=fresh_signals)
     deadline = time.time() + 120
     while time.time() < deadline and not list((out / "cells").glob("*.json")) and p.poll() is None:
         time.sleep(0.2)
