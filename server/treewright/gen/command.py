@@ -1,6 +1,7 @@
 """CLI: `treewright generate` and `treewright train`."""
 from __future__ import annotations
 
+import argparse
 import json
 import sys
 import threading
@@ -230,8 +231,6 @@ def _families() -> list[str]:
 
 def _weights(text: str) -> dict:
     """argparse type for --engine-weights: "priority=3.5,skip=3" -> {"priority": 3.5, "skip": 3.0}."""
-    import argparse
-
     out, known = {}, set(_families())
     for part in filter(None, (p.strip() for p in text.split(","))):
         name, eq, val = part.partition("=")

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from ..bt.document import EXPLICIT_TAGS
 from ..bt.palette import CATEGORIES, PORT_TAGS, RESERVED_ATTRS, SCRIPT_ATTRS, NodeModel, PortModel
 from ..bt.text import Span
+from ..taskdir import is_id, task_from_text
 from .snapshot import STRUCTURE_TAGS, Snapshot
 
 # ---------------------------------------------------------------------------------------------
@@ -594,7 +595,5 @@ def generate_comment(text: str, offset: int) -> tuple[str, int] | None:
 def task_comment(text: str) -> str | None:
     """The task ID the file's treewright-task comment names; None without one or when it names a path
     (a file names a task by ID only, never a folder it could climb out with)."""
-    from ..taskdir import is_id, task_from_text
-
     t = task_from_text(text)
     return t if t is not None and is_id(t) else None

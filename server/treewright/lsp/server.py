@@ -38,9 +38,9 @@ from ..cancel import Cancelled, cancel_scope
 from ..check import check_text
 from ..check.diagnostic import Severity
 from .. import ide
-from .jobs import JobError, run_job
+from .jobs import JobError, run_job, set_idle
 from .protocol import HygieneProtocol
-from .settings import MAX_PALETTE_BYTES, check_settings, expand_palette_globs
+from .settings import DEFAULT_MODEL_IDLE_MIN, MAX_PALETTE_BYTES, check_settings, expand_palette_globs
 
 log = logging.getLogger("treewright.lsp")
 
@@ -498,10 +498,7 @@ class TreewrightServer(LanguageServer):
                 log.exception("window/showMessage failed")
         self.setting_problems = problems
         try:  # the generation worker keeps its model loaded this long between requests
-            from . import jobs
-            from .settings import DEFAULT_MODEL_IDLE_MIN
-
-            jobs.set_idle("generate_job", 60.0 * float(self.settings.get("modelIdleMinutes", DEFAULT_MODEL_IDLE_MIN)))
+            set_idle("generate_job", 60.0 * float(self.settings.get("modelIdleMinutes", DEFAULT_MODEL_IDLE_MIN)))
         except Exception:
             log.exception("treewright.modelIdleMinutes not applied")
         try:
