@@ -2,9 +2,10 @@
 // by the same webview script as "Show tree" (media/tree.js) with node status colours, breakpoints, the
 // blackboard and a timeline. The server does the protocol work; this file only moves messages.
 import * as vscode from "vscode";
+import { ServerCommand, ServerCommandId } from "./protocol";
 import { treePageHtml } from "./treeView";
 
-type ServerCommand = <T = any>(command: string, arg: unknown) => Promise<T>;
+type RunCommand = <T = any>(command: ServerCommandId, arg: unknown) => Promise<T>;
 
 export class LivePanel {
   private static current: LivePanel | undefined;
@@ -14,7 +15,7 @@ export class LivePanel {
   private ready: Promise<void>;
   private markReady!: () => void;
 
-  static get(context: vscode.ExtensionContext, run: ServerCommand, title: string): LivePanel {
+  static get(context: vscode.ExtensionContext, run: RunCommand, title: string): LivePanel {
     if (LivePanel.current) {
       LivePanel.current.panel.title = title;
       // in its own column: Beside would move it next to the active group, a new group each time it has focus
@@ -35,7 +36,7 @@ export class LivePanel {
   private constructor(
     readonly panel: vscode.WebviewPanel,
     media: vscode.Uri,
-    private readonly run: ServerCommand,
+    private readonly run: RunCommand,
   ) {
     this.ready = new Promise((r) => (this.markReady = r));
     const w = panel.webview;
@@ -72,7 +73,7 @@ export class LivePanel {
       ed.revealRange(range, vscode.TextEditorRevealType.InCenterIfOutsideViewport);
     } else if (msg.type === "breakpoint") {
       try {
-        await this.run("treewright.monitor.breakpoint", { uid: msg.uid, action: msg.action });
+        await this.run(ServerCommand.monitorBreakpoint, { uid: msg.uid, action: msg.action });
       } catch (err) {
         void vscode.window.showErrorMessage(`Treewright: breakpoint: ${(err as Error)?.message ?? err}`);
       }
@@ -105,7 +106,7 @@ function btDocument(): vscode.Uri | undefined {
   return ed && /\.(xml|btproj)$/i.test(ed.document.fileName) ? ed.document.uri : undefined;
 }
 
-export async function connectMonitor(context: vscode.ExtensionContext, run: ServerCommand, args?: { host?: string; port?: number }) {
+export async function connectMonitor(context: vscode.ExtensionContext, run: RunCommand, args?: { host?: string; port?: number }) {
   const cfg = vscode.workspace.getConfiguration("treewright.monitor");
   const host = args?.host ?? cfg.get<string>("host") ?? "localhost";
   const port = args?.port ?? cfg.get<number>("port") ?? 1667;
@@ -113,7 +114,7 @@ export async function connectMonitor(context: vscode.ExtensionContext, run: Serv
   try {
     const res = await vscode.window.withProgress(
       { location: vscode.ProgressLocation.Window, title: `Treewright: connecting to ${host}:${port}` },
-      () => run<any>("treewright.monitor.connect", { host, port, uri: doc?.toString() }),
+      () => run<any>(ServerCommand.monitorConnect, { host, port, uri: doc?.toString() }),
     );
     const p = LivePanel.get(context, run, `Live: ${host}:${port}`);
     p.setDocument(doc);
@@ -126,16 +127,16 @@ export async function connectMonitor(context: vscode.ExtensionContext, run: Serv
   }
 }
 
-export async function disconnectMonitor(run: ServerCommand) {
+export async function disconnectMonitor(run: RunCommand) {
   try {
-    await run("treewright.monitor.disconnect", {});
+    await run(ServerCommand.monitorDisconnect, {});
     await LivePanel.onEvent({ kind: "stopped" });
   } catch (err) {
     void vscode.window.showErrorMessage(`Treewright: ${(err as Error)?.message ?? err}`);
   }
 }
 
-export async function openReplay(context: vscode.ExtensionContext, run: ServerCommand, file?: vscode.Uri, doc?: vscode.Uri) {
+export async function openReplay(context: vscode.ExtensionContext, run: RunCommand, file?: vscode.Uri, doc?: vscode.Uri) {
   if (!file) {
     const pick = await vscode.window.showOpenDialog({
       title: "Treewright: replay a BehaviorTree.CPP log or a simulation report",
@@ -146,7 +147,7 @@ export async function openReplay(context: vscode.ExtensionContext, run: ServerCo
   }
   doc = doc ?? btDocument();
   try {
-    const res = await run<any>("treewright.replay.open", { path: file.fsPath, uri: doc?.toString() });
+    const res = await run<any>(ServerCommand.replayOpen, { path: file.fsPath, uri: doc?.toString() });
     const p = LivePanel.get(context, run, `Replay: ${file.path.split("/").pop()}`);
     p.setDocument(doc);
     p.mode = "replay"; // a connected monitor's events no longer reach the panel (Connect shows them again)

@@ -1,6 +1,4 @@
-// Starting the Python language server: which interpreter, which command, restart policy.
-import * as fs from "fs";
-import * as path from "path";
+// Starting the Python language server: the command and the restart policy (the interpreter comes from environment.ts).
 import * as vscode from "vscode";
 import {
   CloseAction,
@@ -13,37 +11,6 @@ import {
   Message,
   ServerOptions,
 } from "vscode-languageclient/node";
-
-/** The interpreter, in this order: setting `treewright.python`, env TREEWRIGHT_PYTHON,
- *  `.venv/bin/python` in a workspace folder (what `bash scripts/setup` creates), then `python3`. */
-export function findPython(log: (s: string) => void): string {
-  const cfg = vscode.workspace.getConfiguration("treewright");
-  const folders = vscode.workspace.workspaceFolders ?? [];
-  const expand = (p: string) =>
-    p.replace(/\$\{workspaceFolder\}/g, folders[0]?.uri.fsPath ?? "").replace(/^~(?=$|\/)/, process.env.HOME ?? "~");
-  const setting = (cfg.get<string>("python") ?? "").trim();
-  if (setting) {
-    log(`python from setting treewright.python: ${expand(setting)}`);
-    return expand(setting);
-  }
-  const env = (process.env.TREEWRIGHT_PYTHON ?? "").trim();
-  if (env) {
-    log(`python from TREEWRIGHT_PYTHON: ${env}`);
-    return env;
-  }
-  const bin = process.platform === "win32" ? path.join("Scripts", "python.exe") : path.join("bin", "python");
-  for (const f of folders) {
-    for (const dir of [f.uri.fsPath, path.dirname(f.uri.fsPath)]) {
-      const cand = path.join(dir, ".venv", bin);
-      if (fs.existsSync(cand)) {
-        log(`python from the workspace's virtualenv: ${cand}`);
-        return cand;
-      }
-    }
-  }
-  log("python: no setting and no .venv found; using python3 from PATH");
-  return process.platform === "win32" ? "python" : "python3";
-}
 
 class RestartingErrorHandler implements ErrorHandler {
   private restarts: number[] = [];
@@ -69,13 +36,9 @@ class RestartingErrorHandler implements ErrorHandler {
   }
 }
 
-export function createClient(
-  context: vscode.ExtensionContext,
-  output: vscode.OutputChannel,
-  onGiveUp: () => void,
-): LanguageClient {
+/** A client for the server run by `python` (found by environment.ts). */
+export function createClient(python: string, output: vscode.OutputChannel, onGiveUp: () => void): LanguageClient {
   const log = (s: string) => output.appendLine(`[extension] ${s}`);
-  const python = findPython(log);
   const env = { ...process.env, PYTHONUNBUFFERED: "1" };
   const serverOptions: ServerOptions = {
     command: python,
@@ -93,6 +56,5 @@ export function createClient(
     errorHandler: new RestartingErrorHandler(onGiveUp, log),
     initializationOptions: { settings: vscode.workspace.getConfiguration("treewright") },
   };
-  void context;
   return new LanguageClient("treewright", "Treewright", serverOptions, clientOptions);
 }

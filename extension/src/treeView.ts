@@ -2,13 +2,10 @@
 // strict Content-Security-Policy). Redrawn when the document changes; clicking a node reveals it.
 import * as crypto from "crypto";
 import * as vscode from "vscode";
+import { LspRange, ServerCommand, ServerCommandId } from "./protocol";
 
-type ServerCommand = <T = any>(command: string, arg: unknown) => Promise<T>;
+type RunCommand = <T = any>(command: ServerCommandId, arg: unknown) => Promise<T>;
 
-interface LspRange {
-  start: { line: number; character: number };
-  end: { line: number; character: number };
-}
 
 /** The page of a tree panel (this one and the Live tree): tree.js and tree.css from media/, a strict
  * content security policy with a fresh nonce, the shared toolbar, then ``body``. */
@@ -30,7 +27,7 @@ export class TreeViewPanel {
   private timer: NodeJS.Timeout | undefined;
   private disposables: vscode.Disposable[] = [];
 
-  static show(context: vscode.ExtensionContext, document: vscode.TextDocument, run: ServerCommand) {
+  static show(context: vscode.ExtensionContext, document: vscode.TextDocument, run: RunCommand) {
     const key = document.uri.toString();
     const existing = TreeViewPanel.panels.get(key);
     if (existing) {
@@ -52,7 +49,7 @@ export class TreeViewPanel {
     private readonly panel: vscode.WebviewPanel,
     private readonly document: vscode.TextDocument,
     media: vscode.Uri,
-    private readonly run: ServerCommand,
+    private readonly run: RunCommand,
   ) {
     const webview = panel.webview;
     webview.html = treePageHtml(webview, media, "Behavior tree", `<div id="legend"></div><div id="graph"></div>`);
@@ -72,7 +69,7 @@ export class TreeViewPanel {
 
   async refresh() {
     try {
-      const graph = await this.run("treewright.server.treeGraph", { uri: this.document.uri.toString() });
+      const graph = await this.run(ServerCommand.treeGraph, { uri: this.document.uri.toString() });
       await this.panel.webview.postMessage({ type: "graph", graph, file: this.document.uri.path.split("/").pop() });
     } catch (err) {
       await this.panel.webview.postMessage({ type: "error", message: String((err as Error)?.message ?? err) });
