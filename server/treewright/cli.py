@@ -7,6 +7,7 @@ import importlib
 import sys
 
 from . import __version__
+from .extras import install_hint, needed_extra, require
 
 #: modules that contribute subcommands through register(subparsers)
 COMMAND_MODULES = [
@@ -17,6 +18,8 @@ COMMAND_MODULES = [
     "treewright.eval.command",
     "treewright.monitor.command",
 ]
+#: commands that need an optional extra (server/pyproject.toml); checked before the command runs
+COMMAND_EXTRAS = {"simulate": "sim", "generate": "gen", "train": "gen", "eval": "gen"}
 
 
 from .errors import UsageError  # noqa: E402  (re-exported: front ends raise treewright.cli.UsageError)
@@ -97,6 +100,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.command != "serve":  # the language server owns its stdout (the LSP channel)
         sys.stdout = _Marked(stdout)
     try:
+        if args.command in COMMAND_EXTRAS and not getattr(args, "report_only", False):
+            require(COMMAND_EXTRAS[args.command])
         rc = int(args.func(args) or 0)
         sys.stdout.flush()  # here, where a failing write can still be reported
         return rc
@@ -106,6 +111,12 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except ModuleNotFoundError as e:
+        missing = needed_extra(e)
+        if missing is None:
+            raise
+        print(f"treewright {args.command}: {install_hint(*missing)}", file=sys.stderr)
+        return 2
     except OSError as e:
         if not getattr(e, "treewright_stdout", False):
             raise

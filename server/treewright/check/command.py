@@ -8,6 +8,8 @@ from pathlib import Path
 
 from ..bt.palette import Palette, PaletteError
 from ..bt.text import TextIndex
+from ..lint.github import annotations
+from ..lint.sarif import sarif_log
 
 
 def add_palette_args(p: argparse.ArgumentParser) -> None:
@@ -64,7 +66,9 @@ def register(sub) -> None:
         ),
     )
     add_palette_args(p)
-    p.add_argument("--format", choices=("text", "json"), default="text", help="text (default) or one JSON list")
+    p.add_argument("--format", choices=("text", "json", "sarif", "github"), default="text",
+                   help="text (default), json (one JSON list), sarif (a SARIF 2.1.0 log, for code scanning) or "
+                        "github (GitHub Actions annotations)")
     p.add_argument("files", nargs="+", metavar="FILE", help="XML files to check ('-' reads standard input)")
     p.set_defaults(func=run_check)
 
@@ -120,6 +124,12 @@ def run_check(args) -> int:
     if args.format == "json":
         json.dump(all_out, sys.stdout, indent=1)
         sys.stdout.write("\n")
+    elif args.format == "sarif":
+        json.dump(sarif_log(all_out), sys.stdout, indent=1)
+        sys.stdout.write("\n")
+    elif args.format == "github":
+        for line in annotations(all_out):
+            print(line)
     else:
         for d in all_out:
             print(_text_line(d["file"], d))
