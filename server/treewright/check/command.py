@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ..bt.palette import Palette, PaletteError
 from ..bt.text import TextIndex
-from ..lint.github import annotations
+from ..lint.github import annotation
 from ..lint.sarif import sarif_log
 
 
@@ -127,12 +127,9 @@ def run_check(args) -> int:
     elif args.format == "sarif":
         json.dump(sarif_log(all_out), sys.stdout, indent=1)
         sys.stdout.write("\n")
-    elif args.format == "github":
-        for line in annotations(all_out):
-            print(line)
     else:
         for d in all_out:
-            print(_text_line(d["file"], d))
+            print(annotation(d) if args.format == "github" else _text_line(d["file"], d))
         n = len(all_out)
         sys.stdout.flush()
         print(f"{len(texts)} file{'s' if len(texts) != 1 else ''}: {errors} error{'s' if errors != 1 else ''}, "

@@ -40,8 +40,8 @@ def _rule(rule: Rule) -> dict:
         "shortDescription": {"text": _plain(what)},
         "fullDescription": {"text": _plain(what + "." + fixes)},
         "help": {
-            "text": _plain(what + "." + fixes) + f" Run `treewright fix` or the editor's quick fixes where a fix is offered;"
-                    " the message of each finding says what to do.",
+            "text": _plain(what + "." + fixes) + " The message of each finding says what to do; treewright fix FILE "
+                                                  "applies the safe fixes, the editor offers every fix as a quick fix.",
             "markdown": f"**{rule.code} {rule.name}**: {what}.{fixes}\n\nThe message of each finding says what to do; "
                         "`treewright fix FILE` applies the safe fixes, the editor offers every fix as a quick fix.",
         },
