@@ -4,6 +4,9 @@ from __future__ import annotations
 import shlex
 import sys
 
+from ..extras import require
+from .rayexec import parse_executor
+
 
 def _ints(text: str, what: str) -> list[int]:
     from ..cli import UsageError
@@ -54,8 +57,13 @@ def register(sub) -> None:
                    help="seconds per generation call (the best tree so far is judged)")
     e.add_argument("--device", default=None, help="cpu, cuda, cuda:N (default: cuda if present)")
     e.add_argument("--dtype", default=None, help="float32, bfloat16, float16, 8bit")
-    e.add_argument("--workers", type=int, default=1, metavar="N",
-                   help="run cells in N processes (each loads the model once; default 1)")
+    e.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="run cells in N processes (each loads the model once; default 1); with --executor ray: "
+                        "N Ray workers (default: as many as the cluster's CPUs hold, --threads CPUs each)")
+    e.add_argument("--executor", default="local", metavar="local|ray[=ADDRESS]",
+                   help="local (default: this machine's processes) or ray: every group of cells as a Ray task on a "
+                        "local Ray instance started for the run, or on the cluster at ADDRESS (ray=auto, "
+                        "ray=HOST:6379, ray=ray://HOST:10001); needs the [ray] extra")
     e.add_argument("--threads", type=int, default=None, metavar="T", help="torch threads per worker (default cores/N)")
     e.add_argument("--retry-failed", action="store_true", help="recompute cells recorded as failed")
     e.add_argument("--report-only", action="store_true", help="only rebuild the report from DIR/cells")
@@ -86,7 +94,9 @@ def _command_line(args, opts) -> str:
         parts += ["--temperature", str(opts.temperature)]
     if opts.time_budget_s:
         parts += ["--time-budget", str(opts.time_budget_s)]
-    if opts.workers != 1:
+    if opts.executor != "local":
+        parts += ["--executor", opts.executor]
+    if opts.workers != (1 if opts.executor == "local" else 0):
         parts += ["--workers", str(opts.workers)]
     parts += ["-o", args.output]
     return shlex.join(parts)
@@ -107,15 +117,22 @@ def run_eval_command(args) -> int:
         c = rep["counts"]
         print(f"report: {out}/report.md ({c['done']} of {c['planned']} planned cells done, {c['failed']} failed)")
         return 0
-    if args.workers < 1:
+    if args.workers is not None and args.workers < 1:
         raise UsageError("--workers must be at least 1")
+    try:
+        executor = parse_executor(args.executor)
+    except ValueError as e:
+        raise UsageError(str(e)) from e
+    if executor.kind == "ray":
+        require("ray")  # a missing extra: one line that says which to install (treewright.cli), before any cell
+    workers = args.workers if args.workers is not None else (1 if executor.kind == "local" else 0)
     opts = EvalOptions(
         out_dir=out, models=args.model or ["embedded"], adapter=args.adapter,
         tasks=[] if args.tasks.strip() == "all" else _names(args.tasks), shots=_ints(args.shots, "--shots"),
         modes=_names(args.modes), seeds=args.seed if args.seed is not None else [0],
         sim_seeds=_ints(args.sim_seeds, "--sim-seeds") if args.sim_seeds else None, repair=max(0, args.repair),
         max_new_tokens=args.max_new_tokens, temperature=args.temperature, time_budget_s=args.time_budget,
-        device=args.device, dtype=args.dtype, workers=args.workers, retry_failed=args.retry_failed,
+        device=args.device, dtype=args.dtype, workers=workers, executor=str(executor), retry_failed=args.retry_failed,
         threads=args.threads, max_depth=args.max_depth, max_children=args.max_children,
     )
 

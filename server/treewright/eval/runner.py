@@ -24,6 +24,7 @@ from typing import Callable
 
 from .. import __version__
 from .cells import CELL_FORMAT, GENERATION_OF, Cell, CellStore, plan, write_atomic
+from .rayexec import parse_executor, run_on_ray
 
 
 @dataclass
@@ -43,7 +44,8 @@ class EvalOptions:
     time_budget_s: float | None = None  # per generate() call
     device: str | None = None
     dtype: str | None = None
-    workers: int = 1
+    workers: int = 1  # local: processes; ray: Ray workers (0: as many as the cluster's CPUs hold)
+    executor: str = "local"  # local | ray | ray=ADDRESS (rayexec.parse_executor); never changes a cell's result
     retry_failed: bool = False
     threads: int | None = None  # torch threads per worker (default: cores / workers)
     max_depth: int = 6  # grammar bounds (constrained / repair modes), as `treewright generate`
@@ -373,9 +375,14 @@ def run_eval(opts: EvalOptions, progress: bool = True, log: Callable[[str], None
         groups.setdefault(c.group, []).append(c)
     summary = {"planned": len(cells), "skipped": len(cells) - len(todo), "ran": 0, "failed": 0,
                "seconds": 0.0}
+    try:
+        executor = parse_executor(opts.executor)
+    except ValueError as e:
+        raise EvalError(str(e)) from e
     if log:
+        workers = "Ray" if executor.kind == "ray" else f"{max(1, opts.workers)} worker(s)"
         log(f"{len(cells)} cells planned, {summary['skipped']} already done, {len(todo)} to run "
-            f"in {len(groups)} job(s), {max(1, opts.workers)} worker(s); cells in {store.dir}")
+            f"in {len(groups)} job(s), {workers}; cells in {store.dir}")
     t0 = time.time()
     from tqdm import tqdm
 
@@ -390,7 +397,10 @@ def run_eval(opts: EvalOptions, progress: bool = True, log: Callable[[str], None
         bar.update(1)
 
     try:
-        if max(1, opts.workers) == 1 or len(groups) == 1:
+        if executor.kind == "ray":
+            if groups:
+                _run_groups_on_ray(executor, list(groups.values()), opts, fps, identities, done, log)
+        elif max(1, opts.workers) == 1 or len(groups) == 1:
             if opts.threads:
                 _init_worker(opts.threads)
             cancel = threading.Event()
@@ -429,6 +439,28 @@ def run_eval(opts: EvalOptions, progress: bool = True, log: Callable[[str], None
         bar.close()
         summary["seconds"] = round(time.time() - t0, 1)
     return summary
+
+
+def _run_groups_on_ray(executor, groups: list[list[Cell]], opts: EvalOptions, fps: dict, identities: dict,
+                       done: Callable[[Cell, dict], None], log: Callable[[str], None] | None) -> None:
+    """Every group as a Ray task (rayexec); the cell files come back and are written into DIR/cells."""
+    store = CellStore(opts.out_dir)
+
+    def on_result(i: int, pid: int | None, files: dict[str, str] | None, why: str | None) -> None:
+        g = groups[i]
+        if files is not None:
+            store.import_files(files)
+        for c in g:
+            rec = store.load(c) if files is not None else None
+            if rec is None:
+                rec = _crash_record(c, fps[c.model], identities[c.model], opts, why or "the Ray task returned no file for this cell")
+            done(c, rec)
+
+    threads = opts.threads or 1
+    run_on_ray(executor, [[c.to_dict() for c in g] for g in groups], asdict(opts), job=run_cells_portable,
+               on_result=on_result, workers=max(0, opts.workers), cpus_per_worker=threads,
+               gpus_per_worker=1 if (opts.device or "").startswith("cuda") else 0,
+               init=_init_worker, init_args=(threads,), log=log)
 
 
 # --- for outside schedulers (Ray, Slurm, ...): one job = one group of cells, files in, files out --------
