@@ -115,3 +115,43 @@ def test_rules_are_the_readme_table():
     assert [c for c, _, _ in table] == list(RULES)
     for code, what, fixes in table:
         assert RULES[code].what == what and RULES[code].fixes == fixes, code
+
+
+def test_readme_workflow_checks_a_nav2_style_repository(tmp_path):
+    """The `treewright` steps of README's example workflow, run as the runner would (bash -e) on a
+    repository laid out like Nav2: annotations, then a SARIF file that validates."""
+    import os
+    import shutil
+    import subprocess
+    import sys
+
+    import yaml
+
+    readme = (REPO / "README.md").read_text()
+    block = readme.split("# .github/workflows/behavior-trees.yml\n", 1)[1].split("```", 1)[0]
+    steps = yaml.safe_load(block)["jobs"]["treewright"]["steps"]
+    runs = [s["run"] for s in steps if "run" in s and s["run"].startswith("treewright ")]
+    assert len(runs) == 2
+    (tmp_path / "nav2_behavior_tree").mkdir()
+    shutil.copy(NAV2 / "nav2_tree_nodes.xml", tmp_path / "nav2_behavior_tree")
+    trees = tmp_path / "nav2_bt_navigator" / "behavior_trees"
+    trees.mkdir(parents=True)
+    for f in NAV2.glob("navigate_*.xml"):
+        shutil.copy(f, trees)
+    env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
+    p = subprocess.run(["bash", "-e", "-c", runs[0]], cwd=tmp_path, env=env, capture_output=True, text=True)
+    assert p.returncode == 0 and "::warning file=nav2_bt_navigator/behavior_trees/" in p.stdout, p.stderr
+    assert "::error" not in p.stdout
+    typo = (NAV2 / "navigate_to_pose_w_replanning_and_recovery.xml").read_text().replace("<ComputePathToPose ",
+                                                                                        "<ComputePathToPos ")
+    assert "<ComputePathToPos " in typo
+    (trees / "broken.xml").write_text(typo)  # a Nav2 node misspelled
+    p = subprocess.run(["bash", "-e", "-c", runs[0]], cwd=tmp_path, env=env, capture_output=True, text=True)
+    assert p.returncode == 1 and "::error file=nav2_bt_navigator/behavior_trees/broken.xml,line=27,col=16" in p.stdout
+    p = subprocess.run(["bash", "-e", "-c", runs[1]], cwd=tmp_path, env=env, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr  # errors found (exit 1) still give the file to upload
+    log = json.loads((tmp_path / "treewright.sarif").read_text())
+    jsonschema.Draft4Validator(SCHEMA).validate(log)
+    errors = [r for r in log["runs"][0]["results"] if r["level"] == "error"]
+    assert [e["locations"][0]["physicalLocation"]["artifactLocation"]["uri"] for e in errors] == \
+        ["nav2_bt_navigator/behavior_trees/broken.xml"]
