@@ -106,9 +106,14 @@ def test_external_entity_is_never_read(tmp_path):
     assert "TOP-SECRET" not in repr(diags) and doc.root is None
 
 
-def test_undefined_entity_reference_is_a_syntax_error_not_a_lookup():
-    d = _only('<root BTCPP_format="4"><BehaviorTree ID="M"><Script code="&ext;"/></BehaviorTree></root>')
-    assert d.code == "BT001" and "ext" in d.message
+def test_undefined_entity_reference_is_kept_as_text_not_a_lookup():
+    """tinyxml2 keeps an unknown entity as it is (BT.CPP loads the file): a BT007 warning, the text
+    stays "&ext;" (never expanded), and the rest is checked (here: the script)."""
+    doc, diags = check_text('<root BTCPP_format="4"><BehaviorTree ID="M"><Script code="&ext;"/></BehaviorTree></root>')
+    w = next(d for d in diags if d.code == "BT007")
+    assert w.severity.name == "WARNING" and "&ext;" in w.message and "&amp;ext;" in w.message
+    assert doc.root is not None and next(doc.root.iter("Script")).get("code") == "&ext;"
+    assert any(d.code == "BT107" for d in diags)
 
 
 def test_scanner_has_no_catastrophic_backtracking():

@@ -142,7 +142,7 @@ def test_ranges_are_exact_for_attribute_values_with_entities(palette):
     text = v4(S + '<Repeat num_cycles="&amp;x"><IsReady/></Repeat>')
     _doc, diags = check_text(text, palette)
     d = next(d for d in diags if d.code == "BT102")
-    assert text[d.span.start : d.span.end] == "&amp;x" and "'&x'" in d.message
+    assert text[d.span.start : d.span.end] == "&amp;x" and 'value "&x"' in d.message
 
 
 @pytest.mark.parametrize(

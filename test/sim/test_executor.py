@@ -727,7 +727,7 @@ def test_convert_from_string(text, type_name, expected):
     assert (list(got) if not isinstance(expected, (str, int, float, Status)) else got) == expected
 
 
-@pytest.mark.parametrize("text,type_name", [("3.5", "int"), ("-1", "unsigned"), ("yes", "bool"),
+@pytest.mark.parametrize("text,type_name", [("+3", "int"), ("-1", "unsigned"), ("yes", "bool"),
                                             ("abc", "double"), ("DONE", "NodeStatus"), ("1;x", "std::vector<int>")])
 def test_convert_from_string_rejects(text, type_name):
     from treewright.sim.executor import convert_from_string

@@ -136,8 +136,13 @@ class SyntaxProblem:
 class ParsedXml:
     """The lxml tree of a text plus lazy positions of its elements."""
 
-    def __init__(self, text: str, root, problem: SyntaxProblem | None, bang: int | None = None, quest: int | None = None):
+    def __init__(self, text: str, root, problem: SyntaxProblem | None, bang: int | None = None, quest: int | None = None,
+                 tolerated: "Tolerated | None" = None):
         self.text = text
+        #: what tinyxml2 accepts and XML does not, repaired for lxml (warnings: BT007); the repaired text
+        #: (same length) is the one start tags are counted in
+        self.tolerated: list[SyntaxProblem] = tolerated.notes if tolerated else []
+        self._base = tolerated.text if tolerated else text
         self.root = root  # lxml element or None
         self.problem = problem
         self.index = TextIndex(text)
@@ -194,7 +199,7 @@ class ParsedXml:
         with those blanked (same length). Either way, a '<' followed by neither '/', '!' nor '?'
         opens a start tag."""
         if self._ctext is None:
-            t = self.text
+            t = self._base
             self._ctext = t
             if self._bang >= 0 or self._quest >= 0:
                 if _LT_IN_MISC.search(t, max(0, min(x for x in (self._bang, self._quest) if x >= 0))):
@@ -258,7 +263,7 @@ class ParsedXml:
         if self._table is None:
             budget = 2 * len(self.text) - self._end_scanned
             depth = 1
-            for m in _NEST.finditer(self.text, after):
+            for m in _NEST.finditer(self._base, after):
                 if m.start() - after > budget:
                     break
                 if m.group("end") is not None:
@@ -273,7 +278,7 @@ class ParsedXml:
                 return None
             from .scan import scan_tags
 
-            self._table = scan_tags(self.text)
+            self._table = scan_tags(self._base)
         return self._table[i].end_tag if i < len(self._table) else None
 
     def pos(self, el) -> TagPos | None:
@@ -394,6 +399,15 @@ def parse_xml(text: str, max_bytes: int = MAX_BYTES) -> ParsedXml:
             data = re.sub(rb"[^\n]", b" ", decl.group()) + data[decl.end():]
         root = etree.fromstring(data, parser)
     except etree.XMLSyntaxError as e:
+        tol = tolerate(text)
+        if tol.notes:  # what tinyxml2 accepts: parse the repaired text, report the spots as warnings
+            again = parse_xml(tol.text, max_bytes)
+            if again.root is not None:
+                tol.restore(again.root)
+                return ParsedXml(text, again.root, None, bang, quest, tol)
+            if again.problem is not None:
+                e_problem = again.problem
+                return ParsedXml(text, None, e_problem)
         index = TextIndex(text)
         line, col = e.position if e.position else (1, 1)
         off = _offset_of(text, index, line, col)
@@ -413,3 +427,141 @@ def parse_xml(text: str, max_bytes: int = MAX_BYTES) -> ParsedXml:
     except (ValueError, MemoryError) as e:  # e.g. invalid characters
         return ParsedXml(text, None, SyntaxProblem("BT001", f"XML could not be read: {e}.", Span(0, 0)))
     return ParsedXml(text, root, None, bang, quest)
+
+
+# -- what tinyxml2 (BehaviorTree.CPP's XML parser) accepts and XML does not --------------------------------
+
+_LT, _AMP = "\ufdd0", "\ufdd1"  # noncharacters standing in for '<' and '&' while lxml parses
+_ENTITY_OK = re.compile(r"&(?:amp|lt|gt|quot|apos|#[0-9]{1,7}|#x[0-9A-Fa-f]{1,6});")
+_TOL_TOKEN = re.compile(
+    r"(?P<misc><!--.*?(?:-->|\Z)|<!\[CDATA\[.*?(?:\]\]>|\Z)|<\?.*?(?:\?>|\Z)|<![^>]*+>?)"
+    r"|(?P<end></[^\s<>]*+\s*+>?)"
+    r"|(?P<start><[^\s/>!?<\"'=]++(?:[^<>\"'/]++|\"[^\"]*+\"|'[^']*+'|/(?!>))*+(?P<sc>/?)>)"
+    r"|(?P<lt><)"
+    r"|(?P<text>[^<]++)",
+    re.S,
+)
+_QUOTED = re.compile(r"\"[^\"]*+\"|'[^']*+'")
+MAX_TOLERATED_NOTES = 50
+
+
+@dataclass
+class Tolerated:
+    """The text with tinyxml2's leniencies repaired (same length, so every offset holds) and a note for
+    each spot: '<' in an attribute value, a bare '&' or an unknown entity, text before the root element,
+    elements after it."""
+
+    text: str
+    notes: list[SyntaxProblem]
+
+    def restore(self, root) -> None:
+        """Put the real characters back into the parsed tree's values and texts."""
+        for el in root.iter():
+            if isinstance(el.tag, str):
+                for k, v in el.items():
+                    if _LT in v or _AMP in v:
+                        el.set(k, _real(v))
+            if el.text and (_LT in el.text or _AMP in el.text):
+                el.text = _real(el.text)
+            if el.tail and (_LT in el.tail or _AMP in el.tail):
+                el.tail = _real(el.tail)
+
+
+def _real(v: str) -> str:
+    return v.replace(_LT, "<").replace(_AMP, "&")
+
+
+def _blank(t: str) -> str:
+    return re.sub(r"[^\n]", " ", t)
+
+
+def tolerate(text: str) -> Tolerated:
+    """tinyxml2's leniencies, found and repaired for an XML parser. Nothing is expanded or loaded: a '&'
+    that starts no XML entity stays a '&' (tinyxml2 keeps unknown entities as they are)."""
+    out: list[str] = []
+    notes: list[SyntaxProblem] = []
+
+    def note(code_msg: str, start: int, end: int) -> None:
+        if len(notes) < MAX_TOLERATED_NOTES:
+            notes.append(SyntaxProblem("BT007", code_msg, Span(start, end)))
+
+    def amps(seg: str, base: int, where: str) -> str:
+        if "&" not in seg:
+            return seg
+        parts = []
+        last = 0
+        for i in [m.start() for m in re.finditer("&", seg)]:
+            if _ENTITY_OK.match(seg, i):
+                continue
+            m = re.match(r"&[A-Za-z_][\w.-]*;|&#x?[0-9A-Za-z]*;", seg[i:])
+            if m:
+                ent = m.group()
+                note(f"{ent} is not an XML entity (XML knows &amp; &lt; &gt; &quot; &apos; and &#N;); BehaviorTree.CPP's "
+                     f"parser, tinyxml2, keeps the text {ent} as it is, but other XML tools refuse the file. "
+                     f"Write &amp;{ent[1:]} for the same text.", base + i, base + i + len(ent))
+            elif notes and notes[-1].span.end == base + i and text[base + i - 1] == "&" and notes[-1].message.startswith("A bare"):
+                notes[-1].span = Span(notes[-1].span.start, base + i + 1)  # '&&': one note
+            else:
+                note(f"A bare '&' {where} is not allowed in XML; tinyxml2 (BehaviorTree.CPP's parser) keeps it, but "
+                     "Groot2, editors and other XML tools refuse the file. Write &amp; (a script's a && b is "
+                     "written a &amp;&amp; b).", base + i, base + i + 1)
+            parts.append(seg[last:i])
+            parts.append(_AMP)
+            last = i + 1
+        parts.append(seg[last:])
+        return "".join(parts)
+
+    depth = 0
+    seen_root = False
+    root_done = False
+    for m in _TOL_TOKEN.finditer(text):
+        g = m.lastgroup
+        seg = m.group()
+        if g == "sc":
+            g = "start"
+        if root_done:
+            if m.group("start") is not None or m.group("end") is not None:
+                if seg.strip():
+                    note(f"Only one root element is allowed in XML: BehaviorTree.CPP reads the first, <root>, and "
+                         f"ignores this one, but other XML tools refuse the file. Remove it.", m.start(), m.end())
+                out.append(_blank(seg))
+            else:
+                out.append(seg)  # text after the root: tinyxml2 refuses it too, lxml says so
+            continue
+        if m.group("misc") is not None:
+            out.append(seg)
+        elif m.group("start") is not None:
+            seen_root = True
+            fixed = _QUOTED.sub(lambda q: amps(q.group().replace("<", _LT), m.start() + q.start(), "in an attribute value"), seg)
+            for q in _QUOTED.finditer(seg):
+                for j in [k.start() for k in re.finditer("<", q.group())]:
+                    at = m.start() + q.start() + j
+                    note("A '<' inside an attribute value is not allowed in XML; tinyxml2 (BehaviorTree.CPP's parser) "
+                         "accepts it, but Groot2, editors and other XML tools refuse the file. Write &lt; "
+                         "(a script's A < 2 is written A &lt; 2).", at, at + 1)
+            out.append(fixed)
+            if not m.group("sc"):
+                depth += 1
+        elif m.group("end") is not None:
+            out.append(seg)
+            depth -= 1
+            if seen_root and depth <= 0:
+                root_done = True
+        elif m.group("lt") is not None:
+            out.append(seg)
+        else:  # text
+            if not seen_root:
+                if seg.strip() and seg.strip() != "\ufeff":
+                    st = m.start() + len(seg) - len(seg.lstrip())
+                    note("Text before the root element is not allowed in XML; tinyxml2 (BehaviorTree.CPP's parser) "
+                         "skips it, but other XML tools refuse the file. Remove it, or put it in a comment <!-- -->.",
+                         st, m.start() + len(seg.rstrip()))
+                    out.append(_blank(seg))
+                else:
+                    out.append(seg)
+            else:
+                out.append(amps(seg, m.start(), "in text"))
+    repaired = "".join(out)
+    if len(repaired) != len(text):  # never: each repair keeps the length
+        return Tolerated(text, [])
+    return Tolerated(repaired, notes)

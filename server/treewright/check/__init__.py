@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from ..bt.document import Document
 from ..bt.palette import Palette
+from ..bt.text import TextEdit
 from .context import CheckContext
 from .diagnostic import Diagnostic, Fix, Severity
 
@@ -22,6 +23,8 @@ def check_document(doc: Document) -> list[Diagnostic]:
         p = doc.parsed.problem
         ctx.report(p.code, Severity.ERROR, p.message, p.span)
         return ctx.diagnostics
+    for t in doc.parsed.tolerated:  # what tinyxml2 accepts and XML does not (BT007)
+        ctx.report(t.code, Severity.WARNING, t.message, t.span, _tolerated_fixes(doc.text, t.span))
     if structure.check_root(ctx):
         names.check_models(ctx)
         collected = nodes.check_nodes(ctx)
@@ -33,6 +36,17 @@ def check_document(doc: Document) -> list[Diagnostic]:
 
     drop_unparsable(doc.parsed, ctx.diagnostics)  # offer no fix whose result does not parse
     return ctx.diagnostics
+
+
+def _tolerated_fixes(text: str, span) -> list[Fix]:
+    got = text[span.start:span.end]
+    if got == "<":
+        return [Fix("Write &lt;", [TextEdit(span.start, span.end, "&lt;")], True, "format")]
+    if got and set(got) == {"&"}:
+        return [Fix(f"Write {'&amp;' * len(got)}", [TextEdit(span.start, span.end, "&amp;" * len(got))], True, "format")]
+    if got.startswith("&") and got.endswith(";"):
+        return [Fix(f"Write &amp;{got[1:]}", [TextEdit(span.start, span.start + 1, "&amp;")], True, "format")]
+    return [Fix("Remove it", [TextEdit(span.start, span.end, "")], True, "remove")]
 
 
 def check_text(text: str, palette: Palette | None = None, path: str | None = None) -> tuple[Document, list[Diagnostic]]:

@@ -86,16 +86,20 @@ def check_blackboard(ctx: CheckContext, flow: Flow) -> None:
                 "set it with <SetBlackboard>, a Script, or an output port, unless your application writes it before the first tick.",
                 ctx.attr_value_span(el, attr),
             )
-    for key, uses in flow.key_types.items():
-        if len(uses) > 1:  # the first use sets the type; the first use of another type conflicts
-            (_k1, (type1, el1, _a1, index1)), (_k2, (tname, el, attr, index)) = list(uses.items())[:2]
-            hint(el1, index1)
-            line = ctx.line_of(el1)
-            hint(el, index)
-            ctx.report(
-                "BT105",
-                Severity.ERROR,
-                f"Blackboard entry {{{key}}} is used as {tname} here but as {type1} at line {line}: "
-                "BehaviorTree.CPP refuses one entry with two types. Use two entries.",
-                ctx.attr_value_span(el, attr),
-            )
+    reported: set[str] = set()
+    for key, (type1, el1, _a1, index1), (tname, el, attr, index) in flow.conflicts:
+        if key in reported:  # BT.CPP stops at the first conflict of an entry
+            continue
+        reported.add(key)
+        hint(el1, index1)
+        line = ctx.line_of(el1)
+        hint(el, index)
+        ctx.report(
+            "BT105",
+            Severity.ERROR,
+            f"The creation of the tree failed because the port [{key}] was initially created with type [{type1}] "
+            f"(line {line}) and, later type [{tname}] was used somewhere else: BehaviorTree.CPP locks an entry's "
+            "type at its first typed port (only a std::string entry may feed other types, and no numeric casts "
+            "are made between ports). Use two entries, or make the types match.",
+            ctx.attr_value_span(el, attr),
+        )

@@ -8,7 +8,9 @@ from __future__ import annotations
 
 from lxml import etree
 
+from ..bt import types as BT
 from ..bt.document import EXPLICIT_TAGS
+from ..bt.names import allowed_port_name
 from ..bt.palette import RESERVED_ATTRS, SCRIPT_ATTRS, NodeModel
 from ..fix import edits as E
 from . import migrate, types
@@ -26,8 +28,11 @@ class Flow:
         self.writes: set[str] = set()
         #: reads of keys not written before them: (key, element, attribute, index)
         self.reads: list[tuple[str, object, str, int]] = []
-        #: key -> {kind: its first use (type, element, attribute, index)}, kinds in the order first met
-        self.key_types: dict[str, dict[str, tuple[str, object, str, int]]] = {}
+        #: key -> its first use by a port (type, element, attribute, index): BT.CPP creates the entry with
+        #: that port's type when it loads the tree
+        self.key_types: dict[str, tuple[str | None, object, str, int]] = {}
+        #: later uses whose type BT.CPP refuses for that entry: (key, first use, this use)
+        self.conflicts: list[tuple[str, tuple, tuple]] = []
         self.calls: list[tuple[str, str, object, int]] = []  # (caller tree, callee ID, element, index)
 
 
@@ -53,8 +58,9 @@ def check_nodes(ctx: CheckContext) -> Flow:
             p = c.getparent()
             misc[p] = misc.get(p, 0) + 1
     plans = ctx.plans
-    literal_ok = types.literal_ok
+    judge = types.judge
     blackboard_key = types.blackboard_key
+    conflict = BT.connection_conflict
     writes, reads, key_types = flow.writes, flow.reads, flow.key_types
     keymemo: dict[str, str | None] = {}
     index = 1  # document order of elements (the root is 0): tells positions where each node is
@@ -93,7 +99,7 @@ def check_nodes(ctx: CheckContext) -> Flow:
             # -- ports -----------------------------------------------------
             if checks:
                 values = el.values()
-                for i, name, port, kind, output, w, r, typed in checks:
+                for i, name, port, fine, output, w, r, typed in checks:
                     v = values[i]
                     if "{" in v or "}" in v:
                         key = keymemo.get(v, "")
@@ -109,19 +115,18 @@ def check_nodes(ctx: CheckContext) -> Flow:
                             writes.add(key)
                         if r and key not in writes:  # a read is judged at the end, unless already written
                             reads.append((key, el, name, index))
-                        if typed:
-                            kt = key_types.get(key)
-                            if kt is None:
-                                key_types[key] = {kind: (port.type, el, name, index)}
-                            elif kind not in kt:
-                                kt[kind] = (port.type, el, name, index)
+                        kt = key_types.get(key)
+                        if kt is None:
+                            key_types[key] = (port.type, el, name, index)
+                        elif conflict(kt[0], port.type):
+                            flow.conflicts.append((key, kt, (port.type, el, name, index)))
                     elif output:
                         if v:
                             hint(el, index)
-                            _literal_output(ctx, el, ntype, name, v)
-                    elif typed and not literal_ok(kind, v):
+                            _literal_output(ctx, el, ntype, port, name, v)
+                    elif typed and judge(fine, v)[0] != "ok":
                         hint(el, index)
-                        _bad_literal(ctx, el, ntype, port, name, v, kind)
+                        _bad_literal(ctx, el, ntype, port, name, v, fine)
         index += 1
     return flow
 
@@ -312,16 +317,16 @@ def _plan(model: NodeModel, ntype: str, keys: tuple) -> list | None:
     ports = model.ports
     checks = []
     for i, name in enumerate(keys):
-        if name in RESERVED_ATTRS:  # name, ID, _description...: nothing to check; scripts: the slow path
-            if name in SCRIPT_ATTRS:
-                return None
+        if name in RESERVED_ATTRS or not allowed_port_name(name):  # name, ID, _description...: not ports
+            if name in SCRIPT_ATTRS or name[:1] == "_" and name not in RESERVED_ATTRS:
+                return None  # scripts, and the slow path's look at unknown '_' attributes
             continue
         port = ports.get(name)
         if port is None:
             return None
-        kind = types.kind(port.type)
-        checks.append((i, name, port, kind, port.direction == "output", port.writes,
-                       port.reads and port.direction == "input", kind not in _UNTYPED))
+        fine = types.fine_kind(port.type)
+        checks.append((i, name, port, fine, port.direction == "output", port.writes,
+                       port.reads and port.direction == "input", types.converts_text(fine)))
     for pname, _port in _required(model):
         if pname not in keys:
             return None
@@ -352,6 +357,9 @@ def _ports_slow(ctx: CheckContext, el, ntype: str, model: NodeModel, flow: Flow,
         if name in RESERVED_ATTRS:
             if name in SCRIPT_ATTRS:
                 flow.writes.update(check_script(ctx, el, name, value, f"{name} condition"))
+            continue
+        if not allowed_port_name(name):
+            _not_a_port(ctx, el, name)
             continue
         port = ports.get(name)
         if port is None:
@@ -427,54 +435,89 @@ def _undeclared(ctx: CheckContext, el, ntype: str, model: NodeModel, name: str, 
 
 
 def _value(ctx: CheckContext, el, ntype: str, port, name: str, value: str, flow: Flow, index: int) -> None:
+    """One port value, judged as BT.CPP 4.10 does: at load, a value that is not '{...}' (3 characters or
+    more, no trimming) is a literal, converted right away when the port is strongly typed; when the node
+    runs, getRemappedKey trims spaces and reads '{key}' as an entry."""
+    fine = types.fine_kind(port.type)
     if "{" not in value and "}" not in value:  # the common case: a literal
         if port.direction == "output":
             if value:
-                _literal_output(ctx, el, ntype, name, value)
+                _literal_output(ctx, el, ntype, port, name, value)
             return
-        kind = types.kind(port.type)
-        if kind not in (None, "string", "any") and not types.literal_ok(kind, value):
-            _bad_literal(ctx, el, ntype, port, name, value, kind)
+        if types.converts_text(fine) and types.judge(fine, value)[0] != "ok":
+            _bad_literal(ctx, el, ntype, port, name, value, fine)
         return
-    bad = types.malformed_key(value)
-    if bad:
-        span = ctx.attr_value_span(el, name)
-        fixes = []
-        v = value.strip()
-        if v.startswith("{") and not v.endswith("}") and "}" not in v:
-            fixes.append(Fix("Add the closing '}'", [E.set_attr_value(ctx.parsed, el, name, v + "}")], True, "edit"))
-        elif v.endswith("}") and not v.startswith("{") and "{" not in v:
-            fixes.append(Fix("Add the opening '{'", [E.set_attr_value(ctx.parsed, el, name, "{" + v)], True, "edit"))
-        elif v.startswith("{") and v.endswith("}") and v[1:-1].strip() and not any(c.isspace() for c in v[1:-1].strip()):
-            fixes.append(Fix("Remove the blanks", [E.set_attr_value(ctx.parsed, el, name, "{" + v[1:-1].strip() + "}")], True, "edit"))
-        ctx.report(
-            "BT103",
-            Severity.ERROR if value.startswith("{") else Severity.WARNING,
-            f"The value {value!r} of port {name} {bad}: a blackboard key is written {{key}}.",
-            span,
-            fixes,
-        )
-        return
-    key = types.blackboard_key(value)
-    kind = types.kind(port.type)
-    if key is not None:
+    key = types.runtime_key(value)
+    at_load = types.load_pointer(value) or value == "{=}"
+    span = ctx.attr_value_span(el, name)
+    if key is not None and not at_load:
+        # '{key} ' or ' {key}': BT.CPP trims them when the node runs, but converts the text at load
+        trimmed = value.strip(" ")
+        fix = [Fix("Remove the blanks around the braces", [E.set_attr_value(ctx.parsed, el, name, trimmed)], True, "format")]
+        if types.converts_text(fine):
+            ctx.report("BT103", Severity.ERROR,
+                       f"The value {value!r} of port {name} has blanks around its braces: BehaviorTree.CPP reads a "
+                       f"blackboard key at load only when the value starts with '{{' and ends with '}}', so it converts "
+                       f"the text to {port.type} and fails (\"can not be converted to {port.type}\"). Write {trimmed}.",
+                       span, fix)
+            return
+        ctx.report("BT103", Severity.HINT,
+                   f"The value {value!r} of port {name} has blanks around its braces; BehaviorTree.CPP trims them and "
+                   f"reads the entry {{{key}}}, but tools that do not trim will not: write {trimmed}.", span, fix)
+    if key is not None and key not in ("", "@"):
+        inner = key
+        if inner != inner.strip() or "{" in inner or "}" in inner:
+            clean = inner.strip()
+            fixes = []
+            if clean and not any(c.isspace() or c in "{}" for c in clean):
+                fixes.append(Fix("Remove the blanks", [E.set_attr_value(ctx.parsed, el, name, "{" + clean + "}")], True, "edit"))
+            what = "has blanks inside the braces" if inner != inner.strip() else "has nested braces"
+            ctx.report("BT103", Severity.WARNING,
+                       f"The key of {value!r} (port {name}) {what}: BehaviorTree.CPP takes the entry named {inner!r} as "
+                       f"it is, a different entry from {clean!r}." + (f" Write {{{clean}}}." if fixes else ""), span, fixes)
         if key == "=":
             key = name
-        if port.writes:
-            flow.writes.add(key)
-        if port.reads and port.direction == "input" and key not in flow.writes:
-            flow.reads.append((key, el, name, index))
-        if kind not in _UNTYPED:
-            flow.key_types.setdefault(key, {}).setdefault(kind, (port.type, el, name, index))
+        _use_key(flow, key, port, el, name, index)
         return
-    if port.direction == "output" and value:
-        _literal_output(ctx, el, ntype, name, value)
-        return
-    if not types.literal_ok(kind, value):
-        _bad_literal(ctx, el, ntype, port, name, value, kind)
+    # a literal with braces: '{}', '{key', 'key}', '{@}'
+    bad = types.malformed_key(value) or "is not a blackboard key"
+    fixes = []
+    v = value.strip()
+    if v.startswith("{") and not v.endswith("}") and "}" not in v and len(v) > 1:
+        fixes.append(Fix("Add the closing '}'", [E.set_attr_value(ctx.parsed, el, name, v + "}")], True, "edit"))
+    elif v.endswith("}") and not v.startswith("{") and "{" not in v and len(v) > 1:
+        fixes.append(Fix("Add the opening '{'", [E.set_attr_value(ctx.parsed, el, name, "{" + v)], True, "edit"))
+    if types.converts_text(fine):
+        why = (f"BehaviorTree.CPP takes it as a literal and cannot convert it to {port.type} "
+               f"(\"can not be converted to {port.type}\")")
+        sev = Severity.ERROR
+    elif port.direction == "output":
+        why = "an output port needs a blackboard entry to write to"
+        sev = Severity.ERROR if value.startswith("{") else Severity.WARNING
+    else:
+        why = f"BehaviorTree.CPP passes the text {value!r} itself to the node"
+        sev = Severity.WARNING
+    ctx.report("BT103", sev, f"The value {value!r} of port {name} {bad}: {why}. A blackboard key is written {{key}}.",
+               span, fixes)
 
 
-def _literal_output(ctx: CheckContext, el, ntype: str, name: str, value: str) -> None:
+def _use_key(flow: Flow, key: str, port, el, name: str, index: int) -> None:
+    if port.writes:
+        flow.writes.add(key)
+    if port.reads and port.direction == "input" and key not in flow.writes:
+        flow.reads.append((key, el, name, index))
+    kt = flow.key_types.get(key)
+    if kt is None:
+        flow.key_types[key] = (port.type, el, name, index)
+    elif BT.connection_conflict(kt[0], port.type):
+        flow.conflicts.append((key, kt, (port.type, el, name, index)))
+
+
+def _literal_output(ctx: CheckContext, el, ntype: str, port, name: str, value: str) -> None:
+    fine = types.fine_kind(port.type)
+    if types.converts_text(fine) and types.judge(fine, value)[0] == "bad":
+        _bad_literal(ctx, el, ntype, port, name, value, fine)
+        return
     ctx.report(
         "BT106",
         Severity.WARNING,
@@ -484,13 +527,54 @@ def _literal_output(ctx: CheckContext, el, ntype: str, name: str, value: str) ->
     )
 
 
-def _bad_literal(ctx: CheckContext, el, ntype: str, port, name: str, value: str, kind: str) -> None:
+def _bad_literal(ctx: CheckContext, el, ntype: str, port, name: str, value: str, fine: str) -> None:
+    verdict, what = types.judge(fine, value)
+    span = ctx.attr_value_span(el, name)
+    if verdict == "partial":
+        used = value[: len(value) - len(what.rest)]
+        ctx.report(
+            "BT102",
+            Severity.WARNING,
+            f"BehaviorTree.CPP reads {value!r} as {used} for port {name} ({port.type}) of {ntype}: "
+            f"convertFromString stops at {what.rest[:1]!r} and ignores {what.rest!r}. Write {used}"
+            + (" or use a double port." if fine in BT.INTEGER and what.rest[:1] in ".eE" else "."),
+            span,
+            [Fix(f"Write {used}", [E.set_attr_value(ctx.parsed, el, name, used)], True, "edit")],
+        )
+        return
+    fixes = []
+    stripped = value.strip()
+    if stripped != value and types.judge(fine, stripped)[0] == "ok":
+        fixes.append(Fix(f"Write {stripped}", [E.set_attr_value(ctx.parsed, el, name, stripped)], True, "edit"))
+    elif value.startswith("+") and types.judge(fine, value[1:])[0] == "ok":
+        fixes.append(Fix(f"Write {value[1:]}", [E.set_attr_value(ctx.parsed, el, name, value[1:])], True, "edit"))
     ctx.report(
         "BT102",
         Severity.ERROR,
-        f"{value!r} is not a valid {port.type} for port {name} of {ntype}: write {types.EXAMPLES[kind]}, or a blackboard key like {{{name}}}.",
-        ctx.attr_value_span(el, name),
+        f"The port with name \"{name}\" and value \"{value}\" can not be converted to {port.type} ({what}): "
+        f"{ntype} needs {BT.EXAMPLES.get(fine, 'a value of that type')} there"
+        + (" (no sign '+', no blanks)" if fine in BT.NUMERIC else "") + f", or a blackboard key like {{{name}}}.",
+        span,
+        fixes,
     )
+
+
+def _not_a_port(ctx: CheckContext, el, name: str) -> None:
+    """An attribute BT.CPP keeps as an 'other attribute' (it starts with '_', say): no port, no error; one
+    that looks like a mistyped pre/postcondition gets a warning, as BT.CPP would ignore the script."""
+    if not name.startswith("_"):
+        return
+    opts = [o for o in suggest(name, SCRIPT_ATTRS | {"_autoremap"}) if ctx.confident(name, o)]
+    if opts:
+        o = opts[0]
+        ctx.report(
+            "BT100",
+            Severity.WARNING,
+            f"{name} is not a condition BehaviorTree.CPP knows, so it keeps it as a plain attribute and never runs it. "
+            f"Did you mean {o}?",
+            ctx.attr_name_span(el, name),
+            [Fix(f"Rename to {o}", [E.rename_attr(ctx.parsed, el, name, o)], el.get(o) is None, "rename")],
+        )
 
 
 def _int(v):
@@ -568,7 +652,9 @@ def _subtree_call(ctx: CheckContext, el, tree_id: str, flow: Flow, v3: bool, ind
             continue
         bad = types.malformed_key(v)
         if bad and v.startswith("{"):
-            ctx.report("BT103", Severity.ERROR, f"The remapping {k}={v!r} {bad}: a blackboard key is written {{key}}.", ctx.attr_value_span(el, k))
+            ctx.report("BT103", Severity.WARNING,
+                       f"The remapping {k}={v!r} {bad}: BehaviorTree.CPP passes the text itself to the SubTree's port. "
+                       "A blackboard key is written {key}.", ctx.attr_value_span(el, k))
             continue
         key = types.blackboard_key(v)
         if key == "=":

@@ -4,26 +4,16 @@ from __future__ import annotations
 import re
 from functools import lru_cache
 
-_INT = re.compile(r"[+-]?\d+")
-_UINT = re.compile(r"\+?\d+")
-_FLOAT = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?|[+-]?(inf|nan)", re.I)
-BOOLS = {"true", "false", "TRUE", "FALSE", "True", "False", "1", "0"}
-STATUSES = {"SUCCESS", "FAILURE", "RUNNING", "IDLE", "SKIPPED"}
+from ..bt import types as BT
 
-_KINDS = {
-    "int": "int", "int32": "int", "int32_t": "int", "int64": "int", "int64_t": "int", "long": "int", "short": "int",
-    "int8": "int", "int16": "int", "int8_t": "int", "int16_t": "int", "long long": "int", "signed char": "int",
-    "unsigned": "uint", "unsigned int": "uint", "uint": "uint", "uint8": "uint", "uint16": "uint", "uint32": "uint",
-    "uint64": "uint", "uint8_t": "uint", "uint16_t": "uint", "uint32_t": "uint", "uint64_t": "uint", "size_t": "uint",
-    "unsigned long": "uint", "unsigned short": "uint", "unsigned char": "uint",
-    "double": "double", "float": "double",
-    "bool": "bool",
-    "std::string": "string", "string": "string", "std::__cxx11::basic_string<char, std::char_traits<char>, std::allocator<char> >": "string",
-    "NodeStatus": "status", "BT::NodeStatus": "status",
-    "chrono::milliseconds": "uint", "std::chrono::milliseconds": "uint", "std::chrono::duration<long, std::ratio<1l, 1000l> >": "uint",
-    "chrono::seconds": "uint", "std::chrono::seconds": "uint",
-    "BT::Any": "any", "Any": "any", "AnyTypeAllowed": "any", "BT::AnyTypeAllowed": "any",
-}
+#: the validator's coarse kinds of the one table in treewright.bt.types (fine kind -> coarse kind)
+_COARSE = {**{k: "int" for k in BT.SIGNED}, **{k: "uint" for k in BT.UNSIGNED}, "double": "double", "float": "double",
+           "stoul": "uint", "bool": "bool", "string": "string", "status": "status", "any": "any"}
+#: coarse kind -> the fine kind a literal of it is judged as (the widest of its family)
+_FINE = {"int": "int64", "uint": "uint64", "double": "double", "bool": "bool", "status": "status"}
+_KINDS = {name: _COARSE[k] for name, k in BT.TYPE_KINDS.items()}
+BOOLS = BT.BOOL_TRUE | BT.BOOL_FALSE
+STATUSES = set(BT.STATUSES)
 
 EXAMPLES = {
     "int": "a whole number such as 3",
@@ -39,26 +29,36 @@ def kind(type_name: str | None) -> str | None:
     """int | uint | double | bool | string | status | any | None (unknown/custom type)."""
     if not type_name:
         return None
-    t = type_name.strip()
-    return _KINDS.get(t)
+    return _COARSE.get(BT.kind(type_name))
+
+
+def fine_kind(type_name: str | None) -> str | None:
+    """The kind of treewright.bt.types (int32, uint8, double, ...); None for an application type."""
+    return BT.kind(type_name)
 
 
 @lru_cache(maxsize=65536)
 def literal_ok(kind_: str | None, value: str) -> bool:
+    """Does BT.CPP read the whole value as this kind (coarse or fine)? A partial read ("2.5" as int) is
+    not ok here: the validator tells it apart with judge()."""
     if kind_ in (None, "string", "any"):
         return True
-    v = value.strip()
-    if kind_ == "int":
-        return bool(_INT.fullmatch(v))
-    if kind_ == "uint":
-        return bool(_UINT.fullmatch(v))
-    if kind_ == "double":
-        return bool(_FLOAT.fullmatch(v))
-    if kind_ == "bool":
-        return v in BOOLS
-    if kind_ == "status":
-        return v in STATUSES
-    return True
+    try:
+        return not BT.convert(_FINE.get(kind_, kind_), value).partial
+    except BT.ConversionError:
+        return False
+
+
+@lru_cache(maxsize=65536)
+def judge(fine: str | None, value: str) -> tuple[str, object]:
+    """('ok', value) | ('partial', Conversion) | ('bad', BT.CPP's message) for a literal of a fine kind."""
+    if fine in (None, "string", "any"):
+        return "ok", value
+    try:
+        c = BT.convert(fine, value)
+    except BT.ConversionError as e:
+        return "bad", str(e)
+    return ("partial", c) if c.partial else ("ok", c.value)
 
 
 _KEY = re.compile(r"\{(@?)([^{}\s]+)\}|\{=\}")
@@ -93,3 +93,28 @@ def malformed_key(value: str) -> str | None:
         if inner != inner.strip() or any(c.isspace() for c in inner):
             return "has blanks inside the braces"
     return None
+
+
+def load_pointer(value: str) -> bool:
+    """BT.CPP's test when it loads a port value: at least 3 characters, '{' first and '}' last (no
+    trimming); any other value of a strongly typed port is converted right away, and must convert."""
+    return len(value) >= 3 and value[0] == "{" and value[-1] == "}"
+
+
+def runtime_key(value: str) -> str | None:
+    """The entry BT.CPP's TreeNode::getRemappedKey reads when the node runs: '{=}' and '=' name the port
+    itself ('='); otherwise the value without its leading and trailing spaces must be '{...}' of at least
+    3 characters, and the key is what lies between the braces, as it is. None: a literal."""
+    if value == "{=}" or value == "=":
+        return "="
+    v = value.strip(" ")
+    if len(v) >= 3 and v[0] == "{" and v[-1] == "}":
+        inner = v[1:-1]
+        return inner[1:] if inner.startswith("@") and len(inner) > 1 else inner
+    return None
+
+
+def converts_text(fine: str | None) -> bool:
+    """Does BT.CPP convert a literal of this kind at load (a strongly typed port with a converter that
+    Treewright knows)?"""
+    return fine not in (None, "string", "any")

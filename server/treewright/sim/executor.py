@@ -82,6 +82,7 @@ from dataclasses import dataclass
 from enum import Enum
 from typing import Any, Callable
 
+from ..bt import types as BTT
 from ..bt.document import Document, element_children, node_type
 from ..bt.palette import RESERVED_ATTRS, NodeModel
 from ..cancel import Cancelled
@@ -163,18 +164,12 @@ class WallTimeExceeded(Exception):
 # ---------------------------------------------------------------------------
 # values and type conversion
 
-_INT_TYPES = frozenset(
-    ["int", "int8_t", "int16_t", "int32_t", "int64_t", "long", "long long", "short", "char",
-     "signed char", "std::int32_t", "std::int64_t"]
-)
-_UINT_TYPES = frozenset(
-    ["unsigned", "unsigned int", "unsigned long", "unsigned long long", "uint8_t", "uint16_t",
-     "uint32_t", "uint64_t", "size_t", "std::size_t", "unsigned char", "unsigned short",
-     "std::uint32_t", "std::uint64_t"]
-)
-_FLOAT_TYPES = frozenset(["double", "float", "long double"])
-_BOOL_TYPES = frozenset(["bool"])
-_STATUS_TYPES = frozenset(["NodeStatus", "BT::NodeStatus"])
+# the one type table (treewright.bt.types): the names of each family of kinds
+_INT_TYPES = frozenset(n for n, k in BTT.TYPE_KINDS.items() if k in BTT.SIGNED)
+_UINT_TYPES = frozenset(n for n, k in BTT.TYPE_KINDS.items() if k in BTT.UNSIGNED or k == "stoul")
+_FLOAT_TYPES = frozenset(n for n, k in BTT.TYPE_KINDS.items() if k in BTT.FLOATING)
+_BOOL_TYPES = frozenset(n for n, k in BTT.TYPE_KINDS.items() if k == "bool")
+_STATUS_TYPES = frozenset(n for n, k in BTT.TYPE_KINDS.items() if k == "status")
 _INT_RE = re.compile(r"[+-]?\d+$")
 _SEQ_RE = re.compile(r"^(?:std::)?(?:shared_ptr<\s*)?(?:std::)?(vector|deque|list)<\s*(.+?)\s*>\s*>?$")
 _TRUE = frozenset(["true", "True", "TRUE", "1"])
@@ -191,39 +186,12 @@ def _norm_type(t: str | None) -> str | None:
     return t
 
 
-_CANON = {}
-for _names, _c in (
-    (("int", "int32_t", "std::int32_t", "signed int"), "int"),
-    (("unsigned", "unsigned int", "uint32_t", "std::uint32_t"), "unsigned"),
-    (("long", "long int", "int64_t", "std::int64_t", "long long"), "long"),
-    (("unsigned long", "uint64_t", "std::uint64_t", "size_t", "std::size_t", "unsigned long long"), "ulong"),
-    (("double",), "double"), (("float",), "float"), (("bool",), "bool"),
-    (("std::string", "string", "str"), "std::string"),
-    (("NodeStatus", "BT::NodeStatus"), "NodeStatus"),
-):
-    for _n in _names:
-        _CANON[_n] = _c
-
-
 def canonical_type(t: str | None) -> str | None:
     """One name per C++ type; None for 'any type' (BT::Any, AnyTypeAllowed, no type)."""
-    t = _norm_type(t)
-    if t is None or t in ("BT::Any", "Any", "AnyTypeAllowed"):
-        return None
-    return _CANON.get(t, t.replace(" ", ""))
+    return BTT.canonical(_norm_type(t))
 
 
-def python_type_name(v) -> str | None:
-    """The port type a Python value put on the blackboard stands for."""
-    if isinstance(v, bool):
-        return "bool"
-    if isinstance(v, int):
-        return "int"
-    if isinstance(v, float):
-        return "double"
-    if isinstance(v, str):
-        return "std::string"
-    return None
+python_type_name = BTT.python_type_name
 
 
 def _seq_elem(t: str) -> str | None:
@@ -239,32 +207,13 @@ def convert_from_string(s: str, type_name: str | None):
     t = _norm_type(type_name)
     if t is None or t in STRING_TYPES:
         return s
-    if t in _INT_TYPES or t in _UINT_TYPES:
-        st = s.strip()
-        if not _INT_RE.match(st):
-            raise ValueError(f"can't convert the string '{s}' to {t}")
-        v = int(st)
-        if t in _UINT_TYPES and v < 0:
-            raise ValueError(f"can't convert the negative value '{s}' to {t}")
-        return v
-    if t in _FLOAT_TYPES:
+    k = BTT.kind(t)
+    if k in BTT.NUMERIC or k in ("bool", "status", "stoul"):
         try:
-            return float(s)
-        except ValueError:
-            raise ValueError(f"can't convert the string '{s}' to {t}") from None
-    if t in _BOOL_TYPES:
-        st = s.strip()
-        if st in _TRUE:
-            return True
-        if st in _FALSE:
-            return False
-        raise ValueError(f"can't convert the string '{s}' to bool")
-    if t in _STATUS_TYPES:
-        st = s.strip()
-        try:
-            return Status(st)
-        except ValueError:
-            raise ValueError(f"can't convert the string '{s}' to NodeStatus") from None
+            v = BTT.convert(k, s).value  # BT.CPP 4.10's convertFromString: "2.5" is 2 for an int
+        except BTT.ConversionError as e:
+            raise ValueError(f"{e} (port type {t})") from None
+        return Status(v) if k == "status" else v
     elem = _seq_elem(t)
     if elem is not None:
         if s == "":
@@ -2224,9 +2173,7 @@ class Executor:
             e = bb.get_entry(key)
             if e is None:
                 bb.create_entry(key, t)
-            elif (t is not None and e.type is not None and canonical_type(t) != canonical_type(e.type)
-                  and canonical_type(e.type) != "std::string" and canonical_type(t) is not None
-                  and canonical_type(e.type) is not None):
+            elif BTT.connection_conflict(e.type, t):
                 raise ExecutorError(
                     f"{ntype} (line {line}): the port [{pname}] uses the blackboard entry [{key}] as "
                     f"[{t}], but it was created with type [{e.type}]", line)

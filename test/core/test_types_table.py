@@ -1,0 +1,136 @@
+"""One type table (treewright.bt.types): BT.CPP 4.10's convertFromString case by case, and the validator
+and the executor reading it alike (issue 11 item 1), checked against the real BT.CPP where its built-in
+ports have the type."""
+import math
+
+import behaviortreepy as btpy
+import pytest
+
+from treewright.bt import types as T
+from treewright.bt.palette import NodeModel, Palette, PortModel
+from treewright.check import Severity, check_text
+from treewright.sim.executor import convert_from_string
+
+ERR = "error"
+
+# (kind, text, value or ERR, ignored rest): src/basic_types.cpp of BT.CPP 4.10 (std::from_chars)
+CASES = [
+    ("int32", "2", 2, ""), ("int32", "-7", -7, ""), ("int32", "2.5", 2, ".5"), ("int32", "2abc", 2, "abc"),
+    ("int32", "+2", ERR, None), ("int32", " 2", ERR, None), ("int32", "2 ", 2, " "), ("int32", "x", ERR, None),
+    ("int32", "", ERR, None), ("int32", "-", ERR, None), ("int32", "0x10", 0, "x10"), ("int32", "infinity", ERR, None),
+    ("int32", "2147483647", 2147483647, ""), ("int32", "2147483648", ERR, None), ("int32", "-2147483648", -2147483648, ""),
+    ("int8", "127", 127, ""), ("int8", "128", ERR, None), ("int16", "-32769", ERR, None),
+    ("int64", "9223372036854775807", 2**63 - 1, ""), ("int64", "9223372036854775808", ERR, None),
+    ("uint32", "-1", ERR, None), ("uint8", "255", 255, ""), ("uint8", "256", ERR, None), ("uint16", "1.9", 1, ".9"),
+    ("uint64", "-1", ERR, None), ("uint64", "18446744073709551615", 2**64 - 1, ""), ("uint64", "18446744073709551616", ERR, None),
+    ("uint64", "+1", ERR, None),
+    ("double", "0.5", 0.5, ""), ("double", "-.5", -0.5, ""), ("double", "5.", 5.0, ""), ("double", "1e3", 1000.0, ""),
+    ("double", "1e", 1.0, "e"), ("double", "1.5x", 1.5, "x"), ("double", "+1", ERR, None), ("double", " 1", ERR, None),
+    ("double", "inf", math.inf, ""), ("double", "-Infinity", -math.inf, ""), ("double", "INF", math.inf, ""),
+    ("double", "infinity", math.inf, ""), ("double", "infinit", math.inf, "init"), ("double", "nan", "nan", ""),
+    ("double", "NaN(123)", "nan", ""), ("double", "0x1p3", 0.0, "x1p3"), ("double", "x", ERR, None), ("double", "", ERR, None),
+    ("double", "1e400", ERR, None), ("float", "1e39", ERR, None), ("float", "3.5", 3.5, ""),
+    ("bool", "true", True, ""), ("bool", "True", True, ""), ("bool", "TRUE", True, ""), ("bool", "1", True, ""),
+    ("bool", "false", False, ""), ("bool", "False", False, ""), ("bool", "FALSE", False, ""), ("bool", "0", False, ""),
+    ("bool", "tRue", ERR, None), ("bool", " true", ERR, None), ("bool", "yes", ERR, None), ("bool", "2", ERR, None),
+    ("status", "SUCCESS", "SUCCESS", ""), ("status", "IDLE", "IDLE", ""), ("status", "SKIPPED", "SKIPPED", ""),
+    ("status", "success", ERR, None), ("status", " SUCCESS", ERR, None),
+    ("stoul", " 2", 2, ""), ("stoul", "+2", 2, ""), ("stoul", "2.5", 2, ".5"), ("stoul", "x", ERR, None),
+    ("string", " any text ", " any text ", ""), ("any", "", "", ""),
+]
+
+
+@pytest.mark.parametrize("kind,text,value,rest", CASES)
+def test_convert_from_string_as_btcpp_4_10(kind, text, value, rest):
+    if value == ERR:
+        with pytest.raises(T.ConversionError):
+            T.convert(kind, text)
+        assert not T.accepts(kind, text)
+        return
+    c = T.convert(kind, text)
+    if value == "nan":
+        assert math.isnan(c.value)
+    else:
+        assert c.value == value and type(c.value) is type(value)
+    assert c.rest == rest and c.partial == bool(rest)
+
+
+def test_messages_are_btcpp_messages():
+    with pytest.raises(T.ConversionError, match=r"^Can't convert string \[\+2\] to integer$"):
+        T.convert("int32", "+2")
+    with pytest.raises(T.ConversionError, match=r"^Value out of bound when converting \[-1\] to integer$"):
+        T.convert("uint32", "-1")
+    with pytest.raises(T.ConversionError, match=r"^convertFromString\(\): invalid bool conversion$"):
+        T.convert("bool", "yes")
+
+
+VALUES = ["x", "2.5", "+2", " 2", "infinity", "-1", "7", "true", "SUCCESS", "1e3", ""]
+
+
+def _validator_accepts(type_name: str, value: str) -> bool:
+    palette = Palette("4", [NodeModel("Use", "Action", {"p": PortModel("p", "input", type_name)})])
+    xml = f'<root BTCPP_format="4"><BehaviorTree ID="M"><Use p="{value}"/></BehaviorTree></root>'
+    _doc, diags = check_text(xml, palette)
+    return not any(d.severity == Severity.ERROR for d in diags)
+
+
+def _executor_accepts(type_name: str, value: str) -> bool:
+    try:
+        convert_from_string(value, type_name)
+    except ValueError:
+        return False
+    return True
+
+
+@pytest.mark.parametrize("type_name", sorted(T.TYPE_KINDS))
+def test_validator_and_executor_agree_on_every_type_name(type_name):
+    k = T.kind(type_name)
+    for value in VALUES:
+        table = T.accepts(k, value)
+        assert _validator_accepts(type_name, value) == table, (type_name, value)
+        assert _executor_accepts(type_name, value) == table, (type_name, value)
+
+
+def test_partial_read_is_a_warning_with_the_fix():
+    palette = Palette("4", [NodeModel("Use", "Action", {"p": PortModel("p", "input", "int")})])
+    _doc, diags = check_text('<root BTCPP_format="4"><BehaviorTree ID="M"><Use p="2.5"/></BehaviorTree></root>', palette)
+    d = next(d for d in diags if d.code == "BT102")
+    assert d.severity == Severity.WARNING and "reads '2.5' as 2" in d.message and d.fixes[0].title == "Write 2"
+    assert convert_from_string("2.5", "int") == 2  # the executor reads it as BT.CPP does
+
+
+def _btcpp_accepts(xml_body: str, tick: bool) -> bool:
+    f = btpy.BehaviorTreeFactory()
+    f.register_simple_action("Ok", lambda node: btpy.NodeStatus.SUCCESS)
+    try:
+        tree = f.create_tree_from_text(f'<root BTCPP_format="4"><BehaviorTree ID="M">{xml_body}</BehaviorTree></root>')
+        if tick:
+            tree.tick_once()  # NodeStatus is an enum: BT.CPP converts it when the node reads it, not at load
+    except Exception:
+        return False
+    return True
+
+
+# built-in ports of each kind: (node, port, its type in the built-in table, body around the value)
+BUILTIN_PORTS = [
+    ("Repeat", "num_cycles", '<Repeat num_cycles="{}"><Ok/></Repeat>'),
+    ("Timeout", "msec", '<Timeout msec="{}"><Ok/></Timeout>'),
+    ("RunOnce", "then_skip", '<RunOnce then_skip="{}"><Ok/></RunOnce>'),
+    ("Precondition", "else", '<Precondition if="false" else="{}"><Ok/></Precondition>'),
+]
+
+
+@pytest.mark.parametrize("node,port,body", BUILTIN_PORTS)
+def test_table_agrees_with_real_btcpp_on_builtin_ports(node, port, body):
+    """BT.CPP (behaviortreepy, 4.8) converts each literal at load exactly as the table says."""
+    type_name = Palette("4").get(node).ports[port].type
+    for value in VALUES:
+        xml = body.replace("{}", value)
+        ours = _validator_accepts_body(xml)
+        assert ours == _btcpp_accepts(xml, tick=node == "Precondition") == T.accepts(T.kind(type_name), value), (node, value)
+
+
+def _validator_accepts_body(body: str) -> bool:
+    palette = Palette("4", [NodeModel("Ok", "Action")])
+    _doc, diags = check_text(f'<root BTCPP_format="4"><BehaviorTree ID="M">{body}</BehaviorTree></root>', palette)
+    return not any(d.severity == Severity.ERROR for d in diags)
