@@ -37,6 +37,7 @@ def clean_env(**extra) -> dict:
            if k not in ("PYTHONPATH", "VIRTUAL_ENV", "PYTHONHOME", "PIP_REQUIRE_VIRTUALENV") and not k.startswith("TREEWRIGHT_")}
     env["PATH"] = os.pathsep.join(p for p in env.get("PATH", "").split(os.pathsep) if ".venv" not in p)
     env["PIP_DISABLE_PIP_VERSION_CHECK"] = "1"
+    env.setdefault("PIP_CACHE_DIR", str(Path.home() / ".cache" / "pip"))  # the user's download cache, also under another HOME
     env.update(extra)
     return env
 
