@@ -13,10 +13,13 @@ from functools import lru_cache
 from pathlib import Path
 
 from .. import SCHEMAS
+from . import version as V
 from .parse import parse_xml
 
 CATEGORIES = ("Action", "Condition", "Control", "Decorator", "SubTree")
-PORT_TAGS = {"input_port": "input", "output_port": "output", "inout_port": "inout"}
+PORT_TAGS = {"input_port": "input", "output_port": "output", "inout_port": "inout", "bidirectional_port": "inout"}
+#: elements a model may hold besides its ports (Groot2 writes description and MetadataFields)
+MODEL_INFO_TAGS = frozenset(["description", "MetadataFields", "metadata"])
 #: attributes every node accepts (BT.CPP reserved attributes)
 RESERVED_ATTRS = frozenset(
     ["name", "ID", "_autoremap", "_failureIf", "_successIf", "_skipIf", "_while",
@@ -60,6 +63,8 @@ class NodeModel:
     description: str = ""
     source: str = "builtin"  # builtin | document | a palette file path
     builtin: bool = False
+    #: tags inside the model that are neither ports nor descriptions (a warning: they are ignored)
+    unknown_tags: tuple[str, ...] = ()
 
 
 def _load_builtins(fmt: str) -> dict[str, NodeModel]:
@@ -93,6 +98,8 @@ def models_from_tree_nodes_model(tnm, source: str) -> list[NodeModel]:
         if not nid:
             continue
         ports = {}
+        unknown = tuple(dict.fromkeys(p.tag for p in el if isinstance(p.tag, str) and p.tag not in PORT_TAGS
+                                      and p.tag not in MODEL_INFO_TAGS))
         for p in el:
             if isinstance(p.tag, str) and p.tag in PORT_TAGS and p.get("name"):
                 ports[p.get("name")] = PortModel(
@@ -103,7 +110,7 @@ def models_from_tree_nodes_model(tnm, source: str) -> list[NodeModel]:
         for d in el:
             if isinstance(d.tag, str) and d.tag in ("description", "MetadataFields"):
                 desc = (d.text or "").strip()
-        out.append(NodeModel(nid, el.tag, ports, DEFAULT_CHILDREN[el.tag], desc, source, False))
+        out.append(NodeModel(nid, el.tag, ports, DEFAULT_CHILDREN[el.tag], desc, source, False, unknown))
     return out
 
 
@@ -156,9 +163,13 @@ class Palette:
     the same category (its own ports); one that names a built-in of another category is refused, as
     BehaviorTree.CPP refuses to register an ID twice, and kept in `conflicts` for a warning."""
 
-    def __init__(self, fmt: str = "4", models: list[NodeModel] | None = None):
+    def __init__(self, fmt: str = "4", models: list[NodeModel] | None = None, version: tuple | None = None):
         self.format = fmt
+        #: the BehaviorTree.CPP release whose rules and built-ins apply (treewright.bt.version)
+        self.version = version or V.DEFAULT
         self.nodes: dict[str, NodeModel] = dict(builtins(fmt))
+        if fmt != "3" and not V.has(self.version, "trycatch"):
+            self.nodes.pop("TryCatch", None)
         self.user: dict[str, NodeModel] = {}
         self.conflicts: list[NodeModel] = []
         for m in models or []:
@@ -187,14 +198,24 @@ class Palette:
         return list(self.nodes)
 
     def with_models(self, models: list[NodeModel], fmt: str | None = None) -> "Palette":
-        p = Palette(fmt or self.format, list(self.user.values()))
+        p = Palette(fmt or self.format, list(self.user.values()), self.version)
         for m in models:
             p.add(m)
         return p
 
     @classmethod
-    def from_files(cls, paths, fmt: str = "4") -> "Palette":
+    def from_files(cls, paths, fmt: str = "4", version: tuple | None = None) -> "Palette":
         models = []
         for path in paths or []:
             models.extend(load_palette_file(path))
-        return cls(fmt, models)
+        return cls(fmt, models, version)
+
+    def with_version(self, version: tuple | None) -> "Palette":
+        """The same models under the rules of another BehaviorTree.CPP release."""
+        return Palette(self.format, list(self.user.values()), version)
+
+    def unknown_tag_warnings(self) -> list[str]:
+        """One line per palette-file model holding tags the reader ignores."""
+        return [f"palette {m.source}: model {m.name} holds <{'>, <'.join(m.unknown_tags)}>, which Treewright ignores "
+                f"(ports are input_port, output_port, inout_port or bidirectional_port)"
+                for m in self.user.values() if m.unknown_tags and m.source != "document"]

@@ -6,6 +6,7 @@ import json
 import sys
 from pathlib import Path
 
+from ..bt import version as BTV
 from ..bt.palette import Palette, PaletteError
 from ..bt.text import TextIndex
 from ..lint.github import annotation
@@ -22,6 +23,8 @@ def add_palette_args(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--task", metavar="ID|DIR", help="use the palette of a Treewright task: an id (see tasks/, "
                                                  "TREEWRIGHT_TASKS), e.g. t1-navigation, or a folder holding task.json")
+    p.add_argument("--btcpp-version", metavar="X.Y[.Z]", default=None,
+                   help=f"the BehaviorTree.CPP release whose rules apply (default {BTV.label(BTV.DEFAULT)}; e.g. 4.6.2)")
 
 
 def palette_from_args(args) -> Palette:
@@ -36,11 +39,17 @@ def palette_from_args(args) -> Palette:
         except KeyError as e:
             raise UsageError(e.args[0]) from e
     try:
-        palette = Palette.from_files(files)
+        version = BTV.parse(getattr(args, "btcpp_version", None))
+    except ValueError as e:
+        raise UsageError(str(e)) from e
+    try:
+        palette = Palette.from_files(files, version=version)
     except PaletteError as e:
         raise UsageError(str(e)) from e
     for c in palette.conflicts:
         print(f"treewright: warning: palette {c.source}: {palette.conflict_message(c)}", file=sys.stderr)
+    for w in palette.unknown_tag_warnings():
+        print(f"treewright: warning: {w}", file=sys.stderr)
     return palette
 
 

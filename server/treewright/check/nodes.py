@@ -9,6 +9,7 @@ from __future__ import annotations
 from lxml import etree
 
 from ..bt import types as BT
+from ..bt import version as V
 from ..bt.document import EXPLICIT_TAGS
 from ..bt.names import allowed_port_name
 from ..bt.palette import RESERVED_ATTRS, SCRIPT_ATTRS, NodeModel
@@ -34,6 +35,8 @@ class Flow:
         #: later uses whose type BT.CPP refuses for that entry: (key, first use, this use)
         self.conflicts: list[tuple[str, tuple, tuple]] = []
         self.calls: list[tuple[str, str, object, int]] = []  # (caller tree, callee ID, element, index)
+        #: (tree ID, SubTree name) -> the first SubTree element of that name in that tree (BT305)
+        self.subtree_names: dict[tuple[str, str], object] = {}
 
 
 #: controls that, with one child, have nothing to fall back on (BT047)
@@ -63,6 +66,7 @@ def check_nodes(ctx: CheckContext) -> Flow:
     conflict = BT.connection_conflict
     writes, reads, key_types = flow.writes, flow.reads, flow.key_types
     keymemo: dict[str, str | None] = {}
+    reactive = V.has(ctx.palette.version, "reactive_async_children")
     index = 1  # document order of elements (the root is 0): tells positions where each node is
     for child in ctx.doc.root:
         if not isinstance(child.tag, str):
@@ -96,6 +100,9 @@ def check_nodes(ctx: CheckContext) -> Flow:
                 if n < lo or (hi is not None and n > hi) or (n == 1 and ntype in _FALLBACKS):
                     hint(el, index)
                     _children(ctx, el, ntype, model, n)
+                if ntype == "ReactiveSequence" and model.builtin and reactive:
+                    hint(el, index)
+                    _reactive_children(ctx, el)
             # -- ports -----------------------------------------------------
             if checks:
                 values = el.values()
@@ -187,6 +194,8 @@ def _node(ctx: CheckContext, el, index: int, tree_id: str, flow: Flow, v3: bool,
     n = len(el)
     if model.children[1] != 0 or n:
         _children(ctx, el, ntype, model, n - misc.get(el, 0))
+    if ntype == "ReactiveSequence" and model.builtin and V.has(ctx.palette.version, "reactive_async_children"):
+        _reactive_children(ctx, el)
     # -- SubTree calls, or ports -------------------------------------------
     if model.category == "SubTree" and ntype in ("SubTree", "SubTreePlus"):
         _subtree_call(ctx, el, tree_id, flow, v3, index)
@@ -248,6 +257,50 @@ def _unknown(ctx: CheckContext, el, ntype: str, tag: str, trees, v3: bool) -> No
         span,
         fixes,
     )
+
+
+#: BT.CPP's VerifyXML counts these children of a ReactiveSequence as asynchronous (of them, only
+#: AsyncSequence is a registered control node)
+_ASYNC_CONTROLS = frozenset(["ThreadedAction", "StatefulActionNode", "CoroActionNode", "AsyncSequence"])
+
+
+def _reactive_children(ctx: CheckContext, el) -> None:
+    """BT.CPP 4.7+ VerifyXML on a ReactiveSequence: each child is looked up by its tag, so an explicit
+    <Action ID="X"> child is "Unknown node type: Action"; more than one async child is refused."""
+    nodes = ctx.palette.nodes
+    asyncs = 0
+    ver = V.label(ctx.palette.version)
+    for c in el:
+        if not isinstance(c.tag, str):
+            continue
+        if c.tag in EXPLICIT_TAGS and c.tag != "SubTree" and c.tag not in nodes:
+            cid = c.get("ID")
+            fixes = []
+            if cid:
+                fixes.append(Fix(f"Write <{cid}>", E.rename_tag(ctx.parsed, c, cid) + [E.remove_attr(ctx.parsed, c, "ID")], True, "rename"))
+            ctx.report(
+                "BT044",
+                Severity.ERROR,
+                f"BehaviorTree.CPP {ver} refuses a child of a ReactiveSequence written <{c.tag} ID=...> "
+                f"(\"Unknown node type: {c.tag}\"): it looks each child up by its tag. Write it in the compact form"
+                + (f" <{cid}/>." if cid else "."),
+                ctx.name_span(c),
+                fixes,
+            )
+            continue
+        m = nodes.get(c.tag)
+        if m is not None and m.category == "Control" and c.tag in _ASYNC_CONTROLS:
+            asyncs += 1
+            if asyncs == 2:
+                ctx.report(
+                    "BT044",
+                    Severity.ERROR,
+                    "A ReactiveSequence cannot have more than one async child (BehaviorTree.CPP "
+                    f"{ver}): it would restart the first while the second runs. Use a SequenceWithMemory or "
+                    "a Sequence for these children, or keep one AsyncSequence.",
+                    ctx.name_span(c),
+                    [Fix("Make it a Sequence", E.rename_tag(ctx.parsed, c, "Sequence"), False, "rename")],
+                )
 
 
 def _children(ctx: CheckContext, el, ntype: str, model: NodeModel, n: int) -> None:
@@ -608,12 +661,34 @@ def _parallel(ctx: CheckContext, el, ntype: str) -> None:
             )
 
 
+def _free_name(base: str, taken: set) -> str:
+    i = 2
+    while f"{base}_{i}" in taken:
+        i += 1
+    return f"{base}_{i}"
+
+
 def _subtree_call(ctx: CheckContext, el, tree_id: str, flow: Flow, v3: bool, index: int) -> None:
     sid = el.get("ID")
     if sid is None:
         ctx.report("BT031", Severity.ERROR, '<SubTree> without ID: add ID="TreeName", the ID of the <BehaviorTree> to run.', ctx.name_span(el))
         return
     flow.calls.append((tree_id, sid, el, index))
+    inst = el.get("name")
+    if inst is not None and V.has(ctx.palette.version, "duplicate_subtree_path"):
+        first = flow.subtree_names.setdefault((tree_id, inst), el)
+        if first is not el:
+            new = _free_name(inst, {n for (t, n) in flow.subtree_names if t == tree_id})
+            ctx.report(
+                "BT305",
+                Severity.ERROR,
+                f"Duplicate SubTree path detected: '{inst}' (BehaviorTree.CPP {V.label(ctx.palette.version)}): "
+                f"the SubTree at line {ctx.line_of(first)} in this tree already has name=\"{inst}\". "
+                "Use unique names, or omit the name so that BehaviorTree.CPP makes a unique path.",
+                ctx.attr_value_span(el, "name"),
+                [Fix(f'Rename to "{new}"', [E.set_attr_value(ctx.parsed, el, "name", new)], True, "rename"),
+                 Fix("Remove the name", [E.remove_attr(ctx.parsed, el, "name")], False, "remove")],
+            )
     trees = ctx.doc.trees
     if sid not in trees and sid not in ctx.doc.included_trees:
         unresolved = any(problem for _el, _full, problem in ctx.doc.includes)

@@ -40,7 +40,7 @@ from ..check.diagnostic import Severity
 from .. import ide
 from .jobs import JobError, run_job, set_idle
 from .protocol import HygieneProtocol
-from .settings import DEFAULT_MODEL_IDLE_MIN, MAX_PALETTE_BYTES, check_settings, expand_palette_globs
+from .settings import DEFAULT_MODEL_IDLE_MIN, MAX_PALETTE_BYTES, btcpp_version, check_settings, expand_palette_globs
 
 log = logging.getLogger("treewright.lsp")
 
@@ -443,6 +443,8 @@ class TreewrightServer(LanguageServer):
             except OSError:
                 key.append((f, None))
         key.append(tuple(notes))
+        version = btcpp_version(self.settings)
+        key.append(version)
         key = tuple(key)
         with self._lock:
             pal = self._palettes.get(key)
@@ -452,7 +454,7 @@ class TreewrightServer(LanguageServer):
         models = []
         from ..bt.palette import load_palette_file
 
-        for item in key[:-1]:
+        for item in key[:-2]:
             try:
                 models.extend(load_palette_file(item[0]))
             except PaletteError as e:
@@ -462,8 +464,9 @@ class TreewrightServer(LanguageServer):
         if skipped:
             errors.append(f"Palette files over {MAX_PALETTE_BYTES // 2 ** 20} MB in all: {len(skipped)} not loaded "
                           f"({', '.join(os.path.basename(s) for s in skipped[:3])}{', ...' if len(skipped) > 3 else ''}).")
-        pal = Palette("4", models)
+        pal = Palette("4", models, version)
         errors.extend(f"Palette {c.source}: {pal.conflict_message(c)}" for c in pal.conflicts)
+        errors.extend(f"Palette {w[len('palette '):]}" for w in pal.unknown_tag_warnings())
         pal.errors = errors  # type: ignore[attr-defined]
         with self._lock:
             if len(self._palettes) > 32:

@@ -16,6 +16,8 @@ import re
 import time
 from typing import Any
 
+from ..bt import version as BTV
+
 #: the most palette files one workspace folder's treewright.palettes may name
 MAX_PALETTE_FILES = 256
 #: the longest one expansion of treewright.palettes may walk the file system
@@ -77,6 +79,15 @@ def check_settings(raw: Any) -> tuple[dict, list[str]]:
         problems.append(f"treewright.modelIdleMinutes must be a number of minutes, 0 or more (0: keep the model "
                         f"loaded), not {json_text(v)}: the default ({DEFAULT_MODEL_IDLE_MIN:g}) is used.")
         out.pop("modelIdleMinutes")
+    v = raw.get("btcppVersion")
+    if v is not None and v != "":
+        try:
+            BTV.parse(v if isinstance(v, str) else None if v is None else str(v))
+            if not isinstance(v, str):
+                raise ValueError(f"treewright.btcppVersion must be a string such as \"4.10\", not {_type_name(v)}")
+        except ValueError as e:
+            problems.append(f"{e}: the default ({BTV.label(BTV.DEFAULT)}) is used.")
+            out.pop("btcppVersion")
     v = raw.get("generateOptions")
     if v is not None and not isinstance(v, dict):
         problems.append(f"treewright.generateOptions must be an object, not {_type_name(v)}: it is ignored.")
@@ -217,3 +228,11 @@ def expand_palette_globs(globs: list[str], base: str, max_files: int = MAX_PALET
                              f"{max_files} are loaded; use a narrower pattern.")
             break
     return files, notes
+
+
+def btcpp_version(settings: dict) -> tuple[int, int, int]:
+    """The BehaviorTree.CPP release treewright.btcppVersion names (checked by check_settings), or the default."""
+    try:
+        return BTV.parse(settings.get("btcppVersion"))
+    except ValueError:
+        return BTV.DEFAULT
