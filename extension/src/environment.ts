@@ -83,6 +83,7 @@ export function runProcess(
         cwd: opts.cwd,
         env: { ...process.env, PYTHONUNBUFFERED: "1", PIP_DISABLE_PIP_VERSION_CHECK: "1" },
         stdio: ["ignore", "pipe", "pipe"],
+        detached: !isWin, // its own process group: a cancel also stops what it started (venv runs ensurepip)
       });
     } catch (e) {
       resolve({ code: null, output: "", cancelled: false, spawnError: String(e) });
@@ -102,13 +103,17 @@ export function runProcess(
     };
     proc.stdout?.on("data", onData);
     proc.stderr?.on("data", onData);
-    const kill = () => {
+    const signal = (sig: NodeJS.Signals) => {
       try {
-        proc.kill("SIGTERM");
-        setTimeout(() => proc.kill("SIGKILL"), 3000).unref();
+        if (!isWin && proc.pid) process.kill(-proc.pid, sig);
+        else proc.kill(sig);
       } catch {
         /* gone */
       }
+    };
+    const kill = () => {
+      signal("SIGTERM");
+      setTimeout(() => signal("SIGKILL"), 3000).unref();
     };
     const sub = opts.token?.onCancellationRequested(() => {
       cancelled = true;

@@ -115,9 +115,9 @@ function offerSetup(context: vscode.ExtensionContext, d: Discovery) {
   setStatus("$(warning) Treewright: set up", "Treewright: no Python with treewright found; click to set one up", true, Command.setUpEnvironment);
   const what = d.named
     ? `"${d.named.source === "setting" ? "treewright.python" : d.named.source}" names ${d.named.python}, which cannot run the Treewright server: ${d.named.problem}.`
-    : "Treewright needs its Python language server and found none (no \"treewright.python\" setting, no Python extension interpreter with treewright, no treewright on PATH).";
+    : 'its language server needs a Python with treewright, and it found none (no "treewright.python" setting, no Python extension interpreter with treewright, no treewright on PATH).';
   const offer = bundle
-    ? ` Create an environment for it in VS Code's storage? It installs the bundled treewright ${bundle.version} with lxml, pygls and lsprotocol from PyPI (about 15 MB).`
+    ? ` Create an environment for it in VS Code's storage? It installs the bundled treewright ${bundle.version} with lxml, pygls, lsprotocol and pyzmq from PyPI (about 7 MB).`
     : "";
   const buttons = bundle ? [CREATE, CHOOSE, SHOW_LOG] : [CHOOSE, SHOW_LOG];
   void vscode.window.showWarningMessage(`Treewright: ${what}${offer}`, ...buttons).then((pick) => onSetupChoice(context, pick));

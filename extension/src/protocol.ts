@@ -91,18 +91,19 @@ export const Setting = {
 } as const;
 
 /** The optional parts of the Python package (`pip install "treewright[gen]"`) and what each brings.
- *  Sizes were measured on Linux x86_64, CPython 3.11 (see CHANGELOG 0.2.0): the wheels pip downloads
- *  for the pinned versions. */
+ *  Download sizes: the wheels pip fetches for server/requirements-*.txt on Linux x86_64, CPython 3.11
+ *  (sim: pybullet 103 MB, numpy 17 MB, matplotlib 10 MB, pillow 7 MB and their small dependencies;
+ *  gen: torch with its CUDA runtime wheels about 5.4 GB (measured when the stack was set up), plus sim). */
 export const Extras = {
   gen: {
     feature: "Generate BT from description",
-    brings: "PyTorch, transformers and the embedded Gemma 3 270M model",
-    download: "about 5.4 GB",
+    brings: "PyTorch, transformers, the embedded Gemma 3 270M model and the simulator",
+    download: "about 5.5 GB",
   },
   sim: {
     feature: "Simulate tree",
     brings: "PyBullet, NumPy, Matplotlib and Pillow",
-    download: "about 130 MB",
+    download: "about 145 MB",
   },
 } as const;
 export type ExtraName = keyof typeof Extras;

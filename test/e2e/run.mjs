@@ -811,6 +811,208 @@ async function main() {
       `killed ${killed.join(",") || "none"}, new ${restarted.join(",") || "none"}, status "${st.trim()}"`);
   } finally {
     if (browser) await browser.close().catch(() => {});
+    keepOutputLog(userData, "treewright-output.log");
+    try {
+      process.kill(-server.pid, "SIGTERM");
+    } catch {
+      /* gone */
+    }
+    await new Promise((r) => setTimeout(r, 1500));
+    try {
+      process.kill(-server.pid, "SIGKILL");
+    } catch {
+      /* gone */
+    }
+    fs.rmSync(tmp, { recursive: true, force: true, maxRetries: 3 });
+  }
+}
+
+/** Copies the Treewright output channel(s) that code-server wrote under `userData` into DIR/NAME, for people. */
+function keepOutputLog(userData, name) {
+  const found = [];
+  const walk = (d) => {
+    for (const e of fs.readdirSync(d, { withFileTypes: true })) {
+      const p = path.join(d, e.name);
+      if (e.isDirectory()) walk(p);
+      else if (/Treewright\.log$/.test(e.name)) found.push(p);
+    }
+  };
+  try {
+    walk(path.join(userData, "logs"));
+    fs.writeFileSync(path.join(out, name), found.map((f) => `== ${f}\n${fs.readFileSync(f, "utf8")}`).join("\n"));
+  } catch {
+    /* no logs */
+  }
+}
+
+/** A TCP server on the loopback that accepts connections and never answers: a package index that cannot be reached. */
+function blackhole() {
+  return new Promise((resolve) => {
+    const socks = new Set();
+    const srv = net.createServer((sock) => {
+      socks.add(sock);
+      sock.on("error", () => {});
+      sock.on("close", () => socks.delete(sock));
+    });
+    srv.listen(0, "127.0.0.1", () => resolve({ port: srv.address().port, close: () => { for (const x of socks) x.destroy(); srv.close(); } }));
+  });
+}
+
+/** The .vsix as a new user gets it: a fresh profile, a folder outside this repository, no treewright.python, no
+ * Treewright on PATH, no Python extension. The extension offers its own environment; Cancel stops the setup; an
+ * index that does not answer gives a plain message; with a folder of wheels (treewright.install.pipArgs) the
+ * bundled wheel installs; then diagnostics and a quick fix come from that environment, and Simulate and Generate
+ * offer their extras with the download size. */
+async function managedRun() {
+  fs.mkdirSync(out, { recursive: true });
+  const wheelhouse = process.env.TREEWRIGHT_E2E_WHEELHOUSE;
+  if (!wheelhouse || !fs.existsSync(wheelhouse)) throw new Error(`no wheelhouse at ${wheelhouse} (scripts/e2e fills it)`);
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), "treewright-e2e-new-user-"));
+  const ws = path.join(tmp, "robot_ws");
+  fs.cpSync(path.join(here, "workspace"), ws, { recursive: true });
+  const expected = expectedCounts(ws);
+  const userData = path.join(tmp, "user-data");
+  const extDir = path.join(tmp, "extensions");
+  const userSettingsFile = path.join(userData, "User", "settings.json");
+  fs.mkdirSync(path.dirname(userSettingsFile), { recursive: true });
+  fs.writeFileSync(userSettingsFile, JSON.stringify({ "workbench.colorTheme": "Default Dark Modern", "telemetry.telemetryLevel": "off" }));
+  // treewright.install.pipArgs is machine-scoped: in code-server (a remote window) it lives in the Machine settings
+  const machineSettingsFile = path.join(userData, "Machine", "settings.json");
+  fs.mkdirSync(path.dirname(machineSettingsFile), { recursive: true });
+  const hole = await blackhole();
+  const userSettings = (pipArgs) => fs.writeFileSync(machineSettingsFile, JSON.stringify({ "treewright.install.pipArgs": pipArgs }, null, 2));
+  // first an index that never answers (pip gives up after 8 s)
+  userSettings(["--index-url", `http://127.0.0.1:${hole.port}/simple`, "--timeout", "8", "--retries", "0"]);
+  // no Treewright anywhere: PATH without this repo and without any folder that has a treewright command
+  const PATH = (process.env.PATH ?? "").split(path.delimiter)
+    .filter((d) => d && !path.resolve(d).startsWith(repo) && !fs.existsSync(path.join(d, "treewright"))).join(path.delimiter);
+  const env = Object.fromEntries(Object.entries(process.env).filter(([k]) => !/^(TREEWRIGHT_|PIP_|VIRTUAL_ENV$|PYTHONPATH$|PYTHONHOME$)/.test(k)));
+  Object.assign(env, { PATH, XDG_CONFIG_HOME: path.join(tmp, "xdg-config"), XDG_DATA_HOME: path.join(tmp, "xdg-data"), XDG_CACHE_HOME: path.join(tmp, "xdg-cache") });
+  execFileSync(codeServer, ["--user-data-dir", userData, "--extensions-dir", extDir, "--install-extension", vsix], { env, stdio: "inherit" });
+  const port = await freePort();
+  const cfg = path.join(tmp, "config.yaml");
+  fs.writeFileSync(cfg, "auth: none\n");
+  const logFile = fs.openSync(path.join(out, "code-server-new-user.log"), "w");
+  const server = (serverProc = spawn(codeServer,
+    ["--bind-addr", `127.0.0.1:${port}`, "--auth", "none", "--disable-telemetry", "--disable-update-check",
+     "--disable-workspace-trust", "--user-data-dir", userData, "--extensions-dir", extDir, "--config", cfg, ws],
+    { env, detached: true, stdio: ["ignore", logFile, logFile] }));
+  let browser;
+  try {
+    if (!(await waitHealthy(port, 60_000))) throw new Error("code-server did not become healthy in 60 s");
+    browser = await chromium.launchPersistentContext(path.join(tmp, "chromium"), {
+      executablePath: chromiumPath, headless: true, viewport: { width: 1400, height: 900 },
+      args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+             "--disable-component-update", "--disable-sync"],
+    });
+    const page = browser.pages()[0] ?? (await browser.newPage());
+    const snap = async (name) => page.screenshot({ path: path.join(out, `${String(++shot).padStart(2, "0")}-new-user-${name}.png`) }).catch(() => {});
+    await page.goto(`http://127.0.0.1:${port}/?folder=${encodeURIComponent(ws)}`);
+    await page.locator(".monaco-workbench").waitFor({ timeout: 60_000 });
+    await page.locator(".explorer-folders-view .monaco-list-row", { hasText: "broken.xml" }).first().click({ timeout: 60_000 });
+    await page.locator(".part.editor .monaco-editor").first().waitFor({ timeout: 30_000 });
+    const toast = (text) => page.locator(".notifications-toasts .notification-toast", { hasText: text }).first();
+    const button = (text, label) => toast(text).locator(".monaco-button", { hasText: label }).first();
+    const seen = (loc, ms) => loc.waitFor({ timeout: ms }).then(() => true, () => false);
+    const toastText = async (text) => ((await toast(text).innerText({ timeout: 2000 }).catch(() => "")) ?? "").replace(/\s+/g, " ").trim();
+
+    // 1. nothing found: the extension says what it looked for and offers its own environment
+    let ok = await seen(button(/found none/, "Create environment"), 60_000);
+    const offer = await toastText(/found none/);
+    await snap("offer");
+    record("new user: no Treewright found, the extension offers to create its environment", ok && /bundled treewright \d/.test(offer), offer.slice(0, 200));
+
+    // 2. Create, then Cancel while it works: the setup stops and says so
+    const managed = path.join(userData, "User", "globalStorage", "treewright.treewright", "env");
+    const managedPy = path.join(managed, "bin", "python");
+    await button(/found none/, "Create environment").click();
+    ok = await seen(button(/setting up its Python environment/, "Cancel"), 30_000);
+    for (let i = 0; i < 150 && !fs.existsSync(managedPy); i++) await page.waitForTimeout(200);
+    const madeVenv = fs.existsSync(managedPy);
+    await snap("progress");
+    await button(/setting up its Python environment/, "Cancel").click({ timeout: 5000 }).catch(() => {});
+    const cancelled = await seen(button(/setup cancelled/, "Retry"), 30_000);
+    record("Cancel stops the setup while it runs", ok && madeVenv && cancelled, `progress with Cancel ${ok}, venv made ${madeVenv}, "${await toastText(/setup cancelled/)}"`);
+
+    // 3. Retry against an index that does not answer: a plain message about the registry
+    const retried = await button(/setup cancelled/, "Retry").click({ timeout: 5000 }).then(() => true, (e) => String(e).split("\n")[0]);
+    const tRetry = Date.now();
+    ok = await seen(button(/registry could not be reached/, "Retry"), 90_000);
+    const regMsg = await toastText(/registry could not be reached/);
+    await snap("registry-unreachable");
+    record("an unreachable package index gives a clear message", ok && /install\.pipArgs/.test(regMsg),
+      `Retry clicked: ${retried}; after ${((Date.now() - tRetry) / 1000).toFixed(1)} s: ${regMsg.slice(0, 220)}`);
+
+    // 4. a folder of wheels instead (offline), Retry: the bundled wheel installs and the server starts from it
+    userSettings(["--no-index", "--find-links", wheelhouse]);
+    await page.waitForTimeout(2000); // the settings file is read again
+    await button(/registry could not be reached/, "Retry").click({ timeout: 5000 }).catch(() => {});
+    const squiggle = page.locator(".part.editor .squiggly-error");
+    ok = await seen(squiggle.first(), 180_000);
+    const installed = fs.existsSync(managedPy)
+      ? execFileSync(managedPy, ["-c", "import importlib.metadata as m, treewright; print(m.version('treewright'), treewright.__file__)"]).toString().trim() : "";
+    const serverExe = fs.readdirSync("/proc").filter((p) => /^\d+$/.test(p)).map((p) => {
+      try {
+        if (fs.readlinkSync(`/proc/${p}/cwd`) !== ws) return null;
+        const cmd = fs.readFileSync(`/proc/${p}/cmdline`, "utf8").split("\0");
+        return cmd.join(" ").includes("treewright serve --stdio") ? cmd[0] : null;
+      } catch {
+        return null;
+      }
+    }).find(Boolean) ?? "";
+    await snap("squiggles");
+    record("after the managed install: diagnostics from the server in the extension's storage", ok && serverExe === managedPy
+      && installed.includes(managed) && !installed.includes(repo), `server ${serverExe || "not found"}; ${installed}`);
+    const problems = page.locator("#status\\.problems");
+    const errorsIn = (s) => Number((/Errors?: (\d+)/.exec(s) ?? [0, 0])[1]);
+    let lab = "";
+    for (let i = 0; i < 100 && errorsIn(lab) !== expected.errors; i++) {
+      lab = (await problems.getAttribute("aria-label", { timeout: 1000 }).catch(() => "")) ?? "";
+      await page.waitForTimeout(200);
+    }
+    record("new user: the Problems count matches the checker", errorsIn(lab) === expected.errors, `"${lab}", expected ${expected.errors}`);
+
+    // 5. a quick fix from that server
+    await page.locator(".part.editor .monaco-editor").first().click();
+    await page.keyboard.press("Control+G");
+    await page.keyboard.type("4:10");
+    await page.keyboard.press("Enter");
+    await page.waitForTimeout(300);
+    await page.keyboard.press("Control+.");
+    const fixItem = page.locator(".action-widget .monaco-list-row", { hasText: "Rename to RetryUntilSuccessful" }).first();
+    ok = await seen(fixItem, 20_000);
+    await snap("quick-fix");
+    if (ok) await fixItem.click();
+    for (let i = 0; i < 100 && errorsIn(lab) !== expected.errors - 1; i++) {
+      lab = (await problems.getAttribute("aria-label", { timeout: 1000 }).catch(() => "")) ?? "";
+      await page.waitForTimeout(200);
+    }
+    const text = ((await page.locator(".part.editor .view-lines").first().innerText().catch(() => "")) ?? "").replace(/\u00a0/g, " ");
+    record("new user: the quick fix applies and its error goes", ok && /RetryUntilSuccessful num_attempts/.test(text) && errorsIn(lab) === expected.errors - 1, `"${lab}"`);
+
+    // 6. Simulate and Generate offer the extra they need, with its download size
+    await page.locator(".notifications-toasts .codicon-notifications-clear-all, .notifications-toasts .codicon-close").first().click({ timeout: 2000 }).catch(() => {});
+    await page.keyboard.press("F1");
+    await page.keyboard.type("Treewright: Simulate tree");
+    await page.waitForTimeout(500);
+    await page.keyboard.press("Enter");
+    ok = await seen(button(/needs treewright\[sim\]/, "Not now"), 20_000);
+    const simOffer = await toastText(/needs treewright\[sim\]/);
+    await snap("extra-offer");
+    if (ok) await button(/needs treewright\[sim\]/, "Not now").click();
+    await page.keyboard.press("F1");
+    await page.keyboard.type("Treewright: Generate BT from description");
+    await page.waitForTimeout(500);
+    await page.keyboard.press("Enter");
+    const genOk = await seen(button(/needs treewright\[gen\]/, "Install"), 20_000);
+    const genOffer = await toastText(/needs treewright\[gen\]/);
+    if (genOk) await button(/needs treewright\[gen\]/, "Not now").click().catch(() => {});
+    record("Simulate and Generate offer their extra with its download size", ok && /about [\d.]+ MB/.test(simOffer) && genOk && /about [\d.]+ GB/.test(genOffer),
+      `${simOffer.slice(0, 120)} | ${genOffer.slice(0, 120)}`);
+  } finally {
+    hole.close();
+    if (browser) await browser.close().catch(() => {});
+    keepOutputLog(userData, "treewright-output-new-user.log");
     try {
       process.kill(-server.pid, "SIGTERM");
     } catch {
@@ -828,7 +1030,7 @@ async function main() {
 
 let crashed = null;
 // a watchdog: whatever hangs, the run ends with its summary line
-const limitS = Number(process.env.TREEWRIGHT_E2E_TIMEOUT_S ?? 600);
+const limitS = Number(process.env.TREEWRIGHT_E2E_TIMEOUT_S ?? 900);
 const watchdog = setTimeout(() => {
   record("e2e run completed", false, `stopped by the ${limitS} s watchdog`);
   const passed = results.filter((r) => r.ok).length;
@@ -841,11 +1043,19 @@ const watchdog = setTimeout(() => {
   process.exit(1);
 }, limitS * 1000);
 watchdog.unref();
+// TREEWRIGHT_E2E_ONLY=new-user runs the new-user part alone (while working on it)
+const only = process.env.TREEWRIGHT_E2E_ONLY ?? "";
 try {
-  await main();
+  if (only !== "new-user") await main();
 } catch (e) {
   crashed = e;
   record("e2e run completed", false, String(e?.stack ?? e));
+}
+try {
+  await managedRun();
+} catch (e) {
+  crashed = e;
+  record("new-user run completed", false, String(e?.stack ?? e));
 }
 const passed = results.filter((r) => r.ok).length;
 const failed = results.length - passed;
