@@ -155,3 +155,22 @@ def test_simulate_and_generate_with_the_heavy_packages(fresh, tiny_model_dir):
     code = "from treewright.gen.backend import resolve_model; print(resolve_model('embedded').adapter)"
     adapter = run([venv / "bin" / "python", "-c", code], cwd=work, env=fresh["env"], check=True).stdout.strip()
     assert adapter.endswith("site-packages/treewright/data/models/embedded-adapter")
+
+
+def test_which_extra_a_missing_module_belongs_to():
+    from treewright.extras import MissingExtra, install_hint, needed_extra
+
+    assert needed_extra(ModuleNotFoundError("No module named 'pybullet'", name="pybullet")) == ("sim", "pybullet")
+    assert needed_extra(ModuleNotFoundError("x", name="torch.nn")) == ("gen", "torch")
+    assert needed_extra(ModuleNotFoundError("x", name="ray")) == ("ray", "ray")
+    assert needed_extra(ModuleNotFoundError("x", name="numpy")) == ("sim", "numpy")
+    assert needed_extra(MissingExtra("gen", "numpy")) == ("gen", "numpy")  # eval asks for gen, which holds sim
+    assert needed_extra(ModuleNotFoundError("x", name="lxml")) is None  # core: a broken install, not an extra
+    try:
+        try:
+            raise ModuleNotFoundError("x", name="xgrammar")
+        except ModuleNotFoundError as e:
+            raise RuntimeError("grammar failed") from e
+    except RuntimeError as wrapped:
+        assert needed_extra(wrapped) == ("gen", "xgrammar")
+    assert install_hint("ray", "ray") == "needs the ray extra (the package 'ray' is not installed): pip install 'treewright[ray]'"

@@ -20,6 +20,15 @@ from typing import Callable
 ENV_PREFIXES = ("TREEWRIGHT_", "HF_", "TOKENIZERS_PARALLELISM")
 
 
+class RayUnavailable(Exception):
+    """Ray could not be started or reached: a one-line reason."""
+
+
+def _loopback(address: str) -> bool:
+    host = address.split("://")[-1].rsplit(":", 1)[0].strip("[]")
+    return host in ("localhost", "::1") or host.startswith("127.")
+
+
 @dataclass(frozen=True)
 class Executor:
     """Where cells run: ``local`` (this machine's processes) or ``ray`` (with an optional address)."""
@@ -70,10 +79,10 @@ def run_on_ray(executor: Executor, groups: list[list[dict]], opts_dict: dict, *,
     group, ``on_result(index, None, None, why)`` for a group whose worker died."""
     started_here = executor.address is None
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-    if started_here:
-        # a local instance for this run only: Ray's single-machine mode (as on macOS), where every Ray
-        # process listens on the loopback address, not on the machine's network address. Read by ray's
-        # constants at import, so set before the import.
+    if started_here or _loopback(executor.address):
+        # a local instance for this run only (or one named by a loopback address): Ray's single-machine
+        # mode (as on macOS), where Ray listens on and connects to the loopback address, not the machine's
+        # network address. Read by ray's constants at import, so set before the import.
         os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
     import ray  # the [ray] extra: imported only when this executor is asked for
 
@@ -82,7 +91,11 @@ def run_on_ray(executor: Executor, groups: list[list[dict]], opts_dict: dict, *,
         kwargs["include_dashboard"] = False
     else:
         kwargs["address"] = executor.address
-    ray.init(**kwargs)
+    try:
+        ray.init(**kwargs)
+    except Exception as e:  # noqa: BLE001 - whatever stops Ray from starting or connecting: one line
+        where = "start a local Ray instance" if started_here else f"reach the Ray cluster at {executor.address}"
+        raise RayUnavailable(f"cannot {where}: {type(e).__name__}: {str(e).strip().splitlines()[0] if str(e).strip() else ''}") from e
     try:
         cluster_cpus = float(ray.cluster_resources().get("CPU", 1))
         n = workers or max(1, int(cluster_cpus // max(cpus_per_worker, 1e-9)))

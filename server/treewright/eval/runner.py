@@ -23,8 +23,9 @@ from pathlib import Path
 from typing import Callable
 
 from .. import __version__
+from ..gen.api import DEFAULT_SAMPLES
 from .cells import CELL_FORMAT, GENERATION_OF, Cell, CellStore, plan, write_atomic
-from .rayexec import parse_executor, run_on_ray
+from .rayexec import RayUnavailable, parse_executor, run_on_ray
 
 
 @dataclass
@@ -38,7 +39,7 @@ class EvalOptions:
     seeds: list[int] = field(default_factory=lambda: [0])
     sim_seeds: list[int] | None = None  # None: each task's own seeds
     repair: int = 2
-    samples: int = 4  # candidates per search cell (mode "search")
+    samples: int = DEFAULT_SAMPLES  # candidates per search cell (mode "search"), as `treewright generate`
     max_new_tokens: int = 768
     temperature: float = 0.0
     time_budget_s: float | None = None  # per generate() call
@@ -85,13 +86,16 @@ def _file_hash(p: Path, limit: int | None = None) -> str | None:
 
 def model_identity(model: str, adapter: str | None) -> dict:
     """The resolved model (no loading): config, base, adapter and the adapter weights' hash."""
-    from ..gen.backend import ModelError, resolve_model
+    from ..gen.backend import ModelError, default_quantize, resolve_model
 
     try:
         spec = resolve_model(model, adapter)
+        decode_weights = default_quantize()
     except ModelError as e:
         raise EvalError(str(e)) from e
     d = spec.to_dict()
+    # the weights' format for decoding (fp32 or bf16 by the CPU, TREEWRIGHT_QUANTIZE): it can change the tokens
+    d["decode_weights"] = decode_weights
     if spec.base is not None:
         d["base_config_sha256"] = _file_hash(spec.base / "config.json")
         d["base_weights_head_sha256"] = next((h for h in (_file_hash(spec.base / n, 4 << 20) for n in
@@ -457,10 +461,13 @@ def _run_groups_on_ray(executor, groups: list[list[Cell]], opts: EvalOptions, fp
             done(c, rec)
 
     threads = opts.threads or 1
-    run_on_ray(executor, [[c.to_dict() for c in g] for g in groups], asdict(opts), job=run_cells_portable,
-               on_result=on_result, workers=max(0, opts.workers), cpus_per_worker=threads,
-               gpus_per_worker=1 if (opts.device or "").startswith("cuda") else 0,
-               init=_init_worker, init_args=(threads,), log=log)
+    try:
+        run_on_ray(executor, [[c.to_dict() for c in g] for g in groups], asdict(opts), job=run_cells_portable,
+                   on_result=on_result, workers=max(0, opts.workers), cpus_per_worker=threads,
+                   gpus_per_worker=1 if (opts.device or "").startswith("cuda") else 0,
+                   init=_init_worker, init_args=(threads,), log=log)
+    except RayUnavailable as e:
+        raise EvalError(str(e)) from e
 
 
 # --- for outside schedulers (Ray, Slurm, ...): one job = one group of cells, files in, files out --------

@@ -15,7 +15,6 @@ from .. import __version__
 from .rules import RULES, Rule
 
 SCHEMA_URI = "https://docs.oasis-open.org/sarif/sarif/v2.1.0/errata01/os/schemas/sarif-schema-2.1.0.json"
-INFORMATION_URI = "https://github.com/BehaviorTree/BehaviorTree.CPP"  # the format the rules are about
 SRCROOT = "%SRCROOT%"
 #: Treewright's severities -> SARIF levels
 LEVEL = {"error": "error", "warning": "warning", "information": "note", "hint": "note"}
@@ -92,7 +91,7 @@ def sarif_log(findings: list[dict], cwd: Path | None = None) -> dict:
         "version": "2.1.0",
         "runs": [{
             "tool": {"driver": {"name": "Treewright", "version": __version__, "semanticVersion": __version__,
-                                "informationUri": INFORMATION_URI, "rules": [_rule(r) for r in rules.values()]}},
+                                "rules": [_rule(r) for r in rules.values()]}},
             "originalUriBaseIds": {SRCROOT: {"uri": base}},
             "columnKind": "unicodeCodePoints",
             "results": results,
