@@ -232,7 +232,9 @@ export async function discover(context: vscode.ExtensionContext, bundle: Bundle 
   const check = async (python: string, source: Source): Promise<Found | string> => {
     const p = await probe(python, bundle);
     if (!p) return `${python} does not run`;
-    if (p.python[0] < 3 || (p.python[0] === 3 && p.python[1] < 10)) return `${python} is Python ${p.python.join(".")}; Treewright needs 3.10 or newer`;
+    const [maj, min] = minPython(bundle?.requiresPython ?? "");
+    if (p.python[0] < maj || (p.python[0] === maj && p.python[1] < min))
+      return `${python} is Python ${p.python.join(".")}; Treewright needs ${maj}.${min} or newer`;
     if (!p.treewright) return `${python} has no treewright (${p.error ?? "not installed"})`;
     return { python, source, probe: p };
   };
@@ -337,7 +339,7 @@ const REGISTRY_RE =
 
 export function registryMessage(): string {
   return (
-    'the package registry could not be reached (pip fetches lxml, pygls and lsprotocol from PyPI or the index in your pip settings). ' +
+    "the package registry could not be reached, or it lacks treewright's requirements (pip looked for lxml, pygls, lsprotocol and pyzmq in PyPI or the index in your pip settings). " +
     'Check the network or proxy (pip.conf, PIP_INDEX_URL, HTTPS_PROXY), or point "treewright.install.pipArgs" at a folder of wheels, e.g. ["--no-index", "--find-links", "/path/to/wheels"]. The full log is in the Treewright output.'
   );
 }
