@@ -1,4 +1,4 @@
-"""Benchmark: the embedded default (Gemma 3 270M + the shipped adapter), CPU fp32.
+"""Benchmark: the embedded default (Gemma 3 270M + the shipped adapter) on CPU, against plain transformers + peft.
 
 Prints, in one process: load time (cache already built), grammar compile time,
 tokens/s of greedy decoding without and with the palette grammar (same prompt,
@@ -18,6 +18,7 @@ import importlib.util
 import json
 import os
 import resource
+import subprocess
 import sys
 import time
 
@@ -43,14 +44,15 @@ def main() -> int:
     from treewright.gen import prompts as P
     from treewright.gen.api import GenerationRequest, generate
     from treewright.gen.decode import stop_token_ids, vocab_size as _vocab_size
-    from treewright.gen.backend import ensure_embedded_cache, get_model
+    from treewright.gen.backend import ensure_embedded_cache, load_model, resolve_model
     from treewright.gen.grammar import GRAMMARS, build_grammar
     from treewright.taskdir import task_palette
 
     out = {"threads": torch.get_num_threads()}
     t = time.perf_counter()
     ensure_embedded_cache()
-    lm = get_model("embedded")
+    # the baseline: plain transformers + peft (the adapter's own unmerged layers), fp32, as the issue measures it
+    lm = load_model(resolve_model("embedded"), quantize="fp", merge=False)
     out["load_s"] = time.perf_counter() - t
     tok, model = lm.tokenizer, lm.model
     pal = Palette.from_files([task_palette(a.task)])
@@ -106,10 +108,13 @@ def main() -> int:
     # the decoding levers of issue 16, each against plain transformers + peft greedy (above), same prompt:
     # the adapter merged into the weights (same tokens), int8 decoder weights (approximate), on the
     # threads the policy picks; then the default path with CPU burners on every core (load)
-    from treewright.gen.backend import load_model
+    from treewright.gen.backend import default_quantize
 
-    fast = {"fp (merged)": load_model(lm.spec, quantize="fp"), "int8 (merged)": load_model(lm.spec, quantize="int8")}
-    unmerged = load_model(lm.spec, merge=False)
+    fast = {"fp (merged)": load_model(lm.spec, quantize="fp"), "bf16 (merged)": load_model(lm.spec, quantize="bf16"),
+            "int8 (merged)": load_model(lm.spec, quantize="int8")}
+    default_name = f"{default_quantize()} (merged)"
+    out["default"] = default_name
+    unmerged = lm
     lev = {}
     texts = {}
     for name, l in [("peft unmerged", unmerged), *fast.items()]:
@@ -124,9 +129,11 @@ def main() -> int:
             if k == 1:
                 texts[name] = cs[0].text
     out["levers"] = lev
+    d1, d4 = lev[f"{default_name} k1"], lev[f"{default_name} k4"]
+    out["default_vs_plain"] = d1["vs_plain"]
+    # K samples of one prompt against one: wall time per sample row of the same length
+    out["k4_cost_vs_k1"] = (d4["s"] / max(1, d4["tokens"] / 4)) / (d1["s"] / max(1, d1["tokens"]))
     out["same_tokens_as_unmerged"] = {n: texts[n] == texts["peft unmerged"] for n in fast}
-
-    import subprocess
 
     burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(os.cpu_count() or 1)]
     try:
@@ -144,11 +151,23 @@ def main() -> int:
     out["under_load"] = loaded
     del unmerged, fast
 
-    t = time.perf_counter()
-    r = generate(GenerationRequest(task_id=a.task, samples=1))
-    out["t1_complete_tree"] = {"s": time.perf_counter() - t, "ok": r.ok, "attempts": len(r.attempts),
+    # a checked t1 tree with the default settings and one sample, the model already loaded (median of 3)
+    generate(GenerationRequest(task_id=a.task, samples=1, max_new_tokens=4))  # load the default model
+    runs = []
+    for _ in range(3):
+        t = time.perf_counter()
+        r = generate(GenerationRequest(task_id=a.task, samples=1))
+        runs.append(time.perf_counter() - t)
+    runs.sort()
+    out["t1_complete_tree"] = {"s": runs[1], "runs_s": runs, "ok": r.ok, "attempts": len(r.attempts),
                                "generated_tokens": r.tokens["generated"], "prompt_tokens": r.tokens["prompt"]}
     out["peak_rss_mb"] = rss_mb()
+    # peak RSS of a process that does only what the editor's worker does: load the default, write t1's tree
+    code = ("import resource; from treewright.gen.api import GenerationRequest, generate; "
+            f"generate(GenerationRequest(task_id={a.task!r}, samples=1)); "
+            "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    out["default_process_peak_rss_mb"] = float(p.stdout.split()[-1]) if p.returncode == 0 and p.stdout.split() else None
     out["llama_cpp"] = ("installed: not compared yet" if importlib.util.find_spec("llama_cpp")
                         else "llama-cpp-python not installed: no comparison")
 
@@ -162,13 +181,17 @@ def main() -> int:
     for k, v in out["levers"].items():
         print(f"{k:>22}: {v['tokens']} tokens ({v['rows']} rows) in {v['s']:.2f} s = {v['tokens_per_s']:.1f} tokens/s "
               f"({v['vs_plain']:.2f}x plain greedy)")
+    print(f"default ({out['default']}): {out['default_vs_plain']:.2f}x plain transformers + peft greedy without a grammar; "
+          f"4 samples in one batch cost {out['k4_cost_vs_k1']:.2f}x one sample")
     print("same greedy tokens as peft unmerged: " + ", ".join(f"{k} {v}" for k, v in out["same_tokens_as_unmerged"].items()))
     for k, v in out["under_load"].items():
         print(f"{k:>22} with {os.cpu_count()} CPU burners: {v['tokens_per_s']:.1f} tokens/s ({v['vs_quiet']:.2f}x its quiet figure)")
     c = out["t1_complete_tree"]
-    print(f"t1 complete checked tree (--samples 1): {c['s']:.1f} s, ok={c['ok']}, attempts={c['attempts']}, "
+    print(f"t1 complete checked tree (--samples 1, model loaded, median of 3): {c['s']:.1f} s, ok={c['ok']}, attempts={c['attempts']}, "
           f"{c['generated_tokens']} generated + {c['prompt_tokens']} prompt tokens")
-    print(f"peak RSS {out['peak_rss_mb']:.0f} MB; {out['llama_cpp']}")
+    rss = out["default_process_peak_rss_mb"]
+    print(f"peak RSS of this bench process (4 models) {out['peak_rss_mb']:.0f} MB; of a process that loads the default and "
+          f"writes the t1 tree: {rss:.0f} MB; {out['llama_cpp']}" if rss else f"peak RSS {out['peak_rss_mb']:.0f} MB; {out['llama_cpp']}")
     if a.json:
         with open(a.json, "w") as fh:
             json.dump(out, fh, indent=2)

@@ -18,6 +18,9 @@ def tiny_model_dir(tmp_path_factory) -> Path:
 def _isolated_cache(tmp_path, monkeypatch):
     monkeypatch.setenv("TREEWRIGHT_CACHE", str(tmp_path / "cache"))
     monkeypatch.setenv("HF_HUB_OFFLINE", "1")
+    # the tiny model's tests compare tokens across decoding paths: fp32 keeps them independent of whether
+    # this CPU computes bfloat16 natively (the auto default); the bf16 path has tests of its own
+    monkeypatch.setenv("TREEWRIGHT_QUANTIZE", "fp")
     yield
     from treewright.gen import backend
 

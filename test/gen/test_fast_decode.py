@@ -68,11 +68,49 @@ def test_int8_weights_quantize_the_decoder_and_stay_inside_the_grammar(tiny_mode
             assert not [d for d in diags if d.code in ("BT001", "BT030", "BT100")], out.text
 
 
+def test_bf16_weights_decode_inside_the_grammar(tiny_model_dir, random_adapter):
+    from treewright.check import check_text
+
+    spec = resolve_model(str(tiny_model_dir), adapter=str(random_adapter))
+    lm = load_model(spec, quantize="bf16")
+    assert lm.dtype == "bfloat16" and lm.quantize == "bf16"
+    assert {p.dtype for p in lm.model.parameters()} == {torch.bfloat16}  # head and embeddings included
+    ref = load_model(spec)
+    finished = 0
+    for desc in PROMPTS:
+        out = _decode(lm, desc)[0]
+        assert out.new_tokens > 0
+        if out.stop == "eos":
+            finished += 1
+            _, diags = check_text(out.text, PAL)
+            assert not [d for d in diags if d.code in ("BT001", "BT030", "BT100")], out.text
+        # a batch's greedy row is the single greedy decode, in bf16 too
+        assert _decode(lm, desc, k=3)[0].text == out.text
+    assert _decode(ref, PROMPTS[0])[0].new_tokens > 0
+
+
+def test_the_default_is_bf16_only_where_the_cpu_computes_it_natively(monkeypatch):
+    from treewright.gen import backend
+
+    assert isinstance(backend.cpu_has_native_bf16(), bool)
+    monkeypatch.delenv("TREEWRIGHT_QUANTIZE", raising=False)
+    for native, want in ((True, "bf16"), (False, "fp")):
+        monkeypatch.setattr(backend, "cpu_has_native_bf16", lambda native=native: native)
+        assert backend.default_quantize("cpu") == want
+    monkeypatch.setattr(backend, "cpu_has_native_bf16", lambda: True)
+    monkeypatch.setenv("TREEWRIGHT_QUANTIZE", "fp")
+    assert backend.default_quantize("cpu") == "fp"  # the environment overrides the CPU's answer
+    monkeypatch.setenv("TREEWRIGHT_QUANTIZE", "auto")
+    assert backend.default_quantize("cpu") == "bf16"
+    monkeypatch.setenv("TREEWRIGHT_QUANTIZE", "bf16")
+    assert backend.default_quantize("cpu") == "bf16"
+
+
 def test_bad_quantize_settings_are_clear_errors(tiny_model_dir, monkeypatch):
     monkeypatch.setenv("TREEWRIGHT_QUANTIZE", "int4")
-    with pytest.raises(ModelError, match="TREEWRIGHT_QUANTIZE='int4': use one of fp, int8"):
+    with pytest.raises(ModelError, match="TREEWRIGHT_QUANTIZE='int4': use one of fp, bf16, int8, auto"):
         get_model(str(tiny_model_dir))
-    with pytest.raises(ModelError, match="use one of fp, int8"):
+    with pytest.raises(ModelError, match="use one of fp, bf16, int8"):
         load_model(resolve_model(str(tiny_model_dir)), quantize="fp16")
 
 

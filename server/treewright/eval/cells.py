@@ -23,7 +23,7 @@ MODE_TEXT = {
     "fixed": "unconstrained + the paper's static analysis fixes (the paper's OS+SA)",
     "constrained": "grammar-constrained decoding, no fixes, no re-prompt",
     "repair": "grammar-constrained + check / fix / re-prompt with the diagnostics (up to 2 re-prompts)",
-    "search": "the default of `treewright generate --task`: 4 candidates in one batch under the grammar (the first "
+    "search": "the default of `treewright generate --task`: K candidates (--samples) in one batch under the grammar (the first "
               "greedy), ranked by the validator, coverage and the simulator under the task's seeds, then repair",
 }
 #: modes that share one generation (raw/fixed: the unconstrained one; constrained/repair: the constrained one)

@@ -5,6 +5,7 @@ import shlex
 import sys
 
 from ..extras import require
+from ..gen.api import DEFAULT_SAMPLES
 from .rayexec import parse_executor
 
 
@@ -43,12 +44,14 @@ def register(sub) -> None:
                    help="tasks under tasks/ (ids, unique prefixes or the paper's numbers 1-9; default all)")
     e.add_argument("--shots", default="0,1", metavar="0,1", help="prompt styles: 0 zero-shot, 1 one-shot (default both)")
     e.add_argument("--modes", default="raw,fixed,constrained,repair", metavar="M,...",
-                   help="any of raw, fixed, constrained, repair, search (the default generate: 4 candidates ranked with the simulator; default: the first four)")
+                   help="any of raw, fixed, constrained, repair, search (the default generate: --samples candidates ranked with the simulator; default: the first four)")
     e.add_argument("--seed", type=int, action="append", default=None, metavar="N",
                    help="generation seed (repeatable; default 0; matters with --temperature > 0)")
     e.add_argument("--sim-seeds", default=None, metavar="1,2,...",
                    help="simulation seeds for every task (default: each task's own set)")
     e.add_argument("--repair", type=int, default=2, metavar="N", help="repair mode: re-prompts at most (default 2)")
+    e.add_argument("--samples", type=int, default=DEFAULT_SAMPLES, metavar="K",
+                   help=f"search mode: candidates per cell (default {DEFAULT_SAMPLES}, as treewright generate)")
     e.add_argument("--max-new-tokens", type=int, default=768)
     e.add_argument("--max-depth", type=int, default=6, help="grammar: node levels under <BehaviorTree> (default 6)")
     e.add_argument("--max-children", type=int, default=12, help="grammar: children per control node (default 12)")
@@ -131,6 +134,7 @@ def run_eval_command(args) -> int:
         tasks=[] if args.tasks.strip() == "all" else _names(args.tasks), shots=_ints(args.shots, "--shots"),
         modes=_names(args.modes), seeds=args.seed if args.seed is not None else [0],
         sim_seeds=_ints(args.sim_seeds, "--sim-seeds") if args.sim_seeds else None, repair=max(0, args.repair),
+        samples=max(1, args.samples),
         max_new_tokens=args.max_new_tokens, temperature=args.temperature, time_budget_s=args.time_budget,
         device=args.device, dtype=args.dtype, workers=workers, executor=str(executor), retry_failed=args.retry_failed,
         threads=args.threads, max_depth=args.max_depth, max_children=args.max_children,

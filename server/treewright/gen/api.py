@@ -38,6 +38,11 @@ from .grounding import ground
 Progress = Callable[[str, "float | None"], None]
 
 
+#: candidates decoded as one batch by default (row 0 greedy): with bf16 decoding a batch of 8 costs about
+#: 1.3x one row on 2 cores, and under a task the simulator keeps the first that does the job
+DEFAULT_SAMPLES = 8
+
+
 class GenerationError(Exception):
     """Bad request (unknown task, unreadable palette, no model): a clear message."""
 
@@ -55,7 +60,7 @@ class GenerationRequest:
     example: P.Example | None = None
     constrain: bool = True
     repair: int = 2
-    samples: int = 4  # K candidates decoded as one batch (row 0 greedy); 1: exactly one greedy sample
+    samples: int = DEFAULT_SAMPLES  # K candidates decoded as one batch (row 0 greedy); 1: exactly one greedy sample
     simulate: bool = False
     ground: bool = True  # restrict literal values to those of the description and palette (gen/grounding.py)
     sim_seeds: list[int] | None = None
@@ -65,7 +70,7 @@ class GenerationRequest:
     max_new_tokens: int = 768
     device: str | None = None
     dtype: str | None = None
-    quantize: str | None = None  # fp | int8 (CPU); None: TREEWRIGHT_QUANTIZE, else fp
+    quantize: str | None = None  # fp | bf16 | int8 (CPU) | auto; None: backend.default_quantize
     time_budget_s: float | None = None
     grammar: GrammarOptions = field(default_factory=GrammarOptions)
     ports_in_prompt: bool | None = None

@@ -253,16 +253,32 @@ def pick_dtype(dtype: str | None, device: str) -> str:
     return dtype
 
 
-#: weight formats for inference: "fp" keeps the loaded dtype; "int8" quantizes the decoder's linear layers
-#: (torch dynamic quantization, CPU only; the output head stays in full precision)
-QUANTIZE = ("fp", "int8")
+#: weight formats for inference: "fp" keeps the loaded dtype; "bf16" casts the merged model to bfloat16
+#: (weights and activations; on a CPU with AVX512-BF16 or AMX, oneDNN runs its matrix products natively at
+#: half the memory traffic); "int8" quantizes the decoder's linear layers (torch dynamic quantization, CPU
+#: only; the output head stays in full precision)
+QUANTIZE = ("fp", "bf16", "int8")
 
 
-def default_quantize() -> str:
-    """TREEWRIGHT_QUANTIZE (fp | int8), else fp."""
-    q = os.environ.get("TREEWRIGHT_QUANTIZE", "fp").strip().lower() or "fp"
-    if q not in QUANTIZE:
-        raise ModelError(f"TREEWRIGHT_QUANTIZE={q!r}: use one of {', '.join(QUANTIZE)}")
+def cpu_has_native_bf16() -> bool:
+    """Whether this CPU computes bfloat16 matrix products natively (AVX512-BF16 or AMX), per oneDNN."""
+    import torch
+
+    try:
+        return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
+    except (AttributeError, RuntimeError):
+        return False
+
+
+def default_quantize(device: str | None = None) -> str:
+    """TREEWRIGHT_QUANTIZE (fp | bf16 | int8 | auto), else auto: on a CPU that computes bfloat16 natively
+    bf16 (measured here: 4x plain fp32 decoding and the same held-out task success, README "Generation
+    speed"), else fp; on a GPU fp (its --dtype already picks bf16)."""
+    q = os.environ.get("TREEWRIGHT_QUANTIZE", "auto").strip().lower() or "auto"
+    if q not in QUANTIZE + ("auto",):
+        raise ModelError(f"TREEWRIGHT_QUANTIZE={q!r}: use one of {', '.join(QUANTIZE + ('auto',))}")
+    if q == "auto":
+        return "bf16" if pick_device(device) == "cpu" and cpu_has_native_bf16() else "fp"
     return q
 
 
@@ -283,6 +299,10 @@ def prepare_for_inference(model, device: str, quantize: str = "fp"):
         if inner is None:
             raise ModelError("int8: the model has no decoder stack (.model) to quantize")
         model.model = torch.ao.quantization.quantize_dynamic(inner, {torch.nn.Linear}, dtype=torch.qint8)
+    elif quantize == "bf16":
+        if device != "cpu":
+            raise ModelError("bf16 here is for CPU inference (use --dtype bfloat16 on a GPU)")
+        model = model.to(torch.bfloat16)
     model.eval()
     return model
 
@@ -347,6 +367,8 @@ def load_model(
         tok.pad_token = tok.eos_token
     if spec.chat_template and not getattr(tok, "chat_template", None):
         tok.chat_template = spec.chat_template
+    if quantize == "bf16":
+        dtype = "bfloat16"
     return LoadedModel(spec, model, tok, device, dtype, time.time() - t0, quantize=quantize)
 
 
@@ -364,9 +386,9 @@ def get_model(
     quantize: str | None = None,
 ) -> LoadedModel:
     """Load once per process and keep (the language server calls this for every request).
-    ``quantize`` None: TREEWRIGHT_QUANTIZE, else fp."""
+    ``quantize`` None or "auto": default_quantize (TREEWRIGHT_QUANTIZE, else bf16 where the CPU has it)."""
     spec = resolve_model(name_or_path, adapter)
-    q = quantize or default_quantize()
+    q = quantize if quantize and quantize != "auto" else default_quantize(device)
     key = (spec.kind, str(spec.base), str(spec.adapter), device or "auto", dtype or "auto", q)
     with _CACHE_LOCK:
         if key in _CACHE:

@@ -7,6 +7,9 @@ import sys
 import threading
 from pathlib import Path
 
+from .api import DEFAULT_SAMPLES
+from .backend import QUANTIZE as QUANTIZE_CHOICES
+
 
 def register(sub) -> None:
     from ..cli import positive_seconds
@@ -34,10 +37,10 @@ def register(sub) -> None:
     g.add_argument("--example-description", metavar="TEXT")
     g.add_argument("--no-constrain", action="store_true", help="no grammar (the paper's unconstrained decoding)")
     g.add_argument("--repair", type=int, default=2, metavar="N", help="re-prompt with the diagnostics up to N times (default 2)")
-    g.add_argument("--samples", type=int, default=4, metavar="K",
+    g.add_argument("--samples", type=int, default=DEFAULT_SAMPLES, metavar="K",
                    help="decode K candidates as one batch (the first greedy, the others sampled) and keep the best: "
                         "valid first, then the one that uses every action and value the description names, then, with "
-                        "--task, the first the simulator passes (default 4; 1: exactly one greedy sample, no simulation)")
+                        f"--task, the first the simulator passes (default {DEFAULT_SAMPLES}; 1: exactly one greedy sample, no simulation)")
     g.add_argument("--simulate", action="store_true", help="with --task: simulate the tree (implied by --samples > 1)")
     g.add_argument("--no-ground", action="store_true",
                    help="let the grammar take any literal value (default: numbers and names only from the description "
@@ -51,8 +54,9 @@ def register(sub) -> None:
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--device", default="auto", help="cpu, cuda, cuda:N (default: cuda if present)")
     g.add_argument("--dtype", default="auto", help="float32, bfloat16, float16, 8bit (default: fp32 on CPU, bf16 on CUDA)")
-    g.add_argument("--quantize", choices=("fp", "int8"), default=None,
-                   help="CPU weights for decoding: fp (default; the adapter merged into the weights, same output) or "
+    g.add_argument("--quantize", choices=QUANTIZE_CHOICES + ("auto",), default=None,
+                   help="CPU weights for decoding: fp (the adapter merged into the weights, same output), "
+                        "bf16 (bfloat16 weights and activations: several times faster on CPUs with AVX512-BF16 or AMX) or "
                         "int8 (the decoder's linear layers quantized: about 1.5x faster, but it changes the trees and solved 3 of 19 "
                         "held-out tasks against 8 of 19); env TREEWRIGHT_QUANTIZE")
     g.add_argument("--time-budget", type=positive_seconds, default=None, metavar="S", help="stop after S seconds")
