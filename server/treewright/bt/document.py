@@ -38,9 +38,11 @@ class Document:
     """Parsed text + trees + palette (built-ins, given models, in-document models)."""
 
     def __init__(self, text: str, palette: Palette | None = None, parsed: ParsedXml | None = None,
-                 path: str | None = None):
+                 path: str | None = None, project=None):
         self.text = text
         self.path = path
+        #: the trees other files register beside this one (treewright.bt.project.Project), or None
+        self.project = project
         self.parsed = parsed or parse_xml(text)
         self.root = self.parsed.root
         base = palette or Palette("4")
@@ -75,6 +77,16 @@ class Document:
         for t in self.models_elements:
             doc_models.extend(models_from_tree_nodes_model(t, "document"))
         self.palette = base.with_models(doc_models, fmt=fmt) if (doc_models or fmt != base.format) else base
+        #: tree ID -> file, for trees of the project's other files (not those of this file or its includes)
+        self.project_trees: dict[str, str] = {}
+        self.project_calls: dict[str, tuple[str, ...]] = {}
+        if project is not None:
+            self.include_files.update(getattr(project, "files", ()))  # a sibling's change changes this check
+            for tid, f in project.trees.items():
+                if tid not in self.trees and tid not in self.included_trees:
+                    self.project_trees[tid] = f
+                    if tid in project.calls:
+                        self.project_calls[tid] = project.calls[tid]
         # SubTree models (ports of a tree called through <SubTree>)
         self.subtree_models = {m.name: m for m in self.palette.user.values() if m.category == "SubTree"}
 
@@ -96,6 +108,15 @@ class Document:
                     if a in V3_ATTRS:
                         return el, f"it uses the v3 attribute {a}"
         return None
+
+    def knows_tree(self, tid: str) -> bool:
+        """Is tid a tree of this file, of a file it includes, or of the project's other files?"""
+        return tid in self.trees or tid in self.included_trees or tid in self.project_trees
+
+    @property
+    def caller_chooses(self) -> bool:
+        """May the program pick the tree to create (a project registers this file beside others)?"""
+        return self.project is not None and getattr(self.project, "caller_chooses", False)
 
     @property
     def ok(self) -> bool:

@@ -44,6 +44,14 @@ class PortModel:
     #: on the port element (a Treewright extension Groot2 ignores), since BT.CPP
     #: leaves optional ports without defaults to the node's code.
     required: bool = False
+    #: BT.CPP declares the port without a type although the table names its element type (for the
+    #: executor's conversion of a literal): its entries take any type (GENERIC_BUILTIN_PORTS)
+    generic: bool = False
+
+    @property
+    def entry_type(self) -> str | None:
+        """The type BT.CPP gives a blackboard entry this port creates (None: any)."""
+        return None if self.generic else self.type
 
     @property
     def reads(self) -> bool:
@@ -67,6 +75,11 @@ class NodeModel:
     unknown_tags: tuple[str, ...] = ()
 
 
+#: BT.CPP 4.10 declares Loop*'s queue as an untyped BidirectionalPort, so it accepts a SharedQueue<T> or a
+#: std::vector<T> entry (loop_node.h, Issue #969)
+GENERIC_BUILTIN_PORTS = frozenset((f"Loop{t}", "queue") for t in ("Int", "Bool", "Double", "String"))
+
+
 def _load_builtins(fmt: str) -> dict[str, NodeModel]:
     data = json.loads((SCHEMAS / f"builtins-v{fmt}.json").read_text())
     out = {}
@@ -75,6 +88,7 @@ def _load_builtins(fmt: str) -> dict[str, NodeModel]:
             p["name"]: PortModel(
                 p["name"], p["direction"], p.get("type"), p.get("default"), p.get("description", ""),
                 p.get("default") is None and p["direction"] != "output" and not p["name"].startswith("_"),
+                fmt != "3" and (name, p["name"]) in GENERIC_BUILTIN_PORTS,
             )
             for p in d["ports"]
         }

@@ -22,6 +22,9 @@ FEATURES = {
     "name_rules": (4, 8, 4),
     # "Fullpath fix" (#1053): two SubTrees with the same name in one tree are refused
     "duplicate_subtree_path": (4, 8, 4),
+    # "Add polymorphic shared_ptr port support" (#943): an input port may read an entry of another class
+    # when the program registers a cast between them
+    "polymorphic_inputs": (4, 9, 0),
     # "Add TryCatch control node"
     "trycatch": (4, 9, 0),
     # "reject trailing characters in SwitchNode numeric comparison" (#1178)

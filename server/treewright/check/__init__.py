@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from ..bt.document import Document
 from ..bt.palette import Palette
+from ..bt.project import Project, project_for
 from ..bt.text import TextEdit
 from .context import CheckContext
 from .diagnostic import Diagnostic, Fix, Severity
@@ -49,17 +50,23 @@ def _tolerated_fixes(text: str, span) -> list[Fix]:
     return [Fix("Remove it", [TextEdit(span.start, span.end, "")], True, "remove")]
 
 
-def check_text(text: str, palette: Palette | None = None, path: str | None = None) -> tuple[Document, list[Diagnostic]]:
-    """Check a document; path (when the text is a file) resolves <include path="..."/> relative to it."""
-    doc = Document(text, palette, path=path)
+def check_text(text: str, palette: Palette | None = None, path: str | None = None,
+               project: Project | None = None) -> tuple[Document, list[Diagnostic]]:
+    """Check a document; path (when the text is a file) resolves <include path="..."/> relative to it.
+    project: the trees registered beside it (files checked together); without one, the project of a
+    treewright.toml in the file's folder or above, if any."""
+    if project is None and path:
+        project = project_for(path)
+    doc = Document(text, palette, path=path, project=project)
     return doc, check_document(doc)
 
 
-def check_source(source, palette: Palette | None = None, path: str | None = None) -> tuple[Document, list[Diagnostic]]:
+def check_source(source, palette: Palette | None = None, path: str | None = None,
+                 project: Project | None = None) -> tuple[Document, list[Diagnostic]]:
     """Check a file as read by treewright.bt.source: check_text, plus BT003 when BehaviorTree.CPP cannot
     read the file's encoding, and BT001 (at the name) when its XML declaration names an encoding the file
     cannot be read in."""
-    doc, diags = check_text(source.text, palette, path=path)
+    doc, diags = check_text(source.text, palette, path=path, project=project)
     if source.problem:
         from ..bt.text import Span
 

@@ -8,6 +8,7 @@ from pathlib import Path
 
 from ..bt import version as BTV
 from ..bt.palette import Palette, PaletteError
+from ..bt.project import Project
 from ..bt.text import TextIndex
 from ..lint.github import annotation
 from ..lint.sarif import sarif_log
@@ -75,6 +76,9 @@ def register(sub) -> None:
         ),
     )
     add_palette_args(p)
+    p.add_argument("--separately", action="store_true",
+                   help="check each FILE as if BehaviorTree.CPP loaded it alone (by default, files given together "
+                        "are one project: their trees are registered together, as Nav2's bt_search_directories)")
     p.add_argument("--format", choices=("text", "json", "sarif", "github"), default="text",
                    help="text (default), json (one JSON list), sarif (a SARIF 2.1.0 log, for code scanning) or "
                         "github (GitHub Actions annotations)")
@@ -123,10 +127,15 @@ def run_check(args) -> int:
 
     palette = palette_from_args(args)
     texts = [(f, read_input(f)) for f in args.files]  # read all first: I/O errors exit 2 before output
+    files = [f for f in args.files if f != "-"]
+    # files given together are one project: one factory registers them all (a SubTree may call a sibling's
+    # tree, and the program picks the tree by ID); --separately checks each as if loaded alone
+    project = Project.from_files(files) if len(files) > 1 and not getattr(args, "separately", False) else None
     all_out = []
     errors = 0
     for name, src in texts:
-        doc, diags = check_source(src, palette, path=None if name == "-" else name)
+        path = None if name == "-" else name
+        doc, diags = check_source(src, palette, path=path, project=project.without(path) if project else None)
         for d in diags:
             errors += d.severity == Severity.ERROR
             all_out.append(d.to_dict(doc.parsed.index, name))

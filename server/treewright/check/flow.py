@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import os
 
+from ..bt import types as BT
+from ..bt import version as V
 from .context import CheckContext
 from .diagnostic import Severity
 from .nodes import Flow
@@ -19,9 +21,11 @@ def check_cycles(ctx: CheckContext, flow: Flow) -> None:
     local = list(graph)
     doc = ctx.doc
     included = getattr(doc, "included_trees", {})
-    for tid, callees in getattr(doc, "included_calls", {}).items():
-        if tid not in doc.trees:  # a tree of this file wins over an included one of the same ID
-            graph[tid] = [(c, None, None) for c in callees]
+    for calls in (getattr(doc, "included_calls", {}), getattr(doc, "project_calls", {})):
+        for tid, callees in calls.items():
+            if tid not in doc.trees and tid not in graph:  # a tree of this file wins over one of the same ID
+                graph[tid] = [(c, None, None) for c in callees]
+    included = {**getattr(doc, "project_trees", {}), **included}
     done: set[str] = set()
     reported = set()
     for start in local:
@@ -87,13 +91,25 @@ def check_blackboard(ctx: CheckContext, flow: Flow) -> None:
                 ctx.attr_value_span(el, attr),
             )
     reported: set[str] = set()
-    for key, (type1, el1, _a1, index1), (tname, el, attr, index) in flow.conflicts:
+    polymorphic = V.has(ctx.palette.version, "polymorphic_inputs")
+    for key, (type1, el1, _a1, index1, _d1), (tname, el, attr, index, direction) in flow.conflicts:
         if key in reported:  # BT.CPP stops at the first conflict of an entry
             continue
         reported.add(key)
         hint(el1, index1)
         line = ctx.line_of(el1)
         hint(el, index)
+        if polymorphic and direction == "input" and BT.kind(type1) is None and BT.kind(tname) is None:
+            ctx.report(
+                "BT105",
+                Severity.WARNING,
+                f"Blackboard entry {{{key}}} was created with type [{type1}] (line {line}) and is read here as [{tname}]: "
+                f"BehaviorTree.CPP accepts that only when your program registers a polymorphic cast between them "
+                f"(factory.registerPolymorphicCast<{_short(type1)}, {_short(tname)}>()), otherwise \"The creation of the "
+                "tree failed because the port ... was used somewhere else\". Register the cast, or use one type.",
+                ctx.attr_value_span(el, attr),
+            )
+            continue
         ctx.report(
             "BT105",
             Severity.ERROR,
@@ -103,3 +119,13 @@ def check_blackboard(ctx: CheckContext, flow: Flow) -> None:
             "are made between ports). Use two entries, or make the types match.",
             ctx.attr_value_span(el, attr),
         )
+
+
+def _short(t: str) -> str:
+    """Cat::Ptr -> Cat, std::shared_ptr<Cat> -> Cat (the class a polymorphic cast names)."""
+    t = t.strip()
+    if t.endswith("::Ptr"):
+        return t[:-5]
+    if t.startswith("std::shared_ptr<") and t.endswith(">"):
+        return t[16:-1].strip()
+    return t

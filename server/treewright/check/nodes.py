@@ -124,9 +124,9 @@ def check_nodes(ctx: CheckContext) -> Flow:
                             reads.append((key, el, name, index))
                         kt = key_types.get(key)
                         if kt is None:
-                            key_types[key] = (port.type, el, name, index)
-                        elif conflict(kt[0], port.type):
-                            flow.conflicts.append((key, kt, (port.type, el, name, index)))
+                            key_types[key] = (port.entry_type, el, name, index, port.direction)
+                        elif conflict(kt[0], port.entry_type):
+                            flow.conflicts.append((key, kt, (port.entry_type, el, name, index, port.direction)))
                     elif output:
                         if v:
                             hint(el, index)
@@ -561,9 +561,9 @@ def _use_key(flow: Flow, key: str, port, el, name: str, index: int) -> None:
         flow.reads.append((key, el, name, index))
     kt = flow.key_types.get(key)
     if kt is None:
-        flow.key_types[key] = (port.type, el, name, index)
-    elif BT.connection_conflict(kt[0], port.type):
-        flow.conflicts.append((key, kt, (port.type, el, name, index)))
+        flow.key_types[key] = (port.entry_type, el, name, index, port.direction)
+    elif BT.connection_conflict(kt[0], port.entry_type):
+        flow.conflicts.append((key, kt, (port.entry_type, el, name, index, port.direction)))
 
 
 def _literal_output(ctx: CheckContext, el, ntype: str, port, name: str, value: str) -> None:
@@ -690,14 +690,15 @@ def _subtree_call(ctx: CheckContext, el, tree_id: str, flow: Flow, v3: bool, ind
                  Fix("Remove the name", [E.remove_attr(ctx.parsed, el, "name")], False, "remove")],
             )
     trees = ctx.doc.trees
-    if sid not in trees and sid not in ctx.doc.included_trees:
+    if not ctx.doc.knows_tree(sid):
         unresolved = any(problem for _el, _full, problem in ctx.doc.includes)
-        opts = suggest(sid, list(trees) + list(ctx.doc.included_trees))
+        opts = suggest(sid, list(trees) + list(ctx.doc.included_trees) + list(ctx.doc.project_trees))
         ctx.report(
             "BT300",
             Severity.WARNING if unresolved else Severity.ERROR,
             f"Can't find a tree with name: {sid}. No <BehaviorTree ID=\"{sid}\"> in this file"
             + (" or the files it includes" if ctx.doc.includes else "")
+            + (f" or the {len(ctx.doc.project.files)} other files of the project" if ctx.doc.project is not None else "")
             + (" (an <include> could not be read, so it may be there)" if unresolved else "")
             + "." + did_you_mean(opts),
             ctx.attr_value_span(el, "ID"),

@@ -143,7 +143,7 @@ def check_trees(ctx: CheckContext) -> None:
     main = root.get("main_tree_to_execute")
     ids = [t.get("ID") for t in trees if t.get("ID")]
     if main is not None:
-        if main not in doc.trees and main not in doc.included_trees:  # BT.CPP runs an included tree too
+        if not doc.knows_tree(main):  # BT.CPP runs an included tree (or a tree registered beside) too
             opts = suggest(main, ids)
             ctx.report(
                 "BT015",
@@ -157,14 +157,28 @@ def check_trees(ctx: CheckContext) -> None:
         called = {el.get("ID") for el, _t in doc.nodes() if el.tag == "SubTree"}
         top = [i for i in ids if i not in called]
         fixes = [Fix(f'Set main_tree_to_execute="{i}"', [E.insert_attr(ctx.parsed, root, "main_tree_to_execute", i)], len(top) == 1, "format") for i in (top or ids)[:3]]
-        ctx.report(
-            "BT014",
-            Severity.ERROR,
-            "The file has several trees but no main_tree_to_execute: BehaviorTree.CPP cannot tell which to run. "
-            f"Name one on <root>{' (' + top[0] + ' is the only tree no SubTree calls)' if len(top) == 1 else ''}.",
-            ctx.name_span(root),
-            fixes,
-        )
+        if doc.caller_chooses:  # registered beside other files: the program names the tree (createTree("ID"))
+            ctx.report(
+                "BT014",
+                Severity.INFORMATION,
+                "The file has several trees and no main_tree_to_execute: fine when your program registers it "
+                "and creates a tree by ID (createTree(\"ID\")), as a project does; createTreeFromFile would refuse "
+                "it (\"[main_tree_to_execute] was not specified correctly\")."
+                + (f" Set it to {top[0]} if that is the tree to run." if len(top) == 1 else ""),
+                ctx.name_span(root),
+                fixes,
+            )
+        else:
+            ctx.report(
+                "BT014",
+                Severity.ERROR,
+                "[main_tree_to_execute] was not specified correctly: the file has several trees and BehaviorTree.CPP "
+                "cannot tell which to run when it loads the file alone (createTreeFromFile). "
+                f"Name one on <root>{' (' + top[0] + ' is the only tree no SubTree calls)' if len(top) == 1 else ''}, "
+                "or check it in a project (treewright.toml, or the files together) if your program picks the tree by ID.",
+                ctx.name_span(root),
+                fixes,
+            )
     elif len(trees) == 1 and trees[0].get("ID"):
         tid = trees[0].get("ID")
         ctx.report(

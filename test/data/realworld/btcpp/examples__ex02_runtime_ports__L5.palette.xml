@@ -1,0 +1,12 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Action ID="SayRuntimePort">
+      <output_port name="text" type="std::string"/>
+      <input_port name="message" type="std::string"/>
+    </Action>
+    <Action ID="ThinkRuntimePort">
+      <input_port name="text" type="std::string"/>
+    </Action>
+  </TreeNodesModel>
+</root>

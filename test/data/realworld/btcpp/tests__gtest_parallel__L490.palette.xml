@@ -1,0 +1,9 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Action ID="BadTest">
+    </Action>
+    <Action ID="GoodTest">
+    </Action>
+  </TreeNodesModel>
+</root>

@@ -1,0 +1,17 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Action ID="NodeWithDoublePorts">
+      <input_port name="input" type="double"/>
+      <output_port name="output" type="double"/>
+    </Action>
+    <Action ID="NodeWithIntPorts">
+      <input_port name="input" type="int"/>
+      <output_port name="output" type="int"/>
+    </Action>
+    <Action ID="NodeWithStringPorts">
+      <input_port name="input" type="std::string"/>
+      <output_port name="output" type="std::string"/>
+    </Action>
+  </TreeNodesModel>
+</root>

@@ -1,0 +1,12 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Action ID="NodeWithGenericPorts">
+      <output_port name="output"/>
+    </Action>
+    <Action ID="NodeWithIntPorts">
+      <input_port name="input" type="int"/>
+      <output_port name="output" type="int"/>
+    </Action>
+  </TreeNodesModel>
+</root>

@@ -1,0 +1,13 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Action ID="NodeWithGenericPorts">
+      <input_port name="input"/>
+      <output_port name="output"/>
+    </Action>
+    <Action ID="NodeWithIntPorts">
+      <input_port name="input" type="int"/>
+      <output_port name="output" type="int"/>
+    </Action>
+  </TreeNodesModel>
+</root>

@@ -1,0 +1,11 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Action ID="CollectDouble">
+      <input_port name="value" type="double"/>
+    </Action>
+    <Action ID="ProduceVectorDouble">
+      <output_port name="numbers" type="std::vector&lt;double&gt;"/>
+    </Action>
+  </TreeNodesModel>
+</root>

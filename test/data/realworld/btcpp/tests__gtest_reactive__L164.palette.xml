@@ -1,0 +1,17 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Action ID="TestA">
+    </Action>
+    <Action ID="TestB">
+    </Action>
+    <Action ID="TestC">
+    </Action>
+    <Action ID="TestD">
+    </Action>
+    <Action ID="TestE">
+    </Action>
+    <Action ID="TestF">
+    </Action>
+  </TreeNodesModel>
+</root>

@@ -1,0 +1,11 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Condition ID="IsHoldingJacket">
+    </Condition>
+    <Condition ID="IsWarm">
+    </Condition>
+    <Action ID="WearJacket">
+    </Action>
+  </TreeNodesModel>
+</root>

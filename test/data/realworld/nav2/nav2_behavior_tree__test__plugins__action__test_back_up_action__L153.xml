@@ -1,0 +1,5 @@
+      <root BTCPP_format="4">
+        <BehaviorTree ID="MainTree">
+            <BackUp backup_dist="2" backup_speed="0.26" />
+        </BehaviorTree>
+      </root>

@@ -1,0 +1,5 @@
+      <root BTCPP_format="4">
+        <BehaviorTree ID="MainTree">
+            <ClearEntireCostmap service_name="clear_entire_costmap" plugins="obstacle_layer"/>
+        </BehaviorTree>
+      </root>

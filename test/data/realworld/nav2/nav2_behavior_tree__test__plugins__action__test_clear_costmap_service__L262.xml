@@ -1,0 +1,6 @@
+      <root BTCPP_format="4">
+        <BehaviorTree ID="MainTree">
+            <ClearCostmapExceptRegion service_name="clear_costmap_except_region"
+              reset_distance="2.0" plugins="obstacle_layer"/>
+        </BehaviorTree>
+      </root>

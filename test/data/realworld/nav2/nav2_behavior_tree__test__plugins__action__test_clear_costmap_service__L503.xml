@@ -1,0 +1,6 @@
+      <root BTCPP_format="4">
+        <BehaviorTree ID="MainTree">
+            <ClearCostmapAroundPose service_name="clear_costmap_around_pose"
+              reset_distance="2.5" plugins="obstacle_layer"/>
+        </BehaviorTree>
+      </root>

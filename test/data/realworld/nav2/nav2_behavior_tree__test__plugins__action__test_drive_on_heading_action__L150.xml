@@ -1,0 +1,5 @@
+      <root BTCPP_format="4">
+        <BehaviorTree ID="MainTree">
+            <DriveOnHeading dist_to_travel="2" speed="0.26" />
+        </BehaviorTree>
+      </root>

@@ -1,0 +1,5 @@
+      <root BTCPP_format="4">
+        <BehaviorTree ID="MainTree">
+          <PathHandlerSelector selected_path_handler="{selected_path_handler}" default_path_handler="FeasiblePathHandler" topic_name="path_handler_selector_custom_topic_name"/>
+        </BehaviorTree>
+      </root>

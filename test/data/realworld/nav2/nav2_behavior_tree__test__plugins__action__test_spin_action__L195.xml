@@ -1,0 +1,5 @@
+      <root BTCPP_format="4">
+        <BehaviorTree ID="MainTree">
+            <Spin spin_dist="3.14" />
+        </BehaviorTree>
+      </root>

@@ -1,0 +1,5 @@
+      <root BTCPP_format="4">
+        <BehaviorTree ID="MainTree">
+            <Wait error_code_id="{wait_error_code}" error_msg="{wait_error_msg}" />
+        </BehaviorTree>
+      </root>

@@ -1,0 +1,9 @@
+      <root BTCPP_format="4">
+        <BehaviorTree ID="MainTree">
+          <IsGoalNearby
+            path="{path}"
+            proximity_threshold="0.5"
+            robot_base_frame="nonexistent_robot_frame"
+          />
+        </BehaviorTree>
+      </root>

@@ -1,0 +1,7 @@
+      <root BTCPP_format="4">
+        <BehaviorTree ID="MainTree">
+          <PersistentSequence current_child_idx="{seq_child_idx}">
+            <AlwaysSuccess/>
+          </PersistentSequence>
+        </BehaviorTree>
+      </root>
