@@ -50,6 +50,11 @@ def register(sub) -> None:
     e.add_argument("--sim-seeds", default=None, metavar="1,2,...",
                    help="simulation seeds for every task (default: each task's own set)")
     e.add_argument("--repair", type=int, default=2, metavar="N", help="repair mode: re-prompts at most (default 2)")
+    e.add_argument("--descriptions", metavar="CASES.json", default=None,
+                   help="instead of the task grid: generate for each case of this file (a description with its own "
+                        "palette, no simulation world) with the default settings and report validity, named actions "
+                        "used, structure cues followed and values as written (open.md, open.json in -o; example: "
+                        "docs/eval/open/cases.json)")
     e.add_argument("--samples", type=int, default=DEFAULT_SAMPLES, metavar="K",
                    help=f"search mode: candidates per cell (default {DEFAULT_SAMPLES}, as treewright generate)")
     e.add_argument("--max-new-tokens", type=int, default=768)
@@ -105,12 +110,30 @@ def _command_line(args, opts) -> str:
     return shlex.join(parts)
 
 
+def _run_descriptions(args) -> int:
+    from ..cli import UsageError
+    from .openset import OpenSetError, run_open
+
+    try:
+        rep = run_open(args.descriptions, args.output, samples=max(1, args.samples), seed=(args.seed or [0])[0],
+                       model=(args.model or ["embedded"])[0], adapter=args.adapter,
+                       progress=None if args.quiet else (lambda m: print(f"[treewright eval] {m}", file=sys.stderr, flush=True)))
+    except OpenSetError as e:
+        raise UsageError(str(e)) from e
+    s = rep["summary"]
+    print(f"{s['cases']} cases: valid {s['valid']}, every named action used {s['every_action_used']}, structure cues "
+          f"{s['cues'][0]}/{s['cues'][1]}, values {s['values'][0]}/{s['values'][1]}; report {args.output}/open.md")
+    return 0
+
+
 def run_eval_command(args) -> int:
     from ..cli import UsageError
     from .report import build_report
     from .runner import EvalError, EvalOptions, model_identity, run_eval
 
     out = args.output
+    if args.descriptions:
+        return _run_descriptions(args)
     if args.report_only:
         from pathlib import Path
 
