@@ -53,3 +53,24 @@ def test_row_zero_of_a_batch_is_the_greedy_decode_and_samples_are_seeded(setup):
     assert four[0].greedy and four[0].text == one.text  # the greedy row does not depend on the batch
     assert [c.text for c in four] == [c.text for c in again]  # reproducible
     assert len({c.text for c in four[1:]}) > 1  # sampled rows differ
+
+
+def test_sampled_rows_stop_once_they_are_far_longer_than_the_greedy_tree(setup):
+    lm, pal = setup
+    desc = "Go to (1, 2), say hi and go to (5, 6)."
+    ebnf = build_grammar(pal, GrammarOptions(max_depth=1, max_children=1), grounding=ground(desc, pal))
+    prompt = P.build_prompt(P.PromptParts(desc, pal), lm.prompt_style, lm.tokenizer)
+    kw = dict(ebnf=ebnf, max_new_tokens=300, temperature=2.0, seed=1)
+    capped, _ = decode_batch(lm, prompt, k=6, sample_length_factor=1.25, sample_length_slack=8, **kw)
+    free, _ = decode_batch(lm, prompt, k=6, sample_length_factor=None, **kw)
+    assert capped[0].stop == "eos" and capped[0].text == free[0].text
+    n0 = capped[0].new_tokens
+    cap = max(int(1.25 * n0), n0 + 8)
+    assert all(c.new_tokens <= cap for c in capped[1:])
+    long = [i for i, c in enumerate(free) if c.new_tokens > cap]
+    short = [i for i, c in enumerate(free) if c.new_tokens < cap]
+    assert long and len(short) > 1  # rows on both sides of the cap (row 0 among the short ones)
+    for i in long:  # cut at the cap, as a prefix of the row they would have been
+        assert capped[i].stop == "max_tokens" and capped[i].new_tokens == cap and capped[i].stop != free[i].stop
+    for i in short:  # rows that end before the cap are not touched
+        assert capped[i].text == free[i].text and capped[i].stop == free[i].stop

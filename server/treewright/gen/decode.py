@@ -145,8 +145,13 @@ def step_threads(cores: int | None = None, load: float | None = None) -> int | N
 
 def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_tokens: int, temperature: float,
                  seed: int, top_p: float = 1.0, spread: float = 0.25, greedy_first: bool = True, pruned_head: bool = True, cancel: threading.Event | None = None,
-                 deadline: float | None = None, progress: Progress | None = None) -> tuple[list[Completion], int]:
-    """K completions of one prompt (row 0 greedy) and the prompt's token count."""
+                 deadline: float | None = None, progress: Progress | None = None,
+                 sample_length_factor: float | None = 2.0, sample_length_slack: int = 64) -> tuple[list[Completion], int]:
+    """K completions of one prompt (row 0 greedy) and the prompt's token count.
+
+    Once the greedy row has ended after n tokens, the sampled rows still running stop at
+    max(``sample_length_factor`` * n, n + ``sample_length_slack``) tokens (reason "max_tokens"): a hot sample that loops would
+    otherwise hold the whole batch to ``max_new_tokens``, and a tree that long is not the better tree."""
     import torch
 
     from .grammar import GRAMMARS
@@ -230,6 +235,10 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                         t = int(torch.argmax(row)) if greedy else _sample(row, temp_of(i), top_p, gens[i])
                     chosen.append(t)
                 keep = []
+                cap = None
+                if sample_length_factor and greedy_first and k > 1 and why[0] == "eos" and 0 not in live:
+                    n0 = len(outs[0])
+                    cap = max(int(sample_length_factor * n0), n0 + sample_length_slack)
                 for b, (i, t) in enumerate(zip(live, chosen)):
                     if matchers is not None and not matchers[i].accept_token(t):
                         why[i] = "grammar"  # cannot happen under the mask; stop the row rather than loop
@@ -241,6 +250,8 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                     if matchers is not None and matchers[i].is_terminated():
                         why[i] = "eos"
                         continue
+                    if cap is not None and len(outs[i]) >= cap:
+                        continue  # stays "max_tokens": cut after the greedy row's length allows
                     keep.append(b)
                 if progress and (step + 1) % 32 == 0:
                     dt = max(1e-6, time.time() - t0)
