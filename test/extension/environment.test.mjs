@@ -2,7 +2,7 @@
 // with a stand-in for `vscode` and run against real interpreters (this repo's .venv with treewright,
 // python3 without it), a fake `treewright` launcher on PATH and fake Python extensions.
 //
-//   node --test test/extension/        (needs ./.venv from scripts/setup and node_modules from npm ci)
+//   node --test test/extension/environment.test.mjs   (needs ./.venv from scripts/setup and node_modules from npm ci)
 import assert from "node:assert/strict";
 import { execFileSync } from "node:child_process";
 import fs from "node:fs";
