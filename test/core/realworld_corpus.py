@@ -24,7 +24,7 @@ from pathlib import Path
 
 import behaviortreepy as btpy
 
-from treewright.bt.palette import Palette, load_palette_file
+from treewright.bt.palette import Palette, load_palette_file, models_from_tree_nodes_model
 from treewright.bt.parse import parse_xml
 from treewright.bt.project import Project
 from treewright.bt.text import TextEdit, apply_edits
@@ -126,10 +126,26 @@ def btcpp_text(rel: str) -> str:
     return apply_edits(text, edits)
 
 
+def _document_models(rels: list[str]) -> list:
+    """The models the files' own <TreeNodesModel> declare: Treewright takes them as registered nodes, so
+    BT.CPP gets them registered too (the program that loads such a file registers them)."""
+    out = []
+    for r in rels:
+        parsed = parse_xml((HERE / r).read_text())
+        if parsed.root is not None:
+            for t in parsed.root:
+                if isinstance(t.tag, str) and t.tag == "TreeNodesModel":
+                    out.extend(models_from_tree_nodes_model(t, "document"))
+    return out
+
+
 def _factory(rel: str):
     f = btpy.BehaviorTreeFactory()
     ok = lambda *a: btpy.NodeStatus.SUCCESS  # noqa: E731
-    for name, m in palette_for(rel).user.items():
+    models = dict(palette_for(rel).user)
+    for m in _document_models([rel] + siblings(rel)):
+        models.setdefault(m.name, m)
+    for name, m in models.items():
         if m.builtin or name in Palette("4").nodes:
             continue
         if m.category == "Condition":

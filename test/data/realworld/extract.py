@@ -35,6 +35,9 @@ TEST = re.compile(r"^\s*TEST(?:_F|_P)?\s*\(\s*(\w+)\s*,\s*(\w+)\s*\)", re.M)
 THROW = re.compile(r"\b(?:EXPECT|ASSERT)_(?:ANY_)?THROW\s*\(")
 PORT_DECL = re.compile(r"\b(InputPort|OutputPort|BidirectionalPort)\s*<\s*([^>()]+?(?:<[^<>]*>)?[^>()]*?)\s*>\s*\(\s*\"(\w+)\"")
 REGISTER = re.compile(r"register(?:NodeType|Builder)\s*<\s*(\w+)\s*>\s*\(\s*\"(\w+)\"")
+#: registerNodeType<Class<Arg>>("Name"): a class template registered with one argument
+REGISTER_TEMPLATE = re.compile(r"register(?:NodeType|Builder)\s*<\s*(\w+)\s*<\s*(.+?)\s*>\s*>\s*\(\s*\"(\w+)\"", re.S)
+TEMPLATE_CLASS = re.compile(r"template\s*<\s*(?:typename|class)\s+(\w+)\s*>\s*class\s+(\w+)")
 REGISTER_SIMPLE = re.compile(r"registerSimple(Action|Condition|Decorator)\s*\(\s*\"(\w+)\"")
 CLASS = re.compile(r"class\s+(\w+)\s*(?:final\s*)?:\s*public\s+(?:BT::)?(\w+)")
 BASE_KIND = {"SyncActionNode": "Action", "StatefulActionNode": "Action", "ThreadedAction": "Action", "CoroActionNode": "Action",
@@ -65,18 +68,30 @@ def class_ports(sources: list[str]) -> dict[str, dict[str, str]]:
     """registered node name -> {port: type} from the providedPorts() of the class it is registered with
     (the text from `class X` to the next class)."""
     by_class: dict[str, dict[str, str]] = {}
+    basic: dict[str, tuple] = {}  # Nav2's BtActionNode/BtServiceNode::providedBasicPorts
+    for src in sources:
+        for m in re.finditer(r"PortsList\s+providedBasicPorts\s*\(", src):
+            for k, t, name in PORT_DECL.findall(src[m.end(): m.end() + 1500]):
+                basic.setdefault(name, (k, re.sub(r"\s+", " ", t.strip())))
     for src in sources:
         starts = [(m.start(), m.group(1)) for m in CLASS.finditer(src)]
         for i, (at, cls) in enumerate(starts):
             end = starts[i + 1][0] if i + 1 < len(starts) else len(src)
             ports = {name: (k, re.sub(r"\s+", " ", t.strip())) for k, t, name in PORT_DECL.findall(src[at:end])}
+            if ports and "providedBasicPorts(" in src[at:end]:
+                ports = {**basic, **ports}
             if ports:
                 by_class.setdefault(cls, ports)
+    params = {cls: p for src in sources for p, cls in TEMPLATE_CLASS.findall(src)}
     out = {}
     for src in sources:
         for cls, reg in REGISTER.findall(src):
             if cls in by_class:
                 out.setdefault(reg, by_class[cls])
+        for cls, arg, reg in REGISTER_TEMPLATE.findall(src):  # the template's parameter is the argument
+            if cls in by_class and cls in params:
+                arg = re.sub(r"\s+", " ", arg.strip())
+                out.setdefault(reg, {n: (k, re.sub(rf"\b{params[cls]}\b", arg, t)) for n, (k, t) in by_class[cls].items()})
     return out
 
 
@@ -93,6 +108,10 @@ def node_kinds(sources: list[str]) -> dict[str, str]:
                 base, seen = classes[base], seen + 1
             if base in BASE_KIND:
                 out[reg] = BASE_KIND[base]
+        for cls, _arg, reg in REGISTER_TEMPLATE.findall(src):
+            base = classes.get(cls)
+            if base in BASE_KIND:
+                out.setdefault(reg, BASE_KIND[base])
         for kind, reg in REGISTER_SIMPLE.findall(src):
             out[reg] = kind
     return out
@@ -165,6 +184,37 @@ def palette_xml(nodes: dict[str, dict], kinds: dict[str, str], types: dict[str, 
     return "\n".join(lines)
 
 
+VAR = re.compile(r"(\w+)\s*(?:\[\s*\])?\s*=\s*$")
+CREATE = re.compile(r"createTree\w*\s*\(([^;]*)")
+REGISTER_TEXT = re.compile(r"registerBehaviorTreeFrom\w*\s*\(([^;]*)")
+
+
+def asserts_throw(src: str, start: int, scope: str, offset: int) -> bool:
+    """Does the TEST assert that the tree of the literal starting at `start` (assigned to a variable) throws:
+    an EXPECT/ASSERT_(ANY_)THROW naming the variable, or one around a tick of the tree made from it, or a
+    try { createTree...(var); FAIL() } block?"""
+    m = VAR.search(src[max(0, start - 200):start].rstrip())
+    var = m.group(1) if m else None
+    if var is None:
+        return bool(THROW.search(scope))
+    reassigned = re.search(rf"\b{var}\s*=\s*R\"", scope)
+    scope = scope[: reassigned.start()] if reassigned else scope
+    for t in THROW.finditer(scope):
+        stmt = scope[t.start(): scope.find(";", t.end()) + 1 or len(scope)]
+        if re.search(rf"\b{var}\b", stmt):
+            return True
+        if "tick" in stmt:
+            made = [c.group(1) for c in CREATE.finditer(scope[: t.start()])]
+            regs = [r.group(1) for r in REGISTER_TEXT.finditer(scope[: t.start()])]
+            if made and (re.search(rf"\b{var}\b", made[-1]) or (regs and re.search(rf"\b{var}\b", regs[-1]))):
+                return True
+    for tr in re.finditer(r"\btry\s*\{", scope):
+        block = scope[tr.end(): scope.find("catch", tr.end())]
+        if re.search(rf"\b{var}\b", block) and "FAIL()" in block:
+            return True
+    return False
+
+
 def enclosing_test(src: str, pos: int) -> tuple[str | None, str]:
     """(TEST name, the text of that TEST from the literal to the next TEST)."""
     best = None
@@ -204,12 +254,16 @@ def extract(git_dir: str, repo: str, commit: str, out_dir: Path, paths: list[str
             xml = body.strip("\n") + "\n"
             dest.write_text(xml)
             test, rest = enclosing_test(src, m.end())
-            nxt_raw = RAW.search(src, m.end())
-            scope = rest[: (nxt_raw.start() - m.end())] if nxt_raw and nxt_raw.start() - m.end() < len(rest) else rest
             rel = str(dest.relative_to(HERE))
             expected[rel] = {"origin": f"{repo}@{commit[:12]}:{path}:{line}", "test": test,
-                             "test_throws": bool(THROW.search(scope))}
+                             "test_throws": asserts_throw(src, m.start(), rest, m.end()) if test else False}
             nodes = custom_nodes(xml, known)
+            # a node the program registers: its name is a string of the C++ (outside the XML literals), else
+            # it is unknown to BT.CPP too (gtest_factory's NonExistentNodeType) and gets no model
+            code = RAW.sub('""', src) + "".join(shared)
+            prefixes = set(re.findall(r'RegisterTestTick\s*\(\s*\w+\s*,\s*"(\w+)"', code))  # TestA, TestB, ...
+            nodes = {n: d for n, d in nodes.items() if f'"{n}"' in code or n in MANUAL_MODELS or not path.startswith("tests/")
+                     or any(n[:-1] == p and n[-1].isupper() for p in prefixes)}
             if nodes:
                 (dest.with_suffix(".palette.xml")).write_text(palette_xml(nodes, kinds, types, by_node))
 
@@ -222,7 +276,8 @@ def main(btcpp: str, nav2: str) -> None:
     extract(btcpp, "BehaviorTree/BehaviorTree.CPP", c1, HERE / "btcpp",
             [p for p in f1 if p.endswith(".xml") and (p.startswith("examples/") or p.startswith("tests/trees/"))],
             [p for p in f1 if re.match(r"(examples|tests)/[^/]+\.cpp$", p)],
-            [p for p in f1 if re.match(r"(sample_nodes|tests/include|examples)/.*\.h(pp)?$", p)], expected)
+            [p for p in f1 if re.match(r"(sample_nodes|tests/include|examples)/.*\.h(pp)?$", p)
+             or re.match(r"sample_nodes/.*\.cpp$", p)], expected)
     f2 = list_files(nav2)
     shipped = [p for p in f2 if re.match(r"nav2_bt_navigator/behavior_trees/.*\.xml$", p)
                or re.match(r"nav2_docking/opennav_docking_bt/behavior_trees/.*\.xml$", p)]
@@ -230,7 +285,8 @@ def main(btcpp: str, nav2: str) -> None:
     known = frozenset(re.findall(r'<(?:Action|Condition|Control|Decorator)\s+ID="(\w+)"', nav2_palette))
     extract(nav2, "ros-navigation/navigation2", c2, HERE / "nav2", shipped + ["nav2_behavior_tree/nav2_tree_nodes.xml"],
             [p for p in f2 if re.match(r"(nav2_behavior_tree/test|nav2_docking/opennav_docking_bt/test)/.*\.cpp$", p)],
-            [], expected, known)
+            ["nav2_behavior_tree/include/nav2_behavior_tree/bt_action_node.hpp",
+             "nav2_behavior_tree/include/nav2_behavior_tree/bt_service_node.hpp"], expected, known)
     (HERE / "expected.json").write_text(json.dumps({"commits": {"BehaviorTree/BehaviorTree.CPP": c1, "ros-navigation/navigation2": c2},
                                                     "files": dict(sorted(expected.items()))}, indent=1) + "\n")
 

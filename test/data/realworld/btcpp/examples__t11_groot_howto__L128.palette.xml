@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <root BTCPP_format="4">
   <TreeNodesModel>
-    <Action ID="IsDoorClosed">
-    </Action>
+    <Condition ID="IsDoorClosed">
+    </Condition>
     <Action ID="OpenDoor">
     </Action>
     <Action ID="PassThroughDoor">
     </Action>
     <Action ID="PickLock">
     </Action>
-    <Action ID="SmashDoor">
-    </Action>
+    <Condition ID="SmashDoor">
+    </Condition>
     <Action ID="UpdatePosition">
       <output_port name="pos" type="Position2D"/>
       <output_port name="vec_double" type="std::vector&lt;double&gt;"/>

@@ -2,7 +2,7 @@
 <root BTCPP_format="4">
   <TreeNodesModel>
     <Action ID="QuaternionPort">
-      <input_port name="test" type="T"/>
+      <input_port name="test" type="geometry_msgs::msg::Quaternion"/>
     </Action>
   </TreeNodesModel>
 </root>

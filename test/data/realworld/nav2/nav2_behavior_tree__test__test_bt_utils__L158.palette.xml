@@ -2,7 +2,7 @@
 <root BTCPP_format="4">
   <TreeNodesModel>
     <Action ID="PoseStampedPort">
-      <input_port name="test" type="T"/>
+      <input_port name="test" type="geometry_msgs::msg::PoseStamped"/>
     </Action>
   </TreeNodesModel>
 </root>

@@ -2,7 +2,7 @@
 <root BTCPP_format="4">
   <TreeNodesModel>
     <Action ID="PathPortTest">
-      <input_port name="test" type="T"/>
+      <input_port name="test" type="nav_msgs::msg::Path"/>
     </Action>
   </TreeNodesModel>
 </root>

@@ -2,7 +2,7 @@
 <root BTCPP_format="4">
   <TreeNodesModel>
     <Action ID="WaypointStatusPort">
-      <input_port name="test" type="T"/>
+      <input_port name="test" type="nav2_msgs::msg::WaypointStatus"/>
     </Action>
   </TreeNodesModel>
 </root>

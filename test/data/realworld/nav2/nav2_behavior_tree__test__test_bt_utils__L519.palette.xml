@@ -2,7 +2,7 @@
 <root BTCPP_format="4">
   <TreeNodesModel>
     <Action ID="MillisecondsPort">
-      <input_port name="test" type="T"/>
+      <input_port name="test" type="std::chrono::milliseconds"/>
     </Action>
   </TreeNodesModel>
 </root>

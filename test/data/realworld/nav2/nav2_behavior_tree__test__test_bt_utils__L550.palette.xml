@@ -2,7 +2,7 @@
 <root BTCPP_format="4">
   <TreeNodesModel>
     <Action ID="ParamPort">
-      <input_port name="test" type="T"/>
+      <input_port name="test" type="int"/>
     </Action>
   </TreeNodesModel>
 </root>

@@ -2,7 +2,7 @@
 <root BTCPP_format="4">
   <TreeNodesModel>
     <Action ID="PointPort">
-      <input_port name="test" type="T"/>
+      <input_port name="test" type="geometry_msgs::msg::Point"/>
     </Action>
   </TreeNodesModel>
 </root>

@@ -1,7 +1,0 @@
-<?xml version="1.0" encoding="UTF-8"?>
-<root BTCPP_format="4">
-  <TreeNodesModel>
-    <Action ID="NonExistentNodeType">
-    </Action>
-  </TreeNodesModel>
-</root>
