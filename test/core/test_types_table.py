@@ -134,3 +134,67 @@ def _validator_accepts_body(body: str) -> bool:
     palette = Palette("4", [NodeModel("Ok", "Action")])
     _doc, diags = check_text(f'<root BTCPP_format="4"><BehaviorTree ID="M">{body}</BehaviorTree></root>', palette)
     return not any(d.severity == Severity.ERROR for d in diags)
+
+
+# -- composite types: BT.CPP 4.10's std::vector<T> (basic_types.cpp) and Nav2's messages
+# (navigation2 nav2_behavior_tree/include/nav2_behavior_tree/bt_utils.hpp): splitString(text, ';'), then
+# one convertFromString per field; Nav2 throws "invalid number of fields for point attribute)" and BT.CPP
+# wraps it: 'The port with name "test" and value "..." can not be converted to geometry_msgs::msg::Point'
+_POSE = "0;map;1.0;2.0;3.0;4.0;5.0;6.0;7.0"
+COMPOSITE_CASES = [
+    ("geometry_msgs::msg::Point", "1.0;2.0;3.0", True), ("geometry_msgs::msg::Point", "1.0;2.0;3.0;4.0", False),
+    ("geometry_msgs::msg::Point", "1.0;2.0", False), ("geometry_msgs::msg::Point", "1.0;x;3.0", False),
+    ("geometry_msgs::msg::Point", "1.0;2.0;3.0;", True),  # splitString: no field after a last ';'
+    ("geometry_msgs::msg::Point", "1.0;;3.0", False), ("geometry_msgs::msg::Point", "", False),
+    ("geometry_msgs::msg::Point", 'json:{"x": 1}', True),  # Nav2's convertFromJSON: not judged
+    ("geometry_msgs::msg::Quaternion", "0.7;0.0;0.0;0.7", True), ("geometry_msgs::msg::Quaternion", "1.0;2.0;3.0", False),
+    ("geometry_msgs::msg::Quaternion", "1.0;2.0;3.0;4.0;5.0", False),
+    ("geometry_msgs::msg::PoseStamped", _POSE, True), ("geometry_msgs::msg::PoseStamped", _POSE + ";8.0", False),
+    ("geometry_msgs::msg::PoseStamped", "0;map;1.0;2.0;3.0;4.0;5.0;6.0", False),
+    ("geometry_msgs::msg::PoseStamped", "x;map;1.0;2.0;3.0;4.0;5.0;6.0;7.0", False),  # sec is an int64
+    ("std::vector<geometry_msgs::msg::PoseStamped>", f"{_POSE};0;odom;8.0;9.0;10.0;11.0;12.0;13.0;14.0", True),
+    ("vector<geometry_msgs::msg::PoseStamped>", f"{_POSE};{_POSE[:-4]}", False), ("std::vector<geometry_msgs::msg::PoseStamped>", "", True),
+    ("nav_msgs::msg::Goals", f"0;map;{_POSE};{_POSE}", True), ("nav_msgs::msg::Goals", f"0;map;{_POSE};{_POSE};8.0", False),
+    ("nav_msgs::msg::Goals", "0;map", True), ("nav_msgs::msg::Goals", "0", False),  # (size - 2) % 9 with size_t
+    ("nav_msgs::msg::Path", f"0;map;{_POSE}", True), ("nav_msgs::msg::Path", "0;map;0;map;1.0;2.0;3.0;4.0;5.0;6.0;", False),
+    ("nav2_msgs::msg::WaypointStatus", f"0;1;{_POSE};8;error", True),
+    ("nav2_msgs::msg::WaypointStatus", f"0;1;{_POSE};msg;8.0", False),  # error_code is a uint16
+    ("nav2_msgs::msg::WaypointStatus", f"0;1;{_POSE};", False), ("nav2_msgs::msg::WaypointStatus", f"256;1;{_POSE};8;e", False),
+    ("vector<nav2_msgs::msg::WaypointStatus>", f"0;1;{_POSE};8;error;9;10;{_POSE};18;msg", True),
+    ("vector<nav2_msgs::msg::WaypointStatus>", f"0;1;{_POSE};0;1;{_POSE};", False),
+    ("std::set<int>", "100;204;212", True), ("std::set<int>", "100;x", False),
+    ("std::vector<int>", "1;2;3", True), ("vector<int>", "1;+2", False), ("std::vector<int>", "", True),
+    ("std::vector<int>", "json:[1, 2]", True), ("std::vector<int>", "json:[1, \"a\"]", False), ("std::vector<int>", "json:[1,", False),
+    ("std::vector<double>", "0.5;inf", True), ("std::vector<double>", "0.5;a", False),
+    ("std::vector<bool>", "true;0", True), ("std::vector<bool>", "true;yes", False),
+    ("std::vector<std::string>", "a;;b", True), ("vector<string>", "json:[\"a\", 1]", False),
+    # demangled spellings are the same types
+    ("std::vector<geometry_msgs::msg::PoseStamped_<std::allocator<void> >, std::allocator<geometry_msgs::msg::PoseStamped_"
+     "<std::allocator<void> > > >", _POSE[:-4], False),
+    ("std::set<int, std::less<int>, std::allocator<int> >", "1;x", False),
+]
+
+
+@pytest.mark.parametrize("type_name,text,ok", COMPOSITE_CASES)
+def test_composite_types_convert_as_btcpp_and_nav2(type_name, text, ok):
+    k = T.kind(type_name)
+    assert k in T.COMPOSITES, type_name
+    assert T.accepts(k, text) == ok
+    assert _validator_accepts(type_name, text.replace('"', "&quot;")) == ok
+    assert _executor_accepts(type_name, text) == ok
+
+
+def test_composite_messages_say_the_format():
+    palette = Palette("4", [NodeModel("PointPort", "Action", {"test": PortModel("test", "input", "geometry_msgs::msg::Point")}),
+                            NodeModel("Status", "Action", {"s": PortModel("s", "input", "nav2_msgs::msg::WaypointStatus")})])
+    xml = ('<root BTCPP_format="4"><BehaviorTree ID="M"><Sequence><PointPort test="1.0;2.0;3.0;4.0"/>'
+           f'<Status s="0;1;{_POSE};msg;8.0"/></Sequence></BehaviorTree></root>')
+    _doc, diags = check_text(xml, palette)
+    point, status = [d for d in diags if d.code == "BT102"]
+    assert point.severity == Severity.ERROR
+    assert point.message.startswith('The port with name "test" and value "1.0;2.0;3.0;4.0" can not be converted to '
+                                    "geometry_msgs::msg::Point (invalid number of fields for point attribute: 4 given, exactly 3 expected)")
+    assert "x;y;z" in point.message
+    assert "field 12 of 13: Can't convert string [msg] to integer" in status.message
+    assert "status;index;sec;frame;x;y;z;qx;qy;qz;qw;error_code;error_msg" in status.message
+    assert convert_from_string("1;2", "std::vector<int>") == __import__("collections").deque([1, 2])

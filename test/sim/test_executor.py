@@ -716,7 +716,8 @@ def test_single_tree_without_id_and_no_tree():
         ("SUCCESS", "NodeStatus", Status.SUCCESS), ("SKIPPED", "BT::NodeStatus", Status.SKIPPED),
         ("hello", "std::string", "hello"), ("1;2;3", "std::vector<int>", [1, 2, 3]),
         ("a;b", "std::shared_ptr<std::deque<std::string>>", ["a", "b"]),
-        ("1.5,2", "geometry_msgs::msg::Point", "1.5,2"),  # a user type: the leaf parses it
+        ("1.5,2", "my_app::Pose2D", "1.5,2"),  # a user type: the leaf parses it
+        ("1.5;2;0", "geometry_msgs::msg::Point", "1.5;2;0"),  # Nav2's: checked (x;y;z), then the leaf parses it
         ("x", None, "x"),
     ],
 )

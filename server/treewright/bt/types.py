@@ -13,7 +13,16 @@ way BT.CPP 4.10's ``convertFromString<T>`` (src/basic_types.cpp) does on Linux:
   ``IDLE RUNNING SUCCESS FAILURE SKIPPED``;
 - std::string and the generic ports (BT::Any, AnyTypeAllowed, no type) take any text;
 - ``chrono::milliseconds`` and its kin are Nav2's conversions (``std::stoul``): leading blanks and a
-  sign allowed, digits must follow, a partial read is accepted.
+  sign allowed, digits must follow, a partial read is accepted;
+- *composite* kinds (``COMPOSITES``) split the text at ``;`` as BT.CPP's ``splitString`` does (an empty
+  text has no field, a last ``;`` ends the text, ``a;;b`` has an empty field) and convert each field
+  with the conversions above: BT.CPP's ``std::vector<int|double|bool|std::string>`` (basic_types.cpp,
+  ``json:`` + a JSON array also read), and Nav2's message types (nav2_behavior_tree/bt_utils.hpp:
+  ``geometry_msgs::msg::Point`` x;y;z, ``Quaternion`` x;y;z;w, ``PoseStamped`` sec;frame;x;y;z;qx;qy;qz;qw,
+  vectors of them, ``nav_msgs::msg::Goals`` and ``Path`` (a header sec;frame, then poses),
+  ``nav2_msgs::msg::WaypointStatus`` (13 fields) and its vector, ``std::set<int>`` of Nav2 up to Jazzy),
+  each with a fixed number of fields (or a multiple of it); a ``json:`` text of a Nav2 type goes to
+  Nav2's JSON converters, which Treewright does not judge.
 Any other type is the application's: its own converter judges it (kind None).
 
 The validator (check/types.py) and the executor (sim/executor.py) both read this module.
@@ -37,6 +46,60 @@ INTEGER = SIGNED | UNSIGNED
 FLOATING = frozenset(["double", "float"])
 NUMERIC = INTEGER | FLOATING
 
+
+@dataclass(frozen=True)
+class Layout:
+    """A type whose convertFromString splits its text at ';' and converts each field."""
+
+    label: str  #: the name in the converter's message ("invalid number of fields for point attribute")
+    record: tuple[str, ...]  #: the kinds of one record's fields
+    header: tuple[str, ...] = ()  #: fields before the records (the header of nav_msgs Goals and Path)
+    many: bool = False  #: any number of records (a vector), else exactly one
+    json: str | None = None  #: "bt": BT.CPP parses json:[...] itself; "app": the application's JSON converter
+    example: str = ""  #: what the validator says the port needs
+
+
+_POSE = ("int64", "string") + ("double",) * 7  # sec;frame;x;y;z;qx;qy;qz;qw (bt_utils.hpp)
+_WAYPOINT = ("uint8", "uint32") + _POSE + ("uint16", "string")  # status;index;pose...;error_code;error_msg
+_POSE_EX = "0;map;1.0;2.0;0.0;0.0;0.0;0.0;1.0"
+_WAYPOINT_EX = f"0;1;{_POSE_EX};0;none"
+
+#: composite kind -> its layout (Nav2 at navigation2 a3a97043, BT.CPP 4.10)
+COMPOSITES: dict[str, Layout] = {
+    "vector_int": Layout("std::vector<int>", ("int32",), many=True, json="bt",
+                         example="whole numbers separated by ';', such as 1;2;3"),
+    "vector_double": Layout("std::vector<double>", ("double",), many=True, json="bt",
+                            example="numbers separated by ';', such as 0.5;1.5"),
+    "vector_bool": Layout("std::vector<bool>", ("bool",), many=True, json="bt",
+                          example="true or false values separated by ';', such as true;false"),
+    "vector_string": Layout("std::vector<std::string>", ("string",), many=True, json="bt",
+                            example="texts separated by ';', such as a;b"),
+    "int_set": Layout("std::set<int>", ("int32",), many=True,
+                      example="whole numbers separated by ';', such as 100;204"),
+    "point": Layout("point", ("double",) * 3, json="app",
+                    example="a point written x;y;z (3 numbers separated by ';', such as 1.0;2.0;0.0)"),
+    "quaternion": Layout("orientation", ("double",) * 4, json="app",
+                         example="a quaternion written x;y;z;w (4 numbers separated by ';', such as 0.0;0.0;0.0;1.0)"),
+    "pose_stamped": Layout("PoseStamped", _POSE, json="app",
+                           example="a pose written sec;frame;x;y;z;qx;qy;qz;qw (9 fields separated by ';', "
+                                   f"such as {_POSE_EX})"),
+    "pose_stamped_vector": Layout("std::vector<PoseStamped>", _POSE, many=True, json="app",
+                                  example="poses of 9 fields each (sec;frame;x;y;z;qx;qy;qz;qw), all separated by ';', "
+                                          f"such as {_POSE_EX}"),
+    "goals": Layout("Goals", _POSE, header=("int64", "string"), many=True, json="app",
+                    example="a header sec;frame, then poses of 9 fields each (sec;frame;x;y;z;qx;qy;qz;qw), all "
+                            f"separated by ';', such as 0;map;{_POSE_EX}"),
+    "path": Layout("Path", _POSE, header=("int64", "string"), many=True, json="app",
+                   example="a header sec;frame, then poses of 9 fields each (sec;frame;x;y;z;qx;qy;qz;qw), all "
+                           f"separated by ';', such as 0;map;{_POSE_EX}"),
+    "waypoint_status": Layout("WaypointStatus", _WAYPOINT, json="app",
+                              example="a waypoint status written status;index;sec;frame;x;y;z;qx;qy;qz;qw;error_code;"
+                                      f"error_msg (13 fields separated by ';', such as {_WAYPOINT_EX})"),
+    "waypoint_status_vector": Layout("std::vector<WaypointStatus>", _WAYPOINT, many=True, json="app",
+                                     example="waypoint statuses of 13 fields each (status;index;sec;frame;x;y;z;qx;qy;"
+                                             f"qz;qw;error_code;error_msg), all separated by ';', such as {_WAYPOINT_EX}"),
+}
+
 #: every port type name Treewright knows -> its kind. Names as C++ (LP64 Linux: long is 64 bits),
 #: BT.CPP's demangled names and Groot2's short names write them.
 TYPE_KINDS: dict[str, str] = {}
@@ -59,6 +122,19 @@ for _kind, _names in {
     "any": ("BT::Any", "Any", "AnyTypeAllowed", "BT::AnyTypeAllowed"),
     "stoul": ("chrono::milliseconds", "std::chrono::milliseconds", "std::chrono::duration<long, std::ratio<1l, 1000l> >",
               "chrono::seconds", "std::chrono::seconds", "std::chrono::duration<long, std::ratio<1l, 1l> >"),
+    "vector_int": ("std::vector<int>", "vector<int>"),
+    "vector_double": ("std::vector<double>", "vector<double>"),
+    "vector_bool": ("std::vector<bool>", "vector<bool>"),
+    "vector_string": ("std::vector<std::string>", "vector<std::string>", "vector<string>", "std::vector<string>"),
+    "int_set": ("std::set<int>", "set<int>"),
+    "point": ("geometry_msgs::msg::Point",),
+    "quaternion": ("geometry_msgs::msg::Quaternion",),
+    "pose_stamped": ("geometry_msgs::msg::PoseStamped",),
+    "pose_stamped_vector": ("std::vector<geometry_msgs::msg::PoseStamped>", "vector<geometry_msgs::msg::PoseStamped>"),
+    "goals": ("nav_msgs::msg::Goals",),
+    "path": ("nav_msgs::msg::Path",),
+    "waypoint_status": ("nav2_msgs::msg::WaypointStatus",),
+    "waypoint_status_vector": ("std::vector<nav2_msgs::msg::WaypointStatus>", "vector<nav2_msgs::msg::WaypointStatus>"),
 }.items():
     for _n in _names:
         TYPE_KINDS[_n] = _kind
@@ -68,6 +144,7 @@ CANONICAL = {
     "int8": "int8_t", "int16": "int16_t", "int32": "int", "int64": "long", "uint8": "uint8_t", "uint16": "uint16_t",
     "uint32": "unsigned int", "uint64": "unsigned long", "double": "double", "float": "float", "bool": "bool",
     "string": "std::string", "status": "NodeStatus", "stoul": "std::chrono::milliseconds",
+    **{k: next(n for n, kk in TYPE_KINDS.items() if kk == k) for k in COMPOSITES},
 }
 
 #: kinds whose ports take any text without conversion
@@ -80,6 +157,7 @@ EXAMPLES = {
     "bool": "true or false",
     "status": "one of SUCCESS, FAILURE, RUNNING, SKIPPED",
     "stoul": "a whole number of milliseconds such as 1000",
+    **{k: lay.example for k, lay in COMPOSITES.items()},
 }
 
 BOOL_TRUE = frozenset(["1", "true", "TRUE", "True"])
@@ -124,7 +202,25 @@ def kind(type_name: str | None) -> str | None:
         t = t[6:].strip()
     if not t:
         return "any"
-    return TYPE_KINDS.get(t)
+    k = TYPE_KINDS.get(t)
+    return k if k is not None else _NORMALIZED.get(_normalize(t))
+
+
+def _normalize(t: str) -> str:
+    """A C++ type name without blanks, std:: and the allocators and comparators that demangled names
+    spell out: 'std::vector<geometry_msgs::msg::PoseStamped_<std::allocator<void> >, std::allocator<...> >'
+    and 'vector<geometry_msgs::msg::PoseStamped>' are one name."""
+    t = re.sub(r"\s+", "", t).replace("std::", "").replace("__cxx11::", "")
+    t = t.replace("basic_string<char,char_traits<char>,allocator<char>>", "string").replace("basic_string<char>", "string")
+    t = t.replace("_<allocator<void>>", "")
+    prev = None
+    while prev != t:
+        prev = t
+        t = re.sub(r",(?:allocator|less)<[^<>]*>", "", t)
+    return t
+
+
+_NORMALIZED = {_normalize(n): k for n, k in TYPE_KINDS.items()}
 
 
 def canonical(type_name: str | None) -> str | None:
@@ -183,12 +279,63 @@ def convert(kind_: str | None, text: str) -> Conversion:
         if text in STATUSES:
             return Conversion(text)
         raise ConversionError(f"Cannot convert this to NodeStatus: {text}")
+    if kind_ in COMPOSITES:
+        return _convert_composite(COMPOSITES[kind_], text)
     if kind_ == "stoul":
+        if text.startswith("json:"):  # Nav2's convertFromJSON<std::chrono::milliseconds>
+            return Conversion(text)
         m = _STOUL.match(text)
         if m is None:
             raise ConversionError(f"Can't convert string [{text}] to an unsigned number (std::stoul)")
         return Conversion(int(m.group().strip()) % 2**64, text[m.end():])
     return Conversion(text)
+
+
+def split_string(text: str) -> list[str]:
+    """BT.CPP's splitString(text, ';'): no field for an empty text, none after a last ';'."""
+    parts = text.split(";")
+    return parts[:-1] if parts and parts[-1] == "" else parts
+
+
+def _reject_constant(name: str):
+    raise ValueError(name)
+
+
+def _convert_composite(lay: Layout, text: str) -> Conversion:
+    if text.startswith("json:") and lay.json == "app":
+        return Conversion(text)  # the application's convertFromJSON judges it
+    if text.startswith("json:") and lay.json == "bt":  # nlohmann::json::parse(...).get<std::vector<T>>()
+        import json
+
+        try:
+            data = json.loads(text[5:], parse_constant=_reject_constant)
+        except ValueError:
+            raise ConversionError(f"[json.exception.parse_error] {lay.label} cannot be read from {text[5:]!r}") from None
+        elem = lay.record[0]
+        ok = isinstance(data, list) and all(
+            isinstance(v, str) if elem == "string" else isinstance(v, bool) if elem == "bool"
+            else isinstance(v, (int, float)) for v in data)
+        if not ok:
+            raise ConversionError(f"[json.exception.type_error] {text[5:]!r} is not a JSON array for {lay.label}")
+        return Conversion(data)
+    parts = split_string(text)
+    n, width, head = len(parts), len(lay.record), len(lay.header)
+    if lay.many:
+        good = n >= head and (n - head) % width == 0
+        want = (f"{head} header fields and then {width} per record" if head else f"a multiple of {width}") if width > 1 else ""
+    else:
+        good, want = n == width, f"exactly {width}"
+    if not good:
+        # Nav2's message (bt_utils.hpp writes it with a stray ')')
+        raise ConversionError(f"invalid number of fields for {lay.label} attribute: {n} given, {want} expected")
+    kinds = list(lay.header) + list(lay.record) * ((n - head) // width)
+    values = []
+    for i, (k, part) in enumerate(zip(kinds, parts), 1):
+        try:
+            values.append(convert(k, part).value)
+        except ConversionError as e:  # BT.CPP's message for the field, and which field it is
+            raise ConversionError(f"field {i} of {n}: {e}") from None
+    return Conversion(values)
 
 
 def accepts(kind_: str | None, text: str) -> bool:

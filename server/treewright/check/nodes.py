@@ -532,7 +532,10 @@ def _value(ctx: CheckContext, el, ntype: str, port, name: str, value: str, flow:
             key = name
         _use_key(flow, key, port, el, name, index)
         return
-    # a literal with braces: '{}', '{key', 'key}', '{@}'
+    # a literal with braces: '{}', '{key', 'key}', '{@}', 'json:{...}'
+    if types.converts_text(fine) and types.judge(fine, value)[0] != "bad":
+        if port.direction != "output":  # BT.CPP converts it, as any literal (a JSON text, say)
+            return
     bad = types.malformed_key(value) or "is not a blackboard key"
     fixes = []
     v = value.strip()

@@ -214,6 +214,14 @@ def convert_from_string(s: str, type_name: str | None):
         except BTT.ConversionError as e:
             raise ValueError(f"{e} (port type {t})") from None
         return Status(v) if k == "status" else v
+    if k in BTT.COMPOSITES:  # BT.CPP's vectors and Nav2's messages, split at ';' as BT.CPP does
+        try:
+            v = BTT.convert(k, s).value
+        except BTT.ConversionError as e:
+            raise ValueError(f"{e} (port type {t})") from None
+        if k.startswith("vector_") and isinstance(v, list):
+            return deque(v)
+        return s  # a message: the leaf that declared it reads the text
     elem = _seq_elem(t)
     if elem is not None:
         if s == "":
