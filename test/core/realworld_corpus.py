@@ -143,6 +143,9 @@ def _factory(rel: str):
     f = btpy.BehaviorTreeFactory()
     ok = lambda *a: btpy.NodeStatus.SUCCESS  # noqa: E731
     models = dict(palette_for(rel).user)
+    for s in siblings(rel):  # the program registers the nodes of every tree it loads
+        for name, m in palette_for(s).user.items():
+            models.setdefault(name, m)
     for m in _document_models([rel] + siblings(rel)):
         models.setdefault(m.name, m)
     for name, m in models.items():

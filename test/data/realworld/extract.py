@@ -55,6 +55,11 @@ def list_files(git_dir: str) -> list[str]:
     return git(git_dir, "ls-tree", "-r", "--name-only", "HEAD").splitlines()
 
 
+def joined_literals(src: str) -> str:
+    """C++ joins adjacent string literals: InputPort<int>("valu"\n "e") declares "value" (t13_access_by_ref)."""
+    return re.sub(r'(\w)"[ \t]*\n?[ \t]*"(\w)', r"\1\2", src)
+
+
 def port_types(sources: list[str]) -> dict[str, str]:
     """port name -> type, when every declaration of that name in these sources agrees."""
     seen: dict[str, set] = {}
@@ -240,9 +245,10 @@ def extract(git_dir: str, repo: str, commit: str, out_dir: Path, paths: list[str
         expected[str(dest.relative_to(HERE))] = {"origin": f"{repo}@{commit[:12]}:{path}", "test": None, "test_throws": False}
     for path in raw_from:
         src = git(git_dir, "show", f"HEAD:{path}")
-        kinds = node_kinds([src] + shared)
-        types = port_types([src] + shared)
-        by_node = class_ports([src] + shared)
+        code = [joined_literals(c) for c in [src] + shared]
+        kinds = node_kinds(code)
+        types = port_types(code)
+        by_node = class_ports(code)
         for m in RAW.finditer(src):
             body = m.group("body")
             if "<root" not in body or "</root>" not in body:

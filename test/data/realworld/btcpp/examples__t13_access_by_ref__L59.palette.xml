@@ -3,7 +3,7 @@
   <TreeNodesModel>
     <Action ID="PushIntoVector">
       <inout_port name="vector" type="std::vector&lt;int&gt;"/>
-      <input_port name="valu" type="int"/>
+      <input_port name="value" type="int"/>
     </Action>
   </TreeNodesModel>
 </root>
