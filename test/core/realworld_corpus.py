@@ -13,6 +13,7 @@ Run as a script for the table of docs/corpus-findings.md:
 from __future__ import annotations
 
 import json
+import os
 import re
 import subprocess
 import sys
@@ -190,10 +191,17 @@ def btcpp_verdict(rel: str) -> str | None:
         if tid not in registered and len(trees) == 1 and registered:
             tid = registered[-1]  # a single tree without ID: BT.CPP names it itself
         try:
-            f.create_tree(tid)
+            _KEEP.append((f, f.create_tree(tid)))
         except Exception as e:
             return str(e)
     return None
+
+
+#: the trees the oracle made, never destroyed: BT.CPP's ~Tree halts every node and runs its _onHalted
+#: script, and a script that throws there ("The blackboard entry [B] doesn't exist, yet" for
+#: _onHalted="B=69" on a tree never ticked) ends the process in std::terminate, after createTree
+#: succeeded; that is no verdict on the file, so the child leaves with os._exit
+_KEEP: list = []
 
 
 def btcpp_verdicts(rels: list[str], timeout: float = 600.0) -> dict[str, str | None]:
@@ -239,6 +247,7 @@ def _oracle_main(result_path: str) -> None:
                 msg = f"{type(e).__name__}: {e}"
             res.write(json.dumps({"rel": rel, "msg": msg}) + "\n")
             res.flush()
+    os._exit(0)  # no destructor runs (see _KEEP)
 
 
 def truth(rel: str, msg: str | None) -> tuple[bool, str]:
