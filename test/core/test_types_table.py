@@ -198,3 +198,43 @@ def test_composite_messages_say_the_format():
     assert "field 12 of 13: Can't convert string [msg] to integer" in status.message
     assert "status;index;sec;frame;x;y;z;qx;qy;qz;qw;error_code;error_msg" in status.message
     assert convert_from_string("1;2", "std::vector<int>") == __import__("collections").deque([1, 2])
+
+
+# -- std::shared_ptr<T>: BT.CPP 4.10 has no convertFromString for it but the generic one (basic_types.h),
+# which throws LogicError("You didn't implement the template specialization of convertFromString for this
+# type: ..."), and createTree wraps it: 'The port with name "input" and value "" can not be converted to
+# std::shared_ptr<TestStruct>' (gtest_ports PortTest.DefaultWronglyOverriden); SharedQueue<T> has one
+@pytest.mark.parametrize("type_name,text,ok", [
+    ("std::shared_ptr<TestStruct>", "", False), ("std::shared_ptr<TestStruct>", "abc", False),
+    ("std::shared_ptr<Point2D>", "json:{\"x\": 1}", True), ("shared_ptr<Point2D>", "1;2", False),
+    ("std::shared_ptr<std::deque<int>>", "1;2;3", True), ("std::shared_ptr<std::deque<std::string> >", "a;b", True),
+])
+def test_shared_ptr_literals(type_name, text, ok):
+    assert T.accepts(T.kind(type_name), text) == ok
+    assert _validator_accepts(type_name, text.replace('"', "&quot;")) == ok
+    assert _executor_accepts(type_name, text) == ok
+
+
+def test_shared_ptr_literal_is_an_error_with_fixes():
+    palette = Palette("4", [NodeModel("NodeWithDefaultNullptr", "Action",
+                                      {"input": PortModel("input", "input", "std::shared_ptr<TestStruct>", default="nullptr")})])
+    xml = '<root BTCPP_format="4"><BehaviorTree ID="M"><NodeWithDefaultNullptr input=""/></BehaviorTree></root>'
+    _doc, diags = check_text(xml, palette)
+    d = next(d for d in diags if d.code == "BT102")
+    assert d.severity == Severity.ERROR
+    assert d.message.startswith('The port with name "input" and value "" can not be converted to std::shared_ptr<TestStruct> '
+                                "(You didn't implement the template specialization of convertFromString for this type)")
+    assert [f.title for f in d.fixes] == ["Remove input (use the port's default)", "Write {input}"] and d.fixes[0].safe
+    ok = '<root BTCPP_format="4"><BehaviorTree ID="M"><NodeWithDefaultNullptr input="{obj}"/></BehaviorTree></root>'
+    assert not [d for d in check_text(ok, palette)[1] if d.severity == Severity.ERROR]
+
+
+def test_shared_ptr_entries_keep_the_polymorphic_warning():
+    """BT.CPP 4.9+ connects std::shared_ptr<Cat> to std::shared_ptr<Animal> when the program registers the
+    cast (registerPolymorphicCast), so a pointer is an application type there: BT105 stays a warning."""
+    palette = Palette("4", [NodeModel("MakeCat", "Action", {"out": PortModel("out", "output", "std::shared_ptr<Cat>")}),
+                            NodeModel("UseAnimal", "Action", {"in": PortModel("in", "input", "std::shared_ptr<Animal>")})])
+    xml = ('<root BTCPP_format="4"><BehaviorTree ID="M"><Sequence><MakeCat out="{pet}"/><UseAnimal in="{pet}"/>'
+           '</Sequence></BehaviorTree></root>')
+    d = next(d for d in check_text(xml, palette)[1] if d.code == "BT105")
+    assert d.severity == Severity.WARNING and "registerPolymorphicCast" in d.message

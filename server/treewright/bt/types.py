@@ -22,7 +22,11 @@ way BT.CPP 4.10's ``convertFromString<T>`` (src/basic_types.cpp) does on Linux:
   vectors of them, ``nav_msgs::msg::Goals`` and ``Path`` (a header sec;frame, then poses),
   ``nav2_msgs::msg::WaypointStatus`` (13 fields) and its vector, ``std::set<int>`` of Nav2 up to Jazzy),
   each with a fixed number of fields (or a multiple of it); a ``json:`` text of a Nav2 type goes to
-  Nav2's JSON converters, which Treewright does not judge.
+  Nav2's JSON converters, which Treewright does not judge;
+- ``std::shared_ptr<T>`` (kind ``pointer``) has no convertFromString but BT.CPP's generic one, which
+  throws ("You didn't implement the template specialization of convertFromString for this type"), so
+  every literal but ``json:...`` is refused at load, ``""`` included; SharedQueue<int|bool|double|
+  std::string> (``std::shared_ptr<std::deque<T>>``) is the exception, with its own converter.
 Any other type is the application's: its own converter judges it (kind None).
 
 The validator (check/types.py) and the executor (sim/executor.py) both read this module.
@@ -158,6 +162,8 @@ EXAMPLES = {
     "status": "one of SUCCESS, FAILURE, RUNNING, SKIPPED",
     "stoul": "a whole number of milliseconds such as 1000",
     **{k: lay.example for k, lay in COMPOSITES.items()},
+    "pointer": "a blackboard entry holding the object (BehaviorTree.CPP cannot make a std::shared_ptr from "
+               "text; leave the attribute out to use the port's default)",
 }
 
 BOOL_TRUE = frozenset(["1", "true", "TRUE", "True"])
@@ -203,7 +209,13 @@ def kind(type_name: str | None) -> str | None:
     if not t:
         return "any"
     k = TYPE_KINDS.get(t)
-    return k if k is not None else _NORMALIZED.get(_normalize(t))
+    if k is not None:
+        return k
+    n = _normalize(t)
+    k = _NORMALIZED.get(n)
+    if k is None and n.startswith("shared_ptr<") and n not in _SHARED_QUEUES:
+        return "pointer"
+    return k
 
 
 def _normalize(t: str) -> str:
@@ -221,6 +233,8 @@ def _normalize(t: str) -> str:
 
 
 _NORMALIZED = {_normalize(n): k for n, k in TYPE_KINDS.items()}
+#: BT.CPP 4.10's SharedQueue<T> (decorators/loop_node.h): the only std::shared_ptr with a convertFromString
+_SHARED_QUEUES = frozenset(f"shared_ptr<deque<{t}>>" for t in ("int", "bool", "double", "string"))
 
 
 def canonical(type_name: str | None) -> str | None:
@@ -228,10 +242,16 @@ def canonical(type_name: str | None) -> str | None:
     k = kind(type_name)
     if k == "any":
         return None
-    if k is None:
+    if k is None or k == "pointer":
         t = type_name.strip()
         return (t[6:] if t.startswith("const ") else t).replace(" ", "")
     return CANONICAL[k]
+
+
+def application_type(type_name: str | None) -> bool:
+    """A type of the application (a class, a pointer to one), not one of BT.CPP's or Nav2's: the ones a
+    registered polymorphic cast may connect."""
+    return kind(type_name) in (None, "pointer")
 
 
 def strongly_typed(type_name: str | None) -> bool:
@@ -281,6 +301,11 @@ def convert(kind_: str | None, text: str) -> Conversion:
         raise ConversionError(f"Cannot convert this to NodeStatus: {text}")
     if kind_ in COMPOSITES:
         return _convert_composite(COMPOSITES[kind_], text)
+    if kind_ == "pointer":
+        if text.startswith("json:"):  # the generic convertFromString hands it to convertFromJSON
+            return Conversion(text)
+        # BT.CPP's generic convertFromString<T> (basic_types.h), where no specialization exists
+        raise ConversionError("You didn't implement the template specialization of convertFromString for this type")
     if kind_ == "stoul":
         if text.startswith("json:"):  # Nav2's convertFromJSON<std::chrono::milliseconds>
             return Conversion(text)

@@ -99,7 +99,7 @@ def check_blackboard(ctx: CheckContext, flow: Flow) -> None:
         hint(el1, index1)
         line = ctx.line_of(el1)
         hint(el, index)
-        if polymorphic and direction == "input" and BT.kind(type1) is None and BT.kind(tname) is None:
+        if polymorphic and direction == "input" and BT.application_type(type1) and BT.application_type(tname):
             ctx.report(
                 "BT105",
                 Severity.WARNING,

@@ -604,6 +604,9 @@ def _bad_literal(ctx: CheckContext, el, ntype: str, port, name: str, value: str,
         fixes.append(Fix(f"Write {stripped}", [E.set_attr_value(ctx.parsed, el, name, stripped)], True, "edit"))
     elif value.startswith("+") and types.judge(fine, value[1:])[0] == "ok":
         fixes.append(Fix(f"Write {value[1:]}", [E.set_attr_value(ctx.parsed, el, name, value[1:])], True, "edit"))
+    elif fine == "pointer":  # no text makes a pointer: use the port's default, or an entry
+        fixes.append(Fix(f"Remove {name} (use the port's default)", [E.remove_attr(ctx.parsed, el, name)], not value, "remove"))
+        fixes.append(Fix(f"Write {{{name}}}", [E.set_attr_value(ctx.parsed, el, name, "{" + name + "}")], False, "edit"))
     ctx.report(
         "BT102",
         Severity.ERROR,

@@ -12,6 +12,7 @@ _COARSE = {**{k: "int" for k in BT.SIGNED}, **{k: "uint" for k in BT.UNSIGNED}, 
 #: coarse kind -> the fine kind a literal of it is judged as (the widest of its family)
 _FINE = {"int": "int64", "uint": "uint64", "double": "double", "bool": "bool", "status": "status"}
 _COARSE.update({k: k for k in BT.COMPOSITES})  # vectors and Nav2 messages: their own kind
+_COARSE["pointer"] = "pointer"
 _KINDS = {name: _COARSE[k] for name, k in BT.TYPE_KINDS.items()}
 BOOLS = BT.BOOL_TRUE | BT.BOOL_FALSE
 STATUSES = set(BT.STATUSES)

@@ -214,6 +214,11 @@ def convert_from_string(s: str, type_name: str | None):
         except BTT.ConversionError as e:
             raise ValueError(f"{e} (port type {t})") from None
         return Status(v) if k == "status" else v
+    if k == "pointer":  # BT.CPP cannot make a std::shared_ptr from text
+        try:
+            return BTT.convert(k, s).value
+        except BTT.ConversionError as e:
+            raise ValueError(f"{e} (port type {t}): can not convert this text") from None
     if k in BTT.COMPOSITES:  # BT.CPP's vectors and Nav2's messages, split at ';' as BT.CPP does
         try:
             v = BTT.convert(k, s).value
