@@ -11,7 +11,9 @@ It reads each repository's HEAD with `git --git-dir=... show/ls-tree`, and write
   attributes the XML gives it, typed when the source file declares that port name with one type
   (InputPort<T>("name"), OutputPort<T>, BidirectionalPort<T>);
 - `expected.json`: for each file, the TEST that holds it and whether that test asserts a throw
-  (EXPECT_THROW / ASSERT_THROW / EXPECT_ANY_THROW / ASSERT_ANY_THROW after the literal, in the same TEST).
+  (EXPECT_THROW / ASSERT_THROW / EXPECT_ANY_THROW / ASSERT_ANY_THROW after the literal, in the same TEST);
+  a verdict written there by hand ("override": {"verdict", "why"}: a test whose throw comes at tick time
+  from the program's own code or runtime state) is kept when the corpus is rebuilt.
 """
 from __future__ import annotations
 
@@ -293,6 +295,11 @@ def main(btcpp: str, nav2: str) -> None:
             [p for p in f2 if re.match(r"(nav2_behavior_tree/test|nav2_docking/opennav_docking_bt/test)/.*\.cpp$", p)],
             ["nav2_behavior_tree/include/nav2_behavior_tree/bt_action_node.hpp",
              "nav2_behavior_tree/include/nav2_behavior_tree/bt_service_node.hpp"], expected, known)
+    old = HERE / "expected.json"
+    if old.is_file():  # the verdicts recorded by hand ("override", with the reason) stay
+        for rel, e in json.loads(old.read_text())["files"].items():
+            if "override" in e and rel in expected:
+                expected[rel]["override"] = e["override"]
     (HERE / "expected.json").write_text(json.dumps({"commits": {"BehaviorTree/BehaviorTree.CPP": c1, "ros-navigation/navigation2": c2},
                                                     "files": dict(sorted(expected.items()))}, indent=1) + "\n")
 
