@@ -163,9 +163,11 @@ def main() -> int:
                                "generated_tokens": r.tokens["generated"], "prompt_tokens": r.tokens["prompt"]}
     out["peak_rss_mb"] = rss_mb()
     # peak RSS of a process that does only what the editor's worker does: load the default, write t1's tree
-    code = ("import resource; from treewright.gen.api import GenerationRequest, generate; "
+    # (VmHWM of /proc/self/status: getrusage's ru_maxrss survives fork and exec, so a child of this 7 GB
+    # process would report 7 GB whatever it did itself)
+    code = ("import re; from treewright.gen.api import GenerationRequest, generate; "
             f"generate(GenerationRequest(task_id={a.task!r}, samples=1)); "
-            "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)")
+            "print(int(re.search(r'VmHWM:\\s*(\\d+)', open('/proc/self/status').read()).group(1)) / 1024)")
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     out["default_process_peak_rss_mb"] = float(p.stdout.split()[-1]) if p.returncode == 0 and p.stdout.split() else None
     out["llama_cpp"] = ("installed: not compared yet" if importlib.util.find_spec("llama_cpp")
