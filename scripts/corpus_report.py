@@ -45,5 +45,9 @@ out = [
 for code in sorted(counts):
     s = "<br>".join(f"`{f}`:{ln}: {m[:160]}" for f, ln, m in samples[code])
     out.append(f"| {code} | {sev[code]} | {counts[code]} | {files_with[code]} | {s.replace('|', '/')} |")
-(here / "docs/corpus-findings.md").write_text("\n".join(out) + "\n")
+# the sections written by hand after the table (## ...) are kept
+dest = here / "docs/corpus-findings.md"
+old = dest.read_text() if dest.exists() else ""
+kept = old[old.index("\n## ") + 1:] if "\n## " in old else ""
+dest.write_text("\n".join(out) + "\n" + ("\n" + kept if kept else ""))
 print("\n".join(out[:6]))
