@@ -58,7 +58,10 @@ def test_each_copied_data_folder_has_source_and_licence(folder):
     for name in ("SOURCE.md", "LICENSE"):
         f = folder / name
         assert f.is_file() and f.stat().st_size > 100, f"{folder.relative_to(REPO)} needs {name}"
-    assert "copied from the project's reference folder" in (folder / "SOURCE.md").read_text().lower()
+    source = (folder / "SOURCE.md").read_text().lower()
+    # where it came from: copied by hand from the reference folder, or rebuilt by a script kept beside it
+    assert "copied from the project's reference folder" in source or (
+        "extracted by `extract.py`" in source and (folder / "extract.py").is_file()), folder
 
 
 def test_the_expected_copies_are_there():
