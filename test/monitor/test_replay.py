@@ -198,7 +198,7 @@ def test_replay_of_a_simulation_trace_follows_the_executor():
     leaves = {"Go": scripted_leaf([Status.RUNNING, Status.SUCCESS]), "Check": scripted_leaf([Status.FAILURE])}
     ex = Executor.from_text(xml, leaves)
     ex.run(dt=0.5, max_time=30)
-    report = {"seeds": [{"seed": 3, "passed": True, "trace": ex.trace_dicts(), "path": [[0.0, 1, 2], [1.5, 2, 3]]}]}
+    report = {"seeds": [{"seed": 3, "passed": True, "trace": [e.to_dict() for e in ex.trace], "path": [[0.0, 1, 2], [1.5, 2, 3]]}]}
     tl = from_report(report)
     got = [(x.t, x.uid, x.previous, x.status) for x in tl.transitions]
     truth = [(t, uid, str(p), str(n)) for t, uid, p, n in ex.status_changes if str(n) != "IDLE"]

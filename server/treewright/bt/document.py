@@ -208,7 +208,7 @@ def _problem_of_parse(src, sub) -> str | None:
     if src.problem:
         return f": {src.problem}"
     if sub.root is not None:
-        if getattr(src, "declared", None):  # read as UTF-8 all the same, so its trees still count
+        if src.declared:  # read as UTF-8 all the same, so its trees still count
             return (": its XML declaration names an encoding the file is not in (or no text encoding at all); "
                     'it is read as UTF-8, as BehaviorTree.CPP reads it: declare encoding="UTF-8"')
         return None

@@ -71,7 +71,7 @@ def check_source(source, palette: Palette | None = None, path: str | None = None
         from ..bt.text import Span
 
         diags.insert(0, Diagnostic("BT003", Severity.ERROR, source.problem, Span(0, 0)))
-    declared = getattr(source, "declared", None)
+    declared = source.declared
     if declared:
         from ..bt.text import Span, TextEdit
 

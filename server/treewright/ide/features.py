@@ -110,7 +110,7 @@ def _snippet_escape(s: str) -> str:
 
 def is_required(p: PortModel) -> bool:
     """Must be written in the XML (built-ins: no default; palettes: required="true")."""
-    return bool(getattr(p, "required", p.default is None and p.reads))
+    return p.required
 
 
 def required_ports(model: NodeModel) -> list[PortModel]:

@@ -63,9 +63,6 @@ class Snapshot:
             out.setdefault(t.parent, []).append(i)
         return out
 
-    def top_level(self) -> list[int]:
-        return self._children.get(None, [])
-
     def ancestors(self, i: int):
         p = self.tags[i].parent
         while p is not None:
@@ -91,9 +88,6 @@ class Snapshot:
             if a is not None and a.value and a.value not in out:
                 out[a.value] = i
         return out
-
-    def span_of(self, i: int) -> Span:
-        return self.tags[i].span
 
     def tag_at(self, offset: int) -> int | None:
         """The innermost tag whose start tag contains offset."""
@@ -143,8 +137,7 @@ class Snapshot:
                     req = ct.attr("required")
                     ports[n.value] = PortModel(n.value, PORT_TAGS[ct.name], ty.value if ty else None,
                                                df.value if df else None, text,
-                                               **({"required": True} if req is not None and req.value.lower() == "true"
-                                                  and "required" in PortModel.__dataclass_fields__ else {}))
+                                               required=req is not None and req.value.lower() == "true")
                 elif ct.name in ("description", "MetadataFields") and ct.end_tag is not None:
                     desc = self.text[ct.start_tag_end:ct.end_tag.start].strip()
             out.append(NodeModel(a.value, t.name, ports, DEFAULT_CHILDREN[t.name], desc, "document", False))

@@ -238,9 +238,3 @@ def simulate(text, task_id: str, seeds: list[int] | None = None, progress: Progr
             imgs = {"path.png": img_dir / head.images["path"], "camera.png": img_dir / head.images["camera"]}
         write_report(rep, img_dir, imgs)
     return rep
-
-
-def simulate_file(path: str | Path, task_id: str, **kw) -> SimulationReport:
-    from ..bt.source import read
-
-    return simulate(read(path), task_id, path=str(path), **kw)

@@ -2484,12 +2484,6 @@ class Executor:
         self._changes = []
         self._seen = 0
 
-    def trace_dicts(self) -> list[dict]:
-        return [e.to_dict() for e in self.trace]
-
-    def node_infos(self) -> list[NodeInfo]:
-        return [n.info for n in self.nodes]
-
 
 def _literal_value(s: str):
     """A SubTree's constant remapping, typed as BT.CPP 4.10 stores it (int, then double, else string)."""

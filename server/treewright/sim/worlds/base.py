@@ -227,11 +227,6 @@ class World:
         self.obstacles.append(ob)
         return ob
 
-    def remove_obstacle(self, ob: Obstacle) -> None:
-        if ob.body is not None:
-            self.p.removeBody(ob.body)
-        self.obstacles.remove(ob)
-
     def render(self, eye, target, width: int, height: int, up=(0, 0, 1), fov: float = 60.0,
                near: float = 0.02, far: float = 30.0):
         """TinyRenderer image: (rgb HxWx3 uint8, depth HxW metres, segmentation HxW body ids)."""

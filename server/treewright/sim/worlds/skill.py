@@ -47,7 +47,7 @@ class SkillLeaf(Leaf):
                 return S.SUCCESS if ok else S.FAILURE
             self._last = (ok, reason)
         self.world.log("leaf", node=self.info.name or self.info.type, type=self.info.type,
-                       line=getattr(self.info, "line", None), status="SUCCESS" if ok else "FAILURE",
+                       line=self.info.line, status="SUCCESS" if ok else "FAILURE",
                        reason=reason, started=round(self.started_at, 3))
         return S.SUCCESS if ok else S.FAILURE
 
@@ -78,7 +78,7 @@ class SkillLeaf(Leaf):
         if self.motion is not None:
             self.world.stop(self.motion)
             self.world.log("leaf", node=self.info.name or self.info.type, type=self.info.type,
-                           line=getattr(self.info, "line", None), status="HALTED", reason="halted by the tree",
+                           line=self.info.line, status="HALTED", reason="halted by the tree",
                            started=round(self.started_at, 3))
             self.motion = None
             self.halted()
