@@ -74,3 +74,28 @@ def test_sampled_rows_stop_once_they_are_far_longer_than_the_greedy_tree(setup):
         assert capped[i].stop == "max_tokens" and capped[i].new_tokens == cap and capped[i].stop != free[i].stop
     for i in short:  # rows that end before the cap are not touched
         assert capped[i].text == free[i].text and capped[i].stop == free[i].stop
+
+
+def test_the_top_control_stays_open_until_the_named_nodes_are_in(setup):
+    """The tiny model closes its top Sequence after ten MoveTo; told that IsFree must be in the tree, it
+    may not close it while there is room (max_children), and closes it once the control is full."""
+    lm, pal = setup
+    desc = "Go to (1, 2), say hi and go to (5, 6)."
+    ebnf = build_grammar(pal, GrammarOptions(max_depth=2, max_children=12), grounding=ground(desc, pal))
+    prompt = P.build_prompt(P.PromptParts(desc, pal), lm.prompt_style, lm.tokenizer)
+    kw = dict(ebnf=ebnf, max_new_tokens=500, temperature=0.0, seed=1)
+    (free,), _ = decode_batch(lm, prompt, k=1, **kw)
+    (held,), _ = decode_batch(lm, prompt, k=1, cover=["IsFree"], **kw)
+    (done,), _ = decode_batch(lm, prompt, k=1, cover=["MoveTo"], **kw)
+
+    def top_children(text):
+        from lxml import etree
+
+        top = etree.fromstring(text.encode())[0][0]
+        return [c.tag for c in top]
+    assert free.stop == held.stop == "eos"
+    assert "IsFree" not in top_children(free.text) and len(top_children(free.text)) < 12  # closed with room left
+    held_children = top_children(held.text)
+    assert "IsFree" in held_children or len(held_children) == 12  # kept open until named or full
+    assert len(held_children) > len(top_children(free.text))
+    assert done.text == free.text  # every named node already there: nothing changes

@@ -29,3 +29,22 @@ def test_structure_cues():
     assert set(b.cues_missing) == {"RetryUntilSuccessful num_attempts=5", "Repeat num_cycles=3",
                                    "an alternative for 'otherwise/on failure'"}
     assert g.score > b.score
+
+
+def test_a_number_inside_a_quoted_value_is_part_of_that_value():
+    desc = 'Pick up parcel "P-17" in the "mail room" and bring it to "office 204", then wait 3 seconds.'
+    tree = '<root><Sequence><Pick item="P-17" at="mail room"/><GoTo to="office 204"/><Sleep msec="3000"/></Sequence></root>'
+    c = _cov(desc, tree)
+    assert c.values == ["3", "P-17", "mail room", "office 204"]  # no 17 or 204 of their own
+    assert c.values_missing == ["3"]  # 3 seconds is written 3000 ms: still counted missing, as written
+
+
+def test_named_nodes_are_spelled_as_the_palette_spells_them(tmp_path):
+    from treewright.gen.rank import named_nodes
+
+    f = tmp_path / "p.xml"
+    f.write_text('<root BTCPP_format="4"><TreeNodesModel><Action ID="MoveTo"/><Action ID="EmptyTray"/>'
+                 '<Condition ID="IsFree"/></TreeNodesModel></root>')
+    pal = Palette.from_files([f])
+    desc = 'Go somewhere, empty the tray. The available actions are: "moveTo", "emptyTray", "Teleport"'
+    assert named_nodes(desc, pal) == ["MoveTo", "EmptyTray"]  # Teleport is in no palette: no tree can hold it

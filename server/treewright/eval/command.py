@@ -57,6 +57,8 @@ def register(sub) -> None:
                         "docs/eval/open/cases.json)")
     e.add_argument("--samples", type=int, default=DEFAULT_SAMPLES, metavar="K",
                    help=f"search mode: candidates per cell (default {DEFAULT_SAMPLES}, as treewright generate)")
+    e.add_argument("--no-cover", action="store_true",
+                   help="generate as `treewright generate --no-cover` (the top control may close before every named action is in)")
     e.add_argument("--max-new-tokens", type=int, default=768)
     e.add_argument("--max-depth", type=int, default=6, help="grammar: node levels under <BehaviorTree> (default 6)")
     e.add_argument("--max-children", type=int, default=12, help="grammar: children per control node (default 12)")
@@ -116,7 +118,7 @@ def _run_descriptions(args) -> int:
 
     try:
         rep = run_open(args.descriptions, args.output, samples=max(1, args.samples), seed=(args.seed or [0])[0],
-                       model=(args.model or ["embedded"])[0], adapter=args.adapter,
+                       model=(args.model or ["embedded"])[0], adapter=args.adapter, cover=not args.no_cover,
                        progress=None if args.quiet else (lambda m: print(f"[treewright eval] {m}", file=sys.stderr, flush=True)))
     except OpenSetError as e:
         raise UsageError(str(e)) from e
@@ -160,7 +162,7 @@ def run_eval_command(args) -> int:
         samples=max(1, args.samples),
         max_new_tokens=args.max_new_tokens, temperature=args.temperature, time_budget_s=args.time_budget,
         device=args.device, dtype=args.dtype, workers=workers, executor=str(executor), retry_failed=args.retry_failed,
-        threads=args.threads, max_depth=args.max_depth, max_children=args.max_children,
+        threads=args.threads, cover=not args.no_cover, max_depth=args.max_depth, max_children=args.max_children,
     )
 
     def log(msg):

@@ -24,6 +24,7 @@ from typing import Callable
 
 from .. import __version__
 from ..gen.api import DEFAULT_SAMPLES
+from ..taskdir import task_ids
 from .cells import CELL_FORMAT, GENERATION_OF, Cell, CellStore, plan, write_atomic
 from .rayexec import RayUnavailable, parse_executor, run_on_ray
 
@@ -53,13 +54,14 @@ class EvalOptions:
     max_children: int = 12
     max_value_chars: int = 48
     max_ws: int = 40
+    cover: bool = True  # decode.CoverGuard, as `treewright generate` (--no-cover)
 
     def settings(self) -> dict:
         """What changes a cell's result besides its key (part of the fingerprint)."""
         return {"sim_seeds": self.sim_seeds, "repair": self.repair, "samples": self.samples, "max_new_tokens": self.max_new_tokens,
                 "temperature": self.temperature, "time_budget_s": self.time_budget_s,
                 "grammar": {"max_depth": self.max_depth, "max_children": self.max_children,
-                            "max_value_chars": self.max_value_chars, "max_ws": self.max_ws}}
+                            "max_value_chars": self.max_value_chars, "max_ws": self.max_ws}, "cover": self.cover}
 
 
 class EvalError(Exception):
@@ -132,7 +134,7 @@ def _request(cell: Cell, opts: EvalOptions, constrain: bool, repair: int, sample
         task_id=cell.task, model=cell.model, adapter=cell.adapter, shots=cell.shots, constrain=constrain,
         repair=repair, seed=cell.seed, samples=samples, simulate=search, sim_seeds=opts.sim_seeds if search else None,
         temperature=opts.temperature, max_new_tokens=opts.max_new_tokens,
-        device=opts.device, dtype=opts.dtype, time_budget_s=opts.time_budget_s,
+        device=opts.device, dtype=opts.dtype, time_budget_s=opts.time_budget_s, cover=opts.cover,
         grammar=GrammarOptions(max_depth=max(1, opts.max_depth), max_children=max(1, opts.max_children),
                                max_value_chars=max(1, opts.max_value_chars), max_ws=max(0, opts.max_ws)),
     )
@@ -323,8 +325,6 @@ def _crash_record(cell: Cell, fp: str, identity: dict, opts: EvalOptions, why: s
 # --- the whole evaluation ----------------------------------------------------------------------
 
 def resolve_tasks(spec: list[str] | None) -> list[str]:
-    from ..taskdir import task_ids
-
     known = task_ids()
     if not spec or spec == ["all"]:
         return known

@@ -19,7 +19,6 @@ it raises treewright.cancel.Cancelled. ``time_budget_s`` bounds the whole call
 """
 from __future__ import annotations
 
-import json
 import re
 import threading
 import time
@@ -28,12 +27,15 @@ from pathlib import Path
 from typing import Callable
 
 from ..bt.palette import DEFAULT_CHILDREN, NodeModel, Palette, PaletteError
+from ..bt import palette as BP
 from ..cancel import Cancelled
+from ..taskdir import TaskError, task_spec
 from . import prompts as P
 from .prompts import actions_named_in  # noqa: F401  (part of this module's API)
 from .decode import decode_batch
 from .grammar import GrammarOptions, build_grammar
 from .grounding import ground
+from .rank import coverage, named_nodes
 
 Progress = Callable[[str, "float | None"], None]
 
@@ -63,6 +65,7 @@ class GenerationRequest:
     samples: int = DEFAULT_SAMPLES  # K candidates decoded as one batch (row 0 greedy); 1: exactly one greedy sample
     simulate: bool = False
     ground: bool = True  # restrict literal values to those of the description and palette (gen/grounding.py)
+    cover: bool = True  # keep the top control open until every node the description names is in (decode.CoverGuard)
     sim_seeds: list[int] | None = None
     seed: int = 0
     temperature: float = 0.0
@@ -125,16 +128,12 @@ class GenerationResult:
 # --- request from CLI arguments / a task ------------------------------------------------------
 
 def _task_info(task_id: str) -> tuple[Path, dict]:
-    from ..taskdir import task_dir
-
     try:
-        d = task_dir(task_id)
+        return task_spec(task_id)
     except KeyError as e:
         raise GenerationError(str(e.args[0])) from e
-    try:
-        return d, json.loads((d / "task.json").read_text())
-    except (OSError, ValueError) as e:
-        raise GenerationError(f"task {task_id}: cannot read task.json: {e}") from e
+    except TaskError as e:
+        raise GenerationError(str(e)) from e
 
 
 def request_from_args(args) -> GenerationRequest:
@@ -145,6 +144,7 @@ def request_from_args(args) -> GenerationRequest:
         repair=max(0, args.repair), samples=max(1, args.samples), simulate=bool(args.task and (args.simulate or args.samples > 1)),
         seed=args.seed, temperature=args.temperature, max_new_tokens=args.max_new_tokens,
         device=args.device, dtype=args.dtype, time_budget_s=args.time_budget, ground=not args.no_ground,
+        cover=not getattr(args, "no_cover", False),
         quantize=getattr(args, "quantize", None),
         sample_temperature=args.sample_temperature,
         grammar=GrammarOptions(max_depth=max(1, args.max_depth), max_children=max(1, args.max_children)),
@@ -172,7 +172,7 @@ def resolve_palette(req: GenerationRequest, description: str) -> tuple[Palette, 
     try:
         pal = req.palette.with_models([]) if req.palette is not None else Palette("4")
         if files:
-            pal = pal.with_models(list(Palette.from_files(files).user.values()))
+            pal = pal.with_models(list(BP.resolve(files)[0].user.values()))
     except PaletteError as e:
         raise GenerationError(str(e)) from e
     wanted = req.actions or (actions_named_in(description) if not pal.user else None)
@@ -279,6 +279,7 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
     grounded = ebnf is not None and req.ground
 
     do_sim = bool(req.task_id) and (req.simulate or req.samples > 1)
+    cover = named_nodes(description, palette) if (req.cover and ebnf is not None) else None
     attempts: list[Attempt] = []
     total_prompt_tokens = total_new = 0
     k = max(1, req.samples)
@@ -290,7 +291,7 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
     outs, n_p = decode_batch(lm, prompt, k=k, ebnf=ebnf, max_new_tokens=req.max_new_tokens,
                              temperature=req.sample_temperature if req.temperature <= 0 else req.temperature,
                              seed=req.seed, cancel=cancel, deadline=deadline, progress=progress,
-                             greedy_first=req.temperature <= 0)
+                             greedy_first=req.temperature <= 0, cover=cover)
     dt = time.time() - ta
     total_prompt_tokens += n_p
     cands: list[Candidate] = []
@@ -325,7 +326,7 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
             progress(f"Repairing (attempt {r}/{req.repair}): {problems.splitlines()[0][2:]}", None)
         ta = time.time()
         (c,), n_p = decode_batch(lm, rp, k=1, ebnf=ebnf, max_new_tokens=req.max_new_tokens, temperature=0.0,
-                                 seed=req.seed + r, cancel=cancel, deadline=deadline, progress=progress)
+                                 seed=req.seed + r, cancel=cancel, deadline=deadline, progress=progress, cover=cover)
         total_prompt_tokens += n_p
         total_new += c.new_tokens
         cand = _candidate(len(attempts), c.text, c.stop, description, palette)
@@ -348,7 +349,7 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
     return GenerationResult(
         text=text, ok=ok, diagnostics=diags, attempts=attempts, prompt=prompt,
         model=lm.spec.to_dict() | {"device": lm.device, "dtype": lm.dtype, "prompt_style": style,
-                                   "constrained": ebnf is not None, "grounded": grounded},
+                                   "constrained": ebnf is not None, "grounded": grounded, "cover": cover or []},
         palette_nodes=[m.name for m in palette.user.values()],
         timing={"load_s": round(t_loaded - t0, 3), "generate_s": round(t_end - t_loaded, 3), "total_s": round(t_end - t0, 3),
                 "tokens_per_s": round(total_new / max(1e-9, sum(a.seconds for a in attempts if a.repair > 0) + dt), 2)},
@@ -399,7 +400,6 @@ class Candidate:
 def _candidate(i: int, raw: str, stop: str, description: str, palette: Palette) -> Candidate:
     from ..check import check_text
     from ..fix import fix_all
-    from .rank import coverage
 
     text = extract_tree(raw)
     _, diags = check_text(text, palette)

@@ -45,6 +45,9 @@ def register(sub) -> None:
     g.add_argument("--no-ground", action="store_true",
                    help="let the grammar take any literal value (default: numbers and names only from the description "
                         "and the palette; free-text ports such as message stay free)")
+    g.add_argument("--no-cover", action="store_true",
+                   help="let the tree end before every action the description names is in it (default: the top "
+                        "control stays open until they are)")
     g.add_argument("--sample-temperature", type=float, default=1.0, metavar="T",
                    help="temperature of the first sampled candidate; the next ones get 1.25 T, 1.5 T, ... (default 1.0)")
     g.add_argument("--max-new-tokens", type=int, default=768)

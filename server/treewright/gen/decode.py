@@ -18,6 +18,7 @@ row stops with reason "time".
 from __future__ import annotations
 
 import os
+import re
 import threading
 import time
 from dataclasses import dataclass
@@ -143,15 +144,119 @@ def step_threads(cores: int | None = None, load: float | None = None) -> int | N
     return 1 if cores > 1 and load > 0.75 * cores else None
 
 
+_TAG = re.compile(r"<(/?)([A-Za-z_][\w.:-]*)((?:\s+[\w.:-]+\s*=\s*(?:\"[^\"]*\"|'[^']*'))*)\s*(/?)>")
+_PIECES: dict[int, tuple[object, object]] = {}
+
+
+def _closing_ids(tok, V: int):
+    """(ids whose token holds "</", ids whose token starts with "/"), found once per tokenizer from the raw
+    vocabulary (SentencePiece and byte-level BPE both keep '<' and '/' as themselves)."""
+    key = id(tok)
+    if key not in _PIECES:
+        import torch
+
+        raw = tok.convert_ids_to_tokens(list(range(min(V, len(tok)))))
+        close = [i for i, p in enumerate(raw) if p and "</" in p]
+        slash = [i for i, p in enumerate(raw) if p and p.lstrip("\u2581\u0120 ").startswith("/")]
+        _PIECES[key] = (torch.tensor(close, dtype=torch.long), torch.tensor(slash, dtype=torch.long))
+    return _PIECES[key]
+
+
+class CoverGuard:
+    """Keeps the tree's top control open until every node the description names is in the tree.
+
+    Under the grammar a small model often ends a tree one step early: it closes the top Sequence or
+    Fallback before the last named action ("... and finish by emptying the tray") is written. The
+    guard follows each row's text (the open elements, the node tags written so far); while a named
+    node is missing and the only elements open are <root>, <BehaviorTree> and the top control, the
+    tokens that would close that control get ``penalty`` subtracted from their logits, so the model
+    writes another child instead. It is a bias, not a mask: when closing is all the grammar allows
+    (the control is full), closing stays the choice. Names not in the palette are ignored (no tree can
+    hold them)."""
+
+    def __init__(self, tok, V: int, names: list[str], k: int, penalty: float = 30.0):
+        self.tok = tok
+        self.close_ids, self.slash_ids = _closing_ids(tok, V)
+        self._text: dict[int, str] = {}
+        self.names = list(dict.fromkeys(names))
+        self.penalty = float(penalty)
+        self.rows = [{"text": "", "pos": 0, "stack": [], "seen": set()} for _ in range(k)]
+
+    def piece(self, token: int) -> str:
+        t = self._text.get(token)
+        if t is None:
+            t = self._text[token] = self.tok.decode([token], skip_special_tokens=True)
+        return t
+
+    def missing(self, i: int) -> list[str]:
+        return [n for n in self.names if n not in self.rows[i]["seen"]]
+
+    def push(self, i: int, token: int) -> None:
+        r = self.rows[i]
+        r["text"] += self.piece(token)
+        for m in _TAG.finditer(r["text"], r["pos"]):
+            closing, name, _attrs, selfclosing = m.groups()
+            if closing:
+                if r["stack"]:
+                    r["stack"].pop()
+            else:
+                r["seen"].add(name)
+                if not selfclosing:
+                    r["stack"].append(name)
+            r["pos"] = m.end()
+
+    def _would_close_top(self, i: int, piece: str) -> bool:
+        r = self.rows[i]
+        depth = len(r["stack"])
+        for m in _TAG.finditer(r["text"][r["pos"]:] + piece):
+            closing, _n, _a, selfclosing = m.groups()
+            if closing:
+                depth -= 1
+                if depth < 3:
+                    return True
+            elif not selfclosing:
+                depth += 1
+        tail = (r["text"][r["pos"]:] + piece).rstrip()
+        return depth == 3 and tail.endswith("</")
+
+    def penalize(self, i: int, ids, logits) -> None:
+        """Lower, in place, the logits of the tokens (``ids`` the allowed token ids, or None when
+        ``logits`` spans the vocabulary) that would close the top control while a name is missing."""
+        import torch
+
+        r = self.rows[i]
+        if len(r["stack"]) != 3 or not self.missing(i):
+            return
+        tail = r["text"][r["pos"]:]
+        # a token that closes the control holds "</" (possibly after the end of a leaf's tag: "/></"),
+        # or, right after a "<", starts with "/"
+        cand = torch.cat([self.close_ids, self.slash_ids]) if tail.rstrip().endswith("<") else self.close_ids
+        if ids is None:
+            pos = cand
+            toks = cand
+        else:
+            hit = torch.isin(ids, cand)
+            pos = torch.nonzero(hit).flatten()
+            toks = ids[pos]
+        if len(pos) == 0:
+            return
+        bad = [j for j, t in zip(pos.tolist(), toks.tolist()) if self._would_close_top(i, self.piece(t))]
+        if bad:
+            logits[torch.tensor(bad, dtype=torch.long)] -= self.penalty
+
+
 def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_tokens: int, temperature: float,
                  seed: int, top_p: float = 1.0, spread: float = 0.25, greedy_first: bool = True, pruned_head: bool = True, cancel: threading.Event | None = None,
                  deadline: float | None = None, progress: Progress | None = None,
-                 sample_length_factor: float | None = 2.0, sample_length_slack: int = 64) -> tuple[list[Completion], int]:
+                 sample_length_factor: float | None = 2.0, sample_length_slack: int = 64,
+                 cover: list[str] | None = None) -> tuple[list[Completion], int]:
     """K completions of one prompt (row 0 greedy) and the prompt's token count.
 
     Once the greedy row has ended after n tokens, the sampled rows still running stop at
     max(``sample_length_factor`` * n, n + ``sample_length_slack``) tokens (reason "max_tokens"): a hot sample that loops would
-    otherwise hold the whole batch to ``max_new_tokens``, and a tree that long is not the better tree."""
+    otherwise hold the whole batch to ``max_new_tokens``, and a tree that long is not the better tree.
+
+    ``cover``: node names the tree must hold before its top control closes (CoverGuard); None: no guard."""
     import torch
 
     from .grammar import GRAMMARS
@@ -185,6 +290,7 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
             raise Cancelled()
 
     head = _Head(model, V) if (ebnf is not None and pruned_head) else None
+    guard = CoverGuard(tok, V, cover, k) if cover else None
 
     def temp_of(i: int) -> float:
         """Sampled rows get rising temperatures (T, T(1+spread), ...): a fine-tuned model is so sure
@@ -223,6 +329,8 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                     greedy = (i == 0 and greedy_first) or temperature <= 0
                     if head is not None:
                         idx, row = head.allowed_logits(hidden[b], bitmask[b])
+                        if guard is not None:
+                            guard.penalize(i, idx, row)
                         j = int(torch.argmax(row)) if greedy else _sample(row, temp_of(i), top_p, gens[i])
                         t = int(idx[j]) if idx is not None else j
                     else:
@@ -232,6 +340,9 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
 
                             xgr.apply_token_bitmask_inplace(row, bitmask[b:b + 1].to(row.device))
                         row = row[0, :V]
+                        if guard is not None:
+                            row = row.clone()
+                            guard.penalize(i, None, row)
                         t = int(torch.argmax(row)) if greedy else _sample(row, temp_of(i), top_p, gens[i])
                     chosen.append(t)
                 keep = []
@@ -247,6 +358,8 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                         why[i] = "eos"
                         continue
                     outs[i].append(t)
+                    if guard is not None:
+                        guard.push(i, t)
                     if matchers is not None and matchers[i].is_terminated():
                         why[i] = "eos"
                         continue

@@ -107,6 +107,11 @@ def quoted_in(text: str) -> list[str]:
     return [next(g for g in m.groups() if g is not None) for m in _QUOTED.finditer(text or "")]
 
 
+def without_quoted(text: str) -> str:
+    """The text with its quoted strings blanked out (a number inside "P-17" belongs to that string)."""
+    return _QUOTED.sub(" ", text or "")
+
+
 def spans_in(text: str, max_words: int = MAX_SPAN_WORDS) -> list[str]:
     """Every run of 1..max_words words that does not cross punctuation, shortest runs first."""
     by_len: list[list[str]] = [[] for _ in range(max_words)]

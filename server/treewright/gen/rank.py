@@ -86,6 +86,13 @@ def _same_number(a: str, b: str) -> bool:
         return False
 
 
+def named_nodes(description: str, palette) -> list[str]:
+    """The palette's nodes (as the palette spells them) that the description names: the actions coverage
+    counts, where the palette has them."""
+    user = {m.name.lower(): m.name for m in palette.user.values()} if palette is not None else {}
+    return [user[a.lower()] for a in coverage(description, palette, "").actions if a.lower() in user]
+
+
 def coverage(description: str, palette, text: str) -> Coverage:
     desc = description or ""
     tags, values, by = _tree_facts(text)
@@ -105,7 +112,8 @@ def coverage(description: str, palette, text: str) -> Coverage:
     body = desc[: m.start()] if m else desc
     action_names = {a.lower() for a in acts} | set(user)
     vals = []
-    for v in G.numbers_in(body) + [q for q in G.quoted_in(body) if q.lower() not in action_names]:
+    # a number inside a quoted value ("P-17", "office 204") is part of that value, not a value of its own
+    for v in G.numbers_in(G.without_quoted(body)) + [q for q in G.quoted_in(body) if q.lower() not in action_names]:
         if v not in vals:
             vals.append(v)
     cov.values = vals
