@@ -8,9 +8,14 @@ A task is named either by an ID or by a folder path:
   <folder>/<id>/task.json wins;
 - anything else (or an ID found nowhere) is a folder path, absolute or relative to the current
   directory, that must hold task.json. Its ID is the folder's name.
+
+This module is the one place that finds a task, reads its task.json (read_task_json, task_spec; the
+simulator adds its schema check) and knows the task comment; every front end (cli, lsp, gen, sim, eval)
+goes through it. Palettes are loaded by treewright.bt.palette.resolve.
 """
 from __future__ import annotations
 
+import json
 import os
 import re
 from pathlib import Path
@@ -28,6 +33,10 @@ class TaskNotFound(KeyError):
 
     def __str__(self) -> str:
         return str(self.args[0]) if self.args else ""
+
+
+class TaskError(Exception):
+    """Unknown task or a task definition that cannot be used."""
 
 
 def set_search_path(folders) -> None:
@@ -121,3 +130,23 @@ def task_id(name: str) -> str:
 
 def task_palette(name: str) -> Path:
     return task_dir(name) / "palette.xml"
+
+
+def read_task_json(path: Path, name: str) -> dict:
+    """A task.json parsed (not checked against the schema: treewright.sim.tasks does that). Raises TaskError
+    'task NAME: task.json: WHAT' when it cannot be read or is not JSON."""
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        raise TaskError(f"task {name}: task.json: cannot read {path}: {getattr(e, 'strerror', None) or e}") from None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as e:
+        raise TaskError(f"task {name}: task.json: line {e.lineno}, column {e.colno}: not valid JSON: {e.msg}") from None
+
+
+def task_spec(name: str) -> tuple[Path, dict]:
+    """(folder, parsed task.json) of the task named by an ID or a folder path. Raises TaskNotFound (a
+    KeyError) or TaskError."""
+    d = task_dir(name)
+    return d, read_task_json(d / "task.json", name)

@@ -219,10 +219,8 @@ class Palette:
 
     @classmethod
     def from_files(cls, paths, fmt: str = "4", version: tuple | None = None) -> "Palette":
-        models = []
-        for path in paths or []:
-            models.extend(load_palette_file(path))
-        return cls(fmt, models, version)
+        """The palette of these files, without its warnings (see resolve). Raises PaletteError."""
+        return resolve(paths, fmt, version)[0]
 
     def with_version(self, version: tuple | None) -> "Palette":
         """The same models under the rules of another BehaviorTree.CPP release."""
@@ -233,3 +231,30 @@ class Palette:
         return [f"palette {m.source}: model {m.name} holds <{'>, <'.join(m.unknown_tags)}>, which Treewright ignores "
                 f"(ports are input_port, output_port, inout_port or bidirectional_port)"
                 for m in self.user.values() if m.unknown_tags and m.source != "document"]
+
+
+def resolve(paths, fmt: str = "4", version: tuple | None = None, *,
+            strict: bool = True) -> tuple[Palette, list[str]]:
+    """The one way a front end loads palettes: (the palette of the built-ins of ``fmt`` / ``version`` plus the
+    models of these TreeNodesModel files, later ones winning; its warnings). Each warning is one line starting
+    with ``palette``: a model that names a built-in of another category (ignored, as BT.CPP refuses it), a model
+    holding tags the reader ignores. ``strict``: a file that cannot be read raises PaletteError (the CLI's
+    usage error); otherwise it is left out and its problem comes first among the warnings (``palette not
+    loaded: ...``; the editor's notes)."""
+    models: list[NodeModel] = []
+    warnings: list[str] = []
+    for path in paths or []:
+        try:
+            models.extend(load_palette_file(path))
+        except PaletteError as e:
+            if strict:
+                raise
+            warnings.append(f"palette not loaded: {e}")
+        except Exception as e:  # load_palette_file raises PaletteError only; this is a last guard
+            if strict:
+                raise
+            warnings.append(f"palette not loaded: {path}: {type(e).__name__}: {e}")
+    pal = Palette(fmt, models, version)
+    warnings.extend(f"palette {c.source}: {pal.conflict_message(c)}" for c in pal.conflicts)
+    warnings.extend(pal.unknown_tag_warnings())
+    return pal, warnings

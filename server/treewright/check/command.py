@@ -8,10 +8,13 @@ from pathlib import Path
 
 from ..bt import version as BTV
 from ..bt.palette import Palette, PaletteError
+from ..bt.palette import resolve as resolve_palette
 from ..bt.project import Project
 from ..bt.text import TextIndex
+from ..errors import UsageError
 from ..lint.github import annotation
 from ..lint.sarif import sarif_log
+from ..taskdir import task_palette
 
 
 def add_palette_args(p: argparse.ArgumentParser) -> None:
@@ -29,12 +32,9 @@ def add_palette_args(p: argparse.ArgumentParser) -> None:
 
 
 def palette_from_args(args) -> Palette:
-    from ..cli import UsageError
-
+    """--palette FILE... and --task's palette (bt.palette.resolve); its warnings go to stderr."""
     files = list(args.palette)
     if getattr(args, "task", None):
-        from ..taskdir import task_palette
-
         try:
             files.append(str(task_palette(args.task)))
         except KeyError as e:
@@ -44,12 +44,10 @@ def palette_from_args(args) -> Palette:
     except ValueError as e:
         raise UsageError(str(e)) from e
     try:
-        palette = Palette.from_files(files, version=version)
+        palette, warnings = resolve_palette(files, version=version)
     except PaletteError as e:
         raise UsageError(str(e)) from e
-    for c in palette.conflicts:
-        print(f"treewright: warning: palette {c.source}: {palette.conflict_message(c)}", file=sys.stderr)
-    for w in palette.unknown_tag_warnings():
+    for w in warnings:
         print(f"treewright: warning: {w}", file=sys.stderr)
     return palette
 
@@ -57,7 +55,6 @@ def palette_from_args(args) -> Palette:
 def read_input(path: str):
     """The file (or standard input for '-') as a treewright.bt.source.Source."""
     from ..bt import source
-    from ..cli import UsageError
 
     try:
         data = sys.stdin.buffer.read() if path == "-" else Path(path).read_bytes()
@@ -197,7 +194,6 @@ def run_fix(args) -> int:
 def _write_file(target: str, data: bytes) -> None:
     """Write a whole file atomically (the original stays intact if the write fails); I/O errors exit 2."""
     from .. import atomic
-    from ..cli import UsageError
 
     try:
         atomic.write_bytes(target, data)

@@ -9,6 +9,7 @@ import time
 from pathlib import Path
 from statistics import mean
 
+from ..taskdir import TaskError, task_spec
 from .cells import MODE_TEXT, MODES, CellStore, write_atomic
 
 PAPER_FILE = Path(__file__).with_name("paper_figures.json")
@@ -24,10 +25,8 @@ def paper_figures() -> dict:
 
 def _task_info(task: str) -> dict:
     try:
-        from ..taskdir import task_dir
-
-        return json.loads((task_dir(task) / "task.json").read_text(encoding="utf-8"))
-    except (KeyError, OSError, ValueError):
+        return task_spec(task)[1]
+    except (KeyError, TaskError):
         return {}
 
 

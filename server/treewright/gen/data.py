@@ -26,6 +26,8 @@ from xml.sax.saxutils import quoteattr
 
 from .. import MODELS, ROOT, TASKS
 from ..bt.palette import NodeModel, Palette, PortModel, DEFAULT_CHILDREN
+from ..bt.palette import resolve as resolve_palette
+from ..taskdir import TaskError, read_task_json
 
 BTGENBOT_DATA = MODELS / "data" / "btgenbot"  # shipped copies, with SOURCE.md and LICENSE
 EVAL_PROMPTS = BTGENBOT_DATA / "derived" / "eval_task_prompts.json"
@@ -450,7 +452,7 @@ def btgenbot_examples(max_chars: int = 1400, path: Path = BTGENBOT_SET) -> tuple
     from ..check import check_text
     from ..fix import fix_all
 
-    nav2 = Palette.from_files([NAV2_PALETTE]) if NAV2_PALETTE.is_file() else None
+    nav2 = resolve_palette([NAV2_PALETTE])[0] if NAV2_PALETTE.is_file() else None
     data = json.loads(Path(path).read_text())
     out, stats = [], {"total": len(data), "too_long": 0, "errors_left": 0, "kept": 0}
     for i, d in enumerate(data):
@@ -499,8 +501,8 @@ def eval_texts() -> tuple[list[str], list[str]]:
             tj = td / "task.json"
             if tj.is_file():
                 try:
-                    j = json.loads(tj.read_text())
-                except ValueError:
+                    j = read_task_json(tj, td.name)
+                except TaskError:
                     continue
                 texts += [j.get(k, "") for k in ("zero_shot_task", "one_shot_task", "one_shot_example_description")]
                 for f in ("example.xml", "reference.xml"):

@@ -12,6 +12,7 @@ from ..ide.insert import failed_node_spans, insertion
 from ..fix import fix_all
 from pygls.uris import to_fs_path
 from ..bt.parse import MAX_BYTES
+from ..taskdir import task_ids
 from .server import (CMD_FIX_ALL, CMD_GENERATE, CMD_SIMULATE, CMD_TASKS, CMD_TREE_GRAPH, FIX_ALL_KIND, MAX_CODE_ACTIONS,
                      SOURCE, _COMPLETION_KIND, _SYMBOL_KIND, Positions, TreewrightServer, make_edit, minimal_edit,
                      module_available, too_large)
@@ -260,8 +261,6 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
 
     @server.command(CMD_TASKS)
     def tasks(ls: TreewrightServer, args: Any = None):
-        from ..taskdir import task_ids
-
         return task_ids()
 
     @server.command(CMD_GENERATE)
@@ -322,8 +321,6 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
         text, version = doc.source, doc.version
         task = _arg(args, "task") or ide.task_comment(text)
         if not task:
-            from ..taskdir import task_ids
-
             return {"needTask": True, "tasks": task_ids()}
         seeds = _arg(args, "seeds") or ls.settings.get("simulationSeeds") or None
         if seeds is not None and not (isinstance(seeds, list) and all(isinstance(x, int) for x in seeds)):

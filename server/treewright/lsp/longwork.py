@@ -6,6 +6,7 @@ import dataclasses
 from pathlib import Path
 from typing import Any
 
+from ..taskdir import set_search_path
 
 
 def _fields(cls) -> set[str]:
@@ -40,7 +41,6 @@ def generate_job(description: str, palette_files: list[str], task: str | None, o
     from ..bt.palette import Palette
     from ..gen import api
     from ..ide import Snapshot
-    from ..taskdir import set_search_path
 
     set_search_path(task_folders)
 
@@ -74,7 +74,6 @@ def generate_job(description: str, palette_files: list[str], task: str | None, o
 def simulate_job(text: str, task: str, seeds, report_dir, progress=None, cancel=None,
                  task_folders: list[str] | None = None, path: str | None = None):
     from ..sim import api
-    from ..taskdir import set_search_path
 
     set_search_path(task_folders)
 

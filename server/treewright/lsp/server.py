@@ -31,12 +31,14 @@ from pygls.uris import to_fs_path
 
 from .. import __version__
 from ..bt.document import is_bt_document
-from ..bt.palette import Palette, PaletteError
+from ..bt.palette import Palette
+from ..bt.palette import resolve as resolve_palette
 from ..bt.parse import MAX_BYTES
 from ..bt.text import Span, TextEdit, TextIndex
 from ..cancel import Cancelled, cancel_scope
 from ..check import check_text
 from ..check.diagnostic import Severity
+from ..taskdir import set_search_path, task_palette
 from .. import ide
 from .jobs import JobError, run_job, set_idle
 from .protocol import HygieneProtocol
@@ -185,7 +187,7 @@ class TreewrightServer(LanguageServer):
         self.feature_pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="treewright-feature")
         self.job_pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="treewright-job")
         self._lock = threading.Lock()  # the two caches below: read and filled from check and feature threads
-        self._palettes: dict[tuple, Palette] = {}
+        self._palettes: dict[tuple, tuple[Palette, list[str]]] = {}
         #: workspace folder -> (palette files, notes): treewright.palettes expanded once per settings change or
         #: file event, never per check
         self._palette_sets: dict[str, tuple[list[str], list[str]]] = {}
@@ -292,7 +294,7 @@ class TreewrightServer(LanguageServer):
             _, core = check_text(text)  # the parser refuses it at once: one BT005, at the start
             return core, [self._note(d.message, d.code, _SEVERITY.get(d.severity, lsp.DiagnosticSeverity.Error))
                           for d in core], frozenset()
-        palette = self.palette_for(uri, text)
+        palette, palette_notes = self.palette_and_notes(uri, text)
         with cancel_scope(cancel):
             doc, core = check_text(text, palette, path=path)
         if codec is None:
@@ -312,7 +314,7 @@ class TreewrightServer(LanguageServer):
                 message=f"{len(rest)} more findings not shown ({errors} of them errors): Treewright shows the first "
                         f"{MAX_FINDINGS} of a file's {len(core)}; run `treewright check` for all of them.",
                 severity=lsp.DiagnosticSeverity.Information, code="truncated", source=SOURCE))
-        out.extend(self._note(msg, "palette") for msg in getattr(palette, "errors", []))
+        out.extend(self._note(msg, "palette") for msg in palette_notes)
         out.extend(self._note(msg, "setting") for msg in self.setting_problems)
         return core, out, frozenset(doc.include_files)
 
@@ -416,15 +418,18 @@ class TreewrightServer(LanguageServer):
         return any(old.get(b, ([], []))[0] != v[0] for b, v in new.items())
 
     def palette_for(self, uri: str, text: str) -> Palette:
-        """The palette a document sees (treewright.palettes, its task's palette), with its problems in .errors;
-        made once per set of file versions. Never raises: a file that cannot be used is one of the errors."""
+        """The palette a document sees (treewright.palettes, its task's palette); see palette_and_notes."""
+        return self.palette_and_notes(uri, text)[0]
+
+    def palette_and_notes(self, uri: str, text: str) -> tuple[Palette, list[str]]:
+        """(the palette a document sees: treewright.palettes and its task's palette; its problems, one note
+        each), made once per set of file versions (bt.palette.resolve). Never raises: a file that cannot be
+        used is one of the notes."""
         files, notes = self.palette_set(uri)
         files = list(files)
         task = ide.task_comment(text)
         if task:
             try:
-                from ..taskdir import task_palette
-
                 tp = task_palette(task)
                 if tp.is_file():
                     files.append(str(tp))
@@ -447,32 +452,20 @@ class TreewrightServer(LanguageServer):
         key.append(version)
         key = tuple(key)
         with self._lock:
-            pal = self._palettes.get(key)
-        if pal is not None:
-            return pal
+            hit = self._palettes.get(key)
+        if hit is not None:
+            return hit
         errors = list(notes)
-        models = []
-        from ..bt.palette import load_palette_file
-
-        for item in key[:-2]:
-            try:
-                models.extend(load_palette_file(item[0]))
-            except PaletteError as e:
-                errors.append(f"Palette not loaded: {e}")
-            except Exception as e:  # load_palette_file raises PaletteError only; this is a last guard
-                errors.append(f"Palette not loaded: {item[0]}: {type(e).__name__}: {e}")
         if skipped:
             errors.append(f"Palette files over {MAX_PALETTE_BYTES // 2 ** 20} MB in all: {len(skipped)} not loaded "
                           f"({', '.join(os.path.basename(s) for s in skipped[:3])}{', ...' if len(skipped) > 3 else ''}).")
-        pal = Palette("4", models, version)
-        errors.extend(f"Palette {c.source}: {pal.conflict_message(c)}" for c in pal.conflicts)
-        errors.extend(f"Palette {w[len('palette '):]}" for w in pal.unknown_tag_warnings())
-        pal.errors = errors  # type: ignore[attr-defined]
+        pal, warnings = resolve_palette([item[0] for item in key[:-2]], "4", version, strict=False)
+        errors.extend(w[:1].upper() + w[1:] for w in warnings)  # "Palette not loaded: ...", "Palette FILE: ..."
         with self._lock:
             if len(self._palettes) > 32:
                 self._palettes.clear()
-            self._palettes[key] = pal
-        return pal
+            self._palettes[key] = (pal, errors)
+        return pal, errors
 
     async def load_settings(self, initial: Any = None) -> None:
         """Take the settings (initial ones from initializationOptions or a didChangeConfiguration, then
@@ -529,8 +522,6 @@ class TreewrightServer(LanguageServer):
         return [os.path.join(base, os.path.expanduser(f)) for f in folders if isinstance(f, str) and f.strip()]
 
     def apply_task_folders(self) -> None:
-        from ..taskdir import set_search_path
-
         set_search_path(self.task_folders())
 
     def recheck_all(self) -> None:

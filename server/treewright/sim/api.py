@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Callable
 
 from ..bt.palette import Palette, PaletteError
+from ..bt.palette import resolve as resolve_palette
 from ..cancel import Cancelled
 from ..check import check_source, check_text
 from ..check.diagnostic import Severity
@@ -40,7 +41,7 @@ class SimulationError(Exception):
 
 def task_palette(task: Task) -> Palette:
     try:
-        return Palette.from_files([task.palette_path])
+        return resolve_palette([task.palette_path])[0]
     except PaletteError as e:
         raise SimulationError(str(e)) from None
 

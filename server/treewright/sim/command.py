@@ -5,6 +5,8 @@ import json
 import sys
 from pathlib import Path
 
+from ..taskdir import is_id
+
 
 def register(sub) -> None:
     from ..cli import positive_seconds
@@ -45,8 +47,6 @@ def run_simulate(args) -> int:
     if not task_id:
         raise UsageError("say which task: --task ID or --task DIR, or a comment <!-- treewright-task: ID --> in the file")
     if not args.task:
-        from ..taskdir import is_id
-
         if not is_id(task_id):  # a file names a task by ID only: never a path it could climb out with
             raise UsageError(f"the comment <!-- treewright-task: {task_id} --> must name a task ID (a folder name, "
                              "without '/' or '..'); give a task folder with --task DIR")

@@ -3,11 +3,10 @@ world that simulates each. task.json is checked against schemas/task.schema.json
 from __future__ import annotations
 
 import importlib
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..taskdir import task_dir, task_ids
+from ..taskdir import TaskError, read_task_json, task_dir, task_ids  # noqa: F401  (TaskError: re-exported)
 
 #: task.json "world.kind" -> World class
 WORLD_KINDS = {
@@ -19,10 +18,6 @@ WORLD_KINDS = {
     "buttons": "treewright.sim.worlds.manipulation:ButtonsWorld",
     "assembly": "treewright.sim.worlds.assembly:AssemblyWorld",
 }
-
-
-class TaskError(Exception):
-    """Unknown task or a task definition that cannot be used."""
 
 
 @dataclass
@@ -76,14 +71,7 @@ def read_spec(path: Path, name: str) -> dict:
     """task.json parsed and checked against the schema; TaskError 'task NAME: task.json: WHERE: WHAT'."""
     from .taskschema import schema, validate
 
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as e:
-        raise TaskError(f"task {name}: task.json: cannot read {path}: {getattr(e, 'strerror', None) or e}") from None
-    try:
-        spec = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise TaskError(f"task {name}: task.json: line {e.lineno}, column {e.colno}: not valid JSON: {e.msg}") from None
+    spec = read_task_json(path, name)
     try:
         sch = schema()
     except (OSError, ValueError):  # an installed copy without schemas/: load unchecked, as before
