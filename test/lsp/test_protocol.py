@@ -134,7 +134,7 @@ def test_what_counts_as_a_framing_error():
 
     import pytest
 
-    from treewright.lsp.protocol import FramingError, read_message
+    from treewright.lsp.hygiene import FramingError, read_message
 
     good = frame(INIT)
     assert read_message(io.BytesIO(good)) == good.split(b"\r\n\r\n", 1)[1]

@@ -25,7 +25,7 @@ def run(args) -> int:
                         format="%(asctime)s %(name)s %(levelname)s %(message)s")
     from .handlers import create_server
     from .jobs import stop_all
-    from .protocol import serve
+    from .hygiene import serve
 
     server = create_server(debounce=max(0.0, args.debounce_ms) / 1000.0)
     code = serve(server, sys.stdin.buffer, sys.stdout.buffer)

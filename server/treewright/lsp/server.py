@@ -41,7 +41,7 @@ from ..check.diagnostic import Severity
 from ..taskdir import set_search_path, task_palette
 from .. import ide
 from .jobs import JobError, run_job, set_idle
-from .protocol import HygieneProtocol
+from .hygiene import HygieneProtocol
 from .settings import DEFAULT_MODEL_IDLE_MIN, MAX_PALETTE_BYTES, btcpp_version, check_settings, expand_palette_globs
 
 log = logging.getLogger("treewright.lsp")

@@ -29,7 +29,7 @@ from pygls.protocol import LanguageServerProtocol
 from pygls.protocol.json_rpc import JsonRPCProtocol
 from pygls.protocol.language_server import lsp_method
 
-log = logging.getLogger("treewright.lsp.protocol")
+log = logging.getLogger("treewright.lsp.hygiene")
 
 PARSE_ERROR = -32700
 INVALID_REQUEST = -32600
