@@ -11,9 +11,10 @@ import {
   FixAllReply,
   GenerateArgs,
   GenerateReply,
+  MonitorEvent,
   MonitorNotification,
+  RunCommand,
   ServerCommand,
-  ServerCommandId,
   Setting,
   SimulateArgs,
   SimulateReply,
@@ -85,7 +86,7 @@ async function startClient(context: vscode.ExtensionContext) {
     setStatus("$(error) Treewright", "Treewright: the server keeps stopping; see the output channel", true),
   );
   client = c;
-  c.onNotification(MonitorNotification, (ev) => LivePanel.onEvent(ev));
+  c.onNotification(MonitorNotification, (ev: MonitorEvent) => LivePanel.onEvent(ev));
   c.onDidChangeState((e) => {
     if (e.newState === State.Running)
       setStatus("$(check) Treewright", `Treewright: language server running (treewright ${found!.probe.treewright}, ${found!.source}: ${found!.python})`);
@@ -208,11 +209,11 @@ async function ensureExtra(context: vscode.ExtensionContext, extra: ExtraName): 
   }
 }
 
-export async function serverCommand<T = any>(command: ServerCommandId, arg: unknown): Promise<T> {
+export const serverCommand: RunCommand = async (command, arg) => {
   if (!client || !client.isRunning())
     throw new Error(current ? "the Treewright language server is not running" : 'the Treewright language server is not set up (run "Treewright: Set up the Python environment")');
-  return client.sendRequest(ExecuteCommandRequest.type, { command, arguments: [arg] }) as Promise<T>;
-}
+  return client.sendRequest(ExecuteCommandRequest.type, { command, arguments: [arg] });
+};
 
 function activeBtEditor(): vscode.TextEditor | undefined {
   const ed = vscode.window.activeTextEditor;
@@ -233,7 +234,7 @@ async function fixAll() {
   if (!ed) return;
   try {
     const args: FixAllArgs = { uri: ed.document.uri.toString() };
-    const res = await serverCommand<FixAllReply>(ServerCommand.fixAll, args);
+    const res: FixAllReply = await serverCommand(ServerCommand.fixAll, args);
     if (res.message) void vscode.window.showInformationMessage(`Treewright: ${res.message}`);
     else
       void vscode.window.showInformationMessage(
@@ -258,7 +259,7 @@ async function generate(context: vscode.ExtensionContext) {
       };
   try {
     const first: GenerateArgs = { uri, position, selection };
-    let res = await serverCommand<GenerateReply>(ServerCommand.generate, first);
+    let res: GenerateReply = await serverCommand(ServerCommand.generate, first);
     if (res.needDescription) {
       const description = await vscode.window.showInputBox({
         title: "Treewright: generate a behavior tree",
@@ -267,7 +268,7 @@ async function generate(context: vscode.ExtensionContext) {
       });
       if (!description) return;
       const again: GenerateArgs = { uri, position, description };
-      res = await serverCommand<GenerateReply>(ServerCommand.generate, again);
+      res = await serverCommand(ServerCommand.generate, again);
     }
     if (res.needDescription) return;
     const problems = Array.isArray(res.diagnostics) ? res.diagnostics.length : undefined;
@@ -291,7 +292,7 @@ async function simulate(context: vscode.ExtensionContext) {
   try {
     await vscode.workspace.fs.createDirectory(reportDir);
     const first: SimulateArgs = { uri, reportDir: reportDir.fsPath };
-    let res = await serverCommand<SimulateReply>(ServerCommand.simulate, first);
+    let res: SimulateReply = await serverCommand(ServerCommand.simulate, first);
     if (res.needTask) {
       const tasks: string[] = res.tasks ?? [];
       if (!tasks.length) {
@@ -304,7 +305,7 @@ async function simulate(context: vscode.ExtensionContext) {
       });
       if (!task) return;
       const again: SimulateArgs = { uri, task, reportDir: reportDir.fsPath };
-      res = await serverCommand<SimulateReply>(ServerCommand.simulate, again);
+      res = await serverCommand(ServerCommand.simulate, again);
     }
     if (res.needTask) return;
     showReport(context, res, reportDir, path.basename(ed.document.fileName), ed.document.uri);

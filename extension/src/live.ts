@@ -2,10 +2,14 @@
 // by the same webview script as "Show tree" (media/tree.js) with node status colours, breakpoints, the
 // blackboard and a timeline. The server does the protocol work; this file only moves messages.
 import * as vscode from "vscode";
-import { ServerCommand, ServerCommandId } from "./protocol";
+import { BreakpointArgs, LspRange, MonitorConnected, MonitorEvent, RunCommand, ServerCommand } from "./protocol";
 import { treePageHtml } from "./treeView";
 
-type RunCommand = <T = any>(command: ServerCommandId, arg: unknown) => Promise<T>;
+/** What the panel's script (media/tree.js) posts. */
+type PanelMessage =
+  | { type: "ready" }
+  | { type: "reveal"; range?: LspRange }
+  | { type: "breakpoint"; uid: number; action: BreakpointArgs["action"] };
 
 export class LivePanel {
   private static current: LivePanel | undefined;
@@ -61,7 +65,7 @@ export class LivePanel {
     this.docUri = uri;
   }
 
-  private async onMessage(msg: any) {
+  private async onMessage(msg: PanelMessage) {
     if (msg.type === "ready") this.markReady();
     else if (msg.type === "reveal" && msg.range && this.docUri) {
       const r = msg.range;
@@ -81,7 +85,7 @@ export class LivePanel {
   }
 
   /** A `treewright/monitor` notification from the server. */
-  static onEvent(ev: any) {
+  static onEvent(ev: MonitorEvent) {
     const p = LivePanel.current;
     if (!p || !ev || p.mode !== "live") return;
     if (ev.kind === "transitions") void p.post({ type: "transitions", items: ev.items });
@@ -94,7 +98,7 @@ export class LivePanel {
   }
 }
 
-function connectedNote(ev: any): string {
+function connectedNote(ev: MonitorConnected): string {
   const n = Object.keys(ev.state ?? {}).length;
   const mapped = ev.graph?.mapped ?? 0;
   const what = ev.changed ? "a new tree" : ev.reconnect ? "reconnected" : "live";
@@ -114,7 +118,7 @@ export async function connectMonitor(context: vscode.ExtensionContext, run: RunC
   try {
     const res = await vscode.window.withProgress(
       { location: vscode.ProgressLocation.Window, title: `Treewright: connecting to ${host}:${port}` },
-      () => run<any>(ServerCommand.monitorConnect, { host, port, uri: doc?.toString() }),
+      () => run(ServerCommand.monitorConnect, { host, port, uri: doc?.toString() }),
     );
     const p = LivePanel.get(context, run, `Live: ${host}:${port}`);
     p.setDocument(doc);
@@ -147,7 +151,7 @@ export async function openReplay(context: vscode.ExtensionContext, run: RunComma
   }
   doc = doc ?? btDocument();
   try {
-    const res = await run<any>(ServerCommand.replayOpen, { path: file.fsPath, uri: doc?.toString() });
+    const res = await run(ServerCommand.replayOpen, { path: file.fsPath, uri: doc?.toString() });
     const p = LivePanel.get(context, run, `Replay: ${file.path.split("/").pop()}`);
     p.setDocument(doc);
     p.mode = "replay"; // a connected monitor's events no longer reach the panel (Connect shows them again)

@@ -2,6 +2,7 @@
 import * as crypto from "crypto";
 import * as path from "path";
 import * as vscode from "vscode";
+import { Command, SimulationReport } from "./protocol";
 
 const esc = (s: unknown) =>
   String(s ?? "").replace(/[&<>"']/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;", "'": "&#39;" })[c]!);
@@ -14,26 +15,22 @@ function images(obj: unknown, out: string[] = []): string[] {
   return out;
 }
 
-function runsOf(report: any): any[] {
-  for (const k of ["seeds", "runs", "results", "episodes"]) if (Array.isArray(report?.[k])) return report[k];
-  return [];
-}
-
-export function showReport(context: vscode.ExtensionContext, report: any, reportDir: vscode.Uri, file: string, doc?: vscode.Uri) {
+export function showReport(context: vscode.ExtensionContext, report: SimulationReport, reportDir: vscode.Uri, file: string, doc?: vscode.Uri) {
   const panel = vscode.window.createWebviewPanel(
     "treewright.report",
     `Simulation: ${file}`,
     { viewColumn: vscode.ViewColumn.Beside, preserveFocus: true },
-    { enableScripts: false, enableCommandUris: ["treewright.openReplay"], localResourceRoots: [reportDir, context.globalStorageUri] },
+    { enableScripts: false, enableCommandUris: [Command.openReplay], localResourceRoots: [reportDir, context.globalStorageUri] },
   );
   const nonce = crypto.randomBytes(16).toString("base64");
   const w = panel.webview;
-  const rows = runsOf(report)
-    .map((r: any) => {
-      const verdict = r?.verdict ?? (r?.passed === undefined ? "" : r.passed ? "passed" : "failed");
-      return `<tr><td>${esc(r?.seed)}</td><td class="${/pass|success/i.test(String(verdict)) ? "ok" : "bad"}">${esc(
+  const seeds = report.seeds ?? [];
+  const rows = seeds
+    .map((r) => {
+      const verdict = r.verdict ?? (r.passed ? "passed" : "failed");
+      return `<tr><td>${esc(r.seed)}</td><td class="${/pass|success/i.test(String(verdict)) ? "ok" : "bad"}">${esc(
         verdict,
-      )}</td><td>${esc(r?.reason ?? r?.message ?? "")}</td></tr>`;
+      )}</td><td>${esc(r.reason ?? "")}</td></tr>`;
     })
     .join("");
   const imgs = images(report)
@@ -46,8 +43,8 @@ export function showReport(context: vscode.ExtensionContext, report: any, report
     .join("");
   // "Replay": the trace of the headline seed in the Live tree panel, with the robot's path on the same time cursor
   const replayArgs = encodeURIComponent(JSON.stringify([vscode.Uri.joinPath(reportDir, "report.json").fsPath, doc?.toString()]));
-  const replay = runsOf(report).some((r: any) => Array.isArray(r?.trace) && r.trace.length)
-    ? `<p><a id="replay" class="button" href="command:treewright.openReplay?${replayArgs}" title="Replay the run in the tree view, with a timeline">Replay</a></p>`
+  const replay = seeds.some((r) => Array.isArray(r.trace) && r.trace.length)
+    ? `<p><a id="replay" class="button" href="command:${Command.openReplay}?${replayArgs}" title="Replay the run in the tree view, with a timeline">Replay</a></p>`
     : "";
   w.html = `<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">
 <meta http-equiv="Content-Security-Policy" content="default-src 'none'; img-src ${w.cspSource}; style-src 'nonce-${nonce}';">
@@ -57,7 +54,7 @@ body{font-family:var(--vscode-font-family);color:var(--vscode-foreground);paddin
 .button{display:inline-block;padding:.3em 1em;background:var(--vscode-button-background);color:var(--vscode-button-foreground);text-decoration:none;border-radius:2px}
 figure{display:inline-block;margin:.5em}img{max-width:320px;border:1px solid #8886}pre{white-space:pre-wrap;font-size:90%}
 </style><title>Simulation report</title></head><body>
-<h2 id="verdict" class="${report?.passed ? "ok" : "bad"}">${report?.passed ? "PASSED" : "FAILED"} — ${esc(report?.task ?? report?.task_id ?? "")}</h2>
+<h2 id="verdict" class="${report.passed ? "ok" : "bad"}">${report.passed ? "PASSED" : "FAILED"} — ${esc(report.task ?? "")}</h2>
 ${replay}
 ${rows ? `<table><tr><th>seed</th><th>verdict</th><th>reason</th></tr>${rows}</table>` : ""}
 ${imgs ? `<h3>Snapshots</h3>${imgs}` : ""}

@@ -2,9 +2,7 @@
 // strict Content-Security-Policy). Redrawn when the document changes; clicking a node reveals it.
 import * as crypto from "crypto";
 import * as vscode from "vscode";
-import { LspRange, ServerCommand, ServerCommandId } from "./protocol";
-
-type RunCommand = <T = any>(command: ServerCommandId, arg: unknown) => Promise<T>;
+import { LspRange, RunCommand, ServerCommand } from "./protocol";
 
 
 /** The page of a tree panel (this one and the Live tree): tree.js and tree.css from media/, a strict

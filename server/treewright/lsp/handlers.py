@@ -13,7 +13,9 @@ from ..fix import fix_all
 from pygls.uris import to_fs_path
 from ..bt.parse import MAX_BYTES
 from ..taskdir import task_ids
-from .server import (CMD_FIX_ALL, CMD_GENERATE, CMD_SIMULATE, CMD_TASKS, CMD_TREE_GRAPH, FIX_ALL_KIND, MAX_CODE_ACTIONS,
+from . import protocol as P
+from .protocol import FIX_ALL_KIND
+from .server import (MAX_CODE_ACTIONS,
                      SOURCE, _COMPLETION_KIND, _SYMBOL_KIND, Positions, TreewrightServer, make_edit, minimal_edit,
                      module_available, too_large)
 
@@ -206,8 +208,8 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
         return await on_snapshot(ls, params.text_document.uri, work)
 
     # ---- commands -------------------------------------------------------------------------------
-    @server.command(CMD_TREE_GRAPH)
-    async def tree_graph(ls: TreewrightServer, args: Any = None):
+    @server.command(P.TREE_GRAPH)
+    async def tree_graph(ls: TreewrightServer, args: Any = None) -> P.TreeGraphReply:
         uri = _arg(args, "uri") if not isinstance(args, str) else args
         if not uri:
             raise ValueError("treeGraph needs {uri}")
@@ -235,8 +237,8 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
         g["version"] = version
         return g
 
-    @server.command(CMD_FIX_ALL)
-    async def fix_all_command(ls: TreewrightServer, args: Any = None):
+    @server.command(P.FIX_ALL)
+    async def fix_all_command(ls: TreewrightServer, args: Any = None) -> P.FixAllReply:
         uri = _arg(args, "uri") if not isinstance(args, str) else args
         doc = ls.workspace.text_documents.get(uri) if isinstance(uri, str) else None
         if doc is None:
@@ -259,12 +261,12 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
                 raise RuntimeError(f"the editor refused the edit: {r.failure_reason or 'no reason given'}")
         return {"applied": list(res.applied), "remaining": len(res.diagnostics)}
 
-    @server.command(CMD_TASKS)
-    def tasks(ls: TreewrightServer, args: Any = None):
+    @server.command(P.TASKS)
+    def tasks(ls: TreewrightServer, args: Any = None) -> list[str]:
         return task_ids()
 
-    @server.command(CMD_GENERATE)
-    async def generate(ls: TreewrightServer, args: Any = None):
+    @server.command(P.GENERATE)
+    async def generate(ls: TreewrightServer, args: Any = None) -> P.GenerateResult | P.NeedDescription:
         if not module_available("treewright.gen.api", "generate"):
             raise RuntimeError("Generation is not available in this build (treewright.gen.api.generate is missing).")
         uri = _arg(args, "uri")
@@ -312,8 +314,8 @@ def create_server(debounce: float = 0.0) -> TreewrightServer:
         return {k: v for k, v in result.items() if k not in drop} | {
             "description": description, "attempts": len(result.get("attempts") or [])}
 
-    @server.command(CMD_SIMULATE)
-    async def simulate(ls: TreewrightServer, args: Any = None):
+    @server.command(P.SIMULATE)
+    async def simulate(ls: TreewrightServer, args: Any = None) -> P.SimulationReport | P.NeedTask:
         if not module_available("treewright.sim.api", "simulate"):
             raise RuntimeError("Simulation is not available in this build (treewright.sim.api.simulate is missing).")
         uri = _arg(args, "uri")

@@ -12,15 +12,9 @@ import logging
 from typing import Any
 
 from .. import ide
+from . import protocol as P
 
 log = logging.getLogger("treewright.lsp")
-
-CMD_CONNECT = "treewright.monitor.connect"
-CMD_DISCONNECT = "treewright.monitor.disconnect"
-CMD_BREAKPOINT = "treewright.monitor.breakpoint"
-CMD_BLACKBOARD = "treewright.monitor.blackboard"
-CMD_REPLAY = "treewright.replay.open"
-NOTIFICATION = "treewright/monitor"
 
 
 def _arg(args: Any, name: str, default=None):
@@ -77,8 +71,8 @@ def register(server) -> None:
         if m is not None:
             m.stop(wait=0.5)
 
-    @server.command(CMD_CONNECT)
-    async def connect(ls, args: Any = None):
+    @server.command(P.MONITOR_CONNECT)
+    async def connect(ls, args: Any = None) -> P.MonitorConnected:
         settings = ls.settings.get("monitor") if isinstance(ls.settings.get("monitor"), dict) else {}
         host = str(_arg(args, "host") or settings.get("host") or "localhost")
         port = _arg(args, "port") or settings.get("port") or 1667
@@ -97,7 +91,7 @@ def register(server) -> None:
                     return
                 if ev.get("kind") == "connected":
                     mapped(ls, ev["graph"], state["uri"])
-                ls.protocol.notify(NOTIFICATION, ev)
+                ls.protocol.notify(P.MONITOR_NOTIFICATION, ev)
             try:
                 loop.call_soon_threadsafe(deliver)
             except RuntimeError:  # the loop is closed: the server is going away
@@ -115,16 +109,16 @@ def register(server) -> None:
         mapped(ls, first["graph"], uri)
         return first
 
-    @server.command(CMD_DISCONNECT)
-    async def disconnect(ls, args: Any = None):
+    @server.command(P.MONITOR_DISCONNECT)
+    async def disconnect(ls, args: Any = None) -> P.MonitorDisconnectReply:
         m = state["monitor"]
         state["monitor"] = None
         if m is not None:
             await asyncio.get_running_loop().run_in_executor(None, m.stop)
         return {"disconnected": m is not None}
 
-    @server.command(CMD_BREAKPOINT)
-    async def breakpoint(ls, args: Any = None):
+    @server.command(P.MONITOR_BREAKPOINT)
+    async def breakpoint(ls, args: Any = None) -> P.BreakpointReply:
         m = state["monitor"]
         if m is None:
             raise RuntimeError("no live monitor is connected: run 'Treewright: Connect live monitor' first")
@@ -145,7 +139,7 @@ def register(server) -> None:
             raise RuntimeError(str(e)) from None
         return {"uid": uid, "action": action}
 
-    @server.command(CMD_BLACKBOARD)
+    @server.command(P.MONITOR_BLACKBOARD)
     async def blackboard(ls, args: Any = None):
         m = state["monitor"]
         if m is None:
@@ -155,8 +149,8 @@ def register(server) -> None:
         except Groot2Error as e:
             raise RuntimeError(str(e)) from None
 
-    @server.command(CMD_REPLAY)
-    async def replay(ls, args: Any = None):
+    @server.command(P.REPLAY_OPEN)
+    async def replay(ls, args: Any = None) -> P.ReplayReply:
         path = _arg(args, "path")
         if not path:
             raise ValueError("replay needs {path}: a .btlog or a report.json")

@@ -9,30 +9,6 @@ from typing import Any
 from ..taskdir import set_search_path
 
 
-def _fields(cls) -> set[str]:
-    if dataclasses.is_dataclass(cls):
-        return {f.name for f in dataclasses.fields(cls)}
-    import inspect
-
-    return set(inspect.signature(cls).parameters)
-
-
-def _jsonable(obj: Any) -> Any:
-    if hasattr(obj, "to_dict"):
-        return obj.to_dict()
-    if dataclasses.is_dataclass(obj):
-        return {k: _jsonable(v) for k, v in dataclasses.asdict(obj).items()}
-    if isinstance(obj, dict):
-        return {str(k): _jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_jsonable(v) for v in obj]
-    if isinstance(obj, Path):
-        return str(obj)
-    if isinstance(obj, (str, int, float, bool)) or obj is None:
-        return obj
-    return str(obj)
-
-
 def generate_job(description: str, palette_files: list[str], task: str | None, options: dict, text: str = "",
                  progress=None, cancel=None, task_folders: list[str] | None = None):
     """Generate from a description with the editor's palettes: the setting's files, the task's
@@ -44,7 +20,7 @@ def generate_job(description: str, palette_files: list[str], task: str | None, o
 
     set_search_path(task_folders)
 
-    fields = _fields(api.GenerationRequest)
+    fields = {f.name for f in dataclasses.fields(api.GenerationRequest)}
     kw: dict[str, Any] = {"description": description}
     if task:
         kw["task_id"] = task
@@ -56,19 +32,9 @@ def generate_job(description: str, palette_files: list[str], task: str | None, o
         if k in fields and k not in ("palette", "grammar", "example"):
             kw[k] = v
     result = api.generate(api.GenerationRequest(**kw), progress=progress, cancel=cancel)
-    out = _jsonable(result)
-    if not isinstance(out, dict):
-        out = {"value": out}
-    xml = None
-    for name in ("xml", "text", "tree", "tree_xml"):
-        v = getattr(result, name, None)
-        if isinstance(v, str) and v.strip():
-            xml = v
-            break
-    if xml is None:
+    if not result.text.strip():
         raise RuntimeError("the generator returned no tree")
-    out["xml"] = xml
-    return out
+    return result.to_dict() | {"xml": result.text}  # handlers.generate makes the reply (protocol.GenerateResult)
 
 
 def simulate_job(text: str, task: str, seeds, report_dir, progress=None, cancel=None,
@@ -79,7 +45,4 @@ def simulate_job(text: str, task: str, seeds, report_dir, progress=None, cancel=
 
     report = api.simulate(text, task, seeds=seeds, progress=progress, cancel=cancel, path=path,  # <include>s resolve
                           report_dir=Path(report_dir) if report_dir else None)
-    out = _jsonable(report)
-    if isinstance(out, dict) and "passed" not in out:
-        out["passed"] = bool(getattr(report, "passed", False))
-    return out
+    return report.to_dict()  # protocol.SimulationReport

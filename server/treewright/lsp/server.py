@@ -46,12 +46,6 @@ from .settings import DEFAULT_MODEL_IDLE_MIN, MAX_PALETTE_BYTES, btcpp_version, 
 
 log = logging.getLogger("treewright.lsp")
 
-CMD_FIX_ALL = "treewright.server.fixAll"
-CMD_TREE_GRAPH = "treewright.server.treeGraph"
-CMD_GENERATE = "treewright.generate"
-CMD_SIMULATE = "treewright.simulate"
-CMD_TASKS = "treewright.server.tasks"
-FIX_ALL_KIND = "source.fixAll.treewright"
 SOURCE = "treewright"
 
 _SEVERITY = {
