@@ -83,7 +83,7 @@ def test_the_top_control_stays_open_until_the_named_nodes_are_in(setup):
     desc = "Go to (1, 2), say hi and go to (5, 6)."
     ebnf = build_grammar(pal, GrammarOptions(max_depth=2, max_children=12), grounding=ground(desc, pal))
     prompt = P.build_prompt(P.PromptParts(desc, pal), lm.prompt_style, lm.tokenizer)
-    kw = dict(ebnf=ebnf, max_new_tokens=500, temperature=0.0, seed=1)
+    kw = dict(ebnf=ebnf, max_new_tokens=800, temperature=0.0, seed=1)
     (free,), _ = decode_batch(lm, prompt, k=1, **kw)
     (held,), _ = decode_batch(lm, prompt, k=1, cover=["IsFree"], **kw)
     (done,), _ = decode_batch(lm, prompt, k=1, cover=["MoveTo"], **kw)
@@ -97,5 +97,7 @@ def test_the_top_control_stays_open_until_the_named_nodes_are_in(setup):
     assert "IsFree" not in top_children(free.text) and len(top_children(free.text)) < 12  # closed with room left
     held_children = top_children(held.text)
     assert "IsFree" in held_children or len(held_children) == 12  # kept open until named or full
-    assert len(held_children) > len(top_children(free.text))
+    (short,), _ = decode_batch(lm, prompt, k=1, cover=["IsFree"], **dict(kw, max_new_tokens=250))
+    assert short.text == free.text  # past half the token limit the guard lets the tree end
+    assert len(top_children(free.text)) < len(held_children) <= len(top_children(free.text)) + 2  # at most 2 holds
     assert done.text == free.text  # every named node already there: nothing changes

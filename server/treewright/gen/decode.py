@@ -171,16 +171,22 @@ class CoverGuard:
     node is missing and the only elements open are <root>, <BehaviorTree> and the top control, the
     tokens that would close that control get ``penalty`` subtracted from their logits, so the model
     writes another child instead. It is a bias, not a mask: when closing is all the grammar allows
-    (the control is full), closing stays the choice. Names not in the palette are ignored (no tree can
-    hold them)."""
+    (the control is full), closing stays the choice. It holds the control open at most ``max_holds``
+    times (a model that wrote no named node in two more children would only repeat itself) and not
+    past ``token_budget`` tokens (a tree cut off at the token limit is invalid). Names not in the
+    palette are ignored (no tree can hold them)."""
 
-    def __init__(self, tok, V: int, names: list[str], k: int, penalty: float = 30.0):
+    def __init__(self, tok, V: int, names: list[str], k: int, penalty: float = 30.0, max_holds: int = 2,
+                 token_budget: int | None = None):
         self.tok = tok
         self.close_ids, self.slash_ids = _closing_ids(tok, V)
         self._text: dict[int, str] = {}
         self.names = list(dict.fromkeys(names))
         self.penalty = float(penalty)
-        self.rows = [{"text": "", "pos": 0, "stack": [], "seen": set()} for _ in range(k)]
+        self.max_holds = max_holds
+        self.token_budget = token_budget
+        self.rows = [{"text": "", "pos": 0, "stack": [], "seen": set(), "n": 0, "children": 0, "held_at": -1, "holds": 0}
+                     for _ in range(k)]
 
     def piece(self, token: int) -> str:
         t = self._text.get(token)
@@ -194,15 +200,20 @@ class CoverGuard:
     def push(self, i: int, token: int) -> None:
         r = self.rows[i]
         r["text"] += self.piece(token)
+        r["n"] += 1
         for m in _TAG.finditer(r["text"], r["pos"]):
             closing, name, _attrs, selfclosing = m.groups()
             if closing:
                 if r["stack"]:
                     r["stack"].pop()
+                    if len(r["stack"]) == 3:
+                        r["children"] += 1  # a child of the top control ended
             else:
                 r["seen"].add(name)
                 if not selfclosing:
                     r["stack"].append(name)
+                elif len(r["stack"]) == 3:
+                    r["children"] += 1
             r["pos"] = m.end()
 
     def _would_close_top(self, i: int, piece: str) -> bool:
@@ -225,8 +236,10 @@ class CoverGuard:
         import torch
 
         r = self.rows[i]
-        if len(r["stack"]) != 3 or not self.missing(i):
+        if len(r["stack"]) != 3 or not self.missing(i) or r["holds"] > self.max_holds:
             return
+        if self.token_budget is not None and r["n"] >= self.token_budget:
+            return  # past half the token limit: let the tree end rather than be cut off
         tail = r["text"][r["pos"]:]
         # a token that closes the control holds "</" (possibly after the end of a leaf's tag: "/></"),
         # or, right after a "<", starts with "/"
@@ -242,7 +255,14 @@ class CoverGuard:
             return
         bad = [j for j, t in zip(pos.tolist(), toks.tolist()) if self._would_close_top(i, self.piece(t))]
         if bad:
-            logits[torch.tensor(bad, dtype=torch.long)] -= self.penalty
+            bad_t = torch.tensor(bad, dtype=torch.long)
+            if r["held_at"] != r["children"] and bool(logits[bad_t].max() >= logits.max()):
+                # the model's first choice is to close: a hold (one per child written)
+                r["held_at"] = r["children"]
+                r["holds"] += 1
+                if r["holds"] > self.max_holds:
+                    return  # it was kept open max_holds times and wrote no named node: let it close
+            logits[bad_t] -= self.penalty
 
 
 def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_tokens: int, temperature: float,
@@ -290,7 +310,7 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
             raise Cancelled()
 
     head = _Head(model, V) if (ebnf is not None and pruned_head) else None
-    guard = CoverGuard(tok, V, cover, k) if cover else None
+    guard = CoverGuard(tok, V, cover, k, token_budget=max_new_tokens // 2) if cover else None
 
     def temp_of(i: int) -> float:
         """Sampled rows get rising temperatures (T, T(1+spread), ...): a fine-tuned model is so sure
