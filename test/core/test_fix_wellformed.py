@@ -18,8 +18,8 @@ from treewright.bt.scan import scan_tags
 from treewright.bt.text import TextEdit, apply_edits
 from treewright.check import check_text
 from treewright.fix import apply_fix, fix_all
-from treewright.fix import verify
-from treewright.fix.edits import escape_attr
+from treewright.bt import verify
+from treewright.bt.edits import escape_attr
 
 from core_helpers import NAV2_PALETTE, NAV2_TREES, v4
 

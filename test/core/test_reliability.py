@@ -25,7 +25,7 @@ from treewright.bt.palette import Palette
 from treewright.bt.parse import MAX_BYTES, parse_xml
 from treewright.check import check_source, check_text
 from treewright.cli import main
-from treewright.sim.script import MAX_NESTING, ScriptError, ScriptSyntaxError, parse_script
+from treewright.bt.script import MAX_NESTING, ScriptError, ScriptSyntaxError, parse_script
 
 SERVER = Path(treewright.__file__).resolve().parent
 BAD = ('<root BTCPP_format="4" main_tree_to_execute="M">\n  <BehaviorTree ID="M">\n    <Sequence>\n'

@@ -197,10 +197,10 @@ async def test_palette_in_a_non_text_encoding_does_not_end_diagnostics(client: L
     configure(client, {"palettes": ["b64.xml"]})
     uri = uri_of(client, "main.xml")
     client.editor.open(uri, TREE)
-    diags = await client.editor.diagnostics(uri, timeout=5)
+    await client.editor.diagnostics(uri, timeout=5)  # a first check may run before the new settings arrive
     # read as UTF-8 like tinyxml2 does, or refused with a warning naming it: either way the file is checked
-    assert any(d.code == "palette" and "b64.xml" in d.message for d in diags) or \
-        not [d for d in diags if d.code == "BT030"], diags
+    await latest(client, uri, lambda ds: any(d.code == "palette" and "b64.xml" in d.message for d in ds)
+                 or not [d for d in ds if d.code == "BT030"])
     await another_document_is_checked(client)
     v = client.editor.replace_all(uri, TREE.replace("<FlyTo", "<Sequnce"))
     assert any("Sequnce" in d.message for d in await client.editor.diagnostics(uri, v, timeout=5))

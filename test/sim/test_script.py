@@ -5,7 +5,7 @@ import behaviortreepy as bt
 import pytest
 
 from treewright.sim.executor import Blackboard
-from treewright.sim.script import ScriptError, ScriptSyntaxError, parse_script, validate_script
+from treewright.bt.script import ScriptError, ScriptSyntaxError, parse_script, validate_script
 
 
 def run(code: str, **init):

@@ -1,13 +1,17 @@
 """A BehaviorTree.CPP document: its trees, models and the palette it sees."""
 from __future__ import annotations
 
+import os
 import re
 from dataclasses import dataclass
 
 from lxml import etree
 
+from ..cancel import checkpoint
+from .files import FILES, read_regular
 from .palette import Palette, models_from_tree_nodes_model
 from .parse import ParsedXml, parse_xml
+from .source import decode
 
 EXPLICIT_TAGS = frozenset(["Action", "Condition", "Control", "Decorator", "SubTree"])
 #: names and attributes that only BehaviorTree.CPP 3 knows: a file without BTCPP_format using them is a v3 file
@@ -138,10 +142,6 @@ class Document:
 
         Only regular files of at most 20 MiB are read (a FIFO or device is reported, never waited on), and
         what each file holds is cached until it changes (treewright.bt.files)."""
-        import os
-
-        from ..cancel import checkpoint
-
         models = []
         seen = {os.path.realpath(self.path)} if self.path else set()
         todo = [(c.get("path"), c.get("ros_pkg"), c, os.path.dirname(os.path.realpath(self.path)) if self.path else None, True)
@@ -220,10 +220,6 @@ def _problem_of_parse(src, sub) -> str | None:
 
 
 def _read_included(full: str) -> IncludedFile:
-    from .files import read_regular
-    from .palette import models_from_tree_nodes_model as models_of
-    from .source import decode
-
     data = read_regular(full)
     try:
         src = decode(data)
@@ -242,7 +238,7 @@ def _read_included(full: str) -> IncludedFile:
                 if callees:
                     calls.append((c.get("ID"), callees))
             elif c.tag == "TreeNodesModel":
-                models.extend(models_of(c, full))
+                models.extend(models_from_tree_nodes_model(c, full))
             elif c.tag == "include":
                 includes.append((c.get("path"), c.get("ros_pkg")))
     return IncludedFile(tuple(trees), tuple(models), tuple(includes), problem, tuple(calls))
@@ -251,8 +247,6 @@ def _read_included(full: str) -> IncludedFile:
 def read_included(full: str) -> IncludedFile:
     """The trees, models and includes of an included file; cached until the file changes. Raises OSError
     (FIFO, device, directory, over 20 MiB, missing) with a clear strerror."""
-    from .files import FILES
-
     return FILES.get(full, _read_included, "include")
 
 

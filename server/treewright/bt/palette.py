@@ -14,7 +14,9 @@ from pathlib import Path
 
 from .. import SCHEMAS
 from . import version as V
+from .files import FILES, read_regular
 from .parse import parse_xml
+from .source import decode
 
 CATEGORIES = ("Action", "Condition", "Control", "Decorator", "SubTree")
 PORT_TAGS = {"input_port": "input", "output_port": "output", "inout_port": "inout", "bidirectional_port": "inout"}
@@ -130,9 +132,6 @@ def models_from_tree_nodes_model(tnm, source: str) -> list[NodeModel]:
 
 def _load_file(path: str) -> tuple[NodeModel, ...]:
     """The models of one palette file (a regular file of at most 20 MB); PaletteError says what is wrong."""
-    from .files import read_regular
-    from .source import decode
-
     try:
         data = read_regular(path)
     except OSError as e:
@@ -158,8 +157,6 @@ def _load_file(path: str) -> tuple[NodeModel, ...]:
 def load_palette_file(path: str | Path) -> list[NodeModel]:
     """The models of a palette file, cached until the file changes (path, mtime, size: treewright.bt.files).
     Only regular files are read: a FIFO, device or directory is a PaletteError, never a wait."""
-    from .files import FILES
-
     p = Path(path)
     try:
         full = str(p.resolve())

@@ -20,6 +20,8 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..atomic import write_bytes
+
 _DECL_ENCODING = re.compile(rb"""\A(?:\xef\xbb\xbf)?\s*<\?xml[^>]*?\bencoding\s*=\s*["']([A-Za-z][A-Za-z0-9._-]*)["']""")
 _BOMS = ((codecs.BOM_UTF32_LE, "utf-32"), (codecs.BOM_UTF32_BE, "utf-32"),
          (codecs.BOM_UTF16_LE, "utf-16"), (codecs.BOM_UTF16_BE, "utf-16"))
@@ -130,6 +132,4 @@ def read(path: str | Path) -> Source:
 
 def write(path: str | Path, text: str, encoding: str) -> None:
     """Write the text back in its encoding, atomically (treewright.atomic)."""
-    from ..atomic import write_bytes
-
     write_bytes(path, encode(text, encoding))

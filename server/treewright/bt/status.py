@@ -4,6 +4,8 @@ Groot2 publisher send them, and the publisher's code for a node gone IDLE: 10 + 
 (``groot2_publisher.cpp``, IDLE_FROM_SUCCESS = 12, ...)."""
 from __future__ import annotations
 
+from enum import Enum
+
 IDLE = "IDLE"
 RUNNING = "RUNNING"
 SUCCESS = "SUCCESS"
@@ -33,3 +35,15 @@ def from_groot2(code: int) -> tuple[str, str | None]:
         last = name_of(code - IDLE_FROM)
         return IDLE, (None if last == IDLE else last)
     return name_of(code), None
+
+
+class Status(str, Enum):
+    """A node's status as the executor holds it (equal to its name: ``Status.SUCCESS == "SUCCESS"``)."""
+    IDLE = "IDLE"
+    RUNNING = "RUNNING"
+    SUCCESS = "SUCCESS"
+    FAILURE = "FAILURE"
+    SKIPPED = "SKIPPED"
+
+    def __str__(self) -> str:
+        return self.value

@@ -33,6 +33,7 @@ The validator (check/types.py) and the executor (sim/executor.py) both read this
 """
 from __future__ import annotations
 
+import json
 import math
 import re
 from dataclasses import dataclass
@@ -330,8 +331,6 @@ def _convert_composite(lay: Layout, text: str) -> Conversion:
     if text.startswith("json:") and lay.json == "app":
         return Conversion(text)  # the application's convertFromJSON judges it
     if text.startswith("json:") and lay.json == "bt":  # nlohmann::json::parse(...).get<std::vector<T>>()
-        import json
-
         try:
             data = json.loads(text[5:], parse_constant=_reject_constant)
         except ValueError:

@@ -9,7 +9,11 @@ from __future__ import annotations
 from ..bt.document import Document
 from ..bt.palette import Palette
 from ..bt.project import Project, project_for
-from ..bt.text import TextEdit
+from ..bt.parse import ParsedXml
+from ..bt.text import Span, TextEdit
+from ..bt.verify import FixVerifier
+from ..cancel import checkpoint
+from . import flow, names, nodes, size, structure
 from .context import CheckContext
 from .diagnostic import Diagnostic, Fix, Severity
 
@@ -17,8 +21,6 @@ __all__ = ["check_text", "check_source", "check_document", "Diagnostic", "Fix", 
 
 
 def check_document(doc: Document) -> list[Diagnostic]:
-    from . import flow, names, nodes, size, structure
-
     ctx = CheckContext(doc)
     if doc.root is None:
         p = doc.parsed.problem
@@ -33,10 +35,20 @@ def check_document(doc: Document) -> list[Diagnostic]:
         size.check_size(ctx)
         flow.check_blackboard(ctx, collected)
     ctx.diagnostics.sort(key=lambda d: (d.span.start, d.code))
-    from ..fix.verify import drop_unparsable
-
     drop_unparsable(doc.parsed, ctx.diagnostics)  # offer no fix whose result does not parse
     return ctx.diagnostics
+
+
+def drop_unparsable(parsed: ParsedXml, diagnostics: list[Diagnostic], full_parse_below: int | None = None) -> None:
+    """Remove, in place, every fix whose result would not parse (treewright.bt.verify)."""
+    if parsed.root is None or not any(d.fixes for d in diagnostics):
+        return
+    v = FixVerifier(parsed, full_parse_below)
+    for k, d in enumerate(diagnostics):
+        if d.fixes:
+            d.fixes = [f for f in d.fixes if v.ok(f.edits)]
+        if k & 1023 == 0:
+            checkpoint()  # a newer text superseded this check: stop here too
 
 
 def _tolerated_fixes(text: str, span) -> list[Fix]:
@@ -68,13 +80,9 @@ def check_source(source, palette: Palette | None = None, path: str | None = None
     cannot be read in."""
     doc, diags = check_text(source.text, palette, path=path, project=project)
     if source.problem:
-        from ..bt.text import Span
-
         diags.insert(0, Diagnostic("BT003", Severity.ERROR, source.problem, Span(0, 0)))
     declared = source.declared
     if declared:
-        from ..bt.text import Span, TextEdit
-
         start, end = source.declared_span or (0, 0)
         fixes = [Fix('Declare encoding="UTF-8"', [TextEdit(start, end, "UTF-8")], kind="format")] if end > start else []
         diags.insert(0, Diagnostic("BT001", Severity.ERROR, declared, Span(start, end), fixes))

@@ -6,15 +6,20 @@ import json
 import sys
 from pathlib import Path
 
+from .. import atomic
+from ..bt import source
 from ..bt import version as BTV
 from ..bt.palette import Palette, PaletteError
 from ..bt.palette import resolve as resolve_palette
 from ..bt.project import Project
 from ..bt.text import TextIndex
+from ..bt.xsd import write_xsd
 from ..errors import UsageError
+from ..fix import fix_all
 from ..lint.github import annotation
 from ..lint.sarif import sarif_log
 from ..taskdir import task_palette
+from . import Severity, check_source
 
 
 def add_palette_args(p: argparse.ArgumentParser) -> None:
@@ -54,8 +59,6 @@ def palette_from_args(args) -> Palette:
 
 def read_input(path: str):
     """The file (or standard input for '-') as a treewright.bt.source.Source."""
-    from ..bt import source
-
     try:
         data = sys.stdin.buffer.read() if path == "-" else Path(path).read_bytes()
     except OSError as e:
@@ -120,8 +123,6 @@ def _text_line(file: str, d: dict) -> str:
 
 
 def run_check(args) -> int:
-    from . import Severity, check_source
-
     palette = palette_from_args(args)
     texts = [(f, read_input(f)) for f in args.files]  # read all first: I/O errors exit 2 before output
     files = [f for f in args.files if f != "-"]
@@ -153,9 +154,6 @@ def run_check(args) -> int:
 
 
 def run_fix(args) -> int:
-    from ..bt import source
-    from ..fix import fix_all
-
     palette = palette_from_args(args)
     src = read_input(args.file)
     only = [c.strip() for c in args.only.split(",") if c.strip()] if args.only else None
@@ -193,8 +191,6 @@ def run_fix(args) -> int:
 
 def _write_file(target: str, data: bytes) -> None:
     """Write a whole file atomically (the original stays intact if the write fails); I/O errors exit 2."""
-    from .. import atomic
-
     try:
         atomic.write_bytes(target, data)
     except OSError as e:
@@ -202,8 +198,6 @@ def _write_file(target: str, data: bytes) -> None:
 
 
 def run_schema(args) -> int:
-    from ..bt.xsd import write_xsd
-
     palette = palette_from_args(args)
     _write_file(args.output, write_xsd(palette).encode("utf-8"))
     print(f"wrote {args.output} ({len(palette.nodes)} node types)", file=sys.stderr)

@@ -11,7 +11,7 @@ import re
 
 from ..bt.document import EXPLICIT_TAGS, node_type
 from ..bt.text import TextEdit
-from ..fix import edits as E
+from ..bt import edits as E
 
 #: v3 node names and their v4 names
 V3_RENAMES = {

@@ -13,7 +13,8 @@ from ..bt import version as V
 from ..bt.document import EXPLICIT_TAGS
 from ..bt.names import allowed_port_name
 from ..bt.palette import RESERVED_ATTRS, SCRIPT_ATTRS, NodeModel
-from ..fix import edits as E
+from ..bt.text import TextEdit
+from ..bt import edits as E
 from . import migrate, types
 from .context import CheckContext, confident, did_you_mean, suggest
 from .diagnostic import Fix, Severity
@@ -231,8 +232,6 @@ def _unknown(ctx: CheckContext, el, ntype: str, tag: str, trees, v3: bool) -> No
         return
     if ntype in trees and tag not in EXPLICIT_TAGS:
         p = parsed.pos(el)
-        from ..bt.text import TextEdit
-
         ctx.report(
             "BT034",
             Severity.ERROR,

@@ -3,12 +3,12 @@
 Scripts appear in Script/ScriptCondition `code`, Precondition `if` and the
 pre/post-condition attributes (_skipIf, _onSuccess, ...). BT.CPP parses them
 when the tree is created and refuses a script that does not parse; the parser
-is the executor's own (treewright.sim.script), so check and simulation agree.
+is the executor's own (treewright.bt.script), so check and simulation agree.
 """
 from __future__ import annotations
 
+from ..bt.script import ScriptSyntaxError, parse_script
 from ..bt.text import Span
-from ..sim.script import ScriptSyntaxError, parse_script
 from .context import CheckContext
 from .diagnostic import Severity
 

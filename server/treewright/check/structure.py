@@ -2,7 +2,8 @@
 from __future__ import annotations
 
 from ..bt.document import element_children, is_element
-from ..fix import edits as E
+from ..bt.text import TextEdit
+from ..bt import edits as E
 from . import migrate
 from .context import CheckContext, confident, did_you_mean, suggest
 from .diagnostic import Fix, Severity
@@ -198,7 +199,5 @@ def check_trees(ctx: CheckContext) -> None:
 
 
 def _wrap_edits(ctx, kids, wrapper: str):
-    from ..bt.text import TextEdit
-
     first, last = ctx.parsed.pos(kids[0]), ctx.parsed.pos(kids[-1])
     return [TextEdit(first.start, first.start, f"<{wrapper}>\n"), TextEdit(last.end, last.end, f"\n</{wrapper}>")]

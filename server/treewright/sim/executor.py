@@ -79,7 +79,6 @@ import threading
 import time
 from collections import deque
 from dataclasses import dataclass
-from enum import Enum
 from typing import Any, Callable
 
 from ..bt import types as BTT
@@ -87,17 +86,9 @@ from ..bt.document import Document, element_children, node_type
 from ..bt.palette import RESERVED_ATTRS, NodeModel
 from ..cancel import Cancelled
 from ..check.size import MAX_TREE_NODES, Sizes
-from .script import (
-    STRING_TYPES,
-    Script,
-    ScriptError,
-    ScriptSyntaxError,
-    assign_value,
-    format_value,
-    is_number,
-    parse_script,
-    to_bool,
-)
+from ..bt.script import Script, ScriptError, ScriptSyntaxError, assign_value, parse_script, to_bool
+from ..bt.status import Status
+from ..bt.values import STRING_TYPES, convert_from_string, convert_value, format_value, norm_type
 
 __all__ = [
     "Status",
@@ -122,21 +113,11 @@ __all__ = [
 ]
 
 
-class Status(str, Enum):
-    IDLE = "IDLE"
-    RUNNING = "RUNNING"
-    SUCCESS = "SUCCESS"
-    FAILURE = "FAILURE"
-    SKIPPED = "SKIPPED"
-
-    def __str__(self) -> str:
-        return self.value
-
-
 IDLE, RUNNING, SUCCESS, FAILURE, SKIPPED = (
     Status.IDLE, Status.RUNNING, Status.SUCCESS, Status.FAILURE, Status.SKIPPED
 )
 _TIME_EPS = 1e-9
+_INT_RE = re.compile(r"[+-]?\d+$")
 _BY_VALUE = {s.value: s for s in Status}
 
 
@@ -162,121 +143,7 @@ class WallTimeExceeded(Exception):
 
 
 # ---------------------------------------------------------------------------
-# values and type conversion
-
-# the one type table (treewright.bt.types): the names of each family of kinds
-_INT_TYPES = frozenset(n for n, k in BTT.TYPE_KINDS.items() if k in BTT.SIGNED)
-_UINT_TYPES = frozenset(n for n, k in BTT.TYPE_KINDS.items() if k in BTT.UNSIGNED or k == "stoul")
-_FLOAT_TYPES = frozenset(n for n, k in BTT.TYPE_KINDS.items() if k in BTT.FLOATING)
-_BOOL_TYPES = frozenset(n for n, k in BTT.TYPE_KINDS.items() if k == "bool")
-_STATUS_TYPES = frozenset(n for n, k in BTT.TYPE_KINDS.items() if k == "status")
-_INT_RE = re.compile(r"[+-]?\d+$")
-_SEQ_RE = re.compile(r"^(?:std::)?(?:shared_ptr<\s*)?(?:std::)?(vector|deque|list)<\s*(.+?)\s*>\s*>?$")
-_TRUE = frozenset(["true", "True", "TRUE", "1"])
-_FALSE = frozenset(["false", "False", "FALSE", "0"])
-
-
-def _norm_type(t: str | None) -> str | None:
-    if not t:
-        return None
-    t = t.strip()
-    for prefix in ("const ",):
-        if t.startswith(prefix):
-            t = t[len(prefix):]
-    return t
-
-
-def canonical_type(t: str | None) -> str | None:
-    """One name per C++ type; None for 'any type' (BT::Any, AnyTypeAllowed, no type)."""
-    return BTT.canonical(_norm_type(t))
-
-
-python_type_name = BTT.python_type_name
-
-
-def _seq_elem(t: str) -> str | None:
-    m = _SEQ_RE.match(t.replace("std::shared_ptr<", "shared_ptr<"))
-    return m.group(2) if m else None
-
-
-def convert_from_string(s: str, type_name: str | None):
-    """BT.CPP's convertFromString<T> for the port type names of a palette.
-
-    Unknown (user) types stay strings: the leaf that declared them parses them.
-    Raises ValueError with a message naming the type."""
-    t = _norm_type(type_name)
-    if t is None or t in STRING_TYPES:
-        return s
-    k = BTT.kind(t)
-    if k in BTT.NUMERIC or k in ("bool", "status", "stoul"):
-        try:
-            v = BTT.convert(k, s).value  # BT.CPP 4.10's convertFromString: "2.5" is 2 for an int
-        except BTT.ConversionError as e:
-            raise ValueError(f"{e} (port type {t})") from None
-        return Status(v) if k == "status" else v
-    if k == "pointer":  # BT.CPP cannot make a std::shared_ptr from text
-        try:
-            return BTT.convert(k, s).value
-        except BTT.ConversionError as e:
-            raise ValueError(f"{e} (port type {t}): can not convert this text") from None
-    if k in BTT.COMPOSITES:  # BT.CPP's vectors and Nav2's messages, split at ';' as BT.CPP does
-        try:
-            v = BTT.convert(k, s).value
-        except BTT.ConversionError as e:
-            raise ValueError(f"{e} (port type {t})") from None
-        if k.startswith("vector_") and isinstance(v, list):
-            return deque(v)
-        return s  # a message: the leaf that declared it reads the text
-    elem = _seq_elem(t)
-    if elem is not None:
-        if s == "":
-            return deque()
-        return deque(convert_from_string(p, elem) for p in s.split(";"))
-    return s
-
-
-def convert_value(v, type_name: str | None):
-    """Convert an already typed value to a port type (ints, doubles, bools, strings)."""
-    t = _norm_type(type_name)
-    if v is None or t is None or t in ("BT::Any", "Any", "AnyTypeAllowed"):
-        return v
-    if isinstance(v, str):
-        return convert_from_string(v, t)
-    if t in STRING_TYPES:
-        return format_value(v) if (is_number(v) or isinstance(v, Status)) else v
-    if t in _INT_TYPES or t in _UINT_TYPES:
-        if isinstance(v, bool):
-            return int(v)
-        if isinstance(v, int):
-            if t in _UINT_TYPES and v < 0:
-                raise ValueError(f"can't convert the negative value {v} to {t}")
-            return v
-        if isinstance(v, float):
-            if v.is_integer():
-                return int(v)
-            raise ValueError(f"Invalid floating point to integer conversion ({v})")
-        return v
-    if t in _FLOAT_TYPES:
-        if is_number(v):
-            return float(v)
-        return v
-    if t in _BOOL_TYPES:
-        if isinstance(v, bool):
-            return v
-        if isinstance(v, int):
-            if v in (0, 1):
-                return bool(v)
-            raise ValueError(f"can't convert the integer {v} to bool")
-        if isinstance(v, float):
-            return v != 0.0
-        return v
-    if t in _STATUS_TYPES:
-        return v
-    elem = _seq_elem(t)
-    if elem is not None and isinstance(v, (list, tuple)):
-        return deque(v)
-    return v
-
+# values (conversion to a port type: treewright.bt.values)
 
 def _is_pointer(raw: str) -> bool:
     return len(raw) >= 3 and raw[0] == "{" and raw[-1] == "}"
@@ -294,7 +161,7 @@ class Entry:
 
     def __init__(self, value=None, type_name: str | None = None, bb=None):
         self.value = value
-        self.type = _norm_type(type_name)
+        self.type = norm_type(type_name)
         self.seq = 0
         self.stamp = 0.0
         self._bb = bb
@@ -836,7 +703,7 @@ class Node:
             raise PortError(f"{self.info.type} (line {self.info.line}): port [{port}]: {err}",
                             self.info.line, self.info.path) from None
         e = self.bb.get_entry(key) or self.bb.create_entry(key, t)
-        if e.type is not None and e.type != _norm_type(t):
+        if e.type is not None and e.type != norm_type(t):
             try:
                 value = convert_value(value, e.type)
             except ValueError as err:
@@ -2064,7 +1931,7 @@ class Executor:
         else:
             self.root_blackboard = Blackboard(clock=self.clock)
             for k, v in (blackboard or {}).items():
-                e = self.root_blackboard.create_entry(k, python_type_name(v))
+                e = self.root_blackboard.create_entry(k, BTT.python_type_name(v))
                 e.value = v
                 e.touch()
         if enums:
@@ -2179,7 +2046,7 @@ class Executor:
                 continue
             pm = model.ports.get(pname)
             t = pm.type if pm is not None else None
-            if t is not None and _norm_type(t) in ("BT::Any", "Any", "AnyTypeAllowed"):
+            if t is not None and norm_type(t) in ("BT::Any", "Any", "AnyTypeAllowed"):
                 t = None
             if not key:
                 continue

@@ -1,4 +1,5 @@
-"""Is the text a fix leaves still well-formed XML? Checked for every fix before it is offered.
+"""Is the text some edits leave still well-formed XML? The checker asks it for every fix before the fix
+is offered (treewright.check.drop_unparsable).
 
 A fix is a few edits in a well-formed document. Reparsing the whole result per fix would cost a
 parse per finding (a file with 20,000 findings), so the check is local and exact:
@@ -22,8 +23,9 @@ import threading
 
 from lxml import etree
 
-from ..bt.parse import MAX_BYTES, ParsedXml, TagPos, parse_xml
-from ..bt.text import TextEdit, apply_edits
+from .parse import MAX_BYTES, ParsedXml, TagPos, parse_xml
+from .scan import scan_tags
+from .text import TextEdit, apply_edits
 
 #: documents up to this many characters are reparsed whole for each fix
 FULL_PARSE_BELOW = 16384
@@ -111,8 +113,6 @@ class FixVerifier:
     # -- local checks -----------------------------------------------------------------------
     def _table(self) -> list[TagPos]:
         if self._tags is None:
-            from ..bt.scan import scan_tags
-
             self._tags = tags = scan_tags(self.text)
             self._starts = [t.start for t in tags]
             depth = []
@@ -192,17 +192,3 @@ class FixVerifier:
         window = apply_edits(text[w0:w1], [TextEdit(x.start - w0, x.end - w0, x.new_text) for x in edits])
         levels = self._depth[p] + 1
         return _wellformed("<w>" * levels + window + "</w>" * levels)
-
-
-def drop_unparsable(parsed: ParsedXml, diagnostics, full_parse_below: int | None = None) -> None:
-    """Remove, in place, every fix whose result would not parse (see the module docstring)."""
-    if parsed.root is None or not any(d.fixes for d in diagnostics):
-        return
-    from ..cancel import checkpoint
-
-    v = FixVerifier(parsed, full_parse_below)
-    for k, d in enumerate(diagnostics):
-        if d.fixes:
-            d.fixes = [f for f in d.fixes if v.ok(f.edits)]
-        if k & 1023 == 0:
-            checkpoint()  # a newer text superseded this check: stop here too

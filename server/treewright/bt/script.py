@@ -42,6 +42,8 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 
+from .values import STRING_TYPES, convert_from_string, convert_value, format_value, is_number  # noqa: F401 (API)
+
 __all__ = [
     "ScriptError",
     "ScriptSyntaxError",
@@ -167,27 +169,6 @@ def tokenize(src: str) -> list[Token]:
 
 # ---------------------------------------------------------------------------
 # values
-
-def is_number(v) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, str)
-
-
-def format_value(v) -> str:
-    """A value as BT.CPP's Any would print it as std::string."""
-    if isinstance(v, str):
-        return v
-    if isinstance(v, bool):
-        return "1" if v else "0"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, float):
-        if math.isnan(v) or math.isinf(v):
-            return str(v)
-        return "%f" % v
-    if hasattr(v, "value") and hasattr(v, "name"):  # an Enum such as Status
-        return str(v.value)
-    return str(v)
-
 
 def _num(v) -> float:
     return float(v)
@@ -532,8 +513,6 @@ def assign_value(entry, value, key, enums=None):
         return value
     if isinstance(value, str) and not isinstance(cur, str):
         if etype and etype not in STRING_TYPES:
-            from .executor import convert_from_string  # local: avoid a cycle at import
-
             try:
                 return convert_from_string(value, etype)
             except ValueError as e:
@@ -547,8 +526,6 @@ def assign_value(entry, value, key, enums=None):
             f"can't convert to {type_name(cur)}"
         )
     if cur is None:
-        from .executor import convert_value
-
         try:
             return convert_value(value, etype)
         except ValueError as e:
@@ -556,7 +533,6 @@ def assign_value(entry, value, key, enums=None):
     return coerce_like(cur, value, key)
 
 
-STRING_TYPES = frozenset(["std::string", "string", "str", "BT::Any", "Any", "AnyTypeAllowed"])
 
 
 # ---------------------------------------------------------------------------

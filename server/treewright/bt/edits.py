@@ -6,8 +6,8 @@ else keeps the surrounding layout and comments.
 """
 from __future__ import annotations
 
-from ..bt.parse import ParsedXml, TagPos
-from ..bt.text import TextEdit
+from .parse import ParsedXml, TagPos
+from .text import TextEdit
 
 
 def _line_bounds(text: str, start: int, end: int) -> tuple[int, int] | None:
