@@ -30,7 +30,9 @@ PAL = Palette("4", [
 
 
 def parses(text: str) -> bool:
-    return parse_xml(text).root is not None
+    """XML (these documents have no spot that only tinyxml2 reads, and a fix must not add one)."""
+    p = parse_xml(text)
+    return p.root is not None and not p.tolerated
 
 
 @pytest.fixture(params=["whole", "local"])
@@ -102,7 +104,7 @@ def test_guard_ranks_a_parse_error_worse_than_any_findings():
     (v4('    <MoveTo x="1" y="2"/>'), "remove element", True),
     (v4('    <MoveTo x="1" y="2"/>'), "drop slash", False),
     (v4('    <!-- c --><MoveTo x="1"/>'), "cut comment", False),
-    (v4('    <MoveTo x="1"/>&amp;'), "split reference", False),
+    (v4('    <MoveTo x="1"/>&amp;'), "split reference", False),  # &mp;: only tinyxml2 reads it (BT007)
     (v4('    <Sequence><MoveTo x="1"/></Sequence>'), "rename tag one side", False),
     (v4('    <Sequence><MoveTo x="1"/></Sequence>'), "unwrap", True),
 ])

@@ -167,7 +167,7 @@ def test_cli_generate_json_and_output(tiny_model_dir, tmp_path, capsys, typed_pa
     j = json.loads(capsys.readouterr().out)
     assert rc == 0 and j["ok"] and out.read_text().strip() == j["tree"].strip()
     assert sum(a["new_tokens"] for a in j["attempts"]) == j["tokens"]["generated"] and "Beep" in j["prompt"]
-    assert j["selection"]["of"] == 4 and "candidate" in j["selection"]["reason"]  # default: 4 candidates, one batch
+    assert j["selection"]["of"] == 8 and "candidate" in j["selection"]["reason"]  # default: 8 candidates, one batch
     _, diags = check_text(out.read_text(), Palette.from_files([pal]))
     assert not _errors(diags)
     # usage errors: exit 2 with a message

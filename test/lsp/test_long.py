@@ -142,9 +142,11 @@ async def test_generate_inserts_below_the_comment(client: LanguageClient, tiny_m
     assert new.startswith(head) and new.endswith(tail) and len(new) > len(text)
     inserted = new[len(head):len(new) - len(tail)]
     assert inserted.startswith("  <") and inserted.endswith("\n"), inserted  # indented like the comment
-    assert res["attempts"] == 4 and isinstance(res["ok"], bool) and "GoTo" in res["palette_nodes"]
-    # the editor's Generate uses generate's default (4 candidates, one batch) and says which won and why
-    assert res["selection"]["of"] == 4 and "candidate" in res["selection"]["reason"]
+    from treewright.gen.api import DEFAULT_SAMPLES
+
+    assert DEFAULT_SAMPLES == 8 and res["attempts"] == DEFAULT_SAMPLES and isinstance(res["ok"], bool) and "GoTo" in res["palette_nodes"]
+    # the editor's Generate uses generate's default (8 candidates, one batch) and says which won and why
+    assert res["selection"]["of"] == DEFAULT_SAMPLES and "candidate" in res["selection"]["reason"]
     kinds = _kinds(client)
     assert kinds[0] == "WorkDoneProgressBegin" and kinds[-1] == "WorkDoneProgressEnd"
 

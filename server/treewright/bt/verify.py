@@ -53,9 +53,12 @@ def _wellformed(fragment: str) -> bool:
         return False
 
 
-def result_parses(text: str) -> bool:
-    """Does treewright's parser accept the text (what a fix's result must satisfy)?"""
-    return parse_xml(text).root is not None
+def result_parses(text: str, tolerated: int | None = None) -> bool:
+    """Does treewright's parser accept the text (what a fix's result must satisfy)? With ``tolerated``,
+    also: no more spots that only tinyxml2 accepts (BT007: a bare '&', an unknown entity) than that,
+    so a fix never turns XML into something only BehaviorTree.CPP reads."""
+    p = parse_xml(text)
+    return p.root is not None and (tolerated is None or len(p.tolerated) <= tolerated)
 
 
 class FixVerifier:
@@ -95,8 +98,8 @@ class FixVerifier:
             verdict = self._local(edits, lo, hi)
         except ValueError:  # overlapping edits
             return False
-        if verdict is None or (verdict is False and self.ns):
-            return self._full(edits)
+        if verdict is None or (verdict is False and (self.ns or self.parsed.tolerated)):
+            return self._full(edits)  # (strict XML refused a fragment that may hold a spot tinyxml2 takes)
         return verdict
 
     def _full(self, edits) -> bool:
@@ -108,7 +111,7 @@ class FixVerifier:
             if self.budget < len(new):
                 return False  # out of budget: offer nothing unproven
             self.budget -= len(new)
-        return result_parses(new)
+        return result_parses(new, len(self.parsed.tolerated))
 
     # -- local checks -----------------------------------------------------------------------
     def _table(self) -> list[TagPos]:
