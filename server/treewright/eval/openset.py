@@ -111,7 +111,9 @@ def render_markdown(rep: dict) -> str:
         "# Generation on descriptions with their own palettes",
         "",
         f"{n} cases from `{rep['cases_file']}`, model `{rep['model']}`, {rep['samples']} candidates per case "
-        f"(the default of `treewright generate`), seed {rep['seed']}; no simulation (there is no task).",
+        f"(the default of `treewright generate`), seed {rep['seed']}; no simulation (there is no task)"
+        + ("; with `--no-cover` (the top control may close before every named action is in)." if rep.get("cover") is False
+           else "; named actions kept in by the cover guard (the default)."),
         "",
         f"- valid (no validator error): **{s['valid']}/{n}**",
         f"- every named action used: **{s['every_action_used']}/{n}** ({s['actions'][0]}/{s['actions'][1]} actions)",

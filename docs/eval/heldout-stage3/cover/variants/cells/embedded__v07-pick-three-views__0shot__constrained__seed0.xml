@@ -1,0 +1,34 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Fallback>
+      <Sequence>
+        <PerformObservation/>
+        <EstimateGrasp/>
+        <MoveToRestPosition/>
+      </Sequence>
+      <ForceSuccess>
+        <Pick/>
+        </ForceSuccess>
+      <MoveToDropPosition/>
+    <Fallback>
+      <Sequence>
+        <PerformObservation/>
+        <EstimateGrasp/>
+        <MoveToRestPosition/>
+      </Sequence>
+      <ForceSuccess>
+        <Pick/>
+        </ForceSuccess>
+      <MoveToDropPosition/>
+    <Fallback>
+      <Sequence>
+        <Drop/>
+        <MoveToRestPosition/>
+      </Sequence>
+      <ForceSuccess>
+        <PerformObservation/>
+        </ForceSuccess>
+      </Fallback>
+    </Fallback>
+  </Fallback>
+</BehaviorTree></root>
