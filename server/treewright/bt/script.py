@@ -42,6 +42,7 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 
+from .types import python_kind
 from .values import STRING_TYPES, convert_from_string, convert_value, format_value, is_number  # noqa: F401 (API)
 
 __all__ = [
@@ -346,15 +347,9 @@ def _concat(a: str, b: str) -> str:
 
 
 def type_name(v) -> str:
-    if isinstance(v, str):
-        return "std::string"
-    if isinstance(v, bool):
-        return "bool"
-    if isinstance(v, int):
-        return "int64"
-    if isinstance(v, float):
-        return "double"
-    return type(v).__name__
+    """A script value's type as BT.CPP's script errors name it (std::string, bool, int64, double)."""
+    k = python_kind(v)
+    return ("std::string" if k == "string" else k) if k else type(v).__name__
 
 
 def _same(a, b) -> bool:
