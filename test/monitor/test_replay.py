@@ -16,7 +16,7 @@ from treewright.monitor.livetree import LiveTree, attach_ranges
 from treewright.monitor.msgpack import unpackb
 from treewright.monitor.timeline import ReportError, from_report
 
-from conftest import DATA
+from conftest import DATA, Runner, free_port_pair
 
 # What BehaviorTree.CPP 4.8 does with data/tree1.xml, transition by transition (uid, previous, status):
 # a Sequence resets its children to IDLE when it finishes, a SubTree's own Sequence resets before the
@@ -37,7 +37,6 @@ NAMES = {1: "seq", 2: "Script", 3: "w1", 4: "sub1", 5: "Sequence", 6: "Script", 
 @pytest.fixture(scope="module")
 def real_log(tmp_path_factory) -> Path:
     """A .btlog written by BT.CPP's FileLogger2 for one run of data/tree1.xml."""
-    from conftest import Runner, free_port_pair
 
     log = tmp_path_factory.mktemp("btlog") / "run.btlog"
     r = Runner(DATA / "tree1.xml", free_port_pair(), log)
