@@ -145,21 +145,19 @@ def step_threads(cores: int | None = None, load: float | None = None) -> int | N
 
 
 _TAG = re.compile(r"<(/?)([A-Za-z_][\w.:-]*)((?:\s+[\w.:-]+\s*=\s*(?:\"[^\"]*\"|'[^']*'))*)\s*(/?)>")
-_PIECES: dict[int, tuple[object, object]] = {}
-
-
 def _closing_ids(tok, V: int):
     """(ids whose token holds "</", ids whose token starts with "/"), found once per tokenizer from the raw
-    vocabulary (SentencePiece and byte-level BPE both keep '<' and '/' as themselves)."""
-    key = id(tok)
-    if key not in _PIECES:
+    vocabulary (SentencePiece and byte-level BPE both keep '<' and '/' as themselves) and kept on it."""
+    ids = getattr(tok, "_treewright_closing_ids", None)
+    if ids is None:
         import torch
 
         raw = tok.convert_ids_to_tokens(list(range(min(V, len(tok)))))
         close = [i for i, p in enumerate(raw) if p and "</" in p]
         slash = [i for i, p in enumerate(raw) if p and p.lstrip("\u2581\u0120 ").startswith("/")]
-        _PIECES[key] = (torch.tensor(close, dtype=torch.long), torch.tensor(slash, dtype=torch.long))
-    return _PIECES[key]
+        ids = (torch.tensor(close, dtype=torch.long), torch.tensor(slash, dtype=torch.long))
+        tok._treewright_closing_ids = ids
+    return ids
 
 
 class CoverGuard:
