@@ -810,24 +810,30 @@ async function main() {
     record("a killed server is restarted and diagnoses again", killed.length === 1 && restarted.length === 1 && ok,
       `killed ${killed.join(",") || "none"}, new ${restarted.join(",") || "none"}, status "${st.trim()}"`);
   } finally {
-    if (browser) await browser.close().catch(() => {});
-    keepOutputLog(userData, "treewright-output.log");
-    try {
-      process.kill(-server.pid, "SIGTERM");
-    } catch {
-      /* gone */
-    }
-    await new Promise((r) => setTimeout(r, 1500));
-    try {
-      process.kill(-server.pid, "SIGKILL");
-    } catch {
-      /* gone */
-    }
-    fs.rmSync(tmp, { recursive: true, force: true, maxRetries: 3 });
+    await shutDown(browser, userData, "treewright-output.log", server, tmp);
   }
 }
 
 /** Copies the Treewright output channel(s) that code-server wrote under `userData` into DIR/NAME, for people. */
+// the end of a scenario: the browser closed, the Treewright output kept, code-server's process group
+// ended (TERM, then KILL), its folder removed
+async function shutDown(browser, userData, logName, server, tmp) {
+  if (browser) await browser.close().catch(() => {});
+  keepOutputLog(userData, logName);
+  try {
+    process.kill(-server.pid, "SIGTERM");
+  } catch {
+    /* gone */
+  }
+  await new Promise((r) => setTimeout(r, 1500));
+  try {
+    process.kill(-server.pid, "SIGKILL");
+  } catch {
+    /* gone */
+  }
+  fs.rmSync(tmp, { recursive: true, force: true, maxRetries: 3 });
+}
+
 function keepOutputLog(userData, name) {
   const found = [];
   const walk = (d) => {
@@ -1011,20 +1017,7 @@ async function managedRun() {
       `${simOffer.slice(0, 120)} | ${genOffer.slice(0, 120)}`);
   } finally {
     hole.close();
-    if (browser) await browser.close().catch(() => {});
-    keepOutputLog(userData, "treewright-output-new-user.log");
-    try {
-      process.kill(-server.pid, "SIGTERM");
-    } catch {
-      /* gone */
-    }
-    await new Promise((r) => setTimeout(r, 1500));
-    try {
-      process.kill(-server.pid, "SIGKILL");
-    } catch {
-      /* gone */
-    }
-    fs.rmSync(tmp, { recursive: true, force: true, maxRetries: 3 });
+    await shutDown(browser, userData, "treewright-output-new-user.log", server, tmp);
   }
 }
 
