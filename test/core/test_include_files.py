@@ -121,8 +121,9 @@ def test_palette_glob_expansion_is_bounded(tmp_path):
     assert sorted(files) == sorted(glob.glob(str(tmp_path / "p/**/*.xml"), recursive=True))
     files, notes = expand_palette_globs(["p/**/*.xml"], str(tmp_path), max_files=5)
     assert len(files) == 5 and "more than 5 files" in notes[0]
-    files, notes = expand_palette_globs(["/**/*.xml"], "/", seconds=0.2)
-    assert notes and "took longer than 0.2 s" in notes[0]
+    # the time budget: an exhausted budget stops the walk with a note, whatever the machine's speed
+    files, notes = expand_palette_globs(["p/**/*.xml"], str(tmp_path), max_files=10**6, seconds=0)
+    assert files == [] and len(notes) == 1 and "took longer than 0 s" in notes[0]
     os.symlink(tmp_path / "p", tmp_path / "p" / "d0" / "loop")  # a link loop ends
     files, notes = expand_palette_globs(["p/**/*.xml"], str(tmp_path))
     assert len({os.path.realpath(f) for f in files}) == 20

@@ -142,7 +142,7 @@ def _walk(root: str, parts: list[str], deadline: float, out: list[str], seen: se
     stack = [(root, 0)]
     walked: set[tuple[str, int]] = set()  # (real folder, component) pairs seen under '**'
     while stack:
-        if time.monotonic() > deadline:
+        if time.monotonic() >= deadline:
             raise _Stop("time")
         d, i = stack.pop()
         if i == len(parts):
