@@ -89,6 +89,49 @@ def test_bf16_weights_decode_inside_the_grammar(tiny_model_dir, random_adapter):
     assert _decode(ref, PROMPTS[0])[0].new_tokens > 0
 
 
+def _same_weights(a, b):
+    sa, sb = a.state_dict(), b.state_dict()
+    assert sa.keys() == sb.keys()
+    for k in sa:
+        assert sa[k].dtype == sb[k].dtype and torch.equal(sa[k], sb[k]), k
+    ba, bb = dict(a.named_buffers()), dict(b.named_buffers())
+    assert ba.keys() == bb.keys() and all(ba[k].dtype == bb[k].dtype and torch.equal(ba[k], bb[k]) for k in ba)
+
+
+@pytest.mark.parametrize("dora", [False, True])
+def test_bf16_without_the_fp32_model_equals_merge_then_cast(tiny_model_dir, random_adapter, tmp_path, monkeypatch, dora):
+    """The low-memory bf16 load (weights mapped from a bf16 copy, the adapter merged against the fp32 originals
+    one weight at a time) gives the plain path's weights bit for bit; an adapter it does not handle (DoRA) takes
+    the plain path."""
+    from treewright.gen import backend
+
+    adapter = random_adapter
+    if dora:
+        from peft import LoraConfig, get_peft_model
+        from transformers import AutoModelForCausalLM
+
+        torch.manual_seed(4)
+        m = get_peft_model(AutoModelForCausalLM.from_pretrained(tiny_model_dir),
+                           LoraConfig(r=4, lora_alpha=8, init_lora_weights=False, use_dora=True, task_type="CAUSAL_LM",
+                                      target_modules=["q_proj", "v_proj"]))
+        adapter = tmp_path / "dora"
+        m.save_pretrained(adapter)
+    spec = resolve_model(str(tiny_model_dir), adapter=str(adapter))
+    used = []
+    real = backend._load_bf16_low_memory
+    monkeypatch.setattr(backend, "_load_bf16_low_memory", lambda *a: used.append(real(*a)) or used[-1])
+    low = load_model(spec, quantize="bf16")
+    assert (used[0] is None) == dora
+    assert (backend.bf16_copy_dir(tiny_model_dir) / "treewright-bf16.json").is_file()
+    monkeypatch.setattr(backend, "_load_bf16_low_memory", lambda *a: None)
+    plain = load_model(spec, quantize="bf16")
+    _same_weights(low.model, plain.model)
+    assert {p.dtype for p in low.model.parameters()} == {torch.bfloat16}
+    assert not type(low.model).__name__.startswith("Peft")
+    for desc in PROMPTS[:2]:
+        assert _decode(low, desc)[0].text == _decode(plain, desc)[0].text
+
+
 def test_the_default_is_bf16_only_where_the_cpu_computes_it_natively(monkeypatch):
     from treewright.gen import backend
 

@@ -205,6 +205,170 @@ def ensure_embedded_cache(progress: Progress | None = None, cancel: threading.Ev
     return target
 
 
+# --- bf16 for CPU inference without holding the fp32 weights -----------------------------------
+
+def _weight_files(folder: Path) -> list[Path]:
+    return sorted(Path(folder).glob("*.safetensors"))
+
+
+def _stored_dtypes(files: list[Path]) -> set[str]:
+    """The dtypes of the floating tensors stored in these safetensors files (headers only)."""
+    out: set[str] = set()
+    for f in files:
+        with open(f, "rb") as fh:
+            n = int.from_bytes(fh.read(8), "little")
+            if not 0 < n < 100_000_000:
+                raise ModelError(f"{f} is not a safetensors file (header length {n})")
+            header = json.loads(fh.read(n))
+        out |= {v["dtype"] for k, v in header.items() if k != "__metadata__" and v["dtype"] in ("F32", "F16", "BF16", "F64")}
+    return out
+
+
+def bf16_copy_dir(base: Path) -> Path:
+    """Where the bf16 copy of an fp32 model folder lives in the treewright cache (one per folder version)."""
+    import hashlib
+
+    files = _weight_files(base)
+    h = hashlib.sha256(str(Path(base).resolve()).encode())
+    for f in files:
+        st = f.stat()
+        h.update(f"{f.name}:{st.st_size}:{st.st_mtime_ns}".encode())
+    return cache_root() / "bf16" / f"{Path(base).name}-{h.hexdigest()[:12]}"
+
+
+def ensure_bf16_copy(base: Path, progress: Progress | None = None) -> Path:
+    """A copy of an fp32 safetensors model folder with its floating tensors cast to bfloat16 (half the size;
+    made once, a few seconds for the embedded model; tensor by tensor, so it never holds the fp32 model).
+    Loading it maps the file instead of reading 1 GB of fp32 and casting it: the bf16 default's peak memory
+    drops by the fp32 model's size. The cast is the same round-to-nearest as ``model.to(torch.bfloat16)``."""
+    import torch
+    from safetensors import safe_open
+    from safetensors.torch import save_file
+
+    target = bf16_copy_dir(base)
+    if (target / "treewright-bf16.json").is_file():
+        return target
+    with _file_lock(target.parent / (target.name + ".lock")):
+        if (target / "treewright-bf16.json").is_file():
+            return target
+        (progress or _noop)("Writing a bfloat16 copy of the model (once)", None)
+        work = target.parent / (target.name + f".tmp-{os.getpid()}")
+        shutil.rmtree(work, ignore_errors=True)
+        work.mkdir(parents=True)
+        try:
+            for f in Path(base).iterdir():
+                if f.is_file() and f.suffix != ".safetensors" and f.name != "treewright-cache.json":
+                    shutil.copy2(f, work / f.name)
+            for f in _weight_files(base):
+                tensors = {}
+                with safe_open(str(f), framework="pt") as fh:
+                    names, meta = list(fh.keys()), fh.metadata() or {}
+                for i in range(0, len(names), 16):  # reopened every 16 tensors: the mapped fp32 pages are let go
+                    with safe_open(str(f), framework="pt") as fh:
+                        for k in names[i:i + 16]:
+                            t = fh.get_tensor(k)
+                            tensors[k] = t.to(torch.bfloat16) if t.dtype == torch.float32 else t
+                save_file(tensors, str(work / f.name), metadata=meta)
+                del tensors
+            from ..atomic import write_text
+
+            write_text(work / "treewright-bf16.json", json.dumps({"source": str(Path(base).resolve()),
+                                                                    "dtype": "bfloat16"}, indent=2))
+            shutil.rmtree(target, ignore_errors=True)
+            os.replace(work, target)
+        finally:
+            shutil.rmtree(work, ignore_errors=True)
+    return target
+
+
+class _NoLowMemory(Exception):
+    """The adapter is not one the exact low-memory merge handles: load the plain way."""
+
+
+def _merge_lora_from_fp32(peft_model, base: Path):
+    """Merge a loaded LoRA adapter into a bf16 model exactly as merging it into the fp32 model and then casting
+    would: for each LoRA layer, W (read from the base's files, as float32) + peft's delta (float32), rounded
+    to bfloat16. One weight at a time, so the fp32 model is never held. Returns the unloaded base model."""
+    import torch
+    from peft.tuners.lora import LoraLayer
+    from safetensors import safe_open
+
+    files = _weight_files(base)
+    where: dict[str, Path] = {}
+    for f in files:
+        with safe_open(str(f), framework="pt") as fh:
+            for k in fh.keys():
+                where[k] = f
+    inner = peft_model.get_base_model()
+    prefix = {id(m): n for n, m in inner.named_modules()}
+    jobs = []
+    for mod in peft_model.modules():
+        if not isinstance(mod, LoraLayer):
+            continue
+        base_layer = mod.get_base_layer()
+        name = prefix.get(id(base_layer)) or prefix.get(id(mod))
+        if not isinstance(base_layer, torch.nn.Linear) or name is None:
+            raise _NoLowMemory(f"LoRA on {type(base_layer).__name__}")
+        for a in mod.active_adapters:
+            if a not in mod.lora_A:
+                continue
+            if mod.use_dora.get(a) or getattr(mod, "lora_bias", {}).get(a):
+                raise _NoLowMemory("DoRA or LoRA bias")
+            if mod.lora_A[a].weight.dtype != torch.float32:
+                raise _NoLowMemory(f"adapter weights in {mod.lora_A[a].weight.dtype}")
+        key = name.removesuffix(".base_layer") + ".weight"
+        if key not in where:
+            raise _NoLowMemory(f"{key} not in the base's files")
+        jobs.append((mod, base_layer, key))
+    with torch.no_grad():
+        for mod, base_layer, key in jobs:
+            with safe_open(str(where[key]), framework="pt") as fh:
+                w = fh.get_tensor(key).to(torch.float32)
+            for a in mod.active_adapters:
+                if a in mod.lora_A:
+                    w += mod.get_delta_weight(a)
+            base_layer.weight = torch.nn.Parameter(w.to(torch.bfloat16), requires_grad=False)
+            del w
+    return peft_model.unload()
+
+
+def _load_bf16_low_memory(spec: "ModelSpec", base: Path, progress: Progress):
+    """(tokenizer, model) for CPU bf16 inference without the fp32 model in memory: the weights mapped from a
+    bf16 copy, the adapter merged against the fp32 originals one weight at a time. The result equals the plain
+    path (fp32 load, merge, ``.to(bfloat16)``) bit for bit (test_fast_decode). None where it does not apply
+    (weights not in safetensors, or an adapter kind the exact merge does not handle)."""
+    import torch
+    from transformers import AutoModelForCausalLM, AutoTokenizer
+
+    files = _weight_files(base)
+    if not files:
+        return None
+    dtypes = _stored_dtypes(files)
+    if dtypes == {"BF16"}:
+        weights = base
+    elif dtypes <= {"F32", "BF16"}:
+        weights = ensure_bf16_copy(base, progress)
+    else:
+        return None
+    tok = AutoTokenizer.from_pretrained(str(base), local_files_only=True)
+    model = AutoModelForCausalLM.from_pretrained(str(weights), dtype=torch.bfloat16, local_files_only=True)
+    if spec.adapter is not None:
+        progress(f"Applying adapter {spec.adapter}", None)
+        from peft import PeftModel
+
+        try:
+            peft_model = PeftModel.from_pretrained(model, str(spec.adapter), is_trainable=False)
+        except (OSError, ValueError, RuntimeError) as e:
+            raise ModelError(f"cannot apply adapter {spec.adapter}: {e}") from e
+        try:
+            model = _merge_lora_from_fp32(peft_model, base)
+        except _NoLowMemory:
+            return None
+    model = model.to(torch.bfloat16)  # buffers (rotary, embedding scale) as the plain path casts them
+    model.eval()
+    return tok, model
+
+
 # --- loading -------------------------------------------------------------------------------
 
 @dataclass
@@ -339,6 +503,17 @@ def load_model(
         kwargs["device_map"] = device
     else:
         kwargs["dtype"] = getattr(torch, dtype)
+    quantize = quantize or "fp"
+    if quantize not in QUANTIZE:
+        raise ModelError(f"quantize={quantize!r}: use one of {', '.join(QUANTIZE)}")
+    if quantize == "bf16" and merge and device == "cpu" and dtype == "float32":
+        try:
+            low = _load_bf16_low_memory(spec, Path(base), progress)
+        except (OSError, ValueError) as e:
+            raise ModelError(f"cannot load model from {base}: {e}") from e
+        if low is not None:
+            tok, model = low
+            return _finish(spec, model, tok, device, "bfloat16", t0, quantize)
     try:
         tok = AutoTokenizer.from_pretrained(str(base), local_files_only=True)
         model = AutoModelForCausalLM.from_pretrained(str(base), **kwargs)
@@ -355,20 +530,19 @@ def load_model(
         except (OSError, ValueError, RuntimeError) as e:
             raise ModelError(f"cannot apply adapter {spec.adapter}: {e}") from e
         model.to(device)
-    quantize = quantize or "fp"
-    if quantize not in QUANTIZE:
-        raise ModelError(f"quantize={quantize!r}: use one of {', '.join(QUANTIZE)}")
     if merge and dtype != "8bit":
         model = prepare_for_inference(model, device, quantize)
     elif quantize != "fp":
         raise ModelError("int8 needs the adapter merged (merge=True) and a float model")
+    return _finish(spec, model, tok, device, "bfloat16" if quantize == "bf16" else dtype, t0, quantize)
+
+
+def _finish(spec: ModelSpec, model, tok, device: str, dtype: str, t0: float, quantize: str) -> LoadedModel:
     model.eval()
     if tok.pad_token_id is None:
         tok.pad_token = tok.eos_token
     if spec.chat_template and not getattr(tok, "chat_template", None):
         tok.chat_template = spec.chat_template
-    if quantize == "bf16":
-        dtype = "bfloat16"
     return LoadedModel(spec, model, tok, device, dtype, time.time() - t0, quantize=quantize)
 
 
