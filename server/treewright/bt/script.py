@@ -32,7 +32,7 @@ Public API: ``parse_script(text) -> Script`` (raises ``ScriptSyntaxError``),
 ``to_bool(value)``, ``format_value(value)``. ``env`` is anything with the
 small blackboard protocol used here: ``get_entry(key)``, ``create_entry(key)``
 returning an object with ``value`` and ``type`` attributes and a ``touch()``
-(or a ``treewright.sim.executor.Blackboard``), plus an optional ``enums``
+(or a ``treewright.sim.engine.blackboard.Blackboard``), plus an optional ``enums``
 mapping name -> int.
 """
 from __future__ import annotations

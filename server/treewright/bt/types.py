@@ -29,7 +29,7 @@ way BT.CPP 4.10's ``convertFromString<T>`` (src/basic_types.cpp) does on Linux:
   std::string> (``std::shared_ptr<std::deque<T>>``) is the exception, with its own converter.
 Any other type is the application's: its own converter judges it (kind None).
 
-The validator (check/types.py) and the executor (sim/executor.py) both read this module.
+The validator (check/types.py) and the executor (sim/engine/) both read this module.
 """
 from __future__ import annotations
 

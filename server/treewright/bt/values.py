@@ -1,7 +1,7 @@
 """Values on a blackboard and BT.CPP's conversions to a port's type: ``convert_from_string`` (BT.CPP's
 convertFromString<T> for the type names of a palette, over the one type table in treewright.bt.types) and
 ``convert_value`` (an already typed value to a port type), ``format_value`` (a value as BT.CPP's Any prints it
-as std::string). Used by the script language (treewright.bt.script) and the executor (treewright.sim.executor).
+as std::string). Used by the script language (treewright.bt.script) and the executor (treewright.sim.engine).
 """
 from __future__ import annotations
 

@@ -3,7 +3,7 @@
 Every <SubTree> call instantiates its own copy of the called tree, so a small file can describe an
 enormous tree: 30 trees that each call the next twice are 3 KB of XML and 2^30 nodes. BehaviorTree.CPP
 would try to build them all (gigabytes, minutes); Treewright's simulator refuses to (see
-treewright.sim.executor), and the checker says so at load, with the calls that multiply.
+treewright.sim.engine.executor), and the checker says so at load, with the calls that multiply.
 """
 from __future__ import annotations
 

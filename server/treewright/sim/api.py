@@ -14,7 +14,9 @@ from ..cancel import Cancelled
 from ..check import check_source, check_text
 from ..check.diagnostic import Severity
 from ..taskdir import task_from_text  # noqa: F401  (the task comment; re-exported for callers of sim.api)
-from .executor import Clock, Executor, ExecutorError, WallTimeExceeded
+from .engine.clock import Clock
+from .engine.errors import ExecutorError, WallTimeExceeded
+from .engine.executor import Executor
 from .report import SeedResult, SimulationReport, plot_path, write_report
 from .rules import Outcome, judge
 from .tasks import Task, TaskError, load_task

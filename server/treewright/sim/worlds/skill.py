@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Callable
 
-from ..executor import Leaf, Status
+from ...bt.status import Status
+from ..engine.leaves import Leaf
 from .base import Motion, World
 
 
