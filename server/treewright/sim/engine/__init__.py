@@ -85,5 +85,6 @@ controls, decorators and leaves do not import each other):
 - ``leaves``: the leaf interface (Leaf, LeafContext, scripted_leaf, function_leaf), LeafNode (a
   palette or world leaf), and the built-in actions and conditions (src/actions/, src/conditions/);
 - ``executor``: Executor: building the tree from the XML, ticking, halting, the trace (bt_factory.cpp,
-  xml_parsing.cpp, Tree).
+  xml_parsing.cpp, Tree); ``builtin_nodes()``, the built-in IDs with their categories and the ports
+  their classes declare (``provided_ports``, BT.CPP's providedPorts()).
 """

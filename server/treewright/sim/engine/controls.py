@@ -4,7 +4,6 @@ built-in ID to its class."""
 from __future__ import annotations
 
 import math
-from typing import Callable
 
 from ...bt.values import format_value
 from .blackboard import INT_RE, MISSING
@@ -293,6 +292,8 @@ class WhileDoElseNode(ControlNode):
 
 
 class ParallelNode(ControlNode):
+    provided_ports = ("success_count", "failure_count")
+
     def __init__(self, *a):
         super().__init__(*a)
         self.completed: set[int] = set()
@@ -351,6 +352,8 @@ class ParallelNode(ControlNode):
 
 
 class ParallelAllNode(ControlNode):
+    provided_ports = ("max_failures",)
+
     def __init__(self, *a):
         super().__init__(*a)
         self.completed: set[int] = set()
@@ -395,6 +398,8 @@ class ParallelAllNode(ControlNode):
 
 
 class TryCatchNode(ControlNode):
+    provided_ports = ("catch_on_halt",)
+
     def __init__(self, *a):
         super().__init__(*a)
         self.idx = 0
@@ -478,9 +483,12 @@ def _switch_equal(v1: str, v2: str, enums=None) -> bool:
 
 
 class SwitchNode(ControlNode):
-    def __init__(self, *a, cases: int = 2):
+    """BT.CPP's SwitchNode<NUM_CASES>: switch_node(n) is the class of SwitchN."""
+
+    cases = 0  # the number of cases, set by the class of each SwitchN
+
+    def __init__(self, *a):
         super().__init__(*a)
-        self.cases = cases
         self.running_child = -1
 
     def halt(self):
@@ -513,7 +521,13 @@ class SwitchNode(ControlNode):
         return st
 
 
-CONTROLS: dict[str, Callable] = {
+def switch_node(cases: int) -> type[SwitchNode]:
+    """The class of Switch<cases>, with its ports (variable, case_1 ... case_<cases>)."""
+    ports = ("variable",) + tuple(f"case_{i}" for i in range(1, cases + 1))
+    return type(f"Switch{cases}Node", (SwitchNode,), {"cases": cases, "provided_ports": ports, "__module__": __name__})
+
+
+CONTROLS: dict[str, type[Node]] = {
     "Sequence": SequenceNode,
     "AsyncSequence": AsyncSequenceNode,
     "SequenceWithMemory": SequenceWithMemoryNode,
@@ -528,4 +542,4 @@ CONTROLS: dict[str, Callable] = {
     "TryCatch": TryCatchNode,
 }
 for _n in range(2, 7):
-    CONTROLS[f"Switch{_n}"] = (lambda n: (lambda *a: SwitchNode(*a, cases=n)))(_n)
+    CONTROLS[f"Switch{_n}"] = switch_node(_n)

@@ -5,7 +5,6 @@ DECORATORS maps each built-in ID to its class (SubTree is built by the executor)
 from __future__ import annotations
 
 from collections import deque
-from typing import Callable
 
 from ...bt.script import ScriptSyntaxError, parse_script
 from ...bt.status import Status
@@ -88,6 +87,8 @@ class KeepRunningUntilFailureNode(DecoratorNode):
 
 
 class RepeatNode(DecoratorNode):
+    provided_ports = ("num_cycles",)
+
     def __init__(self, *a):
         super().__init__(*a)
         self.count = 0
@@ -126,6 +127,8 @@ class RepeatNode(DecoratorNode):
 
 
 class RetryNode(DecoratorNode):
+    provided_ports = ("num_attempts",)
+
     def __init__(self, *a):
         super().__init__(*a)
         self.count = 0
@@ -165,6 +168,8 @@ class RetryNode(DecoratorNode):
 
 
 class TimeoutNode(DecoratorNode):
+    provided_ports = ("msec",)
+
     def __init__(self, *a):
         super().__init__(*a)
         self.started = False
@@ -224,6 +229,8 @@ class TimeoutNode(DecoratorNode):
 
 
 class DelayNode(DecoratorNode):
+    provided_ports = ("delay_msec",)
+
     def __init__(self, *a):
         super().__init__(*a)
         self.started = False
@@ -255,6 +262,8 @@ class DelayNode(DecoratorNode):
 
 
 class RunOnceNode(DecoratorNode):
+    provided_ports = ("then_skip",)
+
     def __init__(self, *a):
         super().__init__(*a)
         self.already = False
@@ -275,6 +284,8 @@ class RunOnceNode(DecoratorNode):
 
 
 class PreconditionNode(DecoratorNode):
+    provided_ports = ("if", "else")
+
     def __init__(self, *a):
         super().__init__(*a)
         self.children_running = False
@@ -311,6 +322,7 @@ class PreconditionNode(DecoratorNode):
 
 
 class LoopNode(DecoratorNode):
+    provided_ports = ("queue", "if_empty", "value")
     elem_type = "std::string"
 
     def __init__(self, *a):
@@ -390,6 +402,7 @@ class LoopDoubleNode(LoopNode):
 
 
 class EntryUpdatedDecorator(DecoratorNode):
+    provided_ports = ("entry",)
     if_not_updated = SKIPPED
 
     def __init__(self, *a):
@@ -427,6 +440,7 @@ class WaitValueUpdateNode(EntryUpdatedDecorator):
 
 class SubTreeNode(DecoratorNode):
     kind = "SubTree"
+    provided_ports = ("_autoremap",)  # read by the executor, while remapping the SubTree's blackboard
 
     def tick(self):
         if self.status is IDLE:
@@ -437,7 +451,7 @@ class SubTreeNode(DecoratorNode):
         return st
 
 
-DECORATORS: dict[str, Callable] = {
+DECORATORS: dict[str, type[Node]] = {
     "Inverter": InverterNode,
     "ForceSuccess": ForceSuccessNode,
     "ForceFailure": ForceFailureNode,

@@ -24,7 +24,8 @@ from .clock import TIME_EPS, Clock
 from .controls import CONTROLS
 from .decorators import DECORATORS, SubTreeNode
 from .errors import ExecutorError, WallTimeExceeded
-from .leaves import BUILTIN_LEAVES, ConstLeaf, FunctionLeaf, Leaf, LeafContext, LeafNode
+from .leaves import (BUILTIN_ACTIONS, BUILTIN_CONDITIONS, BUILTIN_LEAVES, ConstLeaf, FunctionLeaf, Leaf, LeafContext,
+                     LeafNode)
 from .node import FAILURE, IDLE, POST_CONDITIONS, PRE_CONDITIONS, RUNNING, SKIPPED, SUCCESS, Node, NodeInfo
 
 _BY_VALUE = {s.value: s for s in Status}
@@ -61,6 +62,14 @@ class RunResult:
 
 
 BUILTIN_NAMES = frozenset(CONTROLS) | frozenset(DECORATORS) | frozenset(BUILTIN_LEAVES) | {"SubTree"}
+
+
+def builtin_nodes() -> dict[str, tuple[str, tuple[str, ...]]]:
+    """Each built-in node ID the executor runs -> (its category, the names of the ports its class reads):
+    what schemas/builtins-v4.json declares (test/sim/test_builtins_match_schema.py holds them to it)."""
+    tables = (("Control", CONTROLS), ("Decorator", DECORATORS), ("Action", BUILTIN_ACTIONS),
+              ("Condition", BUILTIN_CONDITIONS), ("SubTree", {"SubTree": SubTreeNode}))
+    return {nid: (category, cls.provided_ports) for category, table in tables for nid, cls in table.items()}
 
 
 # ---------------------------------------------------------------------------

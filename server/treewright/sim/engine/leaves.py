@@ -2,10 +2,9 @@
 function_leaf for tests), LeafNode (a leaf of the tree, palette- or world-backed, with BT.CPP's
 StatefulActionNode / SyncActionNode rules), and the built-in actions and conditions (src/actions/,
 src/conditions/: AlwaysSuccess, AlwaysFailure, Script, ScriptCondition, SetBlackboard,
-UnsetBlackboard, Sleep, WasEntryUpdated). BUILTIN_LEAVES maps each built-in ID to its implementation."""
+UnsetBlackboard, Sleep, WasEntryUpdated). BUILTIN_ACTIONS and BUILTIN_CONDITIONS map each built-in ID to
+its implementation (BUILTIN_LEAVES: both)."""
 from __future__ import annotations
-
-from typing import Callable
 
 from ...bt.script import ScriptError, ScriptSyntaxError, assign_value, parse_script, to_bool
 from ...bt.status import Status
@@ -168,8 +167,11 @@ class LeafNode(Node):
         self.reset_status()
 
 
+# the built-in leaves name the ports they read in provided_ports, as the node classes do
+
 class ConstLeaf(Leaf):
     sync = True
+    provided_ports: tuple[str, ...] = ()
 
     def __init__(self, info, ctx, status):
         super().__init__(info, ctx)
@@ -179,8 +181,19 @@ class ConstLeaf(Leaf):
         return self.st
 
 
+class AlwaysSuccessLeaf(ConstLeaf):
+    def __init__(self, info, ctx):
+        super().__init__(info, ctx, SUCCESS)
+
+
+class AlwaysFailureLeaf(ConstLeaf):
+    def __init__(self, info, ctx):
+        super().__init__(info, ctx, FAILURE)
+
+
 class ScriptLeaf(Leaf):
     sync = True
+    provided_ports = ("code",)
     condition = False
 
     def __init__(self, info, ctx):
@@ -218,6 +231,7 @@ class ScriptConditionLeaf(ScriptLeaf):
 
 class SetBlackboardLeaf(Leaf):
     sync = True
+    provided_ports = ("value", "output_key")
 
     def on_start(self):
         node = self.ctx._node
@@ -260,6 +274,7 @@ class SetBlackboardLeaf(Leaf):
 
 class UnsetBlackboardLeaf(Leaf):
     sync = True
+    provided_ports = ("key",)
 
     def on_start(self):
         node = self.ctx._node
@@ -269,6 +284,8 @@ class UnsetBlackboardLeaf(Leaf):
 
 
 class SleepLeaf(Leaf):
+    provided_ports = ("msec",)
+
     def __init__(self, info, ctx):
         super().__init__(info, ctx)
         self.due = None
@@ -293,6 +310,7 @@ class SleepLeaf(Leaf):
 
 class WasEntryUpdatedLeaf(Leaf):
     sync = True
+    provided_ports = ("entry",)
 
     def __init__(self, info, ctx):
         super().__init__(info, ctx)
@@ -310,13 +328,16 @@ class WasEntryUpdatedLeaf(Leaf):
         return SUCCESS if prev != e.seq else FAILURE
 
 
-BUILTIN_LEAVES: dict[str, Callable] = {
-    "AlwaysSuccess": lambda info, ctx: ConstLeaf(info, ctx, SUCCESS),
-    "AlwaysFailure": lambda info, ctx: ConstLeaf(info, ctx, FAILURE),
+BUILTIN_ACTIONS: dict[str, type[Leaf]] = {
+    "AlwaysSuccess": AlwaysSuccessLeaf,
+    "AlwaysFailure": AlwaysFailureLeaf,
     "Script": ScriptLeaf,
-    "ScriptCondition": ScriptConditionLeaf,
     "SetBlackboard": SetBlackboardLeaf,
     "UnsetBlackboard": UnsetBlackboardLeaf,
     "Sleep": SleepLeaf,
+}
+BUILTIN_CONDITIONS: dict[str, type[Leaf]] = {
+    "ScriptCondition": ScriptConditionLeaf,
     "WasEntryUpdated": WasEntryUpdatedLeaf,
 }
+BUILTIN_LEAVES: dict[str, type[Leaf]] = {**BUILTIN_ACTIONS, **BUILTIN_CONDITIONS}

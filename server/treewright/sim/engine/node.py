@@ -44,6 +44,9 @@ class Node:
                  "__dict__")
 
     kind = "Action"
+    #: the names of the ports the node reads (BT.CPP's providedPorts(); their types and defaults are the
+    #: palette's, from schemas/builtins-v4.json for the built-ins)
+    provided_ports: tuple[str, ...] = ()
 
     def __init__(self, ex, info: NodeInfo, bb: Blackboard, model: NodeModel | None,
                  raw: dict[str, str]):
