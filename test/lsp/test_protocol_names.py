@@ -79,7 +79,7 @@ def test_the_reply_shapes_are_what_the_code_builds():
     rep = SimulationReport("t", "T", True, [seed], 10.0)
     assert set(rep.to_dict()) == set(py_fields(P.SimulationReport))
     res = GenerationResult("<root/>", True, [], [], "", {}, [], {}, {})
-    # handlers.generate drops the prompt and the attempts' details, adds the description and the count
+    # features.generate drops the prompt and the attempts' details, adds the description and the count
     reply = {k for k in res.to_dict() if k not in ("prompt", "attempts")} | {"description", "attempts"}
     assert reply == set(py_fields(P.GenerateResult))
 
@@ -94,7 +94,7 @@ def test_no_command_id_is_written_outside_the_protocol_modules():
     ids = set(P.SERVER_COMMANDS.values()) | set(ts_const_object("Command").values()) | {P.MONITOR_NOTIFICATION}
     pattern = re.compile("|".join(re.escape(f'"{i}"') for i in sorted(ids, key=len, reverse=True)))
     hits = []
-    for p in sorted((REPO / "server" / "treewright" / "lsp").glob("*.py")) + sorted((REPO / "extension" / "src").glob("*.ts")):
+    for p in sorted((REPO / "server" / "treewright" / "lsp").rglob("*.py")) + sorted((REPO / "extension" / "src").glob("*.ts")):
         if p.name in ("protocol.py", "protocol.ts"):
             continue
         for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1):

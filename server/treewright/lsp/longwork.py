@@ -34,7 +34,7 @@ def generate_job(description: str, palette_files: list[str], task: str | None, o
     result = api.generate(api.GenerationRequest(**kw), progress=progress, cancel=cancel)
     if not result.text.strip():
         raise RuntimeError("the generator returned no tree")
-    return result.to_dict() | {"xml": result.text}  # handlers.generate makes the reply (protocol.GenerateResult)
+    return result.to_dict() | {"xml": result.text}  # features.generate makes the reply (protocol.GenerateResult)
 
 
 def simulate_job(text: str, task: str, seeds, report_dir, progress=None, cancel=None,

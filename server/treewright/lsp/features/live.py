@@ -11,8 +11,8 @@ import asyncio
 import logging
 from typing import Any
 
-from .. import ide
-from . import protocol as P
+from ... import ide
+from .. import protocol as P
 
 log = logging.getLogger("treewright.lsp")
 
@@ -32,7 +32,7 @@ def _doc_graph(ls, uri: str | None) -> dict | None:
         text = doc.source
         if not ls.is_ours(uri, text):
             return None
-        snap = ide.Snapshot(text, ls.palette_for(uri, text))
+        snap = ide.Snapshot(text, ls.palettes.palette_for(uri, text))
         pos = ls.positions(uri, text, snap.index)
     except Exception:  # noqa: BLE001 - a file that cannot be read maps nothing
         log.exception("monitor: cannot read %s for mapping", uri)
@@ -53,10 +53,10 @@ def _doc_graph(ls, uri: str | None) -> dict | None:
 
 
 def register(server) -> None:
-    from ..monitor import ReplayError, open_replay
-    from ..monitor.groot2 import Groot2Error
-    from ..monitor.live import Monitor
-    from ..monitor.livetree import attach_ranges
+    from ...monitor import ReplayError, open_replay
+    from ...monitor.groot2 import Groot2Error
+    from ...monitor.live import Monitor
+    from ...monitor.livetree import attach_ranges
 
     state: dict[str, Any] = {"monitor": None, "uri": None}
 
