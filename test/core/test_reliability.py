@@ -195,6 +195,8 @@ def test_every_file_the_product_writes_goes_through_the_atomic_helper():
                     continue
                 if rel == "gen/train.py" and "shutil.copy2(f, tmp" in line:  # into a temporary folder, renamed whole
                     continue
+                if rel == "gen/backend.py" and "shutil.copy2(f, work" in line:  # the same (the bf16 copy)
+                    continue
                 found.append(f"{rel}:{n}: {line.strip()}")
     assert found == []
 

@@ -90,3 +90,39 @@ def test_family_weights_and_the_second_phrasing():
     assert bare and all("RetryUntilSuccessful" in e.tree for e in bare)  # no stated end: still explore until done
     # the phrasing switch does not leak into later default builds
     assert [e.description for e in E.world_examples(300, seed=5)] == [e.description for e in base]
+
+
+def test_a_corrupted_tree_swaps_or_drops_one_child_and_stays_valid():
+    rng = random.Random(0)
+    ex = next(e for e in E.world_examples(40, 2) if e.family == "visits")
+    kinds = set()
+    for _ in range(30):
+        wrong = E.corrupt(ex.tree, rng)
+        assert wrong is not None and wrong != ex.tree
+        _, diags = check_text(wrong, palette_from_xml(E.palette_xml(ex.nodes)))
+        assert not _errors(diags), wrong
+        moves = re.findall(r"<MoveTo [^>]*/>", wrong)
+        right = re.findall(r"<MoveTo [^>]*/>", ex.tree)
+        kinds.add("drop" if len(moves) == len(right) - 1 else "swap" if sorted(moves) == sorted(right) else "?")
+    assert kinds == {"drop", "swap"}
+    assert E.corrupt('<root BTCPP_format="4"><BehaviorTree ID="M"><MoveTo x="1" y="2"/></BehaviorTree></root>', rng) is None
+
+
+def test_repair_pairs_show_the_simulators_verdict_on_a_wrong_tree_and_answer_the_right_one():
+    from treewright.gen import prompts as P
+    from treewright.gen.train import example_prompt
+
+    wex = [e for e in E.world_examples(60, 4) if e.family in ("visits", "priority")][:8]
+    pairs, stats = E.repair_examples(wex, 3, seed=1)
+    assert len(pairs) == 3 and stats["kept"] == 3 and stats["tried"] >= 3
+    for p in pairs:
+        (wrong, follow_up), = p["history"]
+        assert wrong != p["tree"] and follow_up.startswith("The behavior tree above has these problems:")
+        assert "- in simulation (seed " in follow_up and "Write the whole corrected behavior tree" in follow_up
+        assert p["source"].startswith("engine-repair:")
+        prompt = example_prompt(p, "plain", None)
+        assert wrong.strip() in prompt and follow_up in prompt and prompt.index(wrong.strip()) < prompt.index(follow_up)
+        assert p["tree"].strip() not in prompt  # the answer is only the target
+    # the verdict is the simulator's own, in the repair loop's words
+    assert P.simulation_problems({"seeds": [{"seed": 3, "passed": True}, {"seed": 4, "passed": False, "reason": "x"}]}) \
+        == "- in simulation (seed 4): x"

@@ -23,7 +23,8 @@ def setup(tmp_path_factory):
     sys.path.insert(0, str(Path(__file__).parent))
     from tiny import build_tiny_model
 
-    d = build_tiny_model(tmp_path_factory.mktemp("tinydec") / "m")
+    # a random tiny model whose hot samples run to many lengths (test_sampled_rows_stop_...: asserted there)
+    d = build_tiny_model(tmp_path_factory.mktemp("tinydec") / "m", seed=3)
     f = tmp_path_factory.mktemp("pal") / "p.xml"
     f.write_text(PAL)
     return get_model(str(d)), Palette.from_files([f])
@@ -76,13 +77,26 @@ def test_sampled_rows_stop_once_they_are_far_longer_than_the_greedy_tree(setup):
         assert capped[i].text == free[i].text and capped[i].stop == free[i].stop
 
 
-def test_the_top_control_stays_open_until_the_named_nodes_are_in(setup):
-    """The tiny model closes its top Sequence after ten MoveTo; told that IsFree must be in the tree, it
-    may not close it while there is room (max_children), and closes it once the control is full."""
-    lm, pal = setup
+def test_the_top_control_stays_open_until_the_named_nodes_are_in(setup, tmp_path):
+    """A tiny model taught one tree (a Sequence of two MoveTo) closes its Sequence after them; told that IsFree
+    must be in the tree, it may not close it at once: the guard holds it open for at most two more children,
+    only within the first half of the token budget, and changes nothing when every named node is there."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from tiny import build_tiny_model, memorize
+
+    from treewright.gen.backend import load_model, resolve_model
+
+    lm0, pal = setup
     desc = "Go to (1, 2), say hi and go to (5, 6)."
+    prompt = P.build_prompt(P.PromptParts(desc, pal), lm0.prompt_style, lm0.tokenizer)
+    tree = ('<root BTCPP_format="4" main_tree_to_execute="MainTree">\n  <BehaviorTree ID="MainTree">\n    <Sequence>\n'
+            '      <MoveTo x="1" y="2"/>\n      <MoveTo x="5" y="6"/>\n    </Sequence>\n  </BehaviorTree>\n</root>')
+    lm = load_model(resolve_model(str(memorize(build_tiny_model(tmp_path / "m"), tmp_path / "mem", prompt, tree,
+                                               steps=300))))
     ebnf = build_grammar(pal, GrammarOptions(max_depth=2, max_children=12), grounding=ground(desc, pal))
-    prompt = P.build_prompt(P.PromptParts(desc, pal), lm.prompt_style, lm.tokenizer)
     kw = dict(ebnf=ebnf, max_new_tokens=800, temperature=0.0, seed=1)
     (free,), _ = decode_batch(lm, prompt, k=1, **kw)
     (held,), _ = decode_batch(lm, prompt, k=1, cover=["IsFree"], **kw)
@@ -93,11 +107,11 @@ def test_the_top_control_stays_open_until_the_named_nodes_are_in(setup):
 
         top = etree.fromstring(text.encode())[0][0]
         return [c.tag for c in top]
-    assert free.stop == held.stop == "eos"
-    assert "IsFree" not in top_children(free.text) and len(top_children(free.text)) < 12  # closed with room left
+    assert free.text == tree and free.stop == held.stop == "eos"
     held_children = top_children(held.text)
-    assert "IsFree" in held_children or len(held_children) == 12  # kept open until named or full
-    (short,), _ = decode_batch(lm, prompt, k=1, cover=["IsFree"], **dict(kw, max_new_tokens=250))
-    assert short.text == free.text  # past half the token limit the guard lets the tree end
-    assert len(top_children(free.text)) < len(held_children) <= len(top_children(free.text)) + 2  # at most 2 holds
+    assert held_children[:2] == ["MoveTo", "MoveTo"] and 3 <= len(held_children) <= 4  # held open, at most 2 holds
+    # the guard only acts in the first half of the token budget: with a budget that ends before the Sequence
+    # closes, the tree closes where the model closes it
+    (short,), _ = decode_batch(lm, prompt, k=1, cover=["IsFree"], **dict(kw, max_new_tokens=free.new_tokens + 2))
+    assert short.text == free.text
     assert done.text == free.text  # every named node already there: nothing changes

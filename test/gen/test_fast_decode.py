@@ -5,7 +5,7 @@ import pytest
 import torch
 
 from treewright.gen import prompts as P
-from treewright.gen.backend import ModelError, get_model, load_model, resolve_model
+from treewright.gen.backend import FP32_ATTENTION, ModelError, _sdpa_fp32, get_model, load_model, resolve_model
 from treewright.gen.decode import decode_batch, step_threads
 from treewright.gen.grammar import build_grammar
 from treewright.gen.train import palette_from_xml
@@ -75,6 +75,7 @@ def test_bf16_weights_decode_inside_the_grammar(tiny_model_dir, random_adapter):
     lm = load_model(spec, quantize="bf16")
     assert lm.dtype == "bfloat16" and lm.quantize == "bf16"
     assert {p.dtype for p in lm.model.parameters()} == {torch.bfloat16}  # head and embeddings included
+    assert lm.model.config._attn_implementation == FP32_ATTENTION  # torch's bf16 SDPA is ~10x slower on CPU
     ref = load_model(spec)
     finished = 0
     for desc in PROMPTS:
@@ -130,6 +131,26 @@ def test_bf16_without_the_fp32_model_equals_merge_then_cast(tiny_model_dir, rand
     assert not type(low.model).__name__.startswith("Peft")
     for desc in PROMPTS[:2]:
         assert _decode(low, desc)[0].text == _decode(plain, desc)[0].text
+
+
+def test_bf16_attention_runs_in_float32_and_returns_bf16():
+    from types import SimpleNamespace
+
+    from transformers.integrations.sdpa_attention import sdpa_attention_forward
+
+    torch.manual_seed(0)
+    mod = SimpleNamespace(is_causal=True, num_key_value_groups=4, training=False)
+    q = torch.randn(2, 4, 1, 16, dtype=torch.bfloat16)
+    k, v = (torch.randn(2, 1, 9, 16, dtype=torch.bfloat16) for _ in range(2))
+    mask = torch.zeros(2, 1, 1, 9, dtype=torch.bfloat16)
+    mask[1, ..., :3] = float("-inf")  # a padded row
+    out, _ = _sdpa_fp32(mod, q, k, v, mask, dropout=0.0, scaling=0.25)
+    ref, _ = sdpa_attention_forward(mod, q.float(), k.float(), v.float(), mask.float(), dropout=0.0, scaling=0.25)
+    assert out.dtype == torch.bfloat16 and torch.equal(out, ref.to(torch.bfloat16))
+    bf, _ = sdpa_attention_forward(mod, q, k, v, mask, dropout=0.0, scaling=0.25)
+    assert (out.float() - bf.float()).abs().max() < 0.05  # the same attention, up to bf16 rounding
+    o32, _ = _sdpa_fp32(mod, q.float(), k.float(), v.float(), None, dropout=0.0, scaling=0.25)
+    assert o32.dtype == torch.float32  # float32 models are left alone
 
 
 def test_the_default_is_bf16_only_where_the_cpu_computes_it_natively(monkeypatch):

@@ -197,14 +197,18 @@ def test_cli_train_from_the_data_engine_records_a_rebuildable_build(tiny_model_d
     out = tmp_path / "run"
     rc = main(["train", "--model", str(tiny_model_dir), "--out", str(out), "--engine", "30", "--synthetic", "4",
                "--engine-weights", "explore=40,skip=0", "--engine-seed", "5", "--phrasing", "2",
-               "--batch-size", "4", "--micro-batch", "2", "--max-steps", "1", "--save-every", "0", "--val-fraction", "0.1"])
+               "--repairs", "2", "--batch-size", "4", "--micro-batch", "2", "--max-steps", "1", "--save-every", "0", "--val-fraction", "0.1"])
     assert rc == 0
     b = json.loads((out / "record.json").read_text())["settings"]["data_stats"]["engine_build"]
-    assert b == {"n_world": 30, "n_palette": 4, "seed": 5, "weights": {"explore": 40.0, "skip": 0.0}, "phrasing": 2}
-    exs, _ = DE.build(b["n_world"], b["n_palette"], seed=b["seed"], weights=b["weights"], phrasing=b["phrasing"])
+    assert b == {"n_world": 30, "n_palette": 4, "seed": 5, "weights": {"explore": 40.0, "skip": 0.0}, "phrasing": 2,
+                 "repairs": 2}
+    exs, _ = DE.build(b["n_world"], b["n_palette"], seed=b["seed"], weights=b["weights"], phrasing=b["phrasing"],
+                      repairs=b["repairs"])
     assert D.data_hash(exs) == json.loads((out / "data_stats.json").read_text())["sha256"]
     srcs = [e["source"] for e in D.read_jsonl(out / "data.jsonl")]
     assert sum(s.startswith("engine:explore") for s in srcs) > 15 and not any(s.startswith("engine:skip") for s in srcs)
+    kept = json.loads((out / "data_stats.json").read_text())["repairs"]["kept"]
+    assert 0 < kept <= 2 and sum(s.startswith("engine-repair:") for s in srcs) == kept
     with pytest.raises(SystemExit):
         main(["train", "--out", str(tmp_path / "r2"), "--engine", "5", "--engine-weights", "exploring=2"])
     assert "explore" in capsys.readouterr().err

@@ -454,16 +454,7 @@ def _problems(c: Candidate) -> str:
         from ..bt.parse import parse_xml
 
         return P.format_problems(c.errors, parse_xml(c.text).index)
-    lines = []
-    sim = c.simulation or {}
-    for s in sim.get("seeds") or []:
-        if not s.get("passed"):
-            reason = s.get("reason") or s.get("error") or "the task was not done"
-            lines.append(f"- in simulation (seed {s.get('seed')}): {reason}")
-            break
-    if not lines:
-        lines.append("- the tree does not do the task in simulation")
-    return "\n".join(lines)
+    return P.simulation_problems(c.simulation)
 
 
 def _simulate(text: str, req: GenerationRequest, progress, cancel) -> dict | None:

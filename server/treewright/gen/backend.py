@@ -537,7 +537,47 @@ def load_model(
     return _finish(spec, model, tok, device, "bfloat16" if quantize == "bf16" else dtype, t0, quantize)
 
 
+#: the attention implementation bf16 models use on CPU (registered with transformers on first use)
+FP32_ATTENTION = "treewright_sdpa_fp32"
+
+
+def _sdpa_fp32(module, query, key, value, attention_mask, **kwargs):
+    """transformers' SDPA attention with its inputs in float32 and its output cast back: on CPU, torch's
+    bfloat16 SDPA kernel runs about 10x slower than the float32 one (measured here: 0.49 vs 0.05 ms a layer and
+    token for Gemma 3 270M), while the projections around it stay bfloat16."""
+    import torch
+    from transformers.integrations.sdpa_attention import sdpa_attention_forward
+
+    dt = query.dtype
+    if dt not in (torch.bfloat16, torch.float16) or query.device.type != "cpu":
+        return sdpa_attention_forward(module, query, key, value, attention_mask, **kwargs)
+    if attention_mask is not None and attention_mask.dtype == dt:
+        attention_mask = attention_mask.float()
+    out, weights = sdpa_attention_forward(module, query.float(), key.float(), value.float(), attention_mask, **kwargs)
+    return out.to(dt), weights
+
+
+def use_fp32_attention(model) -> bool:
+    """Switch a bf16 CPU model's attention to _sdpa_fp32 (False where the model does not use SDPA)."""
+    try:
+        from transformers import AttentionInterface
+        from transformers.masking_utils import AttentionMaskInterface, sdpa_mask
+    except ImportError:
+        return False
+    if getattr(getattr(model, "config", None), "_attn_implementation", None) not in ("sdpa", FP32_ATTENTION):
+        return False
+    AttentionInterface.register(FP32_ATTENTION, _sdpa_fp32)
+    AttentionMaskInterface.register(FP32_ATTENTION, sdpa_mask)
+    try:
+        model.set_attn_implementation(FP32_ATTENTION)
+    except (ValueError, AttributeError):
+        return False
+    return True
+
+
 def _finish(spec: ModelSpec, model, tok, device: str, dtype: str, t0: float, quantize: str) -> LoadedModel:
+    if quantize == "bf16" and device == "cpu" and os.environ.get("TREEWRIGHT_BF16_ATTENTION") != "1":
+        use_fp32_attention(model)
     model.eval()
     if tok.pad_token_id is None:
         tok.pad_token = tok.eos_token

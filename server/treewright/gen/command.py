@@ -85,6 +85,9 @@ def register(sub) -> None:
     t.add_argument("--engine-weights", metavar="FAMILY=W,...", type=_weights,
                    help="with --engine: the mix of world idioms, e.g. priority=3.5,skip=3 (others keep their default "
                         "weight); families: " + ", ".join(_families()))
+    t.add_argument("--repairs", type=int, default=0, metavar="N",
+                   help="with --engine: N repair pairs more: a world example's tree with two children swapped or "
+                        "one dropped, the simulator's verdict on it (as the repair loop words it) and the right tree")
     t.add_argument("--engine-seed", type=int, metavar="S", help="with --engine: the data's seed (default: --seed)")
     t.add_argument("--phrasing", type=int, choices=(1, 2), default=1,
                    help="with --engine: 1 the first engine's descriptions, 2 adds paper-style 'tasked to' openings")
@@ -193,9 +196,10 @@ def run_train(args) -> int:
 
         dseed = args.seed if args.engine_seed is None else args.engine_seed
         exs, stats = DE.build(args.engine, args.synthetic, seed=dseed, simulate=args.verify,
-                              progress=_progress(False), weights=args.engine_weights, phrasing=args.phrasing)
+                              progress=_progress(False), weights=args.engine_weights, phrasing=args.phrasing,
+                              repairs=args.repairs)
         stats["engine_build"] = {"n_world": args.engine, "n_palette": args.synthetic, "seed": dseed,
-                                 "weights": args.engine_weights, "phrasing": args.phrasing}
+                                 "weights": args.engine_weights, "phrasing": args.phrasing, "repairs": args.repairs}
         D.write_jsonl(exs, data_file)
     else:
         exs, stats = D.build_dataset(args.synthetic, seed=args.seed, btgenbot=not args.no_btgenbot)

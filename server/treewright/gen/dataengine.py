@@ -648,11 +648,95 @@ def verify_variants(examples: list[Example], seeds_per_task: int = 1, progress=N
     return stats
 
 
+# --- repair pairs: a wrong tree, the simulator's verdict on it, the right tree -----------------------
+
+def _render(e) -> list[str]:
+    return el(e.tag, [_render(c) for c in e] or None, **dict(e.attrib))
+
+
+def corrupt(tree: str, rng) -> str | None:
+    """The tree with one mistake of the kinds a model makes: two children of a control node swapped (an
+    order the task forbids) or one child dropped (a step left out). None when the tree has no control node
+    with two children, or is not one main tree."""
+    import xml.etree.ElementTree as ET
+
+    try:
+        root = ET.fromstring(tree)
+    except ET.ParseError:
+        return None
+    bts = root.findall("BehaviorTree")
+    if len(bts) != 1 or len(bts[0]) != 1:
+        return None
+    comps = [e for e in bts[0].iter() if len(e) >= 2]
+    if not comps:
+        return None
+    parent = rng.choice(comps)
+    kids = list(parent)
+    if rng.random() < 0.6:
+        i, j = sorted(rng.sample(range(len(kids)), 2))
+        kids[i], kids[j] = kids[j], kids[i]
+    else:
+        del kids[rng.randrange(len(kids))]
+    for c in list(parent):
+        parent.remove(c)
+    parent.extend(kids)
+    out = wrap(_render(bts[0][0]))
+    return None if out == tree else out
+
+
+def repair_examples(examples: list[Example], n: int, seed: int, progress=None) -> tuple[list[dict], dict]:
+    """Up to ``n`` repair pairs from world examples with a task variant: the prompt carries a corrupted tree
+    and the simulator's verdict on it in the repair loop's words (prompts.REPAIR_REQUEST, simulation_problems),
+    the answer is the correct tree. Corruptions the simulator still passes are dropped. Teaches the model to
+    read the verdict the generator shows it when a candidate fails (gen.api's repair loop)."""
+    import tempfile
+    from pathlib import Path
+
+    from ..sim import api as sim_api
+    from . import prompts as P
+
+    rng = random.Random(seed)
+    pool = [e for e in examples if e.task is not None]
+    rng.shuffle(pool)
+    out: list[dict] = []
+    stats = {"tried": 0, "still_passed": 0, "invalid": 0}
+    with tempfile.TemporaryDirectory(prefix="treewright-repairs-") as tmp:
+        for i, ex in enumerate(pool):
+            if len(out) >= n:
+                break
+            wrong = corrupt(ex.tree, rng)
+            if wrong is None:
+                continue
+            stats["tried"] += 1
+            d = Path(tmp) / f"r{i}"
+            d.mkdir()
+            t = copy.deepcopy(ex.task)
+            t["id"] = f"r{i}"
+            (d / "task.json").write_text(json.dumps(t))
+            (d / "palette.xml").write_text(palette_xml(ex.nodes))
+            rep = sim_api.simulate(wrong, str(d), seeds=t.get("seeds", [1])[:1], stop_on_failure=True).to_dict()
+            if rep.get("invalid"):
+                stats["invalid"] += 1
+                continue
+            if rep.get("passed"):
+                stats["still_passed"] += 1
+                continue
+            e = ex.to_dict()
+            e["history"] = [[wrong, P.REPAIR_REQUEST.format(problems=P.simulation_problems(rep))]]
+            e["source"] = f"engine-repair:{ex.family}:{ex.style}"
+            out.append(e)
+            if progress:
+                progress(f"repair pairs {len(out)}/{n}", len(out) / n)
+    stats["kept"] = len(out)
+    return out, stats
+
+
 def build(n_world: int, n_palette: int, seed: int = 0, simulate: bool = False, seeds_per_task: int = 1,
           progress=None, verify_every: int = 1, weights: dict | None = None,
-          phrasing: int = 1) -> tuple[list[dict], dict]:
+          phrasing: int = 1, repairs: int = 0) -> tuple[list[dict], dict]:
     """Training examples (dicts as data.read_jsonl returns) and statistics. With ``simulate``, world
-    examples whose variant fails in the simulator are dropped (every ``verify_every``-th is simulated)."""
+    examples whose variant fails in the simulator are dropped (every ``verify_every``-th is simulated).
+    ``repairs``: that many repair pairs more (repair_examples), from other world examples of the same mix."""
     from .data import LeakGuard
 
     guard = LeakGuard()
@@ -664,6 +748,10 @@ def build(n_world: int, n_palette: int, seed: int = 0, simulate: bool = False, s
     for e in wex:
         stats["world"][e.family] = stats["world"].get(e.family, 0) + 1
     exs = [e.to_dict() for e in wex] + palette_idioms(n_palette, seed + 1)
+    if repairs:
+        rex, stats["repairs"] = repair_examples(world_examples(repairs * 2, seed + 2, weights, phrasing), repairs,
+                                                seed + 3, progress)
+        exs += rex
     kept = [e for e in exs if not guard.leaks(e)]
     stats["removed_as_eval_leak"] = len(exs) - len(kept)
     random.Random(seed).shuffle(kept)

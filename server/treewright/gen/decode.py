@@ -104,8 +104,16 @@ class _Head:
         import torch
 
         np = self._np
-        bits = np.unpackbits(mask_row.numpy().view(np.uint8), bitorder="little")[: self.V]
-        idx = np.flatnonzero(bits)
+        words = mask_row.numpy()
+        nz = np.flatnonzero(words)  # the 32-bit words with any allowed token: few under a grammar
+        if len(nz) * 32 <= self.max_rows:
+            bits = np.unpackbits(words[nz].view(np.uint8), bitorder="little").reshape(len(nz), 32)
+            r, c = np.nonzero(bits)
+            idx = nz[r] * 32 + c
+            idx = idx[idx < self.V]
+        else:
+            bits = np.unpackbits(words.view(np.uint8), bitorder="little")[: self.V]
+            idx = np.flatnonzero(bits)
         if len(idx) <= self.max_rows:
             ti = torch.from_numpy(idx).to(self.weight.device)
             x = self.weight.index_select(0, ti) @ h

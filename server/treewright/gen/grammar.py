@@ -136,7 +136,10 @@ def build_grammar(palette: Palette, opts: GrammarOptions | None = None, groundin
     head = f'<root BTCPP_format="4" main_tree_to_execute="{TREE_ID}">'
     R.append(f'root ::= {_lit(head)} ws {_lit(f"<BehaviorTree ID={chr(34)}{TREE_ID}{chr(34)}>")} ws node1 ws '
              f'"</BehaviorTree>" ws "</root>"')
-    R.append(f"ws ::= [ \\t\\n]{{0,{opts.max_ws}}}")
+    # between elements: nothing, or one line break and an indent (no runs of spaces, no blank lines: a hot
+    # sample would otherwise spend its tokens on layout); inside a tag, before ">" or "/>": one space at most
+    R.append(f'ws ::= ("\\n" [ \\t]{{0,{opts.max_ws}}})?')
+    R.append('tws ::= " "?')
     R.append(f'vname ::= [A-Za-z0-9_ .:-]{{0,{min(32, opts.max_value_chars)}}}')
     # no markup characters, no control characters (XML 1.0 forbids most; a newline in a value is noise)
     R.append(f'vstr ::= [^"<>&\\x00-\\x1f\\ufffe\\uffff]{{0,{opts.max_value_chars}}}')
@@ -150,13 +153,13 @@ def build_grammar(palette: Palette, opts: GrammarOptions | None = None, groundin
     leaf_rules = []
     for m in leaves:
         r = _rule_name("leaf", m.name)
-        R.append(f'{r} ::= "<" {_lit(m.name)} {_attrs(m, opts, grounded)} ws "/>"')
+        R.append(f'{r} ::= "<" {_lit(m.name)} {_attrs(m, opts, grounded)} tws "/>"')
         leaf_rules.append(r)
     R.append("leaf ::= " + " | ".join(leaf_rules))
     heads = {}
     for m in controls + decorators:
         h = _rule_name("open", m.name)
-        R.append(f'{h} ::= "<" {_lit(m.name)} {_attrs(m, opts, grounded)} ws ">"')
+        R.append(f'{h} ::= "<" {_lit(m.name)} {_attrs(m, opts, grounded)} tws ">"')
         heads[m.name] = h
     for d in range(1, opts.max_depth + 1):
         alts = ["leaf"]

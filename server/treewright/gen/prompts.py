@@ -203,6 +203,17 @@ def encode_prompt(tokenizer, prompt: str) -> list[int]:
     return tokenizer(prompt, add_special_tokens=add)["input_ids"]
 
 
+def simulation_problems(sim: dict | None) -> str:
+    """The repair request's problem lines for a simulation verdict (SimulationReport.to_dict()): the first
+    failing seed's reason. The generator's repair loop and the data engine's repair pairs both use it, so the
+    model is trained on the words it is later shown."""
+    for s in (sim or {}).get("seeds") or []:
+        if not s.get("passed"):
+            reason = s.get("reason") or s.get("error") or "the task was not done"
+            return f"- in simulation (seed {s.get('seed')}): {reason}"
+    return "- the tree does not do the task in simulation"
+
+
 def format_problems(diagnostics, index=None, limit: int = 8) -> str:
     lines = []
     for d in diagnostics[:limit]:

@@ -77,7 +77,8 @@ def palette_from_xml(text: str | None) -> Palette | None:
 
 
 def example_prompt(ex: dict, style: str, tokenizer) -> str:
-    parts = P.PromptParts(ex["description"], palette_from_xml(ex.get("palette")))
+    history = [(str(a), str(b)) for a, b in ex.get("history") or []]  # repair pairs: (wrong tree, verdict)
+    parts = P.PromptParts(ex["description"], palette_from_xml(ex.get("palette")), history=history)
     return P.build_prompt(parts, style, tokenizer)
 
 
