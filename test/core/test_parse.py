@@ -205,3 +205,31 @@ def test_end_tags_of_many_nested_big_elements_are_found_in_linear_time():
     result = fix_all(text)  # unwraps all 60 in one round: their edits touch but do not overlap
     assert result.text.count("<Fallback>") == 0 and result.text.count("<AlwaysSuccess/>") == 20000
     assert result.rounds <= 2 and not result.diagnostics
+
+
+def test_the_palette_reader_reads_the_scan_as_it_reads_lxml():
+    """bt.palette.models_from_tree_nodes_model gives the same models from lxml's <TreeNodesModel> and from the
+    tolerant scan's (bt.scan.ScannedElement): references, blanks in values, CDATA, comments, required spellings."""
+    from pathlib import Path
+
+    from treewright.bt.palette import models_from_tree_nodes_model
+    from treewright.bt.scan import ScannedElement
+
+    repo = Path(__file__).resolve().parents[2]
+    texts = [p.read_text(encoding="utf-8") for p in
+             sorted((repo / "tasks").glob("*/palette.xml")) + [repo / "test" / "data" / "nav2" / "nav2_tree_nodes.xml"]]
+    texts.append('<root BTCPP_format="4"><TreeNodesModel>\r\n'
+                 '<Action ID="A&amp;B"><input_port name="p" type="vector&lt;int&gt;" default="a\r\nb\tc&#10;d">x &amp;\r\n'
+                 ' y<!--c--> z</input_port><input_port name="q" required="1">&foo; <![CDATA[<cd>]]> tail</input_port>'
+                 '<input_port name="r" required="true" default="1"/><output_port name="s" required="TRUE"/>'
+                 '<description>says &quot;hi&quot;</description><MetadataFields><Metadata a="b"/></MetadataFields>'
+                 '<odd/></Action><Condition name="ByName"/><Control/></TreeNodesModel></root>')
+    for text in texts:
+        root = parse_xml(text).root
+        lxml_models = [m for t in root.iter("TreeNodesModel") for m in models_from_tree_nodes_model(t, "document")]
+        tags = scan_tags(text)
+        scanned = [m for i, t in enumerate(tags) if t.name == "TreeNodesModel"
+                   for m in models_from_tree_nodes_model(ScannedElement(text, tags, i), "document")]
+        assert lxml_models and scanned == lxml_models
+    a = scanned[0]
+    assert (a.name, a.ports["p"].default, a.ports["q"].required, a.ports["r"].required) == ("A&B", "a b c\nd", True, False)

@@ -5,6 +5,8 @@ tag without its '>', an open quote. This scanner uses possessive quantifiers (Py
 no input makes it backtrack: a start tag that is not closed by '>' ends where its attributes do
 and counts as childless. It yields the same TagPos records as the positions of a parsed document
 (treewright.bt.parse), which, for well-formed text, agree with it (test/core/test_parse.py).
+ScannedElement reads a scanned tag as lxml's elements are read, so that readers of lxml elements (a
+document's own <TreeNodesModel>: bt.palette) read a text being typed too.
 """
 from __future__ import annotations
 
@@ -56,3 +58,84 @@ def scan_tags(text: str) -> list[TagPos]:
                     del stack[k:]
                     break
     return tags
+
+
+_REF = re.compile(r"&(?:(amp|lt|gt|quot|apos)|#([0-9]{1,7})|#x([0-9A-Fa-f]{1,6}));")
+_NAMED = {"amp": "&", "lt": "<", "gt": ">", "quot": '"', "apos": "'"}
+
+
+def _ref(m: re.Match) -> str:
+    if m.group(1):
+        return _NAMED[m.group(1)]
+    code = int(m.group(2)) if m.group(2) else int(m.group(3), 16)
+    if code == 0 or code > 0x10FFFF or 0xD800 <= code <= 0xDFFF:
+        return m.group()  # not a character: kept as written, as an unknown entity is
+    return chr(code)
+
+
+def unescape(raw: str) -> str:
+    """XML's character and entity references replaced (the five entities, &#N;, &#xN;); anything else that
+    starts with '&' stays as written, as tinyxml2 keeps it."""
+    return _REF.sub(_ref, raw) if "&" in raw else raw
+
+
+def _lines(s: str) -> str:
+    return s.replace("\r\n", "\n").replace("\r", "\n") if "\r" in s else s
+
+
+def children_of(tags: list[TagPos]) -> dict[int | None, list[int]]:
+    """Tag index (None: the top) -> the indices of its child tags, in document order."""
+    out: dict[int | None, list[int]] = {}
+    for i, t in enumerate(tags):
+        out.setdefault(t.parent, []).append(i)
+    return out
+
+
+class ScannedElement:
+    """One scanned tag read as lxml's elements are read: ``tag``, ``get(name)`` (the value as an XML parser
+    gives it: references replaced, literal blanks normalised to spaces), ``text`` (the characters before the
+    first child, CDATA included) and iteration over its child tags. So a reader of lxml elements
+    (``bt.palette.models_from_tree_nodes_model``) reads a text being typed with the same rules."""
+
+    __slots__ = ("_text", "_tags", "_children", "_i")
+
+    def __init__(self, text: str, tags: list[TagPos], index: int, children: dict[int | None, list[int]] | None = None):
+        self._text = text
+        self._tags = tags
+        self._children = children if children is not None else children_of(tags)
+        self._i = index
+
+    @property
+    def tag(self) -> str:
+        return self._tags[self._i].name
+
+    def get(self, name: str, default=None):
+        a = self._tags[self._i].attr(name)
+        if a is None:
+            return default
+        v = a.value
+        if "\r" in v or "\n" in v or "\t" in v:
+            v = v.replace("\r\n", " ").replace("\r", " ").replace("\n", " ").replace("\t", " ")
+        return unescape(v)
+
+    @property
+    def text(self) -> str | None:
+        t = self._tags[self._i]
+        if t.self_closing:
+            return None
+        text, pos, parts = self._text, t.start_tag_end, []
+        while True:  # line ends normalised first (as the parser reads the file), then references replaced
+            lt = text.find("<", pos)
+            parts.append(unescape(_lines(text[pos:] if lt < 0 else text[pos:lt])))
+            if lt < 0 or not text.startswith("<![CDATA[", lt):
+                break
+            end = text.find("]]>", lt + 9)
+            parts.append(_lines(text[lt + 9:] if end < 0 else text[lt + 9:end]))
+            if end < 0:
+                break
+            pos = end + 3
+        return "".join(parts) or None
+
+    def __iter__(self):
+        for c in self._children.get(self._i, ()):
+            yield ScannedElement(self._text, self._tags, c, self._children)

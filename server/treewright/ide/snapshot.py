@@ -5,22 +5,25 @@ every editor feature here reads the tolerant tag scanner of
 :mod:`treewright.bt.scan` (which works on any text) rather than lxml's tree.
 A :class:`Snapshot` holds the tags, the palette the text sees (the given one
 plus the text's own ``<TreeNodesModel>``), the tree IDs and every blackboard
-key use.
+key use. What BehaviorTree.CPP means is the validator's: the text's own models
+are read by ``bt.palette`` (from the scan's elements, ``bt.scan.ScannedElement``),
+a port value's key by ``bt.keys``, a script's assignments by ``bt.script``'s tokenizer.
 """
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 from functools import cached_property
 
 from ..bt.document import EXPLICIT_TAGS
-from ..bt.palette import CATEGORIES, DEFAULT_CHILDREN, PORT_TAGS, SCRIPT_ATTRS, NodeModel, Palette, PortModel
+from ..bt.keys import runtime_key
+from ..bt.palette import PORT_TAGS, SCRIPT_ATTRS, NodeModel, Palette, models_from_tree_nodes_model
 from ..bt.parse import TagPos, parse_xml
-from ..bt.scan import scan_tags
+from ..bt.scan import ScannedElement, children_of, scan_tags
+from ..bt.script import tokenize
 from ..bt.text import Span, TextIndex
 
-_KEY = re.compile(r"\{(@?[^{}\s]*)\}")
-_SCRIPT_ASSIGN = re.compile(r"(@?[A-Za-z_][A-Za-z0-9_]*)\s*(?::=|\+=|-=|\*=|/=)")
+#: the operators of a script that write the entry on their left (BehaviorTree.CPP's Assignment)
+_ASSIGN_OPS = frozenset([":=", "=", "+=", "-=", "*=", "/="])
 #: tags that are structure, not nodes
 STRUCTURE_TAGS = frozenset(["root", "BehaviorTree", "TreeNodesModel", "include"])
 
@@ -58,10 +61,7 @@ class Snapshot:
 
     @cached_property
     def _children(self) -> dict[int | None, list[int]]:
-        out: dict[int | None, list[int]] = {}
-        for i, t in enumerate(self.tags):
-            out.setdefault(t.parent, []).append(i)
-        return out
+        return children_of(self.tags)
 
     def ancestors(self, i: int):
         p = self.tags[i].parent
@@ -114,33 +114,13 @@ class Snapshot:
     # ---- models ------------------------------------------------------------------------------
     @cached_property
     def document_models(self) -> list[NodeModel]:
-        """Models declared in the text's own <TreeNodesModel> (read tolerantly)."""
-        out = []
+        """Models declared in the text's own <TreeNodesModel>s, read by the validator's reader
+        (bt.palette.models_from_tree_nodes_model) from what the tolerant scan finds, well-formed or not."""
+        out: list[NodeModel] = []
         for i, t in enumerate(self.tags):
-            if t.name not in CATEGORIES or t.parent is None or self.tags[t.parent].name != "TreeNodesModel":
-                continue
-            a = t.attr("ID") or t.attr("name")
-            if a is None or not a.value:
-                continue
-            ports = {}
-            desc = ""
-            for c in self.children(i):
-                ct = self.tags[c]
-                if ct.name in PORT_TAGS:
-                    n = ct.attr("name")
-                    if n is None or not n.value:
-                        continue
-                    ty, df = ct.attr("type"), ct.attr("default")
-                    text = ""
-                    if ct.end_tag is not None:
-                        text = self.text[ct.start_tag_end:ct.end_tag.start].strip()
-                    req = ct.attr("required")
-                    ports[n.value] = PortModel(n.value, PORT_TAGS[ct.name], ty.value if ty else None,
-                                               df.value if df else None, text,
-                                               required=req is not None and req.value.lower() == "true")
-                elif ct.name in ("description", "MetadataFields") and ct.end_tag is not None:
-                    desc = self.text[ct.start_tag_end:ct.end_tag.start].strip()
-            out.append(NodeModel(a.value, t.name, ports, DEFAULT_CHILDREN[t.name], desc, "document", False))
+            if t.name == "TreeNodesModel":
+                out.extend(models_from_tree_nodes_model(ScannedElement(self.text, self.tags, i, self._children),
+                                                        "document"))
         return out
 
     @cached_property
@@ -187,9 +167,7 @@ class Snapshot:
             model_done = False
             for a in t.attrs:
                 if a.name in SCRIPT_ATTRS or (a.name == "code" and self.node_type(i) in ("Script", "ScriptCondition")):
-                    for m in _SCRIPT_ASSIGN.finditer(a.value):
-                        s = a.value_span.start + m.start(1)
-                        out.append(KeyUse(m.group(1), i, a.name, Span(s, s + len(m.group(1))), True, False))
+                    out.extend(self._script_writes(i, a))
                     continue
                 if not model_done:
                     model, model_done = self.model_of(i), True
@@ -198,16 +176,29 @@ class Snapshot:
                     s = a.value_span.start
                     out.append(KeyUse(a.value, i, a.name, Span(s, s + len(a.value)), True, False))
                     continue
-                for m in _KEY.finditer(a.value):
-                    key = m.group(1)
-                    s = a.value_span.start + m.start(1)
-                    if key == "=":
-                        key = a.name
-                    if not key:
-                        continue
-                    writes = bool(port and port.writes)
-                    reads = bool(port and port.reads) or port is None
-                    out.append(KeyUse(key, i, a.name, Span(s, s + len(m.group(1))), writes, reads))
+                v = a.value
+                key = runtime_key(v) if "{" in v else None  # the entry BehaviorTree.CPP reads, as the validator
+                if key is None or key in ("", "@"):        # follows it ('{}', '{@}', 'a {b}': literals)
+                    continue
+                if key == "=":
+                    key = a.name
+                s = a.value_span.start + len(v) - len(v.lstrip(" ")) + 1  # the text between the braces
+                e = a.value_span.start + len(v.rstrip(" ")) - 1
+                writes = bool(port and port.writes)
+                reads = bool(port and port.reads) or port is None
+                out.append(KeyUse(key, i, a.name, Span(s, e), writes, reads))
+        return out
+
+    @staticmethod
+    def _script_writes(i: int, a) -> list[KeyUse]:
+        """The entries a script attribute assigns (name, then :=, =, +=, ...), found by the script language's
+        own tokenizer, which reads any text (a script being typed too)."""
+        out = []
+        toks = tokenize(a.value)
+        for t, nxt in zip(toks, toks[1:]):
+            if t.kind == "ident" and nxt.kind == "op" and nxt.text in _ASSIGN_OPS:
+                s = a.value_span.start + t.pos
+                out.append(KeyUse(t.text.lstrip("@") or t.text, i, a.name, Span(s, s + len(t.text)), True, False))
         return out
 
     def keys(self) -> dict[str, list[KeyUse]]:
