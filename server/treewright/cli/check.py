@@ -1,4 +1,5 @@
-"""`treewright check`, `treewright fix` and `treewright schema`: argv/stdout around the core."""
+"""`treewright check`, `treewright fix` and `treewright schema`: argv/stdout around treewright.check and
+treewright.fix."""
 from __future__ import annotations
 
 import argparse
@@ -14,12 +15,12 @@ from ..bt.palette import resolve as resolve_palette
 from ..bt.project import Project
 from ..bt.text import TextIndex
 from ..bt.xsd import write_xsd
+from ..check import Severity, check_source
 from ..errors import UsageError
 from ..fix import fix_all
 from ..lint.github import annotation
 from ..lint.sarif import sarif_log
 from ..taskdir import task_palette
-from . import Severity, check_source
 
 
 def add_palette_args(p: argparse.ArgumentParser) -> None:

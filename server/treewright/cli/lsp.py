@@ -23,9 +23,10 @@ def register(subparsers) -> None:
 def run(args) -> int:
     logging.basicConfig(stream=sys.stderr, level=getattr(logging, args.log_level),
                         format="%(asctime)s %(name)s %(levelname)s %(message)s")
-    from .handlers import create_server
-    from .jobs import stop_all
-    from .hygiene import serve
+    # pygls and the server's modules load only for `serve` (about 0.7 s), not for every other command
+    from ..lsp.handlers import create_server
+    from ..lsp.hygiene import serve
+    from ..lsp.jobs import stop_all
 
     server = create_server(debounce=max(0.0, args.debounce_ms) / 1000.0)
     code = serve(server, sys.stdin.buffer, sys.stdout.buffer)

@@ -5,12 +5,13 @@ import json
 import sys
 from pathlib import Path
 
+from ..errors import UsageError
 from ..taskdir import is_id
+from . import positive_seconds
+from .check import read_input
 
 
 def register(sub) -> None:
-    from ..cli import positive_seconds
-
     p = sub.add_parser(
         "simulate",
         help="run a tree in a task's PyBullet world and say whether the robot did the job",
@@ -38,9 +39,8 @@ def register(sub) -> None:
 
 
 def run_simulate(args) -> int:
-    from ..check.command import read_input
-    from ..cli import UsageError
-    from .api import SimulationError, simulate, task_from_text
+    # the simulator (its engine, worlds and report) loads when a tree is simulated, not for every command
+    from ..sim.api import SimulationError, simulate, task_from_text
 
     src = read_input(args.file)
     task_id = args.task or task_from_text(src.text)

@@ -1,4 +1,4 @@
-"""CLI: `treewright generate` and `treewright train`."""
+"""`treewright generate` and `treewright train`: argv/stdout around treewright.gen."""
 from __future__ import annotations
 
 import argparse
@@ -7,13 +7,17 @@ import sys
 import threading
 from pathlib import Path
 
-from .api import DEFAULT_SAMPLES
-from .backend import QUANTIZE as QUANTIZE_CHOICES
+from ..atomic import write_text
+from ..errors import UsageError
+from ..gen import api
+from ..gen import dataengine as DE
+from ..gen.api import DEFAULT_SAMPLES
+from ..gen.backend import QUANTIZE as QUANTIZE_CHOICES
+from ..gen.backend import ModelError, get_model
+from . import positive_seconds
 
 
 def register(sub) -> None:
-    from ..cli import positive_seconds
-
     g = sub.add_parser(
         "generate", help="generate a behavior tree from a description with a local model",
         description="Generate a BehaviorTree.CPP v4 tree from a task description with a local model "
@@ -129,9 +133,6 @@ def _progress(quiet: bool):
 
 
 def run_generate(args) -> int:
-    from ..cli import UsageError
-    from . import api
-
     try:
         req = api.request_from_args(args)
     except (api.GenerationError, OSError) as e:
@@ -143,8 +144,6 @@ def run_generate(args) -> int:
         raise UsageError(str(e)) from e
     if args.output:
         try:
-            from ..atomic import write_text
-
             write_text(args.output, res.text + ("\n" if not res.text.endswith("\n") else ""))
         except OSError as e:
             raise UsageError(f"cannot write {args.output}: {e.strerror or e}") from e
@@ -156,17 +155,14 @@ def run_generate(args) -> int:
 
 
 def run_train(args) -> int:
-    from ..cli import UsageError
-    from . import data as D
-    from .backend import ModelError, get_model
-    from .train import TrainConfig, train, write_record
+    # the training data's readers and the trainer load for `train` only, not for every command
+    from ..gen import data as D
+    from ..gen.train import TrainConfig, ship_adapter, train, write_record
 
     out = Path(args.out)
     if args.ship_only:
         if not args.ship:
             raise UsageError("--ship-only needs --ship DIR")
-        from .train import ship_adapter
-
         try:
             rec = ship_adapter(out, Path(args.ship))
         except FileNotFoundError as e:
@@ -192,8 +188,6 @@ def run_train(args) -> int:
         exs = D.read_jsonl(data_file)
         stats = json.loads((out / "data_stats.json").read_text()) if (out / "data_stats.json").is_file() else {}
     elif args.engine:
-        from . import dataengine as DE
-
         dseed = args.seed if args.engine_seed is None else args.engine_seed
         exs, stats = DE.build(args.engine, args.synthetic, seed=dseed, simulate=args.verify,
                               progress=_progress(False), weights=args.engine_weights, phrasing=args.phrasing,
@@ -205,8 +199,6 @@ def run_train(args) -> int:
         exs, stats = D.build_dataset(args.synthetic, seed=args.seed, btgenbot=not args.no_btgenbot)
         D.write_jsonl(exs, data_file)
     stats["sha256"] = D.data_hash(exs)
-    from ..atomic import write_text
-
     write_text(out / "data_stats.json", json.dumps(stats, indent=2))
     print(f"[treewright] {len(exs)} examples, data sha256 {stats['sha256'][:16]}...", file=sys.stderr)
     try:
@@ -226,8 +218,6 @@ def run_train(args) -> int:
     res = train(exs, lm, out, cfg, resume=args.resume, extra_record=extra, init_adapter=args.init_adapter)
     write_record(out)
     if args.ship:
-        from .train import ship_adapter
-
         ship_adapter(out, Path(args.ship))
         res["shipped"] = args.ship
     print(json.dumps(res, indent=2))
@@ -235,9 +225,7 @@ def run_train(args) -> int:
 
 
 def _families() -> list[str]:
-    from .dataengine import WORLD_FAMILIES
-
-    return list(WORLD_FAMILIES)
+    return list(DE.WORLD_FAMILIES)
 
 
 def _weights(text: str) -> dict:

@@ -1,17 +1,19 @@
-"""CLI: `treewright eval` (run the cells, write the report) and `--report-only` (rebuild it)."""
+"""`treewright eval` (run the cells, write the report) and `--report-only` (rebuild it): argv/stdout around
+treewright.eval."""
 from __future__ import annotations
 
 import shlex
 import sys
+from pathlib import Path
 
+from ..errors import UsageError
+from ..eval.rayexec import parse_executor
 from ..extras import require
 from ..gen.api import DEFAULT_SAMPLES
-from .rayexec import parse_executor
+from . import positive_seconds
 
 
 def _ints(text: str, what: str) -> list[int]:
-    from ..cli import UsageError
-
     try:
         return [int(x) for x in text.replace(" ", "").split(",") if x != ""]
     except ValueError:
@@ -23,8 +25,6 @@ def _names(text: str) -> list[str]:
 
 
 def register(sub) -> None:
-    from ..cli import positive_seconds
-
     e = sub.add_parser(
         "eval", help="reproduce the BTGenBot paper's tables: generate, judge and simulate per cell",
         description="For each model x task x prompt style (zero/one-shot) x mode x seed: generate a tree, judge "
@@ -113,8 +113,7 @@ def _command_line(args, opts) -> str:
 
 
 def _run_descriptions(args) -> int:
-    from ..cli import UsageError
-    from .openset import OpenSetError, run_open
+    from ..eval.openset import OpenSetError, run_open  # the harness loads for `eval` only (see run_eval_command)
 
     try:
         rep = run_open(args.descriptions, args.output, samples=max(1, args.samples), seed=(args.seed or [0])[0],
@@ -129,16 +128,15 @@ def _run_descriptions(args) -> int:
 
 
 def run_eval_command(args) -> int:
-    from ..cli import UsageError
-    from .report import build_report
-    from .runner import EvalError, EvalOptions, model_identity, run_eval
+    # the evaluation harness (its runner imports the simulator and the generator) loads for `eval` only
+    from ..eval.cells import model_label
+    from ..eval.report import build_report
+    from ..eval.runner import EvalError, EvalOptions, model_identity, run_eval
 
     out = args.output
     if args.descriptions:
         return _run_descriptions(args)
     if args.report_only:
-        from pathlib import Path
-
         if not (Path(out) / "cells").is_dir():
             raise UsageError(f"{out}/cells does not exist: nothing to report (run `treewright eval -o {out}` first)")
         rep = build_report(out)
@@ -152,7 +150,7 @@ def run_eval_command(args) -> int:
     except ValueError as e:
         raise UsageError(str(e)) from e
     if executor.kind == "ray":
-        require("ray")  # a missing extra: one line that says which to install (treewright.cli), before any cell
+        require("ray")  # a missing extra: one line that says which to install (treewright.cli.main), before any cell
     workers = args.workers if args.workers is not None else (1 if executor.kind == "local" else 0)
     opts = EvalOptions(
         out_dir=out, models=args.model or ["embedded"], adapter=args.adapter,
@@ -172,14 +170,10 @@ def run_eval_command(args) -> int:
     meta = {"command": _command_line(args, opts), "settings": opts.settings()}
     try:
         summary = run_eval(opts, progress=not args.quiet, log=log)
-        from .cells import model_label
-
         identities = {model_label(m, opts.adapter): model_identity(m, opts.adapter) for m in opts.models}
     except EvalError as e:
         raise UsageError(str(e)) from e
     except KeyboardInterrupt:
-        from pathlib import Path
-
         if (Path(out) / "cells").is_dir():  # the finished cells are kept: report them
             build_report(out, meta)
             log(f"interrupted; finished cells are kept and reported in {out}/report.md; rerun to resume")

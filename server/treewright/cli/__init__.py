@@ -1,35 +1,38 @@
-"""The `treewright` command line. Each front end registers its subcommands here;
-every subcommand calls the same core functions the language server uses."""
+"""The `treewright` command line: the top layer, over every core package (README, Architecture).
+
+Each front end is a module of this package (check, lsp, gen, sim, eval, monitor) that registers its
+subcommands; every subcommand calls the same core functions the language server uses. The core never
+imports this package: it raises treewright.errors.UsageError (re-exported here) or its own errors."""
 from __future__ import annotations
 
 import argparse
+import errno
 import importlib
+import math
+import os
 import sys
 
-from . import __version__
-from .extras import install_hint, needed_extra, require
+from .. import __version__
+from ..errors import UsageError  # re-exported: front ends raise treewright.cli.UsageError
+from ..extras import install_hint, needed_extra, require
 
-#: modules that contribute subcommands through register(subparsers)
+#: modules that contribute subcommands through register(subparsers), each the front end of the core
+#: package of its name (cli/check.py of treewright.check, ...)
 COMMAND_MODULES = [
-    "treewright.check.command",
-    "treewright.lsp.command",
-    "treewright.gen.command",
-    "treewright.sim.command",
-    "treewright.eval.command",
-    "treewright.monitor.command",
+    "treewright.cli.check",
+    "treewright.cli.lsp",
+    "treewright.cli.gen",
+    "treewright.cli.sim",
+    "treewright.cli.eval",
+    "treewright.cli.monitor",
 ]
 #: commands that need an optional extra (server/pyproject.toml); checked before the command runs
 COMMAND_EXTRAS = {"simulate": "sim", "generate": "gen", "train": "gen", "eval": "gen"}
 
 
-from .errors import UsageError  # noqa: E402  (re-exported: front ends raise treewright.cli.UsageError)
-
-
 def positive_seconds(value: str) -> float:
     """argparse type of every --time-budget: a finite number of seconds above 0 (nan or inf would
     never stop a run, 0 or less would never start one)."""
-    import math
-
     try:
         v = float(value)
     except ValueError:
@@ -54,8 +57,9 @@ def build_parser() -> argparse.ArgumentParser:
         try:
             mod = importlib.import_module(name)
         except ModuleNotFoundError as e:
-            if e.name and name.startswith(e.name):
-                continue  # front end not present in this build
+            core = "treewright." + name.rsplit(".", 1)[1]
+            if e.name and (name.startswith(e.name) or core.startswith(e.name)):
+                continue  # front end, or the core package it fronts, not present in this build
             raise
         mod.register(sub)
     return parser
@@ -132,9 +136,6 @@ def _output_failed(command: str, e: OSError, stdout) -> int:
     status a shell shows for a program stopped by SIGPIPE (141). A full device (`> /dev/full`), a quota or
     an I/O error: say so in one line and exit 2. Either way standard output then points at /dev/null, so
     the interpreter's last flush cannot fail again with a traceback."""
-    import errno
-    import os
-
     if isinstance(e, BrokenPipeError) or e.errno == errno.EPIPE:
         rc = 141
     else:
@@ -147,7 +148,3 @@ def _output_failed(command: str, e: OSError, stdout) -> int:
     except (OSError, ValueError, AttributeError):
         pass
     return rc
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -7,6 +7,7 @@ import threading
 import time
 
 from ..errors import UsageError
+from ..monitor import ReplayError, open_replay
 
 _FORMAT = ("Each status change is one line: time (s), [uid], node name (its name attribute, else its ID), "
            "previous -> new status (BehaviorTree.CPP's names: IDLE RUNNING SUCCESS FAILURE SKIPPED). With --json, "
@@ -51,15 +52,13 @@ def _line(item: dict, as_json: bool) -> str:
 
 
 def run_replay(args) -> int:
-    from . import ReplayError, open_replay
-
     try:
         tl = open_replay(args.file, args.seed)
     except ReplayError as e:
         raise UsageError(str(e)) from None
     for n in tl.notes:
         print(f"treewright replay: note: {n}", file=sys.stderr)
-    out = sys.stdout  # a closed pipe (`| head`) is cli.main's to handle, as for every command
+    out = sys.stdout  # a closed pipe (`| head`) is treewright.cli.main's to handle, as for every command
     for x in tl.transitions:
         out.write(_line(x.to_dict(), args.json) + "\n")
     out.flush()
@@ -67,7 +66,7 @@ def run_replay(args) -> int:
 
 
 def run_monitor(args) -> int:
-    from .live import Groot2Error, Monitor
+    from ..monitor.live import Groot2Error, Monitor  # the Groot2 client (ZeroMQ) loads for `monitor` only
 
     if not 0 < args.port < 65535:
         raise UsageError(f"--port must be between 1 and 65534 (the publisher also uses port + 1), not {args.port}")
