@@ -3,8 +3,8 @@
 The editor features read every text a person types, and most of those are broken XML: a start
 tag without its '>', an open quote. This scanner uses possessive quantifiers (Python 3.11+), so
 no input makes it backtrack: a start tag that is not closed by '>' ends where its attributes do
-and counts as childless. It yields the same TagPos records as the positions of a parsed document
-(treewright.bt.parse), which, for well-formed text, agree with it (test/core/test_parse.py).
+and counts as childless. It yields the same TagPos records (bt.tags) as the positions of a parsed
+document (treewright.bt.parse), which, for well-formed text, agree with it (test/core/test_parse.py).
 ScannedElement reads a scanned tag as lxml's elements are read, so that readers of lxml elements (a
 document's own <TreeNodesModel>: bt.palette) read a text being typed too.
 """
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 
-from .parse import TagPos
+from .tags import TagPos
 from .text import Span
 
 _TOKEN = re.compile(

@@ -16,6 +16,8 @@ import re
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+from ..atomic import write_text
+
 #: evaluation modes, in the order the report shows them
 MODES = ("raw", "fixed", "constrained", "repair", "search")
 MODE_TEXT = {
@@ -99,8 +101,6 @@ def plan(models: list[str], tasks: list[str], shots: list[int], modes: list[str]
 
 def write_atomic(path: Path, text: str) -> None:
     """Write a cell file whole or not at all (treewright.atomic: temporary file, fsync, rename; mode kept)."""
-    from ..atomic import write_text
-
     path.parent.mkdir(parents=True, exist_ok=True)
     write_text(path, text)
 

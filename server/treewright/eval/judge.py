@@ -4,7 +4,12 @@ from __future__ import annotations
 
 import time
 
+from lxml import etree
+
 from ..bt.palette import Palette
+from ..check import check_text
+from ..check.diagnostic import Severity
+from ..sim.api import simulate
 
 #: attributes that are not ports (BT.CPP's reserved names)
 RESERVED = {"name", "ID", "_autoremap", "_failureIf", "_successIf", "_skipIf", "_while",
@@ -14,9 +19,6 @@ EXPLICIT = {"Action", "Condition", "Control", "Decorator", "SubTree"}
 
 def judge_validator(text: str, palette: Palette) -> dict:
     """Treewright's checker against the task's palette: ok = no error."""
-    from ..check import check_text
-    from ..check.diagnostic import Severity
-
     t0 = time.perf_counter()
     _doc, diags = check_text(text, palette)
     errors = [d for d in diags if d.severity == Severity.ERROR]
@@ -41,8 +43,6 @@ def _node_id(el) -> str | None:
 def btcpp_applicability(text: str, palette: Palette) -> str | None:
     """None when BT.CPP can judge the tree with the palette's nodes registered from Python
     (no ports), else why not. Port attributes on built-in nodes are fine (BT.CPP knows them)."""
-    from lxml import etree
-
     try:
         root = etree.fromstring(text.encode("utf-8"), etree.XMLParser(remove_comments=True, resolve_entities=False))
     except etree.XMLSyntaxError:
@@ -100,8 +100,6 @@ def summarize_simulation(rep) -> dict:
 
 
 def judge_simulation(text: str, task_id: str, seeds: list[int] | None, cancel=None, time_budget_s=None) -> dict:
-    from ..sim.api import simulate
-
     t0 = time.perf_counter()
     rep = simulate(text, task_id, seeds=seeds, cancel=cancel, time_budget_s=time_budget_s)
     out = summarize_simulation(rep)

@@ -9,6 +9,7 @@ import time
 from pathlib import Path
 from statistics import mean
 
+from ..atomic import open_for_write
 from ..taskdir import TaskError, task_spec
 from .cells import MODE_TEXT, MODES, CellStore, write_atomic
 
@@ -418,8 +419,6 @@ def render_chart(rep: dict, path: Path) -> None:
     fig.text(0.01, 0.005, "x on the axis: run, no seed passed; no bar or mark: not run yet", fontsize=7)
     fig.tight_layout(rect=(0, 0.03, 1, 1))
     path.parent.mkdir(parents=True, exist_ok=True)
-    from ..atomic import open_for_write
-
     with open_for_write(path) as fh:
         fig.savefig(fh, format="png")
 

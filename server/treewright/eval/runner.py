@@ -23,9 +23,17 @@ from pathlib import Path
 from typing import Callable
 
 from .. import __version__
-from ..gen.api import DEFAULT_SAMPLES
+from ..cancel import Cancelled
+from ..fix import fix_all
+from ..gen.api import DEFAULT_SAMPLES, GenerationRequest, extract_tree, generate
+from ..gen.backend import ModelError, default_quantize, resolve_model
+from ..gen.grammar import GrammarOptions
+from ..lifeline import die_with_parent
+from ..sim.api import task_palette
+from ..sim.tasks import load_task
 from ..taskdir import task_ids
 from .cells import CELL_FORMAT, GENERATION_OF, Cell, CellStore, plan, write_atomic
+from .judge import judge_btcpp, judge_simulation, judge_validator
 from .rayexec import RayUnavailable, parse_executor, run_on_ray
 
 
@@ -88,8 +96,6 @@ def _file_hash(p: Path, limit: int | None = None) -> str | None:
 
 def model_identity(model: str, adapter: str | None) -> dict:
     """The resolved model (no loading): config, base, adapter and the adapter weights' hash."""
-    from ..gen.backend import ModelError, default_quantize, resolve_model
-
     try:
         spec = resolve_model(model, adapter)
         decode_weights = default_quantize()
@@ -126,9 +132,6 @@ def _tb() -> str:
 
 
 def _request(cell: Cell, opts: EvalOptions, constrain: bool, repair: int, samples: int = 1):
-    from ..gen.api import GenerationRequest
-    from ..gen.grammar import GrammarOptions
-
     search = samples > 1
     return GenerationRequest(
         task_id=cell.task, model=cell.model, adapter=cell.adapter, shots=cell.shots, constrain=constrain,
@@ -165,12 +168,6 @@ def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
               cancel: threading.Event | None = None,
               on_progress: Callable[[str], None] | None = None) -> list[dict]:
     """Run the given cells (all of one group), write each cell's file, return the records."""
-    from ..gen.api import extract_tree, generate
-    from ..fix import fix_all
-    from ..sim.api import task_palette
-    from ..sim.tasks import load_task
-    from .judge import judge_btcpp, judge_simulation, judge_validator
-
     store = CellStore(opts.out_dir)
     want = {c.mode: c for c in cells}
     gens: dict[str, tuple] = {}  # kind -> (GenerationResult | None, error, traceback, call seconds)
@@ -196,8 +193,6 @@ def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
         except KeyboardInterrupt:
             raise
         except Exception as e:  # noqa: BLE001 - recorded in the cells, never fatal
-            from ..cancel import Cancelled
-
             if isinstance(e, Cancelled):
                 raise
             gens[kind] = (None, f"{type(e).__name__}: {e}", _tb(), time.perf_counter() - t0)
@@ -254,8 +249,6 @@ def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
             timing["btcpp_s"] = b["seconds"]
             rec["syntax"] = {"validator": v, "btcpp": b}
             if cancel is not None and cancel.is_set():
-                from ..cancel import Cancelled
-
                 raise Cancelled()
             if tree in sims:
                 other, s = sims[tree]
@@ -269,8 +262,6 @@ def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
         except KeyboardInterrupt:
             raise
         except Exception as e:  # noqa: BLE001 - a failing cell is recorded, not fatal
-            from ..cancel import Cancelled
-
             if isinstance(e, Cancelled):
                 raise
             rec["status"] = "error"
@@ -295,8 +286,6 @@ def run_group(cells: list[Cell], opts: EvalOptions, fp: str, identity: dict,
 def _init_worker(threads: int | None, parent_pid: int | None = None, from_main_thread: bool = False) -> None:
     """Each pool process: dies with the evaluation (a killed `treewright eval` leaves no worker running)."""
     import warnings
-
-    from ..lifeline import die_with_parent
 
     die_with_parent(parent_pid, kernel_signal=from_main_thread)
 

@@ -20,6 +20,7 @@ import dataclasses
 import importlib
 import multiprocessing as mp
 import os
+import sys
 import threading
 import time
 import traceback
@@ -28,6 +29,7 @@ from dataclasses import asdict, dataclass
 from typing import Any, Callable
 
 from ..cancel import Cancelled
+from ..lifeline import die_with_parent, limit_memory, rss_mb, vm_mb
 
 _CTX = mp.get_context("spawn")  # never fork a process that runs threads and an event loop
 
@@ -97,10 +99,6 @@ def _policy_for(name: str) -> Policy:
 
 def _serve(conn, cancel, parent_pid: int | None = None, policy: dict | None = None) -> None:
     """The worker's loop: one job per message until the pipe closes."""
-    import sys
-
-    from ..lifeline import die_with_parent, limit_memory, rss_mb, vm_mb
-
     die_with_parent(parent_pid)  # first: a server killed now must not leave this process running
     pol = Policy(**(policy or {}))
 

@@ -8,8 +8,11 @@ import time
 from pathlib import Path
 from typing import Callable
 
+from ..bt.files import read_regular
 from ..bt.palette import Palette, PaletteError
 from ..bt.palette import resolve as resolve_palette
+from ..bt.parse import parse_xml
+from ..bt.source import decode
 from ..cancel import Cancelled
 from ..check import check_source, check_text
 from ..check.diagnostic import Severity
@@ -65,10 +68,6 @@ def _attach_included_trees(doc) -> None:
     as BehaviorTree.CPP's factory loads every included file before it creates the tree. Read as check
     reads them (regular files, size-capped); a file that cannot be read leaves its trees missing, and the
     run then fails with BT.CPP's own "Can't find a tree"."""
-    from ..bt.files import read_regular
-    from ..bt.parse import parse_xml
-    from ..bt.source import decode
-
     files: dict[str, list[str]] = {}
     for tid, full in getattr(doc, "included_trees", {}).items():
         if tid not in doc.trees:

@@ -7,6 +7,8 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..atomic import copy_file, open_for_write, write_text
+
 
 @dataclass
 class SeedResult:
@@ -129,16 +131,12 @@ def plot_path(world, path: Path, title: str) -> None:
     ax.set_title(title, fontsize=9)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    from ..atomic import open_for_write
-
     with open_for_write(path) as fh:
         fig.savefig(fh, format="png")
 
 
 def write_report(report: SimulationReport, directory: Path, headline_images: dict[str, Path] | None = None) -> Path:
     """report.json (and the headline images) in directory, each written atomically (treewright.atomic)."""
-    from ..atomic import copy_file, write_text
-
     directory.mkdir(parents=True, exist_ok=True)
     if headline_images:
         for name, src in headline_images.items():

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..taskdir import TaskError, read_task_json, task_dir, task_ids  # noqa: F401  (TaskError: re-exported)
+from .taskschema import schema, validate
 
 #: task.json "world.kind" -> World class
 WORLD_KINDS = {
@@ -69,8 +70,6 @@ def load_task(name: str) -> Task:
 
 def read_spec(path: Path, name: str) -> dict:
     """task.json parsed and checked against the schema; TaskError 'task NAME: task.json: WHERE: WHAT'."""
-    from .taskschema import schema, validate
-
     spec = read_task_json(path, name)
     try:
         sch = schema()

@@ -12,6 +12,10 @@ import logging
 from typing import Any
 
 from ... import ide
+from ...monitor import ReplayError, open_replay
+from ...monitor.groot2 import Groot2Error
+from ...monitor.live import Monitor
+from ...monitor.livetree import attach_ranges
 from .. import protocol as P
 
 log = logging.getLogger("treewright.lsp")
@@ -53,11 +57,6 @@ def _doc_graph(ls, uri: str | None) -> dict | None:
 
 
 def register(server) -> None:
-    from ...monitor import ReplayError, open_replay
-    from ...monitor.groot2 import Groot2Error
-    from ...monitor.live import Monitor
-    from ...monitor.livetree import attach_ranges
-
     state: dict[str, Any] = {"monitor": None, "uri": None}
 
     def mapped(ls, graph: dict, uri: str | None) -> dict:

@@ -12,6 +12,8 @@ from typing import Any, Callable
 
 import numpy as np
 
+from ...atomic import open_for_write
+
 #: physics step (s). 60 Hz keeps Husky and Panda stable and is ~4x cheaper than PyBullet's 240 Hz default.
 PHYS_DT = 1.0 / 60.0
 
@@ -245,8 +247,6 @@ class World:
 
         eye, target, w, h = self.camera_view()
         rgb, _, _ = self.render(eye, target, w, h)
-        from ...atomic import open_for_write
-
         with open_for_write(path) as fh:
             Image.fromarray(rgb).save(fh, format="PNG")
 

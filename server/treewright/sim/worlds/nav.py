@@ -3,12 +3,18 @@ A* planner over the world's obstacles, and the go-to-goal motion (pure pursuit, 
 the heading is far off, stall detection)."""
 from __future__ import annotations
 
+import hashlib
 import heapq
 import math
+import os
+import tempfile
 
 import numpy as np
 import pybullet as pb
+import pybullet_data
+from lxml import etree
 
+from ...atomic import open_for_write
 from .base import Motion, Obstacle, World, wrap, yaw_of
 
 WHEELS = (2, 3, 4, 5)  # front_left, front_right, rear_left, rear_right
@@ -22,14 +28,6 @@ def husky_urdf() -> str:
     """pybullet_data's Husky with small inertials on the links that have none. PyBullet would give each
     of them mass 1 and inertia 1 kg m^2 (and print a warning on stdout, which would corrupt a language
     server's stdio channel); the meshes are referenced by absolute path."""
-    import os
-    import tempfile
-
-    import pybullet_data
-    from lxml import etree
-
-    import hashlib
-
     src = os.path.join(os.path.realpath(pybullet_data.getDataPath()), "husky", "husky.urdf")
     out_dir = os.path.join(tempfile.gettempdir(), f"treewright-urdf-{os.getuid() if hasattr(os, 'getuid') else 0}")
     # one patched copy per pybullet_data install: the meshes are referenced by absolute path
@@ -45,8 +43,6 @@ def husky_urdf() -> str:
             etree.SubElement(inertial, "mass", value="0.05")
             etree.SubElement(inertial, "inertia", ixx="1e-4", ixy="0", ixz="0", iyy="1e-4", iyz="0", izz="1e-4")
     try:
-        from ...atomic import open_for_write
-
         os.makedirs(out_dir, exist_ok=True)
         with open_for_write(out) as fh:
             tree.write(fh)

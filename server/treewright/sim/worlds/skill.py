@@ -6,7 +6,7 @@ from typing import Callable
 
 from ...bt.status import Status
 from ..engine.leaves import Leaf
-from .base import Motion, World
+from .base import PHYS_DT, Motion, World
 
 
 def _port(ctx, name: str, default=None):
@@ -103,8 +103,6 @@ class Wait(Motion):
         self.why = reason
 
     def update(self, world: World) -> None:
-        from .base import PHYS_DT
-
         self.elapsed += PHYS_DT
         if self.elapsed >= self.duration:
             if callable(self.outcome):
