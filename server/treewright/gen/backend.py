@@ -332,6 +332,17 @@ def _merge_lora_from_fp32(peft_model, base: Path):
     return peft_model.unload()
 
 
+def _apply_adapter(model, spec: "ModelSpec", progress: Progress):
+    """The model with the spec's LoRA adapter loaded by peft (not merged)."""
+    progress(f"Applying adapter {spec.adapter}", None)
+    from peft import PeftModel
+
+    try:
+        return PeftModel.from_pretrained(model, str(spec.adapter), is_trainable=False)
+    except (OSError, ValueError, RuntimeError) as e:
+        raise ModelError(f"cannot apply adapter {spec.adapter}: {e}") from e
+
+
 def _load_bf16_low_memory(spec: "ModelSpec", base: Path, progress: Progress):
     """(tokenizer, model) for CPU bf16 inference without the fp32 model in memory: the weights mapped from a
     bf16 copy, the adapter merged against the fp32 originals one weight at a time. The result equals the plain
@@ -353,13 +364,7 @@ def _load_bf16_low_memory(spec: "ModelSpec", base: Path, progress: Progress):
     tok = AutoTokenizer.from_pretrained(str(base), local_files_only=True)
     model = AutoModelForCausalLM.from_pretrained(str(weights), dtype=torch.bfloat16, local_files_only=True)
     if spec.adapter is not None:
-        progress(f"Applying adapter {spec.adapter}", None)
-        from peft import PeftModel
-
-        try:
-            peft_model = PeftModel.from_pretrained(model, str(spec.adapter), is_trainable=False)
-        except (OSError, ValueError, RuntimeError) as e:
-            raise ModelError(f"cannot apply adapter {spec.adapter}: {e}") from e
+        peft_model = _apply_adapter(model, spec, progress)
         try:
             model = _merge_lora_from_fp32(peft_model, base)
         except _NoLowMemory:
@@ -522,13 +527,7 @@ def load_model(
     if dtype != "8bit":
         model.to(device)
     if spec.adapter is not None:
-        progress(f"Applying adapter {spec.adapter}", None)
-        from peft import PeftModel
-
-        try:
-            model = PeftModel.from_pretrained(model, str(spec.adapter), is_trainable=False)
-        except (OSError, ValueError, RuntimeError) as e:
-            raise ModelError(f"cannot apply adapter {spec.adapter}: {e}") from e
+        model = _apply_adapter(model, spec, progress)
         model.to(device)
     if merge and dtype != "8bit":
         model = prepare_for_inference(model, device, quantize)

@@ -26,6 +26,7 @@ from __future__ import annotations
 import copy
 import json
 import random
+from pathlib import Path
 from dataclasses import dataclass, field
 from xml.sax.saxutils import quoteattr
 
@@ -616,13 +617,22 @@ def world_examples(n: int, seed: int, weights: dict | None = None, phrasing: int
     return out
 
 
+def _variant_folder(tmp: str, tid: str, ex: Example) -> tuple:
+    """(folder, task dict): an example's task variant written as a task folder the simulator can run."""
+    d = Path(tmp) / tid
+    d.mkdir()
+    t = copy.deepcopy(ex.task)
+    t["id"] = tid
+    (d / "task.json").write_text(json.dumps(t))
+    (d / "palette.xml").write_text(palette_xml(ex.nodes))
+    return d, t
+
+
 def verify_variants(examples: list[Example], seeds_per_task: int = 1, progress=None, every: int = 1) -> dict:
     """Simulate the examples that carry a task variant (every ``every``-th of them; first
     ``seeds_per_task`` seeds, 0: all) and mark the ones that fail (``ex.verified``). Returns statistics
     per family: {family: [passed, simulated]}."""
     import tempfile
-    from pathlib import Path
-
     from ..sim import api as sim_api
 
     stats: dict[str, list[int]] = {}
@@ -630,12 +640,7 @@ def verify_variants(examples: list[Example], seeds_per_task: int = 1, progress=N
         for i, ex in enumerate(examples):
             if ex.task is None or i % every:
                 continue
-            d = Path(tmp) / f"v{i}"
-            d.mkdir()
-            t = copy.deepcopy(ex.task)
-            t["id"] = f"v{i}"
-            (d / "task.json").write_text(json.dumps(t))
-            (d / "palette.xml").write_text(palette_xml(ex.nodes))
+            d, t = _variant_folder(tmp, f"v{i}", ex)
             seeds = t.get("seeds", [1])[:seeds_per_task] if seeds_per_task else None
             rep = sim_api.simulate(ex.tree, str(d), seeds=seeds)
             s = stats.setdefault(ex.family, [0, 0])
@@ -690,8 +695,6 @@ def repair_examples(examples: list[Example], n: int, seed: int, progress=None) -
     the answer is the correct tree. Corruptions the simulator still passes are dropped. Teaches the model to
     read the verdict the generator shows it when a candidate fails (gen.api's repair loop)."""
     import tempfile
-    from pathlib import Path
-
     from ..sim import api as sim_api
     from . import prompts as P
 
@@ -708,12 +711,7 @@ def repair_examples(examples: list[Example], n: int, seed: int, progress=None) -
             if wrong is None:
                 continue
             stats["tried"] += 1
-            d = Path(tmp) / f"r{i}"
-            d.mkdir()
-            t = copy.deepcopy(ex.task)
-            t["id"] = f"r{i}"
-            (d / "task.json").write_text(json.dumps(t))
-            (d / "palette.xml").write_text(palette_xml(ex.nodes))
+            d, t = _variant_folder(tmp, f"r{i}", ex)
             rep = sim_api.simulate(wrong, str(d), seeds=t.get("seeds", [1])[:1], stop_on_failure=True).to_dict()
             if rep.get("invalid"):
                 stats["invalid"] += 1
