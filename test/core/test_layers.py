@@ -50,27 +50,11 @@ LOCAL_IMPORTS = {
     ("cli/gen.py", "treewright.gen.data"): "the training data's readers and builders for `train` only",
     ("cli/gen.py", "treewright.gen.train"): "the trainer for `train` only",
     ("cli/monitor.py", "treewright.monitor.live"): "the Groot2 client (ZeroMQ) for `monitor` only",
+    # the simulator is an optional extra (PyBullet): generation runs without it and says so
+    ("gen/api.py", "treewright.sim.api"): "the simulator (optional extra) for a task's search and repair only",
+    ("gen/dataengine.py", "treewright.sim.api"): "the simulator (optional extra) for verified data and repair pairs only",
 }
-#: gen/'s imports inside functions: none dodges a cycle (each would work at module level); they are to move
-#: to the top of their modules, then leave this list
-GEN_TO_MOVE = {
-    ("gen/api.py", "treewright.bt.parse"),
-    ("gen/api.py", "treewright.check"),
-    ("gen/api.py", "treewright.fix"),
-    ("gen/api.py", "treewright.gen.backend"),
-    ("gen/api.py", "treewright.sim.api"),
-    ("gen/backend.py", "treewright.atomic"),
-    ("gen/data.py", "treewright.atomic"),
-    ("gen/data.py", "treewright.bt.document"),
-    ("gen/data.py", "treewright.bt.palette"),
-    ("gen/data.py", "treewright.check"),
-    ("gen/data.py", "treewright.fix"),
-    ("gen/dataengine.py", "treewright.gen.data"),
-    ("gen/dataengine.py", "treewright.gen.prompts"),
-    ("gen/dataengine.py", "treewright.sim.api"),
-    ("gen/decode.py", "treewright.gen.grammar"),
-    ("gen/train.py", "treewright.gen.data"),
-}
+GEN_TO_MOVE: set = set()  # gen/'s function-level imports have all moved to the top of their modules
 
 
 def _module_exists(name: str) -> bool:

@@ -153,6 +153,26 @@ def test_bf16_attention_runs_in_float32_and_returns_bf16():
     assert o32.dtype == torch.float32  # float32 models are left alone
 
 
+def test_gemma_norms_with_a_precomputed_scale_give_the_same_bits():
+    from transformers.models.gemma3.modeling_gemma3 import Gemma3RMSNorm
+
+    from treewright.gen.backend import cache_norm_scales
+
+    torch.manual_seed(1)
+    model = torch.nn.Sequential(Gemma3RMSNorm(64), torch.nn.Linear(64, 64))
+    with torch.no_grad():
+        model[0].weight.normal_()
+    for dt in (torch.bfloat16, torch.float32):
+        m = model.to(dt)
+        x = torch.randn(3, 5, 64, dtype=dt)
+        ref = m[0](x)
+        fresh = torch.nn.Sequential(Gemma3RMSNorm(64), torch.nn.Linear(64, 64)).to(dt)
+        fresh.load_state_dict(m.state_dict())
+        assert cache_norm_scales(fresh) == 1  # the Linear is left alone
+        out = fresh[0](x)
+        assert out.dtype == dt and torch.equal(out, ref)
+
+
 def test_the_default_is_bf16_only_where_the_cpu_computes_it_natively(monkeypatch):
     from treewright.gen import backend
 

@@ -28,9 +28,13 @@ from typing import Callable
 
 from ..bt.palette import DEFAULT_CHILDREN, NodeModel, Palette, PaletteError
 from ..bt import palette as BP
+from ..bt.parse import parse_xml
+from ..check import check_text
+from ..fix import fix_all
 from ..cancel import Cancelled
 from ..taskdir import TaskError, task_spec
 from . import prompts as P
+from .backend import ModelError, get_model
 from .prompts import actions_named_in  # noqa: F401  (part of this module's API)
 from .decode import decode_batch
 from .grammar import GrammarOptions, build_grammar
@@ -223,10 +227,6 @@ def _errors(diags) -> list:
 
 def generate(request: GenerationRequest, progress: Progress | None = None,
              cancel: threading.Event | None = None) -> GenerationResult:
-    from ..bt.parse import parse_xml
-    from ..check import check_text
-    from ..fix import fix_all
-    from .backend import ModelError, get_model
 
     t0 = time.time()
     req = request
@@ -398,8 +398,6 @@ class Candidate:
 
 
 def _candidate(i: int, raw: str, stop: str, description: str, palette: Palette) -> Candidate:
-    from ..check import check_text
-    from ..fix import fix_all
 
     text = extract_tree(raw)
     _, diags = check_text(text, palette)
@@ -451,7 +449,6 @@ def _select(cands: list[Candidate], do_sim: bool, req: GenerationRequest, progre
 
 def _problems(c: Candidate) -> str:
     if c.errors:
-        from ..bt.parse import parse_xml
 
         return P.format_problems(c.errors, parse_xml(c.text).index)
     return P.simulation_problems(c.simulation)

@@ -25,6 +25,11 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from .. import MODELS, ROOT, TASKS
+from ..atomic import open_for_write
+from ..bt.document import Document, element_children, node_type
+from ..bt.palette import builtins
+from ..check import check_text
+from ..fix import fix_all
 from ..bt.palette import NodeModel, Palette, PortModel, DEFAULT_CHILDREN
 from ..bt.palette import resolve as resolve_palette
 from ..taskdir import TaskError, read_task_json
@@ -416,8 +421,6 @@ def infer_models(text: str, known: Palette | None = None) -> list[NodeModel]:
     Nav2's) and the tree's own TreeNodesModel where they name the node, else
     inferred from the element (category from the explicit tag or the child count,
     ports from its attributes). v3 built-in names count as built-in."""
-    from ..bt.document import Document, element_children, node_type
-    from ..bt.palette import builtins
 
     doc = Document(text)
     if doc.root is None:
@@ -449,8 +452,6 @@ def btgenbot_examples(max_chars: int = 1400, path: Path = BTGENBOT_SET) -> tuple
     migration and the obvious renames), each with the palette its nodes need
     (Nav2's models where they apply, else inferred). Trees still with errors after
     migration, or longer than ``max_chars``, are left out. Returns (examples, stats)."""
-    from ..check import check_text
-    from ..fix import fix_all
 
     nav2 = resolve_palette([NAV2_PALETTE])[0] if NAV2_PALETTE.is_file() else None
     data = json.loads(Path(path).read_text())
@@ -583,7 +584,6 @@ def pairs_set_hash(examples: list[dict]) -> str:
 
 
 def write_jsonl(examples: list[dict], path: Path) -> None:
-    from ..atomic import open_for_write
 
     path.parent.mkdir(parents=True, exist_ok=True)
     with open_for_write(path, "w", encoding="utf-8") as fh:

@@ -31,6 +31,8 @@ from dataclasses import dataclass, field
 from xml.sax.saxutils import quoteattr
 
 from .. import TASKS
+from . import prompts as P
+from .data import LeakGuard, synthetic_examples
 
 # --- values -----------------------------------------------------------------------------------------
 
@@ -557,7 +559,6 @@ WORLD_FAMILIES = {
 def palette_idioms(n: int, seed: int) -> list[dict]:
     """Random-palette examples: data.synthetic_examples (retry, repeat, until, guard, fallback, recovery,
     timeout, parallel, ...) plus the renamed world idioms (the same structure under other node names)."""
-    from .data import synthetic_examples
 
     return synthetic_examples(n, seed, extended=True)
 
@@ -696,7 +697,6 @@ def repair_examples(examples: list[Example], n: int, seed: int, progress=None) -
     read the verdict the generator shows it when a candidate fails (gen.api's repair loop)."""
     import tempfile
     from ..sim import api as sim_api
-    from . import prompts as P
 
     rng = random.Random(seed)
     pool = [e for e in examples if e.task is not None]
@@ -735,7 +735,6 @@ def build(n_world: int, n_palette: int, seed: int = 0, simulate: bool = False, s
     """Training examples (dicts as data.read_jsonl returns) and statistics. With ``simulate``, world
     examples whose variant fails in the simulator are dropped (every ``verify_every``-th is simulated).
     ``repairs``: that many repair pairs more (repair_examples), from other world examples of the same mix."""
-    from .data import LeakGuard
 
     guard = LeakGuard()
     wex = world_examples(n_world, seed, weights, phrasing)

@@ -26,6 +26,7 @@ from typing import Callable
 
 from ..cancel import Cancelled
 from . import prompts as P
+from .grammar import GRAMMARS
 
 Progress = Callable[[str, "float | None"], None]
 
@@ -285,7 +286,6 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
     ``cover``: node names the tree must hold before its top control closes (CoverGuard); None: no guard."""
     import torch
 
-    from .grammar import GRAMMARS
 
     tok, model = lm.tokenizer, lm.model
     stops = stop_token_ids(tok, lm.prompt_style)

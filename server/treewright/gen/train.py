@@ -29,6 +29,7 @@ from ..bt.palette import Palette, models_from_tree_nodes_model
 from ..bt.parse import parse_xml
 from ..cancel import Cancelled
 from . import prompts as P
+from .data import pairs_hash, pairs_set_hash, read_jsonl
 
 DEFAULT_TARGETS = ("q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj")
 
@@ -411,7 +412,6 @@ def write_record(run: Path, adapter_dir: Path | None = None) -> dict:
         "validation": [{"step": r["step"], "val_loss": r["val_loss"]} for r in vals],
     }
     if (run / "data.jsonl").is_file():
-        from .data import pairs_hash, pairs_set_hash, read_jsonl
 
         exs = read_jsonl(run / "data.jsonl")
         src = {}
