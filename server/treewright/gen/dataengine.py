@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 from xml.sax.saxutils import quoteattr
 
 from .. import TASKS
+from ..taskdir import TaskError, read_task_json
 from . import prompts as P
 from .data import LeakGuard, synthetic_examples
 
@@ -50,8 +51,8 @@ def _task_values() -> set:
     if TASKS.is_dir():
         for tj in TASKS.glob("*/task.json"):
             try:
-                r = json.loads(tj.read_text(encoding="utf-8")).get("rule", {})
-            except ValueError:
+                r = read_task_json(tj, tj.parent.name).get("rule", {})
+            except TaskError:
                 continue
             if r.get("locations"):
                 out.add(tuple(tuple(p) for p in r["locations"]))
@@ -185,7 +186,7 @@ class Example:
 
 
 def _task_template(tid: str) -> dict:
-    return json.loads((TASKS / tid / "task.json").read_text(encoding="utf-8"))
+    return read_task_json(TASKS / tid / "task.json", tid)
 
 
 def _nav_world(pts, base: str = "t1-navigation") -> dict:
