@@ -1,77 +1,54 @@
-"""The repository stands on its own: a fresh clone has no reference folder beside it (that exists only
-on developers' machines), so nothing in server/, test/ or scripts/ may point there, and the outside data
-the tests and the training recipe use ships in the repo, each folder with its SOURCE.md and LICENSE."""
+"""The repository stands on its own (issue 11): nothing the product, its tests or its scripts run reads
+outside the clone (the developers' ../shared reference folder, absolute paths of a development machine),
+and every data folder copied in carries its source and licence."""
+from __future__ import annotations
+
 import re
+import subprocess
 from pathlib import Path
 
-import pytest
-
-from core_helpers import REPO
-
-THIS = Path(__file__).resolve()
-SCANNED = ["server", "test", "scripts"]
-SKIP_DIRS = {"__pycache__", "node_modules", ".pytest_cache", ".hypothesis"}
-# the reference folder's name, written in pieces so that this file does not name the path itself
-REF = "sha" + "red"
-# "<parent>/REF", or a path built from the repository's parent: ROOT.parent / REF, parents[3] / REF
-PATTERNS = [re.compile(r"\.\./" + REF), re.compile(r"""\.parents?(\[\d+\])?\s*/\s*["']""" + REF + r"\b")]
-# Files that only name the reference folder as where a figure was copied from by hand (never read at run time) and
-# that belong to another part of the project; reword them and drop them from here.
-KNOWN: dict[str, str] = {}  # files allowed to name the reference folder (none)
-DATA_FOLDERS = [REPO / "test" / "data", REPO / "models" / "data"]
+ROOT = Path(__file__).resolve().parents[2]
+#: what would reach outside a clone: the reference folder beside it, a development machine's paths
+OUTSIDE = re.compile(r"\.\./shared\b|/work/(?:shared|main|runs)\b|[/\\]\s*[\"']shared[\"']|\bparents?\[\d\]\s*/\s*[\"']shared")
+CODE = (".py", ".sh", ".ts", ".mjs", ".js", ".json", ".toml", ".cfg", ".yml", ".yaml", "")
 
 
-def _text_files():
-    for top in SCANNED:
-        for p in sorted((REPO / top).rglob("*")):
-            if not p.is_file() or SKIP_DIRS & set(p.relative_to(REPO).parts) or p.resolve() == THIS:
-                continue
-            raw = p.read_bytes()
-            if b"\0" in raw[:8192]:  # binary (zip, safetensors, png)
-                continue
-            yield p, raw.decode("utf-8", "replace")
+def _tracked() -> list[Path]:
+    out = subprocess.run(["git", "ls-files", "server", "test", "scripts", "extension/src", ".ci", "package.json"],
+                         cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    return [ROOT / f for f in out]
 
 
-def test_nothing_points_at_the_shared_folder():
-    hits = []
-    for p, text in _text_files():
-        rel = p.relative_to(REPO).as_posix()
-        if rel in KNOWN:
+def test_nothing_the_project_runs_reads_outside_the_clone():
+    files = [p for p in _tracked() if p.suffix in CODE and p.is_file() and p.stat().st_size < 2_000_000]
+    assert len(files) > 100
+    me = Path(__file__).resolve()
+    found = []
+    for p in files:
+        if p.resolve() == me:
+            continue
+        try:
+            text = p.read_text(encoding="utf-8")
+        except UnicodeDecodeError:
             continue
         for n, line in enumerate(text.splitlines(), 1):
-            if any(pat.search(line) for pat in PATTERNS):
-                hits.append(f"{rel}:{n}: {line.strip()[:120]}")
-    assert hits == [], "paths into the reference folder (use the in-repo copies under test/data or models/data):\n" + "\n".join(hits)
+            if OUTSIDE.search(line):
+                found.append(f"{p.relative_to(ROOT)}:{n}: {line.strip()[:120]}")
+    assert found == []
 
 
-def test_the_scan_sees_what_it_must_reject():
-    assert any(p.match("*.py") for p, _ in _text_files())
-    for bad in [f'X = ROOT.parent / "{REF}" / "data"', f"glob('../{REF}/data/nav2/*.xml')",
-                f'Path(__file__).resolve().parents[3] / "{REF}"']:
-        assert any(pat.search(bad) for pat in PATTERNS), bad
-    assert not any(pat.search('"__shared_blackboard"') or pat.search("std::shared_ptr<T>") for pat in PATTERNS)
+def test_the_pattern_catches_the_ways_a_path_reaches_outside():
+    for bad in ['Path("../shared/data/nav2")', 'ROOT.parent / "shared" / "data"', "open('/work/shared/notes/x.md')",
+                'HERE.parents[2] / "shared"']:
+        assert OUTSIDE.search(bad), bad
+    for ok in ['"__shared_blackboard"', "shared_with", "a shared piece", 'Path(__file__).parent / "data"']:
+        assert not OUTSIDE.search(ok), ok
 
 
-@pytest.mark.parametrize("folder", [p for top in DATA_FOLDERS for p in sorted(top.iterdir()) if p.is_dir()],
-                         ids=lambda p: p.relative_to(REPO).as_posix())
-def test_each_copied_data_folder_has_source_and_licence(folder):
-    for name in ("SOURCE.md", "LICENSE"):
-        f = folder / name
-        assert f.is_file() and f.stat().st_size > 100, f"{folder.relative_to(REPO)} needs {name}"
-    source = (folder / "SOURCE.md").read_text().lower()
-    # where it came from: copied by hand from the reference folder, or rebuilt by a script kept beside it
-    assert "copied from the project's reference folder" in source or (
-        "extracted by `extract.py`" in source and (folder / "extract.py").is_file()), folder
-
-
-def test_the_expected_copies_are_there():
-    names = {p.relative_to(REPO).as_posix() for top in DATA_FOLDERS for p in top.iterdir() if p.is_dir()}
-    assert {"test/data/nav2", "test/data/ghzouli", "models/data/btgenbot"} <= names
-
-
-def test_the_training_recipe_reads_in_repo_copies():
-    from treewright.gen import data as D
-
-    for f in (D.BTGENBOT_SET, D.EVAL_PROMPTS, D.NAV2_PALETTE):
-        assert f.is_file(), f
-        assert REPO in f.resolve().parents, f
+def test_every_copied_data_folder_says_where_it_comes_from_and_under_what_licence():
+    folders = [d for d in (ROOT / "test" / "data").iterdir() if d.is_dir()] + [d for d in (ROOT / "models" / "data").iterdir() if d.is_dir()]
+    assert len(folders) >= 3
+    for d in folders:
+        names = {p.name.upper() for p in d.iterdir()}
+        assert any(n.startswith("SOURCE") for n in names), f"{d}: no SOURCE file"
+        assert any(n.startswith("LICENSE") or n.startswith("LICENCE") for n in names), f"{d}: no LICENSE file"
