@@ -15,6 +15,20 @@
         </ReactiveSequence>
         <Continue/>
       </Fallback>
+      <Fallback>
+        <ReactiveSequence>
+          <CheckReachable x="4" y="7"/>
+          <MoveTo x="4" y="7"/>
+        </ReactiveSequence>
+        <Continue/>
+      </Fallback>
+      <Fallback>
+        <ReactiveSequence>
+          <CheckReachable x="5" y="11"/>
+          <MoveTo x="5" y="11"/>
+        </ReactiveSequence>
+        <Continue/>
+      </Fallback>
     </Sequence>
   </BehaviorTree>
 </root>

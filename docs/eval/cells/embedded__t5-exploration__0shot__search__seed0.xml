@@ -1,12 +1,11 @@
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
   <BehaviorTree ID="MainTree">
-    <Sequence>
-      <ReactiveSequence>
-        <CheckForExplorationComplete/>
+    <RetryUntilSuccessful num_attempts="-1">
+      <Sequence>
         <GenerateNextDestination/>
-      </ReactiveSequence>
-      <MoveToDestination/>
-      <CheckForExplorationComplete/>
-    </Sequence>
+        <MoveToDestination/>
+        <CheckForExplorationComplete/>
+      </Sequence>
+    </RetryUntilSuccessful>
   </BehaviorTree>
 </root>

@@ -13,6 +13,7 @@
         </ForceFailure>
       </Fallback>
       <Pick/>
+      <MoveToDropPosition/>
       <Drop/>
       <MoveToRestPosition/>
     </Sequence>

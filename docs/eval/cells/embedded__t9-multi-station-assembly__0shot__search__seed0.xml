@@ -4,25 +4,19 @@
       <Sequence>
         <MoveTo location="Station A"/>
         <Pick from="station" item="Component A"/>
-        <Drop to="station"/>
+        <Drop to="tray"/>
         <MoveTo location="Station B"/>
         <Pick from="station" item="Component B"/>
-        <Drop to="station"/>
-        <MoveTo location="Station C"/>
-        <Pick from="station" item="Component B"/>
-        <Drop to="station"/>
-        <MoveTo location="Station D"/>
-        <ActivateProcess/>
-      </Sequence>
-      <Sequence>
-        <MoveTo location="Station C"/>
-        <Pick from="tray" item="Finished product"/>
-        <Drop to="station"/>
-        <MoveTo location="Parking"/>
         <Drop to="tray"/>
+        <MoveTo location="Station C"/>
+        <Pick from="tray" item="Component A"/>
+        <Drop to="station"/>
+        <Pick from="tray" item="Component B"/>
+        <Drop to="station"/>
         <MoveTo location="Station D"/>
-        <ActivateProcess/>
-      </Sequence>
-    </Fallback>
-  </BehaviorTree>
-</root>
+        </Sequence>
+          <ActivateProcess/>
+          <EmptyTray/>
+        </Fallback>
+      </BehaviorTree>
+      </root>

@@ -4,25 +4,19 @@
       <Sequence>
         <MoveTo location="Station A"/>
         <Pick from="station" item="Component A"/>
+        <Drop to="tray"/>
+        <MoveTo location="Station B"/>
         <Pick from="station" item="Component B"/>
-        <Pick from="station" item="Component B"/>
-        <Pick from="station" item="Component B"/>
+        <Drop to="tray"/>
         <MoveTo location="Station C"/>
+        <Pick from="tray" item="Component A"/>
         <Drop to="station"/>
-        <Pick from="station" item="Component A"/>
-        <Pick from="station" item="Component B"/>
-        <Pick from="station" item="Component B"/>
+        <Pick from="tray" item="Component B"/>
+        <Drop to="station"/>
         <MoveTo location="Station D"/>
-        <ActivateProcess/>
-      </Sequence>
-      <Sequence>
-        <MoveTo location="Station C"/>
-        <Drop to="station"/>
-        <Pick from="tray" item="Finished product"/>
-        <Pick from="tray" item="Finished product"/>
-        <MoveTo location="Parking"/>
-        <EmptyTray/>
-      </Sequence>
-    </Fallback>
-  </BehaviorTree>
-</root>
+        </Sequence>
+          <ActivateProcess/>
+          <EmptyTray/>
+        </Fallback>
+      </BehaviorTree>
+      </root>

@@ -1,20 +1,22 @@
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
   <BehaviorTree ID="MainTree">
-    <Sequence>
-      <Fallback>
+    <Fallback>
+      <Sequence>
         <MoveTo location="Station A"/>
         <Pick from="station" item="Component A"/>
-        <Drop to="station"/>
-      </Fallback>
-      <Fallback>
+        <Drop to="tray"/>
         <MoveTo location="Station B"/>
+        <Pick from="station" item="Component B"/>
+        <Drop to="tray"/>
+        <MoveTo location="Station C"/>
+        <Pick from="tray" item="Component A"/>
+        <Drop to="station"/>
         <Pick from="tray" item="Component B"/>
         <Drop to="station"/>
-      </Fallback>
-      <Fallback>
-        <MoveTo location="Station C"/>
-        <Drop to="tray"/>
-      </Fallback>
-    </Sequence>
-  </BehaviorTree>
-</root>
+        <MoveTo location="Station D"/>
+        </Sequence>
+          <ActivateProcess/>
+          <EmptyTray/>
+        </Fallback>
+      </BehaviorTree>
+      </root>

@@ -1,0 +1,22 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Fallback>
+      <Sequence>
+        <MoveTo location="Station A"/>
+        <Pick from="station" item="Component A"/>
+        <Drop to="tray"/>
+        <MoveTo location="Station B"/>
+        <Pick from="station" item="Component B"/>
+        <Drop to="tray"/>
+        <MoveTo location="Station C"/>
+        <Pick from="tray" item="Component A"/>
+        <Drop to="station"/>
+        <Pick from="tray" item="Component B"/>
+        <Drop to="station"/>
+        <MoveTo location="Station D"/>
+        </Sequence>
+          <ActivateProcess/>
+          <EmptyTray/>
+        </Fallback>
+      </BehaviorTree>
+      </root>
