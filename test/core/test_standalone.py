@@ -13,10 +13,24 @@ OUTSIDE = re.compile(r"\.\./shared\b|/work/(?:shared|main|runs)\b|[/\\]\s*[\"']s
 CODE = (".py", ".sh", ".ts", ".mjs", ".js", ".json", ".toml", ".cfg", ".yml", ".yaml", "")
 
 
+FOLDERS = ("server", "test", "scripts", "extension/src", ".ci", "package.json")
+
+
 def _tracked() -> list[Path]:
-    out = subprocess.run(["git", "ls-files", "server", "test", "scripts", "extension/src", ".ci", "package.json"],
-                         cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
-    return [ROOT / f for f in out]
+    """The project's files: git's list in a checkout, else every file below the folders (an unpacked copy)."""
+    try:
+        out = subprocess.run(["git", "ls-files", *FOLDERS], cwd=ROOT, capture_output=True, text=True, check=True,
+                             timeout=60).stdout.split()
+    except (OSError, subprocess.SubprocessError):
+        out = []
+    if out:
+        return [ROOT / f for f in out]
+    skip = {"node_modules", "__pycache__", ".venv", "build", "dist"}
+    files = []
+    for f in FOLDERS:
+        p = ROOT / f
+        files += [p] if p.is_file() else [q for q in p.rglob("*") if q.is_file() and not skip & set(q.parts)]
+    return files
 
 
 def test_nothing_the_project_runs_reads_outside_the_clone():
