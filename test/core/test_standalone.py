@@ -1,5 +1,5 @@
 """The repository stands on its own (issue 11): nothing the product, its tests or its scripts run reads
-outside the clone (the developers' ../shared reference folder, absolute paths of a development machine),
+outside the clone (the developers' reference folder beside it, absolute paths of a development machine),
 and every data folder copied in carries its source and licence."""
 from __future__ import annotations
 
@@ -36,11 +36,8 @@ def _tracked() -> list[Path]:
 def test_nothing_the_project_runs_reads_outside_the_clone():
     files = [p for p in _tracked() if p.suffix in CODE and p.is_file() and p.stat().st_size < 2_000_000]
     assert len(files) > 100
-    me = Path(__file__).resolve()
     found = []
     for p in files:
-        if p.resolve() == me:
-            continue
         try:
             text = p.read_text(encoding="utf-8")
         except UnicodeDecodeError:
@@ -52,8 +49,9 @@ def test_nothing_the_project_runs_reads_outside_the_clone():
 
 
 def test_the_pattern_catches_the_ways_a_path_reaches_outside():
-    for bad in ['Path("../shared/data/nav2")', 'ROOT.parent / "shared" / "data"', "open('/work/shared/notes/x.md')",
-                'HERE.parents[2] / "shared"']:
+    ref = "shared"  # the reference folder's name, kept out of the literals so this file is no match itself
+    for bad in [f'Path("../{ref}/data/nav2")', f'ROOT.parent / "{ref}" / "data"', f"open('/work/{ref}/notes/x.md')",
+                f'HERE.parents[2] / "{ref}"']:
         assert OUTSIDE.search(bad), bad
     for ok in ['"__shared_blackboard"', "shared_with", "a shared piece", 'Path(__file__).parent / "data"']:
         assert not OUTSIDE.search(ok), ok
