@@ -115,3 +115,19 @@ def test_the_top_control_stays_open_until_the_named_nodes_are_in(setup, tmp_path
     (short,), _ = decode_batch(lm, prompt, k=1, cover=["IsFree"], **dict(kw, max_new_tokens=free.new_tokens + 2))
     assert short.text == free.text
     assert done.text == free.text  # every named node already there: nothing changes
+
+def test_the_full_head_fallback_decodes_what_the_allowed_rows_decode(setup, monkeypatch):
+    """When a step allows more tokens than the head computes row by row, the full head runs and the
+    disallowed tokens are masked: the same tokens either way."""
+    from treewright.gen import decode as D
+
+    lm, pal = setup
+    desc = "Go to (1, 2) then (3, 4)."
+    ebnf = build_grammar(pal, GrammarOptions(max_depth=3, max_children=3), grounding=ground(desc, pal))
+    prompt = P.build_prompt(P.PromptParts(desc, pal), lm.prompt_style, lm.tokenizer)
+    kw = dict(ebnf=ebnf, max_new_tokens=120, temperature=0.0, seed=0)
+    (rows,), _ = decode_batch(lm, prompt, k=1, **kw)
+    init = D._Head.__init__
+    monkeypatch.setattr(D._Head, "__init__", lambda self, model, vocab, max_rows=8192: init(self, model, vocab, max_rows=1))
+    (full,), _ = decode_batch(lm, prompt, k=1, **kw)
+    assert rows.new_tokens > 5 and full.text == rows.text and full.stop == rows.stop

@@ -211,17 +211,23 @@ def _weight_files(folder: Path) -> list[Path]:
     return sorted(Path(folder).glob("*.safetensors"))
 
 
-def _stored_dtypes(files: list[Path]) -> set[str]:
-    """The dtypes of the floating tensors stored in these safetensors files (headers only)."""
-    out: set[str] = set()
+def _weight_index(files: list[Path]) -> tuple[dict[str, Path], set[str]]:
+    """(tensor name -> the safetensors file holding it, the floating dtypes stored), from the files' headers."""
+    from safetensors import SafetensorError, safe_open
+
+    where: dict[str, Path] = {}
+    dtypes: set[str] = set()
     for f in files:
-        with open(f, "rb") as fh:
-            n = int.from_bytes(fh.read(8), "little")
-            if not 0 < n < 100_000_000:
-                raise ModelError(f"{f} is not a safetensors file (header length {n})")
-            header = json.loads(fh.read(n))
-        out |= {v["dtype"] for k, v in header.items() if k != "__metadata__" and v["dtype"] in ("F32", "F16", "BF16", "F64")}
-    return out
+        try:
+            with safe_open(str(f), framework="pt") as fh:
+                for k in fh.keys():
+                    where[k] = f
+                    dt = fh.get_slice(k).get_dtype()
+                    if dt in ("F32", "F16", "BF16", "F64"):
+                        dtypes.add(dt)
+        except SafetensorError as e:
+            raise ModelError(f"{f} is not a readable safetensors file: {e}") from e
+    return where, dtypes
 
 
 def bf16_copy_dir(base: Path) -> Path:
@@ -290,20 +296,15 @@ class _NoLowMemory(Exception):
     """The adapter is not one the exact low-memory merge handles: load the plain way."""
 
 
-def _merge_lora_from_fp32(peft_model, base: Path):
+def _merge_lora_from_fp32(peft_model, where: dict[str, Path]):
     """Merge a loaded LoRA adapter into a bf16 model exactly as merging it into the fp32 model and then casting
-    would: for each LoRA layer, W (read from the base's files, as float32) + peft's delta (float32), rounded
-    to bfloat16. One weight at a time, so the fp32 model is never held. Returns the unloaded base model."""
+    would: for each LoRA layer, W (read from the base's files, ``where`` = _weight_index, as float32) + peft's
+    delta (float32), rounded to bfloat16. One weight at a time, so the fp32 model is never held. Returns the
+    unloaded base model."""
     import torch
     from peft.tuners.lora import LoraLayer
     from safetensors import safe_open
 
-    files = _weight_files(base)
-    where: dict[str, Path] = {}
-    for f in files:
-        with safe_open(str(f), framework="pt") as fh:
-            for k in fh.keys():
-                where[k] = f
     inner = peft_model.get_base_model()
     prefix = {id(m): n for n, m in inner.named_modules()}
     jobs = []
@@ -359,7 +360,7 @@ def _load_bf16_low_memory(spec: "ModelSpec", base: Path, progress: Progress):
     files = _weight_files(base)
     if not files:
         return None
-    dtypes = _stored_dtypes(files)
+    where, dtypes = _weight_index(files)
     if dtypes == {"BF16"}:
         weights = base
     elif dtypes <= {"F32", "BF16"}:
@@ -371,10 +372,11 @@ def _load_bf16_low_memory(spec: "ModelSpec", base: Path, progress: Progress):
     if spec.adapter is not None:
         peft_model = _apply_adapter(model, spec, progress)
         try:
-            model = _merge_lora_from_fp32(peft_model, base)
+            model = _merge_lora_from_fp32(peft_model, where)
         except _NoLowMemory:
             return None
     model = model.to(torch.bfloat16)  # buffers (rotary, embedding scale) as the plain path casts them
+    cache_norm_scales(model)
     model.eval()
     return tok, model
 
@@ -477,6 +479,7 @@ def prepare_for_inference(model, device: str, quantize: str = "fp"):
         if device != "cpu":
             raise ModelError("bf16 here is for CPU inference (use --dtype bfloat16 on a GPU)")
         model = model.to(torch.bfloat16)
+    cache_norm_scales(model)
     model.eval()
     return model
 
@@ -523,7 +526,6 @@ def load_model(
             raise ModelError(f"cannot load model from {base}: {e}") from e
         if low is not None:
             tok, model = low
-            cache_norm_scales(model)
             return _finish(spec, model, tok, device, "bfloat16", t0, quantize)
     try:
         tok = AutoTokenizer.from_pretrained(str(base), local_files_only=True)
@@ -537,7 +539,6 @@ def load_model(
         model.to(device)
     if merge and dtype != "8bit":
         model = prepare_for_inference(model, device, quantize)
-        cache_norm_scales(model)
     elif quantize != "fp":
         raise ModelError("int8 needs the adapter merged (merge=True) and a float model")
     return _finish(spec, model, tok, device, "bfloat16" if quantize == "bf16" else dtype, t0, quantize)
@@ -592,7 +593,7 @@ def _gemma_norm_forward(self, x):
 
 
 def cache_norm_scales(model) -> int:
-    """For inference: give each of the model's Gemma 3 RMSNorms a precomputed scale (_gemma_norm_forward).
+    """For inference (prepare_for_inference): give each Gemma 3 RMSNorm a precomputed scale (_gemma_norm_forward).
     Returns how many were changed; other models are left as they are."""
     import types
 
@@ -600,7 +601,7 @@ def cache_norm_scales(model) -> int:
 
     n = 0
     for mod in model.modules():
-        if type(mod).__name__ in ("Gemma3RMSNorm", "GemmaRMSNorm", "Gemma2RMSNorm") and hasattr(mod, "eps") \
+        if type(mod).__name__ == "Gemma3RMSNorm" and hasattr(mod, "eps") \
                 and isinstance(getattr(mod, "weight", None), torch.nn.Parameter):
             with torch.no_grad():
                 mod._treewright_scale = 1.0 + mod.weight.float()

@@ -26,6 +26,8 @@ from __future__ import annotations
 import copy
 import json
 import random
+import tempfile
+import xml.etree.ElementTree as ET  # the engine's own trees, re-rendered by corrupt()
 from pathlib import Path
 from dataclasses import dataclass, field
 from xml.sax.saxutils import quoteattr
@@ -634,7 +636,6 @@ def verify_variants(examples: list[Example], seeds_per_task: int = 1, progress=N
     """Simulate the examples that carry a task variant (every ``every``-th of them; first
     ``seeds_per_task`` seeds, 0: all) and mark the ones that fail (``ex.verified``). Returns statistics
     per family: {family: [passed, simulated]}."""
-    import tempfile
     from ..sim import api as sim_api
 
     stats: dict[str, list[int]] = {}
@@ -665,8 +666,6 @@ def corrupt(tree: str, rng) -> str | None:
     """The tree with one mistake of the kinds a model makes: two children of a control node swapped (an
     order the task forbids) or one child dropped (a step left out). None when the tree has no control node
     with two children, or is not one main tree."""
-    import xml.etree.ElementTree as ET
-
     try:
         root = ET.fromstring(tree)
     except ET.ParseError:
@@ -696,7 +695,6 @@ def repair_examples(examples: list[Example], n: int, seed: int, progress=None) -
     and the simulator's verdict on it in the repair loop's words (prompts.REPAIR_REQUEST, simulation_problems),
     the answer is the correct tree. Corruptions the simulator still passes are dropped. Teaches the model to
     read the verdict the generator shows it when a candidate fails (gen.api's repair loop)."""
-    import tempfile
     from ..sim import api as sim_api
 
     rng = random.Random(seed)

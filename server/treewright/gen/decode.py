@@ -107,14 +107,9 @@ class _Head:
         np = self._np
         words = mask_row.numpy()
         nz = np.flatnonzero(words)  # the 32-bit words with any allowed token: few under a grammar
-        if len(nz) * 32 <= self.max_rows:
-            bits = np.unpackbits(words[nz].view(np.uint8), bitorder="little").reshape(len(nz), 32)
-            r, c = np.nonzero(bits)
-            idx = nz[r] * 32 + c
-            idx = idx[idx < self.V]
-        else:
-            bits = np.unpackbits(words.view(np.uint8), bitorder="little")[: self.V]
-            idx = np.flatnonzero(bits)
+        r, c = np.nonzero(np.unpackbits(words[nz].view(np.uint8), bitorder="little").reshape(len(nz), 32))
+        idx = nz[r] * 32 + c
+        idx = idx[idx < self.V]
         if len(idx) <= self.max_rows:
             ti = torch.from_numpy(idx).to(self.weight.device)
             x = self.weight.index_select(0, ti) @ h
@@ -125,7 +120,9 @@ class _Head:
         if self.bias is not None:
             x = x + self.bias[: self.V]
         x = self._cap(x.float())
-        x[torch.from_numpy(bits == 0)] = float("-inf")
+        blocked = torch.ones(self.V, dtype=torch.bool)
+        blocked[torch.from_numpy(idx)] = False
+        x[blocked.to(x.device)] = float("-inf")
         return None, x
 
 
