@@ -90,6 +90,35 @@ def test_bf16_weights_decode_inside_the_grammar(tiny_model_dir, random_adapter):
     assert _decode(ref, PROMPTS[0])[0].new_tokens > 0
 
 
+def test_bf16_linears_are_prepacked_and_decode_what_the_plain_layers_decode(tiny_model_dir, random_adapter, monkeypatch):
+    """The default bf16 load swaps the decoder's linear layers for oneDNN-prepacked ones (gen/packed.py: K rows
+    cost about one); the head stays; the logits are the plain layers' (within bf16 rounding) and the greedy
+    trees the same; TREEWRIGHT_PACKED_LINEAR=0 keeps the plain layers."""
+    from treewright.gen.packed import available, pack_linears, packed_linear_class
+
+    assert available()  # this torch has oneDNN: the lever is exercised, not skipped
+    spec = resolve_model(str(tiny_model_dir), adapter=str(random_adapter))
+    lm = load_model(spec, quantize="bf16")
+    monkeypatch.setenv("TREEWRIGHT_PACKED_LINEAR", "0")
+    plain = load_model(spec, quantize="bf16")
+    Packed = packed_linear_class()
+    n_layers = lm.model.config.num_hidden_layers
+    assert sum(isinstance(m, Packed) for m in lm.model.model.modules()) == 7 * n_layers  # q k v o gate up down
+    assert not any(isinstance(m, Packed) for m in plain.model.modules())
+    assert type(lm.model.get_output_embeddings()) is torch.nn.Linear
+    ids = torch.tensor([lm.tokenizer("Go to (1, 2) then (3, 4).")["input_ids"]])
+    with torch.no_grad():
+        a, b = lm.model(input_ids=ids).logits.float(), plain.model(input_ids=ids).logits.float()
+        a4, b4 = (m.model(input_ids=ids.repeat(4, 1)).logits.float() for m in (lm, plain))
+    assert torch.allclose(a, b, atol=0.05, rtol=0.02) and torch.allclose(a4, b4, atol=0.05, rtol=0.02)
+    for desc in PROMPTS:
+        assert _decode(lm, desc)[0].text == _decode(plain, desc)[0].text
+        assert _decode(lm, desc, k=4)[0].text == _decode(plain, desc)[0].text
+    monkeypatch.delenv("TREEWRIGHT_PACKED_LINEAR")
+    fp = load_model(spec)
+    assert pack_linears(fp.model) == 0  # float32 layers stay plain (the packing is for bf16)
+
+
 def _same_weights(a, b):
     sa, sb = a.state_dict(), b.state_dict()
     assert sa.keys() == sb.keys()
@@ -106,6 +135,7 @@ def test_bf16_without_the_fp32_model_equals_merge_then_cast(tiny_model_dir, rand
     the plain path."""
     from treewright.gen import backend
 
+    monkeypatch.setenv("TREEWRIGHT_PACKED_LINEAR", "0")  # weights compared as weights (packed ones are opaque)
     adapter = random_adapter
     if dora:
         from peft import LoraConfig, get_peft_model

@@ -28,6 +28,7 @@ from typing import Callable
 from .. import MODELS
 from ..atomic import write_text
 from ..cancel import Cancelled
+from .packed import pack_linears
 
 Progress = Callable[[str, "float | None"], None]
 
@@ -564,6 +565,17 @@ def _sdpa_fp32(module, query, key, value, attention_mask, **kwargs):
     return out.to(dt), weights
 
 
+def attention_dtype(model):
+    """The dtype the model's attention computes in, where it differs from the weights' (torch.float32 for a
+    model switched to _sdpa_fp32), else None: the KV cache is best kept in it (gen/kvcache.py)."""
+    import torch
+
+    base = model.get_base_model() if hasattr(model, "get_base_model") else model
+    if getattr(getattr(base, "config", None), "_attn_implementation", None) == FP32_ATTENTION:
+        return torch.float32
+    return None
+
+
 def use_fp32_attention(model) -> bool:
     """Switch a bf16 CPU model's attention to _sdpa_fp32 (False where the model does not use SDPA)."""
     try:
@@ -613,6 +625,8 @@ def cache_norm_scales(model) -> int:
 def _finish(spec: ModelSpec, model, tok, device: str, dtype: str, t0: float, quantize: str) -> LoadedModel:
     if quantize == "bf16" and device == "cpu" and os.environ.get("TREEWRIGHT_BF16_ATTENTION") != "1":
         use_fp32_attention(model)
+    if quantize == "bf16" and device == "cpu" and not hasattr(model, "peft_config"):
+        pack_linears(model)  # K rows cost about one (gen/packed.py); a peft model keeps its own layers
     model.eval()
     if tok.pad_token_id is None:
         tok.pad_token = tok.eos_token

@@ -26,7 +26,9 @@ from typing import Callable
 
 from ..cancel import Cancelled
 from . import prompts as P
+from .backend import attention_dtype
 from .grammar import GRAMMARS
+from .kvcache import grow_in_place
 
 Progress = Callable[[str, "float | None"], None]
 
@@ -333,6 +335,7 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                 out = model(input_ids=inp, use_cache=True)
                 hidden = out.logits[:, -1, :].float()  # "hidden" is the logits themselves on the full-head path
             cache = out.past_key_values
+            grow_in_place(cache, attention_dtype(model), spare=max_new_tokens + 1)
             if k > 1:
                 cache.batch_repeat_interleave(k)
                 hidden = hidden.expand(k, -1).clone()
