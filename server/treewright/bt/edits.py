@@ -97,3 +97,25 @@ def escape_attr(value: str, quote: str = '"') -> str:
     if not any(c in value for c in table):
         return value
     return "".join(table.get(c, c) for c in value)
+
+
+def move_before(parsed: ParsedXml, el, anchor) -> list[TextEdit]:
+    """Move element ``el`` (with its children, comments inside it and its own layout) to just before its
+    sibling ``anchor``. An element alone on its lines moves as whole lines re-indented to the anchor's
+    indentation; an inline one moves as its text. The two edits never overlap (siblings' spans are disjoint)."""
+    text = parsed.text
+    p, a = parsed.pos(el), parsed.pos(anchor)
+    if p is None or a is None or el.getparent() is not anchor.getparent() or el is anchor:
+        raise ValueError("move_before needs two different siblings")
+    lines = _line_bounds(text, p.start, p.end)
+    a_lines = _line_bounds(text, a.start, a.end)
+    if lines and a_lines:
+        own_indent = text[lines[0]:p.start]
+        new_indent = text[a_lines[0]:a.start]
+        block = text[lines[0]:lines[1]]
+        if not block.endswith("\n"):
+            block += "\n"
+        moved = "".join(new_indent + ln[len(own_indent):] if ln.startswith(own_indent) else ln
+                        for ln in block.splitlines(keepends=True))
+        return [TextEdit(lines[0], lines[1], ""), TextEdit(a_lines[0], a_lines[0], moved)]
+    return [remove_span_lines(text, p.start, p.end), TextEdit(a.start, a.start, text[p.start:p.end])]

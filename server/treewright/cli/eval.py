@@ -10,6 +10,7 @@ from ..errors import UsageError
 from ..eval.rayexec import parse_executor
 from ..extras import require
 from ..gen.api import DEFAULT_SAMPLES
+from ..gen.grammar import MAX_CHILDREN, MAX_DEPTH
 from . import positive_seconds
 
 
@@ -59,9 +60,11 @@ def register(sub) -> None:
                    help=f"search mode: candidates per cell (default {DEFAULT_SAMPLES}, as treewright generate)")
     e.add_argument("--no-cover", action="store_true",
                    help="generate as `treewright generate --no-cover` (the top control may close before every named action is in)")
+    e.add_argument("--no-reorder", action="store_true",
+                   help="generate as `treewright generate --no-reorder` (search mode: no edits by the simulator's order verdicts)")
     e.add_argument("--max-new-tokens", type=int, default=768)
-    e.add_argument("--max-depth", type=int, default=6, help="grammar: node levels under <BehaviorTree> (default 6)")
-    e.add_argument("--max-children", type=int, default=12, help="grammar: children per control node (default 12)")
+    e.add_argument("--max-depth", type=int, default=MAX_DEPTH, help=f"grammar: node levels under <BehaviorTree> (default {MAX_DEPTH})")
+    e.add_argument("--max-children", type=int, default=MAX_CHILDREN, help=f"grammar: children per control node (default {MAX_CHILDREN})")
     e.add_argument("--temperature", type=float, default=0.0, help="0: greedy (default)")
     e.add_argument("--time-budget", type=positive_seconds, default=None, metavar="S",
                    help="seconds per generation call (the best tree so far is judged)")
@@ -94,11 +97,15 @@ def _command_line(args, opts) -> str:
         parts += ["--seed", str(s)]
     if opts.sim_seeds:
         parts += ["--sim-seeds", ",".join(map(str, opts.sim_seeds))]
+    if not opts.cover:
+        parts += ["--no-cover"]
+    if not opts.reorder:
+        parts += ["--no-reorder"]
     if opts.repair != 2:
         parts += ["--repair", str(opts.repair)]
     if opts.max_new_tokens != 768:
         parts += ["--max-new-tokens", str(opts.max_new_tokens)]
-    if (opts.max_depth, opts.max_children) != (6, 12):
+    if (opts.max_depth, opts.max_children) != (MAX_DEPTH, MAX_CHILDREN):
         parts += ["--max-depth", str(opts.max_depth), "--max-children", str(opts.max_children)]
     if opts.temperature:
         parts += ["--temperature", str(opts.temperature)]
@@ -160,7 +167,7 @@ def run_eval_command(args) -> int:
         samples=max(1, args.samples),
         max_new_tokens=args.max_new_tokens, temperature=args.temperature, time_budget_s=args.time_budget,
         device=args.device, dtype=args.dtype, workers=workers, executor=str(executor), retry_failed=args.retry_failed,
-        threads=args.threads, cover=not args.no_cover, max_depth=args.max_depth, max_children=args.max_children,
+        threads=args.threads, cover=not args.no_cover, reorder=not args.no_reorder, max_depth=args.max_depth, max_children=args.max_children,
     )
 
     def log(msg):

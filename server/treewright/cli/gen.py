@@ -12,6 +12,7 @@ from ..errors import UsageError
 from ..gen import api
 from ..gen import dataengine as DE
 from ..gen.api import DEFAULT_SAMPLES
+from ..gen.grammar import MAX_CHILDREN, MAX_DEPTH
 from ..gen.backend import QUANTIZE as QUANTIZE_CHOICES
 from ..gen.backend import ModelError, get_model
 from . import positive_seconds
@@ -52,11 +53,14 @@ def register(sub) -> None:
     g.add_argument("--no-cover", action="store_true",
                    help="let the tree end before every action the description names is in it (default: the top "
                         "control stays open until they are)")
+    g.add_argument("--no-reorder", action="store_true",
+                   help="with --task: do not edit a failing tree by the simulator's wrong-order verdicts (default: "
+                        "the branch that acted too late is moved before the one that acted first, then simulated again)")
     g.add_argument("--sample-temperature", type=float, default=1.0, metavar="T",
                    help="temperature of the first sampled candidate; the next ones get 1.25 T, 1.5 T, ... (default 1.0)")
     g.add_argument("--max-new-tokens", type=int, default=768)
-    g.add_argument("--max-depth", type=int, default=6, help="grammar: node levels under <BehaviorTree> (default 6)")
-    g.add_argument("--max-children", type=int, default=12, help="grammar: children per control node (default 12)")
+    g.add_argument("--max-depth", type=int, default=MAX_DEPTH, help=f"grammar: node levels under <BehaviorTree> (default {MAX_DEPTH})")
+    g.add_argument("--max-children", type=int, default=MAX_CHILDREN, help=f"grammar: children per control node (default {MAX_CHILDREN})")
     g.add_argument("--temperature", type=float, default=0.0, help="0: greedy (default)")
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--device", default="auto", help="cpu, cuda, cuda:N (default: cuda if present)")

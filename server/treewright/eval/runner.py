@@ -27,7 +27,7 @@ from ..cancel import Cancelled
 from ..fix import fix_all
 from ..gen.api import DEFAULT_SAMPLES, GenerationRequest, extract_tree, generate
 from ..gen.backend import ModelError, default_quantize, resolve_model
-from ..gen.grammar import GrammarOptions
+from ..gen.grammar import MAX_CHILDREN, MAX_DEPTH, GrammarOptions
 from ..lifeline import die_with_parent
 from ..sim.api import task_palette
 from ..sim.tasks import load_task
@@ -58,18 +58,20 @@ class EvalOptions:
     executor: str = "local"  # local | ray | ray=ADDRESS (rayexec.parse_executor); never changes a cell's result
     retry_failed: bool = False
     threads: int | None = None  # torch threads per worker (default: cores / workers)
-    max_depth: int = 6  # grammar bounds (constrained / repair modes), as `treewright generate`
-    max_children: int = 12
+    max_depth: int = MAX_DEPTH  # grammar bounds (constrained / repair modes), as `treewright generate`
+    max_children: int = MAX_CHILDREN
     max_value_chars: int = 48
     max_ws: int = 40
     cover: bool = True  # decode.CoverGuard, as `treewright generate` (--no-cover)
+    reorder: bool = True  # search mode: order edits by the simulator's verdicts (--no-reorder)
 
     def settings(self) -> dict:
         """What changes a cell's result besides its key (part of the fingerprint)."""
         return {"sim_seeds": self.sim_seeds, "repair": self.repair, "samples": self.samples, "max_new_tokens": self.max_new_tokens,
                 "temperature": self.temperature, "time_budget_s": self.time_budget_s,
                 "grammar": {"max_depth": self.max_depth, "max_children": self.max_children,
-                            "max_value_chars": self.max_value_chars, "max_ws": self.max_ws}, "cover": self.cover}
+                            "max_value_chars": self.max_value_chars, "max_ws": self.max_ws}, "cover": self.cover,
+                "reorder": self.reorder}
 
 
 class EvalError(Exception):
@@ -138,7 +140,7 @@ def _request(cell: Cell, opts: EvalOptions, constrain: bool, repair: int, sample
         repair=repair, seed=cell.seed, samples=samples, simulate=search, sim_seeds=opts.sim_seeds if search else None,
         temperature=opts.temperature, max_new_tokens=opts.max_new_tokens,
         device=opts.device, dtype=opts.dtype, time_budget_s=opts.time_budget_s, cover=opts.cover,
-        grammar=GrammarOptions(max_depth=max(1, opts.max_depth), max_children=max(1, opts.max_children),
+        reorder=opts.reorder, grammar=GrammarOptions(max_depth=max(1, opts.max_depth), max_children=max(1, opts.max_children),
                                max_value_chars=max(1, opts.max_value_chars), max_ws=max(0, opts.max_ws)),
     )
 

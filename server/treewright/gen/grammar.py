@@ -45,10 +45,16 @@ EXCLUDED_BUILTINS = frozenset([
 TREE_ID = "MainTree"
 
 
+#: children per control node the grammar allows by default: a long job's main Sequence has that many
+#: (the paper's assembly task has 19 steps; 12, the old bound, cut such trees short)
+MAX_CHILDREN = 32
+MAX_DEPTH = 6
+
+
 @dataclass
 class GrammarOptions:
-    max_depth: int = 6  # levels of nodes under <BehaviorTree>
-    max_children: int = 12  # per control node
+    max_depth: int = MAX_DEPTH  # levels of nodes under <BehaviorTree>
+    max_children: int = MAX_CHILDREN  # per control node
     max_value_chars: int = 48
     max_ws: int = 40  # whitespace characters between tags
     include_builtin_leaves: bool = True

@@ -22,9 +22,22 @@ class Verdict:
     passed: bool
     reason: str
     checks: list[str] = field(default_factory=list)  # what was verified, in words
+    #: for a wrong order, which node's action must come first: {"first": path, "then": path}, the executor
+    #: paths (NodeInfo.path) of the leaf that acted too late and of the one that acted before it
+    order: dict | None = None
 
     def to_dict(self) -> dict:
-        return {"passed": self.passed, "reason": self.reason, "checks": self.checks}
+        d = {"passed": self.passed, "reason": self.reason, "checks": self.checks}
+        if self.order:
+            d["order"] = self.order
+        return d
+
+
+def order_hint(first, then) -> dict | None:
+    """The order hint of two world events (the one that must come first, the one that came before it), or
+    None where either was not logged by a leaf."""
+    a, b = first.data.get("by"), then.data.get("by")
+    return {"first": a, "then": b} if a and b and a != b else None
 
 
 def fmt(p) -> str:
@@ -40,6 +53,16 @@ def _match(goal, locations, tol=0.05):
 
 def _arrivals(world):
     return [tuple(e.data["goal"]) for e in world.events_of("arrived")]
+
+
+def _arrival_events(world, locations) -> dict[int, object]:
+    """Task-location index -> the world event of its first arrival."""
+    out: dict[int, object] = {}
+    for e in world.events_of("arrived"):
+        i = _match(tuple(e.data["goal"]), locations)
+        if i is not None and i not in out:
+            out[i] = e
+    return out
 
 
 def _failure_note(world) -> str:
@@ -70,11 +93,12 @@ def _tree_ended(outcome: Outcome, budget: float) -> str:
     return ""
 
 
-def _wrong_order(order: list[int], locs) -> str | None:
-    """Why visits (indices into locs, in visiting order) are out of the given order, or None."""
+def _wrong_order(order: list[int], locs) -> tuple[int, int] | None:
+    """The first out-of-order pair of visits (indices into locs, in visiting order: a visited before b
+    although b comes first), or None."""
     for a, b in zip(order, order[1:]):
         if a > b:
-            return f"wrong order: visited {fmt(locs[a])} before {fmt(locs[b])}"
+            return a, b
     return None
 
 
@@ -86,7 +110,10 @@ def rule_ordered_visits(task, world, outcome) -> Verdict:
         return Verdict(False, why, checks)
     wrong = _wrong_order(order, locs)
     if wrong:
-        return Verdict(False, wrong, checks)
+        a, b = wrong
+        ev = _arrival_events(world, locs)
+        return Verdict(False, f"wrong order: visited {fmt(locs[a])} before {fmt(locs[b])}", checks,
+                       order_hint(ev[b], ev[a]))
     if outcome.status != "SUCCESS":
         return Verdict(False, f"all locations visited but the tree ended with {outcome.status}", checks)
     return Verdict(True, "visited " + " -> ".join(fmt(locs[i]) for i in order), checks)
@@ -105,8 +132,10 @@ def rule_priority_visits(task, world, outcome) -> Verdict:
     for i in order:
         if readings[i] > thr:
             if seen_low is not None:
+                ev = _arrival_events(world, locs)
                 return Verdict(False, f"wrong order: {fmt(locs[seen_low])} (reading {readings[seen_low]}) visited "
-                                      f"before {fmt(locs[i])} (reading {readings[i]} > {thr:g})", checks)
+                                      f"before {fmt(locs[i])} (reading {readings[i]} > {thr:g})", checks,
+                               order_hint(ev[i], ev[seen_low]))
         elif seen_low is None:
             seen_low = i
     if outcome.status != "SUCCESS":
@@ -129,7 +158,10 @@ def rule_skip_unreachable(task, world, outcome) -> Verdict:
         return Verdict(False, why, checks)
     wrong = _wrong_order(order, locs)
     if wrong:
-        return Verdict(False, wrong, checks)
+        a, b = wrong
+        ev = _arrival_events(world, locs)
+        return Verdict(False, f"wrong order: visited {fmt(locs[a])} before {fmt(locs[b])}", checks,
+                       order_hint(ev[b], ev[a]))
     if outcome.status != "SUCCESS":
         if blocked is not None:
             return Verdict(False, f"{fmt(locs[blocked])} became unreachable and the tree ended with "
@@ -145,7 +177,7 @@ def rule_visits_with_arm(task, world, outcome) -> Verdict:
               "tree ends with SUCCESS"]
     v = rule_ordered_visits(task, world, Outcome("SUCCESS", outcome.time, False))
     if not v.passed:
-        return Verdict(False, v.reason, checks)
+        return Verdict(False, v.reason, checks, v.order)
     at = []
     for e in world.events_of("arm_activated"):
         i = _match(e.data["pos"], locs, tol=0.6)
@@ -239,7 +271,10 @@ def rule_button_sequence(task, world, outcome) -> Verdict:
     if missing:
         return Verdict(False, "never pressed " + ", ".join(repr(m) for m in missing), checks)
     if presses != seq:
-        return Verdict(False, "wrong order: pressed " + " -> ".join(presses), checks)
+        evs = world.events_of("press")
+        p = next(j for j, (x, y) in enumerate(zip(presses, seq)) if x != y)  # seq[p] is pressed too late
+        late = next(e for e in evs if e.data["label"] == seq[p])
+        return Verdict(False, "wrong order: pressed " + " -> ".join(presses), checks, order_hint(late, evs[p]))
     ruined = world.events_of("batch_ruined")
     if ruined:
         return Verdict(False, ruined[0].data["reason"], checks)
@@ -276,26 +311,28 @@ def assembly_steps(world) -> list[tuple]:
     return steps
 
 
-def _assembly_order(world) -> str:
-    """'' when the steps done so far follow the description's order, else what went wrong."""
+def _assembly_order(world) -> tuple[str, dict | None]:
+    """('', None) when the steps done so far follow the description's order, else what went wrong and,
+    where both steps happened, the order hint (rules.order_hint)."""
     steps = assembly_steps(world)
-    first: list[float | None] = []
+    first: list = []  # the event of each step's first occurrence, or None
     for _, kind, item, key, value, _ in steps:
-        t = None
+        hit = None
         for e in world.events_of(kind):
             if (item is None or e.data.get("item") == item) and (key is None or e.data.get(key) == value):
                 if key == "at" and kind == "drop" and e.data.get("to") != "station":
                     continue
-                t = e.t
+                hit = e
                 break
-        first.append(t)
+        first.append(hit)
     for i, (label, *_rest, preds) in enumerate(steps):
         if first[i] is None:
             continue
         for j in preds:
-            if first[j] is None or first[j] > first[i]:
-                return f"wrong order: {label} before the robot {steps[j][0]}"
-    return ""
+            if first[j] is None or first[j].t > first[i].t:
+                hint = order_hint(first[j], first[i]) if first[j] is not None else None
+                return f"wrong order: {label} before the robot {steps[j][0]}", hint
+    return "", None
 
 
 def rule_assembly(task, world, outcome) -> Verdict:
@@ -307,9 +344,9 @@ def rule_assembly(task, world, outcome) -> Verdict:
     if faults:
         f = faults[0].data
         return Verdict(False, f"the tree's own fault: {f['reason']}", checks)
-    order = _assembly_order(world)
+    order, hint = _assembly_order(world)
     if order:
-        return Verdict(False, order, checks)
+        return Verdict(False, order, checks, hint)
     st = world.final_state()
     injected = world.events_of("injected_failure")
     if injected:
@@ -356,5 +393,5 @@ def judge(task: dict, world, outcome: Outcome) -> Verdict:
     v = rule(task, world, outcome)
     if ended:
         # never ending is a failure by itself; say what the world looked like when it was stopped
-        return Verdict(False, ended + ("" if not v.reason else f"; at that point: {v.reason}"), v.checks)
+        return Verdict(False, ended + ("" if not v.reason else f"; at that point: {v.reason}"), v.checks, v.order)
     return v

@@ -130,6 +130,9 @@ class World:
         self.scenario: dict = scen if scen is not None else self.random_scenario()
         self.time = 0.0
         self.events: list[Event] = []
+        #: the executor path of the leaf being ticked (SkillLeaf sets it): events logged meanwhile carry it as
+        #: "by", so a rule can say which node did what (the order hints of rules.Verdict)
+        self.acting: str | None = None
         self.motions: list[Motion] = []
         self.obstacles: list[Obstacle] = []
         self.waypoints: list[tuple[str, float, float]] = []
@@ -175,6 +178,8 @@ class World:
 
     # ---- machinery ---------------------------------------------------------------------------
     def log(self, kind: str, **data: Any) -> Event:
+        if self.acting is not None and "by" not in data:
+            data["by"] = self.acting
         ev = Event(self.time, kind, data)
         self.events.append(ev)
         return ev

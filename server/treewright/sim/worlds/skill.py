@@ -53,6 +53,13 @@ class SkillLeaf(Leaf):
         return S.SUCCESS if ok else S.FAILURE
 
     def on_start(self):
+        self.world.acting = self.info.path
+        try:
+            return self._start()
+        finally:
+            self.world.acting = None
+
+    def _start(self):
         S = Status
         self.started_at = self.world.time
         try:
@@ -61,11 +68,18 @@ class SkillLeaf(Leaf):
             return self._done(False, str(e))
         if isinstance(r, Motion):
             self.motion = self.world.start(r)
-            return self.on_running() if r.status != "RUNNING" else S.RUNNING
+            return self._running() if r.status != "RUNNING" else S.RUNNING
         ok, reason = r
         return self._done(bool(ok), reason)
 
     def on_running(self):
+        self.world.acting = self.info.path
+        try:
+            return self._running()
+        finally:
+            self.world.acting = None
+
+    def _running(self):
         S = Status
         m = self.motion
         if m is None:
