@@ -21,7 +21,8 @@ WRONG_ORDER = GOOD.replace('<MoveTo x="2" y="3"/>', "@").replace('<MoveTo x="4" 
 
 
 def _request(model, **kw):
-    return GenerationRequest(task_id=TASK, model=str(model), samples=1, simulate=True, sim_seeds=[1], repair=1,
+    kw = {"repair": 1} | kw
+    return GenerationRequest(task_id=TASK, model=str(model), samples=1, simulate=True, sim_seeds=[1],
                              constrain=False, max_new_tokens=220, shots=0, **kw)
 
 
@@ -31,18 +32,33 @@ def test_a_repair_prompt_turns_a_bad_tree_into_a_passing_one(tiny_model_dir, tmp
     assert bad != GOOD
     # phase 1: a model that always answers the bad tree; the loop's repair prompt is recorded
     m1 = memorize_pairs(tiny_model_dir, tmp_path / "m1", [(_first_prompt(tiny_model_dir), bad)])
-    r1 = generate(_request(m1))
+    r1 = generate(_request(m1, verdict_edits=False))  # the model's own repair, not the order edit (test below)
     assert not r1.ok and len(r1.attempts) == 2
     repair_prompt = r1.attempts[1].prompt
     assert needle in repair_prompt and bad.splitlines()[2].strip() in repair_prompt  # the answer and its problem go back
     # phase 2: the same model, also taught to answer that repair prompt with the good tree
     m2 = memorize_pairs(tiny_model_dir, tmp_path / "m2", [(r1.prompt, bad), (repair_prompt, GOOD)])
-    r2 = generate(_request(m2))
+    r2 = generate(_request(m2, verdict_edits=False))
     first, second = r2.attempts
     assert first.raw.strip() == bad and (first.errors > 0 or first.simulation["passed"] is False)
     assert second.repair == 1 and second.errors == 0 and second.simulation["passed"] is True
     assert r2.ok and r2.text.strip() == GOOD and r2.simulation["passed"]
     assert "repair attempt 1" in r2.selection["reason"]
+
+
+def test_the_simulators_order_verdict_edits_a_wrong_order_tree_into_a_passing_one(tiny_model_dir, tmp_path):
+    """A model that always answers the wrong order: the search moves the branch the verdict names (no model
+    call), re-simulates, and returns the edited tree; the edit touches only the moved lines; with
+    verdict_edits=False the tree stays failing."""
+    m = memorize_pairs(tiny_model_dir, tmp_path / "m", [(_first_prompt(tiny_model_dir), WRONG_ORDER)])
+    off = generate(_request(m, verdict_edits=False, repair=0))
+    assert not off.ok and off.text.strip() == WRONG_ORDER and off.selection["edits"] == []
+    r = generate(_request(m, repair=0))
+    assert len(r.attempts) == 1 and r.attempts[0].raw.strip() == WRONG_ORDER  # one decode, then edits
+    assert r.ok and r.simulation["passed"] and r.text.strip() == GOOD
+    assert r.selection["edits"] == ['moved <MoveTo x="2" y="3"/> before <MoveTo x="4" y="7"/>']
+    assert "edited by the simulator's verdict" in r.selection["reason"]
+    assert sorted(r.text.splitlines()) == sorted(WRONG_ORDER.splitlines())  # lines moved, none rewritten
 
 
 def _first_prompt(model_dir: Path) -> str:

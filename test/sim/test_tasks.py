@@ -109,6 +109,10 @@ def one(task_id, body, seed=1, budget=None):
 def test_t1_wrong_order_missing_location_and_never_ending():
     s = one("t1-navigation", f"<Sequence>{moves((0, 0), (4, 7), (2, 3), (5, 11))}</Sequence>")
     assert not s.passed and "wrong order: visited (4, 7) before (2, 3)" in s.reason
+    # the verdict names the leaves: (2, 3)'s MoveTo must act before (4, 7)'s, which acted first
+    assert s.order == {"first": "Main/Sequence[0]/MoveTo[2]", "then": "Main/Sequence[0]/MoveTo[1]"}
+    assert s.to_dict()["order"] == s.order
+    assert all(e["by"].startswith("Main/Sequence[0]/MoveTo[") for e in s.events if e["kind"] in ("move_start", "arrived"))
     s = one("t1-navigation", f"<Sequence>{moves((0, 0), (2, 3), (4, 7))}</Sequence>")
     assert not s.passed and s.reason.startswith("never reached (5, 11)")
     s = one("t1-navigation", f'<Repeat num_cycles="-1"><Sequence>{moves((0, 0), (2, 3))}</Sequence></Repeat>',
@@ -187,6 +191,22 @@ def test_t8_button_order_and_evaluation():
     s = one("t8-material-processing", '<Sequence><PressButton label="Button R"/><PressButton label="Button A"/>'
                                       '</Sequence>', seed=1)
     assert not s.passed and "'Button A', which is not part of the job" in s.reason
+    s = one("t8-material-processing", '<Sequence><PressButton label="Button R"/><PressButton label="Button C"/>'
+                                      '<PressButton label="Button P"/></Sequence>', seed=1)
+    assert not s.passed and s.reason == "wrong order: pressed Button R -> Button C -> Button P"
+    assert s.order == {"first": "Main/Sequence[0]/PressButton[2]", "then": "Main/Sequence[0]/PressButton[1]"}
+    # the job done, then a second wait loop that never ends: the verdict names the leaf that acted only after
+    done = ('<PressButton label="Button R"/><PressButton label="Button P"/><RetryUntilSuccessful num_attempts="-1">'
+            '<EvaluateProcessing/></RetryUntilSuccessful><PressButton label="Button C"/>')
+    s = one("t8-material-processing", f'<Sequence>{done}<RetryUntilSuccessful num_attempts="-1"><EvaluateProcessing/>'
+                                      '</RetryUntilSuccessful></Sequence>', seed=1, budget=60)
+    assert not s.passed and "buttons pressed correctly but the tree ended with RUNNING" in s.reason
+    assert s.surplus["after"] == ["Main/Sequence[0]/RetryUntilSuccessful[4]/EvaluateProcessing[0]"]
+    assert s.surplus["needed"] == ["Main/Sequence[0]/PressButton[0]", "Main/Sequence[0]/PressButton[1]",
+                                   "Main/Sequence[0]/RetryUntilSuccessful[2]/EvaluateProcessing[0]",
+                                   "Main/Sequence[0]/PressButton[3]"]
+    assert s.order is None and s.to_dict()["surplus"] == s.surplus
+    assert one("t8-material-processing", f"<Sequence>{done}</Sequence>", seed=1).passed
     s = one("t8-material-processing", '<Sequence><PressButton label="Button X"/></Sequence>', seed=1)
     assert not s.passed and any("no button labelled 'Button X'" in f["reason"] for f in s.failed_nodes)
 
@@ -217,6 +237,9 @@ def test_t9_needs_recovery_and_never_counts_own_faults():
     s = one("t9-multi-station-assembly", f"<Sequence>{swapped}</Sequence>", seed=1)
     assert not s.passed and s.reason == ("wrong order: picked Component B at Station B before the robot put "
                                          "Component A on the tray")
+    # the Drop that put A on the tray (the 6th step now) must act before the Pick of B (the 2nd)
+    assert s.order == {"first": "Main/Sequence[0]/Drop[5]", "then": "Main/Sequence[0]/Pick[1]"}
+    assert s.passed is False and one("t9-multi-station-assembly", f"<Sequence>{job}</Sequence>", seed=1).order is None
 
 
 def test_bad_input_fails_the_node_with_a_clear_reason():

@@ -14,9 +14,18 @@
         <Pick from="tray" item="Component B"/>
         <Drop to="station"/>
         <MoveTo location="Station D"/>
-        </Sequence>
-          <ActivateProcess/>
-          <EmptyTray/>
-        </Fallback>
-      </BehaviorTree>
-      </root>
+        <ActivateProcess/>
+        <MoveTo location="Station C"/>
+        <Pick from="station" item="Finished product"/>
+        <Drop to="tray"/>
+        <MoveTo location="Parking"/>
+        <Pick from="tray" item="Finished product"/>
+        <Drop to="station"/>
+      </Sequence>
+      <Sequence>
+        <MoveTo location="Parking"/>
+        <EmptyTray/>
+      </Sequence>
+    </Fallback>
+  </BehaviorTree>
+</root>

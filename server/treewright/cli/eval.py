@@ -60,8 +60,8 @@ def register(sub) -> None:
                    help=f"search mode: candidates per cell (default {DEFAULT_SAMPLES}, as treewright generate)")
     e.add_argument("--no-cover", action="store_true",
                    help="generate as `treewright generate --no-cover` (the top control may close before every named action is in)")
-    e.add_argument("--no-reorder", action="store_true",
-                   help="generate as `treewright generate --no-reorder` (search mode: no edits by the simulator's order verdicts)")
+    e.add_argument("--no-verdict-edits", action="store_true",
+                   help="generate as `treewright generate --no-verdict-edits` (search mode: no edits by the simulator's verdicts)")
     e.add_argument("--max-new-tokens", type=int, default=768)
     e.add_argument("--max-depth", type=int, default=MAX_DEPTH, help=f"grammar: node levels under <BehaviorTree> (default {MAX_DEPTH})")
     e.add_argument("--max-children", type=int, default=MAX_CHILDREN, help=f"grammar: children per control node (default {MAX_CHILDREN})")
@@ -99,8 +99,8 @@ def _command_line(args, opts) -> str:
         parts += ["--sim-seeds", ",".join(map(str, opts.sim_seeds))]
     if not opts.cover:
         parts += ["--no-cover"]
-    if not opts.reorder:
-        parts += ["--no-reorder"]
+    if not opts.verdict_edits:
+        parts += ["--no-verdict-edits"]
     if opts.repair != 2:
         parts += ["--repair", str(opts.repair)]
     if opts.max_new_tokens != 768:
@@ -167,7 +167,7 @@ def run_eval_command(args) -> int:
         samples=max(1, args.samples),
         max_new_tokens=args.max_new_tokens, temperature=args.temperature, time_budget_s=args.time_budget,
         device=args.device, dtype=args.dtype, workers=workers, executor=str(executor), retry_failed=args.retry_failed,
-        threads=args.threads, cover=not args.no_cover, reorder=not args.no_reorder, max_depth=args.max_depth, max_children=args.max_children,
+        threads=args.threads, cover=not args.no_cover, verdict_edits=not args.no_verdict_edits, max_depth=args.max_depth, max_children=args.max_children,
     )
 
     def log(msg):

@@ -53,7 +53,7 @@ def register(sub) -> None:
     g.add_argument("--no-cover", action="store_true",
                    help="let the tree end before every action the description names is in it (default: the top "
                         "control stays open until they are)")
-    g.add_argument("--no-reorder", action="store_true",
+    g.add_argument("--no-verdict-edits", action="store_true",
                    help="with --task: do not edit a failing tree by the simulator's wrong-order verdicts (default: "
                         "the branch that acted too late is moved before the one that acted first, then simulated again)")
     g.add_argument("--sample-temperature", type=float, default=1.0, metavar="T",

@@ -63,7 +63,7 @@ class EvalOptions:
     max_value_chars: int = 48
     max_ws: int = 40
     cover: bool = True  # decode.CoverGuard, as `treewright generate` (--no-cover)
-    reorder: bool = True  # search mode: order edits by the simulator's verdicts (--no-reorder)
+    verdict_edits: bool = True  # search mode: edits by the simulator's verdicts (--no-verdict-edits)
 
     def settings(self) -> dict:
         """What changes a cell's result besides its key (part of the fingerprint)."""
@@ -71,7 +71,7 @@ class EvalOptions:
                 "temperature": self.temperature, "time_budget_s": self.time_budget_s,
                 "grammar": {"max_depth": self.max_depth, "max_children": self.max_children,
                             "max_value_chars": self.max_value_chars, "max_ws": self.max_ws}, "cover": self.cover,
-                "reorder": self.reorder}
+                "verdict_edits": self.verdict_edits}
 
 
 class EvalError(Exception):
@@ -140,7 +140,7 @@ def _request(cell: Cell, opts: EvalOptions, constrain: bool, repair: int, sample
         repair=repair, seed=cell.seed, samples=samples, simulate=search, sim_seeds=opts.sim_seeds if search else None,
         temperature=opts.temperature, max_new_tokens=opts.max_new_tokens,
         device=opts.device, dtype=opts.dtype, time_budget_s=opts.time_budget_s, cover=opts.cover,
-        reorder=opts.reorder, grammar=GrammarOptions(max_depth=max(1, opts.max_depth), max_children=max(1, opts.max_children),
+        verdict_edits=opts.verdict_edits, grammar=GrammarOptions(max_depth=max(1, opts.max_depth), max_children=max(1, opts.max_children),
                                max_value_chars=max(1, opts.max_value_chars), max_ws=max(0, opts.max_ws)),
     )
 

@@ -37,7 +37,7 @@ from . import prompts as P
 from .backend import ModelError, get_model
 from .prompts import actions_named_in  # noqa: F401  (part of this module's API)
 from .decode import decode_batch
-from .reorder import reorder
+from .verdict_edits import Reordered, edit_by_verdict
 from .grammar import GrammarOptions, build_grammar
 from .grounding import ground
 from .rank import coverage, named_nodes
@@ -71,7 +71,7 @@ class GenerationRequest:
     simulate: bool = False
     ground: bool = True  # restrict literal values to those of the description and palette (gen/grounding.py)
     cover: bool = True  # keep the top control open until every node the description names is in (decode.CoverGuard)
-    reorder: bool = True  # with a task: move branches by the simulator's wrong-order hints (gen/reorder.py)
+    verdict_edits: bool = True  # with a task: edit a failing tree by the simulator's verdict (gen/verdict_edits.py)
     sim_seeds: list[int] | None = None
     seed: int = 0
     temperature: float = 0.0
@@ -150,7 +150,7 @@ def request_from_args(args) -> GenerationRequest:
         repair=max(0, args.repair), samples=max(1, args.samples), simulate=bool(args.task and (args.simulate or args.samples > 1)),
         seed=args.seed, temperature=args.temperature, max_new_tokens=args.max_new_tokens,
         device=args.device, dtype=args.dtype, time_budget_s=args.time_budget, ground=not args.no_ground,
-        cover=not getattr(args, "no_cover", False), reorder=not getattr(args, "no_reorder", False),
+        cover=not getattr(args, "no_cover", False), verdict_edits=not getattr(args, "no_verdict_edits", False),
         quantize=getattr(args, "quantize", None),
         sample_temperature=args.sample_temperature,
         grammar=GrammarOptions(max_depth=max(1, args.max_depth), max_children=max(1, args.max_children)),
@@ -312,10 +312,10 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
     cands.sort(key=lambda c: c.key())
     winner, why = _select(cands, do_sim, req, progress, cancel, deadline)
     edits: list[str] = []
-    if do_sim and req.reorder and not _good(winner, do_sim):
-        edited, edits = _reorder_search(cands, req, description, palette, progress, cancel, deadline)
+    if do_sim and req.verdict_edits and not _good(winner, do_sim):
+        edited, edits = _verdict_edit_search(cands, req, description, palette, progress, cancel, deadline)
         if edited is not None:
-            winner, why = edited, f"{why}; edited: " + "; ".join(edits) + " (simulator's order hints): " + _reason(edited, do_sim)
+            winner, why = edited, f"{why}; edited by the simulator's verdict: " + "; ".join(edits) + ": " + _reason(edited, do_sim)
     # repair: re-prompt with the validator's diagnostics (invalid tree) or the simulation's verdict
     history: list[tuple[str, str]] = []
     r = 0
@@ -454,50 +454,57 @@ def _select(cands: list[Candidate], do_sim: bool, req: GenerationRequest, progre
     return w, f"{head}: {_reason(w, do_sim)}"
 
 
-#: how many failing candidates the order edits start from, and how many moves each may take
-REORDER_CANDIDATES = 3
-REORDER_MOVES = 8
+#: how many failing candidates the verdict edits start from, and how many edits each may take
+EDIT_CANDIDATES = 3
+EDIT_STEPS = 8
 
 
-def _order_hint(sim: dict | None) -> dict | None:
+def _failing_seed(sim: dict | None) -> dict | None:
+    """The first failing seed's result that carries an edit hint (order or surplus), or None."""
     for s in (sim or {}).get("seeds") or []:
         if not s.get("passed"):
-            return s.get("order")
+            return s if (s.get("order") or s.get("surplus")) else None
     return None
 
 
-def _reorder_search(cands: list[Candidate], req: GenerationRequest, description: str, palette: Palette,
-                    progress, cancel, deadline) -> tuple[Candidate | None, list[str]]:
-    """The first edit chain (gen/reorder.py) that turns a valid, failing candidate into a passing one: from
-    each of the best REORDER_CANDIDATES failing candidates with a wrong-order verdict, move the branch the
-    verdict names, simulate, and repeat while the verdict names another wrong order (at most REORDER_MOVES
-    moves). (None, []) when no chain passes."""
+def _describe(e) -> str:
+    if isinstance(e, Reordered):
+        return f"moved {e.moved} before {e.before}"
+    return f"removed {e.removed} (it acted only after the job was done)"
+
+
+def _verdict_edit_search(cands: list[Candidate], req: GenerationRequest, description: str, palette: Palette,
+                         progress, cancel, deadline) -> tuple[Candidate | None, list[str]]:
+    """The first edit chain (gen/verdict_edits.py) that turns a valid, failing candidate into a passing one:
+    from each of the best EDIT_CANDIDATES failing candidates whose verdict carries a hint (a wrong order,
+    or leaves that acted after the job was done), apply the edit, simulate, and repeat while the new verdict
+    carries one (at most EDIT_STEPS edits). (None, []) when no chain passes."""
     tried = 0
     for c in cands:
-        if c.errors or c.simulation is None or c.sim_rank() == 0 or _order_hint(c.simulation) is None:
+        if c.errors or c.simulation is None or c.sim_rank() == 0 or _failing_seed(c.simulation) is None:
             continue
         tried += 1
-        if tried > REORDER_CANDIDATES:
+        if tried > EDIT_CANDIDATES:
             break
-        cur, moves = c, []
-        for _ in range(REORDER_MOVES):
+        cur, steps = c, []
+        for _ in range(EDIT_STEPS):
             if cancel is not None and cancel.is_set():
                 raise Cancelled()
             if deadline is not None and time.time() > deadline:
                 return None, []
-            e = reorder(cur.text, _order_hint(cur.simulation))
+            e = edit_by_verdict(cur.text, _failing_seed(cur.simulation))
             if e is None:
                 break
             nxt = _candidate(c.index, e.text, c.stop, description, palette)
             if nxt.errors:
                 break
-            moves.append(f"moved {e.moved} before {e.before}")
+            steps.append(_describe(e))
             if progress:
-                progress(f"Candidate {c.index + 1}: {moves[-1]} (the simulator's order hint); simulating", None)
+                progress(f"Candidate {c.index + 1}: {steps[-1]} (the simulator's verdict); simulating", None)
             nxt.simulation = _simulate(nxt.text, req, progress, cancel)
             nxt.attempt = c.attempt
             if nxt.sim_rank() == 0:
-                return nxt, moves
+                return nxt, steps
             cur = nxt
     return None, []
 

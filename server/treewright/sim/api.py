@@ -149,7 +149,7 @@ def run_seed(doc, task: Task, seed: int, cancel: threading.Event | None = None,
             time.perf_counter() - t0, outcome.ticks, world.scenario,
             trace=trace, trace_omitted=omitted, events=[e.to_dict() for e in world.events if e.kind != "leaf"][:MAX_EVENTS],
             final_state=world.final_state(), failed_nodes=failed, path=[list(p) for p in world.path], error=error,
-            order=verdict.order if error is None else None,
+            order=verdict.order if error is None else None, surplus=verdict.surplus if error is None else None,
         )
         if image_dir is not None:
             image_dir.mkdir(parents=True, exist_ok=True)

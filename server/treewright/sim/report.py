@@ -33,6 +33,8 @@ class SeedResult:
     #: a wrong order's hint (rules.Verdict.order): the executor paths of the leaf that must act first and
     #: of the one that acted before it
     order: dict | None = None
+    #: a job done but not ended (rules.Verdict.surplus): the leaves that acted only after it was complete
+    surplus: dict | None = None
 
     @property
     def real_time_factor(self) -> float:
@@ -46,7 +48,7 @@ class SeedResult:
             "real_time_factor": round(self.real_time_factor, 1), "ticks": self.ticks, "scenario": self.scenario,
             "error": self.error, "failed_nodes": self.failed_nodes, "final_state": self.final_state,
             "trace": self.trace, "trace_omitted": self.trace_omitted, "events": self.events, "path": self.path, "images": self.images,
-            "order": self.order,
+            "order": self.order, "surplus": self.surplus,
         }
 
 

@@ -25,12 +25,35 @@ class Verdict:
     #: for a wrong order, which node's action must come first: {"first": path, "then": path}, the executor
     #: paths (NodeInfo.path) of the leaf that acted too late and of the one that acted before it
     order: dict | None = None
+    #: the job was complete at this simulated time but the tree did not end as it should (still running,
+    #: or FAILURE after it): judge() turns it into ``surplus``
+    done_at: float | None = None
+    #: for a job done but not ended: {"after": paths of the leaves that acted only after the job was
+    #: complete, in order, "needed": paths of the leaves that acted before}
+    surplus: dict | None = None
 
     def to_dict(self) -> dict:
         d = {"passed": self.passed, "reason": self.reason, "checks": self.checks}
         if self.order:
             d["order"] = self.order
+        if self.surplus:
+            d["surplus"] = self.surplus
         return d
+
+
+def surplus_hint(world, done_at: float) -> dict | None:
+    """Which leaves acted only after ``done_at`` (the job complete) and which before, from the events'
+    "by" (None when nothing acted after)."""
+    after: list[str] = []
+    needed: list[str] = []
+    for e in world.events:
+        by = e.data.get("by")
+        if not by:
+            continue
+        began = e.data.get("started", e.t) if e.kind == "leaf" else e.t
+        (after if began > done_at + 1e-9 else needed).append(by)
+    after = [p for p in dict.fromkeys(after) if p not in needed]
+    return {"after": after, "needed": list(dict.fromkeys(needed))} if after else None
 
 
 def order_hint(first, then) -> dict | None:
@@ -63,6 +86,11 @@ def _arrival_events(world, locations) -> dict[int, object]:
         if i is not None and i not in out:
             out[i] = e
     return out
+
+
+def _last_t(world, kind: str) -> float | None:
+    evs = world.events_of(kind)
+    return evs[-1].t if evs else None
 
 
 def _failure_note(world) -> str:
@@ -115,7 +143,8 @@ def rule_ordered_visits(task, world, outcome) -> Verdict:
         return Verdict(False, f"wrong order: visited {fmt(locs[a])} before {fmt(locs[b])}", checks,
                        order_hint(ev[b], ev[a]))
     if outcome.status != "SUCCESS":
-        return Verdict(False, f"all locations visited but the tree ended with {outcome.status}", checks)
+        return Verdict(False, f"all locations visited but the tree ended with {outcome.status}", checks,
+                       done_at=_last_t(world, "arrived"))
     return Verdict(True, "visited " + " -> ".join(fmt(locs[i]) for i in order), checks)
 
 
@@ -139,7 +168,8 @@ def rule_priority_visits(task, world, outcome) -> Verdict:
         elif seen_low is None:
             seen_low = i
     if outcome.status != "SUCCESS":
-        return Verdict(False, f"all locations visited but the tree ended with {outcome.status}", checks)
+        return Verdict(False, f"all locations visited but the tree ended with {outcome.status}", checks,
+                       done_at=_last_t(world, "arrived"))
     return Verdict(True, "visited " + " -> ".join(f"{fmt(locs[i])}[{readings[i]}]" for i in order), checks)
 
 
@@ -193,7 +223,8 @@ def rule_visits_with_arm(task, world, outcome) -> Verdict:
     if at != sorted(at):
         return Verdict(False, "arm activations out of order", checks)
     if outcome.status != "SUCCESS":
-        return Verdict(False, f"job done but the tree ended with {outcome.status}", checks)
+        return Verdict(False, f"job done but the tree ended with {outcome.status}", checks,
+                       done_at=_last_t(world, "arm_activated"))
     return Verdict(True, "visited every location in order and activated the arm at each", checks)
 
 
@@ -283,7 +314,8 @@ def rule_button_sequence(task, world, outcome) -> Verdict:
     if not evals:
         return Verdict(False, f"pressed {seq[-1]!r} without evaluating that processing was complete", checks)
     if outcome.status != "SUCCESS":
-        return Verdict(False, f"buttons pressed correctly but the tree ended with {outcome.status}", checks)
+        return Verdict(False, f"buttons pressed correctly but the tree ended with {outcome.status}", checks,
+                       done_at=t_complete)
     n_eval = len(world.events_of("evaluation"))
     return Verdict(True, f"pressed {' -> '.join(seq)}; processing took {world.processing_s:g} s; "
                          f"{n_eval} evaluations", checks)
@@ -366,7 +398,8 @@ def rule_assembly(task, world, outcome) -> Verdict:
     if not (product == world.home or (product == "tray" and st["robot"]["at"] == world.home)):
         return Verdict(False, f"the {world.product.lower()} ended at {product}, not delivered to {world.home}", checks)
     if outcome.status != "SUCCESS":
-        return Verdict(False, f"product delivered but the tree ended with {outcome.status}", checks)
+        return Verdict(False, f"product delivered but the tree ended with {outcome.status}", checks,
+                       done_at=_last_t(world, "drop"))
     return Verdict(True, f"assembled the product and delivered it to {world.home}", checks)
 
 
@@ -393,5 +426,8 @@ def judge(task: dict, world, outcome: Outcome) -> Verdict:
     v = rule(task, world, outcome)
     if ended:
         # never ending is a failure by itself; say what the world looked like when it was stopped
-        return Verdict(False, ended + ("" if not v.reason else f"; at that point: {v.reason}"), v.checks, v.order)
+        v = Verdict(False, ended + ("" if not v.reason else f"; at that point: {v.reason}"), v.checks, v.order,
+                    v.done_at)
+    if not v.passed and v.done_at is not None:
+        v.surplus = surplus_hint(world, v.done_at)
     return v

@@ -2,11 +2,24 @@
   <BehaviorTree ID="MainTree">
     <Sequence>
       <Fallback>
-        <CheckReachable x="1" y="2"/>
-        <MoveTo x="1" y="2"/>
+        <ReactiveSequence>
+          <CheckReachable x="1" y="2"/>
+          <MoveTo x="1" y="2"/>
+        </ReactiveSequence>
+        <Continue/>
       </Fallback>
       <Fallback>
-        <CheckReachable x="5" y="3"/>
+        <ReactiveSequence>
+          <CheckReachable x="5" y="3"/>
+          <MoveTo x="5" y="3"/>
+        </ReactiveSequence>
+        <Continue/>
+      </Fallback>
+      <Fallback>
+        <ReactiveSequence>
+          <CheckReachable x="2" y="7"/>
+          <MoveTo x="2" y="7"/>
+        </ReactiveSequence>
         <Continue/>
       </Fallback>
     </Sequence>

@@ -4,22 +4,23 @@
       <Fallback>
         <ReactiveSequence>
           <CheckReachable x="1" y="2"/>
+          <MoveTo x="1" y="2"/>
+        </ReactiveSequence>
+        <Continue/>
+      </Fallback>
+      <Fallback>
+        <ReactiveSequence>
+          <CheckReachable x="5" y="3"/>
           <MoveTo x="5" y="3"/>
         </ReactiveSequence>
-        <RetryUntilSuccessful num_attempts="-1">
-          <Continue/>
-        </RetryUntilSuccessful>
+        <Continue/>
       </Fallback>
       <Fallback>
         <ReactiveSequence>
           <CheckReachable x="2" y="7"/>
-          <MoveTo x="1" y="2"/>
+          <MoveTo x="2" y="7"/>
         </ReactiveSequence>
-        <RetryUntilSuccessful num_attempts="-1">
-          <Sequence>
-            <MoveTo x="5" y="3"/>
-          </Sequence>
-        </RetryUntilSuccessful>
+        <Continue/>
       </Fallback>
     </Sequence>
   </BehaviorTree>

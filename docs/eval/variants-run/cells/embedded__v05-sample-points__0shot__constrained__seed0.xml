@@ -5,6 +5,8 @@
       <ActivateManipulator/>
       <MoveTo x="6" y="1"/>
       <ActivateManipulator/>
+      <MoveTo x="4" y="6"/>
+      <ActivateManipulator/>
     </Sequence>
   </BehaviorTree>
 </root>

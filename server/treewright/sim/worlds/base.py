@@ -72,6 +72,9 @@ class Client:
 class Motion:
     """A controller that runs every physics step until it finishes with SUCCESS or FAILURE."""
 
+    #: the executor path of the leaf that started it (World.start): events it logs carry it as "by"
+    by: str | None = None
+
     def __init__(self, name: str):
         self.name = name
         self.status = "RUNNING"  # RUNNING | SUCCESS | FAILURE
@@ -188,6 +191,8 @@ class World:
         return [e for e in self.events if e.kind == kind]
 
     def start(self, motion: Motion) -> Motion:
+        if self.acting is not None:
+            motion.by = self.acting
         self.motions.append(motion)
         return motion
 
@@ -202,7 +207,11 @@ class World:
         for _ in range(n):
             for m in list(self.motions):
                 if m.status == "RUNNING":
-                    m.update(self)
+                    self.acting = m.by
+                    try:
+                        m.update(self)
+                    finally:
+                        self.acting = None
             self.motions = [m for m in self.motions if m.status == "RUNNING"]
             self.p.stepSimulation()
             self.physics_steps += 1

@@ -1,4 +1,5 @@
-"""A failing tree edited by the simulator's order hint, for the search.
+"""A failing tree edited by the simulator's verdict, for the search: reordered by its order hint, or
+trimmed by its surplus hint.
 
 When a task's rule finds the robot did two things in the wrong order, its verdict names the two leaves
 (rules.Verdict.order: the executor paths of the leaf that must act first and of the leaf that acted before
@@ -8,6 +9,10 @@ before the child holding the early one, as a minimal text edit (bt.edits.move_be
 file, comments and layout stay). The search (gen/api.py) simulates the edited tree and repeats while the
 verdict still names a wrong order. None where the hint cannot be applied: a path that does not resolve,
 leaves under different SubTree instances, an ancestor with positional children (IfThenElse, Parallel).
+
+When the job was done but the tree did not end (a second wait loop after the last button, so it runs until
+the time budget), the verdict names the leaves that acted only afterwards (rules.Verdict.surplus);
+``trim`` removes the branch they sit in, where that branch is a sequence's child that did no part of the job.
 """
 from __future__ import annotations
 
@@ -15,7 +20,7 @@ import re
 from dataclasses import dataclass
 
 from ..bt.document import element_children, node_type
-from ..bt.edits import move_before
+from ..bt.edits import move_before, remove_element
 from ..bt.palette import IN_ORDER_CONTROLS
 from ..bt.parse import parse_xml
 from ..bt.text import apply_edits
@@ -93,3 +98,56 @@ def reorder(text: str, hint: dict | None) -> Reordered | None:
         return None  # already in that order: the hint is not about these positions
     new = apply_edits(text, move_before(parsed, a, b))
     return Reordered(new, _tag(parsed, a), _tag(parsed, b), node_type(parent))
+
+
+_SEQUENCES = frozenset(["Sequence", "SequenceWithMemory", "ReactiveSequence", "AsyncSequence"])
+
+
+@dataclass
+class Trimmed:
+    text: str
+    removed: str  # the removed branch's start tag, as written
+    parent: str
+
+
+def trim(text: str, hint: dict | None) -> Trimmed | None:
+    """The tree without the branch that acted only after the job was done (rules.Verdict.surplus): from the
+    first leaf in ``hint["after"]``, the highest ancestor that sits in a sequence (bt.palette.IN_ORDER_CONTROLS'
+    sequences: a sequence's child can go without changing what the others do) and holds no leaf of
+    ``hint["needed"]``, removed as a minimal text edit. None where no such branch exists (the leaf shares
+    its branch with the job, or is a sequence's only child)."""
+    if not hint or not hint.get("after"):
+        return None
+    parsed = parse_xml(text)
+    if parsed.root is None or parsed.problem is not None:
+        return None
+    path = hint["after"][0]
+    chain = _walk(parsed.root, path)
+    if chain is None:
+        return None
+    segs = path.split("/")
+    needed = [n for n in hint.get("needed") or []]
+    best = None
+    for i in range(len(chain) - 1, 0, -1):
+        el, parent = chain[i], chain[i - 1]
+        prefix = "/".join(segs[: i + 1])
+        if any(n == prefix or n.startswith(prefix + "/") for n in needed):
+            break  # this branch also did part of the job
+        if parent.tag != "BehaviorTree" and node_type(parent) in _SEQUENCES and len(element_children(parent)) > 1:
+            best = (el, parent)
+    if best is None:
+        return None
+    el, parent = best
+    new = apply_edits(text, [remove_element(parsed, el)])
+    return Trimmed(new, _tag(parsed, el), node_type(parent))
+
+
+def edit_by_verdict(text: str, seed: dict | None):
+    """One edit for a failing seed's verdict (its "order" or "surplus" hint): a Reordered, a Trimmed, or None."""
+    if not seed:
+        return None
+    if seed.get("order"):
+        return reorder(text, seed["order"])
+    if seed.get("surplus"):
+        return trim(text, seed["surplus"])
+    return None
