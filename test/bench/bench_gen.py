@@ -112,12 +112,17 @@ def main() -> int:
 
     fast = {"fp (merged)": load_model(lm.spec, quantize="fp"), "bf16 (merged)": load_model(lm.spec, quantize="bf16"),
             "int8 (merged)": load_model(lm.spec, quantize="int8")}
+    os.environ["TREEWRIGHT_PACKED_LINEAR"] = "0"  # the default without its prepacked linear layers (gen/packed.py)
+    try:
+        unpacked = {"bf16 (merged, plain linears)": load_model(lm.spec, quantize="bf16")}
+    finally:
+        del os.environ["TREEWRIGHT_PACKED_LINEAR"]
     default_name = f"{default_quantize()} (merged)"
     out["default"] = default_name
     unmerged = lm
     lev = {}
     texts = {}
-    for name, l in [("peft unmerged", unmerged), *fast.items()]:
+    for name, l in [("peft unmerged", unmerged), *fast.items(), *unpacked.items()]:
         decode_batch(l, prompt, k=1, ebnf=gebnf, max_new_tokens=4, temperature=0, seed=0)
         for k in (1, 4):
             t0 = time.perf_counter()
@@ -133,7 +138,7 @@ def main() -> int:
     out["default_vs_plain"] = d1["vs_plain"]
     # K samples of one prompt against one: wall time per sample row of the same length
     out["k4_cost_vs_k1"] = (d4["s"] / max(1, d4["tokens"] / 4)) / (d1["s"] / max(1, d1["tokens"]))
-    out["same_tokens_as_unmerged"] = {n: texts[n] == texts["peft unmerged"] for n in fast}
+    out["same_tokens_as_unmerged"] = {n: texts[n] == texts["peft unmerged"] for n in [*fast, *unpacked]}
 
     burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(os.cpu_count() or 1)]
     try:
@@ -149,7 +154,7 @@ def main() -> int:
         for b in burners:
             b.kill()
     out["under_load"] = loaded
-    del unmerged, fast
+    del unmerged, fast, unpacked
 
     # a checked t1 tree with the default settings and one sample, the model already loaded (median of 3)
     generate(GenerationRequest(task_id=a.task, samples=1, max_new_tokens=4))  # load the default model

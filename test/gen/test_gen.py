@@ -224,7 +224,7 @@ def test_samples_are_simulated_on_a_task(tiny_model_dir):
     """With a task and several samples, each valid tree goes to the simulator; a
     random model's trees fail the task, so every sample is drawn and none is ok."""
     res = generate(GenerationRequest(task_id="t1-navigation", model=str(tiny_model_dir), samples=2, sim_seeds=[1], shots=1,
-                                     temperature=1.0, seed=5, grammar=SMALL, max_new_tokens=700, repair=1))
+                                     temperature=1.0, seed=5, grammar=SMALL, max_new_tokens=700, repair=1, rounds=1))
     sims = [a.simulation for a in res.attempts if a.simulation is not None]
     # two candidates in one batch, both simulated and failing; then one repair prompted with the
     # simulation's verdict, simulated too

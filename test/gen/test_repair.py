@@ -21,8 +21,8 @@ WRONG_ORDER = GOOD.replace('<MoveTo x="2" y="3"/>', "@").replace('<MoveTo x="4" 
 
 
 def _request(model, **kw):
-    kw = {"repair": 1} | kw
-    return GenerationRequest(task_id=TASK, model=str(model), samples=1, simulate=True, sim_seeds=[1],
+    kw = {"repair": 1, "samples": 1} | kw
+    return GenerationRequest(task_id=TASK, model=str(model), simulate=True, sim_seeds=[1],
                              constrain=False, max_new_tokens=220, shots=0, **kw)
 
 
@@ -59,6 +59,14 @@ def test_the_simulators_order_verdict_edits_a_wrong_order_tree_into_a_passing_on
     assert r.selection["edits"] == ['moved <MoveTo x="2" y="3"/> before <MoveTo x="4" y="7"/>']
     assert "edited by the simulator's verdict" in r.selection["reason"]
     assert sorted(r.text.splitlines()) == sorted(WRONG_ORDER.splitlines())  # lines moved, none rewritten
+    # a batch: the first round's edited tree passes, so no second round is decoded
+    rb = generate(_request(m, repair=0, samples=2, rounds=3))
+    assert rb.ok and rb.selection["rounds"] == 1 and rb.selection["of"] == 2 and len(rb.attempts) == 2
+    # without the edits nothing passes: every round is decoded (other seeds, every row sampled), then it stops
+    rn = generate(_request(m, repair=0, samples=2, rounds=3, verdict_edits=False))
+    assert not rn.ok and rn.selection["rounds"] == 3 and rn.selection["of"] == 6
+    assert [a.sample for a in rn.attempts] == [0, 1, 2, 3, 4, 5] and all(a.repair == 0 for a in rn.attempts)
+    assert [a.raw.strip() == WRONG_ORDER for a in rn.attempts].count(True) >= 1  # round 1's greedy row
 
 
 def _first_prompt(model_dir: Path) -> str:

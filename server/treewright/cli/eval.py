@@ -9,7 +9,7 @@ from pathlib import Path
 from ..errors import UsageError
 from ..eval.rayexec import parse_executor
 from ..extras import require
-from ..gen.api import DEFAULT_SAMPLES
+from ..gen.api import DEFAULT_ROUNDS, DEFAULT_SAMPLES
 from ..gen.grammar import MAX_CHILDREN, MAX_DEPTH
 from . import positive_seconds
 
@@ -60,6 +60,8 @@ def register(sub) -> None:
                    help=f"search mode: candidates per cell (default {DEFAULT_SAMPLES}, as treewright generate)")
     e.add_argument("--no-cover", action="store_true",
                    help="generate as `treewright generate --no-cover` (the top control may close before every named action is in)")
+    e.add_argument("--rounds", type=int, default=DEFAULT_ROUNDS, metavar="N",
+                   help=f"search mode: batches at most, as `treewright generate --rounds` (default {DEFAULT_ROUNDS})")
     e.add_argument("--no-verdict-edits", action="store_true",
                    help="generate as `treewright generate --no-verdict-edits` (search mode: no edits by the simulator's verdicts)")
     e.add_argument("--max-new-tokens", type=int, default=768)
@@ -99,6 +101,8 @@ def _command_line(args, opts) -> str:
         parts += ["--sim-seeds", ",".join(map(str, opts.sim_seeds))]
     if not opts.cover:
         parts += ["--no-cover"]
+    if opts.rounds != DEFAULT_ROUNDS:
+        parts += ["--rounds", str(opts.rounds)]
     if not opts.verdict_edits:
         parts += ["--no-verdict-edits"]
     if opts.repair != 2:
@@ -125,6 +129,7 @@ def _run_descriptions(args) -> int:
     try:
         rep = run_open(args.descriptions, args.output, samples=max(1, args.samples), seed=(args.seed or [0])[0],
                        model=(args.model or ["embedded"])[0], adapter=args.adapter, cover=not args.no_cover,
+                       rounds=max(1, args.rounds),
                        progress=None if args.quiet else (lambda m: print(f"[treewright eval] {m}", file=sys.stderr, flush=True)))
     except OpenSetError as e:
         raise UsageError(str(e)) from e
@@ -167,7 +172,7 @@ def run_eval_command(args) -> int:
         samples=max(1, args.samples),
         max_new_tokens=args.max_new_tokens, temperature=args.temperature, time_budget_s=args.time_budget,
         device=args.device, dtype=args.dtype, workers=workers, executor=str(executor), retry_failed=args.retry_failed,
-        threads=args.threads, cover=not args.no_cover, verdict_edits=not args.no_verdict_edits, max_depth=args.max_depth, max_children=args.max_children,
+        threads=args.threads, cover=not args.no_cover, verdict_edits=not args.no_verdict_edits, rounds=max(1, args.rounds), max_depth=args.max_depth, max_children=args.max_children,
     )
 
     def log(msg):

@@ -11,7 +11,7 @@ from ..atomic import write_text
 from ..errors import UsageError
 from ..gen import api
 from ..gen import dataengine as DE
-from ..gen.api import DEFAULT_SAMPLES
+from ..gen.api import DEFAULT_ROUNDS, DEFAULT_SAMPLES
 from ..gen.grammar import MAX_CHILDREN, MAX_DEPTH
 from ..gen.backend import QUANTIZE as QUANTIZE_CHOICES
 from ..gen.backend import ModelError, get_model
@@ -53,6 +53,10 @@ def register(sub) -> None:
     g.add_argument("--no-cover", action="store_true",
                    help="let the tree end before every action the description names is in it (default: the top "
                         "control stays open until they are)")
+    g.add_argument("--rounds", type=int, default=DEFAULT_ROUNDS, metavar="N",
+                   help="with --samples > 1: while the best candidate is incomplete (invalid; without --task, missing "
+                        "a named action, value or structure cue; with --task, failing the simulation), decode another "
+                        f"batch with other seeds, up to N batches in all (default {DEFAULT_ROUNDS}; 1: one batch)")
     g.add_argument("--no-verdict-edits", action="store_true",
                    help="with --task: do not edit a failing tree by the simulator's wrong-order verdicts (default: "
                         "the branch that acted too late is moved before the one that acted first, then simulated again)")

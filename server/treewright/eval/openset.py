@@ -25,7 +25,7 @@ from typing import Callable
 from .. import atomic
 from ..bt.palette import PaletteError
 from ..bt.palette import resolve as resolve_palette
-from ..gen.api import DEFAULT_SAMPLES, GenerationRequest, generate
+from ..gen.api import DEFAULT_ROUNDS, DEFAULT_SAMPLES, GenerationRequest, generate
 from ..gen.rank import coverage
 
 
@@ -65,14 +65,15 @@ def load_cases(path: str | Path) -> list[OpenCase]:
 
 
 def run_case(case: OpenCase, *, samples: int | None = None, seed: int = 0, model: str = "embedded",
-             adapter: str | None = None, cancel=None, cover: bool = True) -> dict:
+             adapter: str | None = None, cancel=None, cover: bool = True, rounds: int = DEFAULT_ROUNDS) -> dict:
     try:
         palette = resolve_palette([str(case.palette)])[0]
     except PaletteError as e:
         raise OpenSetError(f"case {case.id!r}: {e}") from e
     t0 = time.time()
     res = generate(GenerationRequest(description=case.description, palette=palette, model=model, adapter=adapter,
-                                     samples=samples or DEFAULT_SAMPLES, seed=seed, cover=cover), cancel=cancel)
+                                     samples=samples or DEFAULT_SAMPLES, seed=seed, cover=cover, rounds=rounds),
+                   cancel=cancel)
     cov = coverage(case.description, palette, res.text)
     errors = [d for d in res.diagnostics if int(d.severity) == 1]
     return {
@@ -137,7 +138,8 @@ def render_markdown(rep: dict) -> str:
 
 def run_open(cases_file: str | Path, out_dir: str | Path, *, samples: int | None = None, seed: int = 0,
              model: str = "embedded", adapter: str | None = None,
-             progress: Callable[[str], None] | None = None, cancel=None, cover: bool = True) -> dict:
+             progress: Callable[[str], None] | None = None, cancel=None, cover: bool = True,
+             rounds: int = DEFAULT_ROUNDS) -> dict:
     cases = load_cases(cases_file)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -145,8 +147,9 @@ def run_open(cases_file: str | Path, out_dir: str | Path, *, samples: int | None
     for i, c in enumerate(cases):
         if progress:
             progress(f"[{i + 1}/{len(cases)}] {c.id}")
-        rows.append(run_case(c, samples=samples, seed=seed, model=model, adapter=adapter, cancel=cancel, cover=cover))
-    rep = {"cases_file": Path(cases_file).as_posix(), "model": model, "adapter": adapter, "cover": cover,
+        rows.append(run_case(c, samples=samples, seed=seed, model=model, adapter=adapter, cancel=cancel, cover=cover,
+                             rounds=rounds))
+    rep = {"cases_file": Path(cases_file).as_posix(), "model": model, "adapter": adapter, "cover": cover, "rounds": rounds,
            "samples": samples or DEFAULT_SAMPLES, "seed": seed, "rows": rows, "summary": summarize(rows)}
     atomic.write_text(out / "open.json", json.dumps(rep, indent=1))
     atomic.write_text(out / "open.md", render_markdown(rep))

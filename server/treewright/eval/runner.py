@@ -25,7 +25,7 @@ from typing import Callable
 from .. import __version__
 from ..cancel import Cancelled
 from ..fix import fix_all
-from ..gen.api import DEFAULT_SAMPLES, GenerationRequest, extract_tree, generate
+from ..gen.api import DEFAULT_ROUNDS, DEFAULT_SAMPLES, GenerationRequest, extract_tree, generate
 from ..gen.backend import ModelError, default_quantize, resolve_model
 from ..gen.grammar import MAX_CHILDREN, MAX_DEPTH, GrammarOptions
 from ..lifeline import die_with_parent
@@ -63,6 +63,7 @@ class EvalOptions:
     max_value_chars: int = 48
     max_ws: int = 40
     cover: bool = True  # decode.CoverGuard, as `treewright generate` (--no-cover)
+    rounds: int = DEFAULT_ROUNDS  # search mode: batches at most (gen/api.py, --rounds)
     verdict_edits: bool = True  # search mode: edits by the simulator's verdicts (--no-verdict-edits)
 
     def settings(self) -> dict:
@@ -71,7 +72,7 @@ class EvalOptions:
                 "temperature": self.temperature, "time_budget_s": self.time_budget_s,
                 "grammar": {"max_depth": self.max_depth, "max_children": self.max_children,
                             "max_value_chars": self.max_value_chars, "max_ws": self.max_ws}, "cover": self.cover,
-                "verdict_edits": self.verdict_edits}
+                "verdict_edits": self.verdict_edits, "rounds": self.rounds}
 
 
 class EvalError(Exception):
@@ -140,7 +141,7 @@ def _request(cell: Cell, opts: EvalOptions, constrain: bool, repair: int, sample
         repair=repair, seed=cell.seed, samples=samples, simulate=search, sim_seeds=opts.sim_seeds if search else None,
         temperature=opts.temperature, max_new_tokens=opts.max_new_tokens,
         device=opts.device, dtype=opts.dtype, time_budget_s=opts.time_budget_s, cover=opts.cover,
-        verdict_edits=opts.verdict_edits, grammar=GrammarOptions(max_depth=max(1, opts.max_depth), max_children=max(1, opts.max_children),
+        verdict_edits=opts.verdict_edits, rounds=opts.rounds, grammar=GrammarOptions(max_depth=max(1, opts.max_depth), max_children=max(1, opts.max_children),
                                max_value_chars=max(1, opts.max_value_chars), max_ws=max(0, opts.max_ws)),
     )
 

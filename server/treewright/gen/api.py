@@ -48,6 +48,11 @@ Progress = Callable[[str, "float | None"], None]
 #: candidates decoded as one batch by default (row 0 greedy): with bf16 decoding a batch of 8 costs about
 #: 1.3x one row on 2 cores, and under a task the simulator keeps the first that does the job
 DEFAULT_SAMPLES = 8
+#: batches of DEFAULT_SAMPLES at most: while the best candidate is incomplete (invalid; without a task,
+#: missing a named action, value or structure cue; with one, failing the simulation), another batch with
+#: other seeds (measured on the open descriptions: a second and third batch find a complete tree for some
+#: descriptions where the first has none)
+DEFAULT_ROUNDS = 3
 
 
 class GenerationError(Exception):
@@ -71,6 +76,7 @@ class GenerationRequest:
     simulate: bool = False
     ground: bool = True  # restrict literal values to those of the description and palette (gen/grounding.py)
     cover: bool = True  # keep the top control open until every node the description names is in (decode.CoverGuard)
+    rounds: int = DEFAULT_ROUNDS  # batches at most: another (other seeds) while the best is incomplete (_complete)
     verdict_edits: bool = True  # with a task: edit a failing tree by the simulator's verdict (gen/verdict_edits.py)
     sim_seeds: list[int] | None = None
     seed: int = 0
@@ -150,7 +156,7 @@ def request_from_args(args) -> GenerationRequest:
         repair=max(0, args.repair), samples=max(1, args.samples), simulate=bool(args.task and (args.simulate or args.samples > 1)),
         seed=args.seed, temperature=args.temperature, max_new_tokens=args.max_new_tokens,
         device=args.device, dtype=args.dtype, time_budget_s=args.time_budget, ground=not args.no_ground,
-        cover=not getattr(args, "no_cover", False), verdict_edits=not getattr(args, "no_verdict_edits", False),
+        cover=not getattr(args, "no_cover", False), rounds=max(1, getattr(args, "rounds", DEFAULT_ROUNDS)), verdict_edits=not getattr(args, "no_verdict_edits", False),
         quantize=getattr(args, "quantize", None),
         sample_temperature=args.sample_temperature,
         grammar=GrammarOptions(max_depth=max(1, args.max_depth), max_children=max(1, args.max_children)),
@@ -287,35 +293,61 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
     k = max(1, req.samples)
     parts = P.PromptParts(description, palette, shown, example, [], req.ports_in_prompt)
     prompt = P.build_prompt(parts, style, lm.tokenizer)
-    if progress:
-        progress(f"Generating {k} candidate{'s' if k > 1 else ''} as one batch" if k > 1 else "Generating", None)
-    ta = time.time()
-    outs, n_p = decode_batch(lm, prompt, k=k, ebnf=ebnf, max_new_tokens=req.max_new_tokens,
-                             temperature=req.sample_temperature if req.temperature <= 0 else req.temperature,
-                             seed=req.seed, cancel=cancel, deadline=deadline, progress=progress,
-                             greedy_first=req.temperature <= 0, cover=cover)
-    dt = time.time() - ta
-    total_prompt_tokens += n_p
+    rounds = max(1, req.rounds) if k > 1 else 1
     cands: list[Candidate] = []
     seen: dict[str, Candidate] = {}
-    for i, c in enumerate(outs):
-        total_new += c.new_tokens
-        cand = _candidate(i, c.text, c.stop, description, palette)
-        att = Attempt(i, 0, n_p if i == 0 else 0, c.new_tokens, round(dt, 3), c.text, cand.text, len(cand.errors),
-                      cand.fixes, c.stop)
-        attempts.append(att)
-        cand.attempt = att
-        if cand.text in seen:
-            continue
-        seen[cand.text] = cand
-        cands.append(cand)
-    cands.sort(key=lambda c: c.key())
-    winner, why = _select(cands, do_sim, req, progress, cancel, deadline)
     edits: list[str] = []
-    if do_sim and req.verdict_edits and not _good(winner, do_sim):
-        edited, edits = _verdict_edit_search(cands, req, description, palette, progress, cancel, deadline)
-        if edited is not None:
-            winner, why = edited, f"{why}; edited by the simulator's verdict: " + "; ".join(edits) + ": " + _reason(edited, do_sim)
+    dt = 0.0
+    winner, why = None, ""
+    row_cap: int | None = None
+    rounds_done = 0
+    for rnd in range(rounds):
+        if rnd > 0:
+            if _complete(winner, do_sim):
+                break
+            check_cancel()
+            if deadline is not None and time.time() > deadline:
+                break
+        if progress:
+            msg = (f"Generating {k} candidate{'s' if k > 1 else ''} as one batch" if k > 1 else "Generating")
+            if rnd > 0:
+                msg = f"{msg} (round {rnd + 1} of {rounds}: the best so far {_incomplete(winner, do_sim)})"
+            progress(msg, None)
+        ta = time.time()
+        # later rounds: other seeds, every row sampled (the greedy row would repeat round 1's)
+        outs, n_p = decode_batch(lm, prompt, k=k, ebnf=ebnf, max_new_tokens=req.max_new_tokens,
+                                 temperature=req.sample_temperature if req.temperature <= 0 else req.temperature,
+                                 seed=req.seed + ROUND_SEED_STEP * rnd, cancel=cancel, deadline=deadline, progress=progress,
+                                 greedy_first=req.temperature <= 0 and rnd == 0, cover=cover, row_cap=row_cap)
+        dt_r = time.time() - ta
+        rounds_done = rnd + 1
+        if rnd == 0 and outs[0].greedy and outs[0].stop == "eos":
+            n0 = outs[0].new_tokens  # the greedy tree's length caps the later rounds' rows (as decode_batch does)
+            row_cap = max(2 * n0, n0 + 64)
+        dt += dt_r
+        total_prompt_tokens += n_p
+        fresh: list[Candidate] = []
+        for i, c in enumerate(outs):
+            total_new += c.new_tokens
+            cand = _candidate(rnd * k + i, c.text, c.stop, description, palette)
+            att = Attempt(rnd * k + i, 0, n_p if i == 0 else 0, c.new_tokens, round(dt_r, 3), c.text, cand.text,
+                          len(cand.errors), cand.fixes, c.stop)
+            attempts.append(att)
+            cand.attempt = att
+            if cand.text in seen:
+                continue
+            seen[cand.text] = cand
+            fresh.append(cand)
+        fresh.sort(key=lambda c: c.key())
+        if fresh:
+            w, w_why = _select(fresh, do_sim, req, progress, cancel, deadline, of=k * (rnd + 1), distinct=len(seen))
+            if winner is None or w.key() < winner.key():
+                winner, why = w, w_why
+        cands = sorted(cands + fresh, key=lambda c: c.key())
+        if do_sim and req.verdict_edits and not _good(winner, do_sim) and fresh:
+            edited, edits = _verdict_edit_search(fresh, req, description, palette, progress, cancel, deadline)
+            if edited is not None:
+                winner, why = edited, f"{why}; edited by the simulator's verdict: " + "; ".join(edits) + ": " + _reason(edited, do_sim)
     # repair: re-prompt with the validator's diagnostics (invalid tree) or the simulation's verdict
     history: list[tuple[str, str]] = []
     r = 0
@@ -362,7 +394,7 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
                 "tokens_per_s": round(total_new / max(1e-9, sum(a.seconds for a in attempts if a.repair > 0) + dt), 2)},
         tokens={"prompt": total_prompt_tokens, "generated": total_new},
         simulation=sim if do_sim else None, index=parse_xml(text).index,
-        selection={"candidate": winner.index, "of": k, "reason": why, "coverage": winner.coverage.to_dict(),
+        selection={"candidate": winner.index, "of": k * rounds_done, "rounds": rounds_done, "reason": why, "coverage": winner.coverage.to_dict(),
                    "candidates": [c.summary() for c in cands], "edits": edits},
     )
 
@@ -420,6 +452,30 @@ def _good(c: Candidate, do_sim: bool) -> bool:
     return not c.errors and (not do_sim or c.sim_rank() == 0)
 
 
+#: seed offset between search rounds (decode_batch seeds row i's generator with seed * 1009 + i)
+ROUND_SEED_STEP = 7919
+
+
+def _complete(c: Candidate | None, do_sim: bool) -> bool:
+    """Nothing left for another round to find: valid and, with a task, passing the simulation; without one,
+    covering every action, value and structure cue the description names."""
+    if c is None:
+        return False
+    if do_sim:
+        return _good(c, do_sim)
+    return not c.errors and c.coverage.score >= 1.0 - 1e-9
+
+
+def _incomplete(c: Candidate | None, do_sim: bool) -> str:
+    if c is None:
+        return "is missing"
+    if c.errors:
+        return f"has {len(c.errors)} error(s)"
+    if do_sim:
+        return "fails the simulation"
+    return f"covers {c.coverage.summary()}"
+
+
 def _reason(c: Candidate, do_sim: bool) -> str:
     bits = ["valid" if not c.errors else f"{len(c.errors)} error(s) left", f"covers {c.coverage.summary()}"]
     if do_sim and c.simulation is not None:
@@ -430,7 +486,8 @@ def _reason(c: Candidate, do_sim: bool) -> str:
     return ", ".join(bits)
 
 
-def _select(cands: list[Candidate], do_sim: bool, req: GenerationRequest, progress, cancel, deadline):
+def _select(cands: list[Candidate], do_sim: bool, req: GenerationRequest, progress, cancel, deadline,
+            of: int | None = None, distinct: int | None = None):
     """The winner among the batch and why: ranked by the validator and coverage; with a task, the
     valid candidates are simulated in that order and the first that passes every seed wins."""
     if do_sim:
@@ -448,9 +505,10 @@ def _select(cands: list[Candidate], do_sim: bool, req: GenerationRequest, progre
                 break
         cands.sort(key=lambda c: c.key())
     w = cands[0]
-    n = len(cands)
-    head = (f"candidate {w.index + 1} of {req.samples} ({n} distinct)" if n > 1 else
-            ("the only candidate" if req.samples == 1 else f"candidate 1 of {req.samples} (all {req.samples} the same tree)"))
+    of = of or req.samples
+    n = distinct or len(cands)
+    head = (f"candidate {w.index + 1} of {of} ({n} distinct)" if n > 1 else
+            ("the only candidate" if of == 1 else f"candidate 1 of {of} (all {of} the same tree)"))
     return w, f"{head}: {_reason(w, do_sim)}"
 
 

@@ -275,14 +275,16 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                  seed: int, top_p: float = 1.0, spread: float = 0.25, greedy_first: bool = True, pruned_head: bool = True, cancel: threading.Event | None = None,
                  deadline: float | None = None, progress: Progress | None = None,
                  sample_length_factor: float | None = 2.0, sample_length_slack: int = 64,
-                 cover: list[str] | None = None) -> tuple[list[Completion], int]:
+                 cover: list[str] | None = None, row_cap: int | None = None) -> tuple[list[Completion], int]:
     """K completions of one prompt (row 0 greedy) and the prompt's token count.
 
     Once the greedy row has ended after n tokens, the sampled rows still running stop at
     max(``sample_length_factor`` * n, n + ``sample_length_slack``) tokens (reason "max_tokens"): a hot sample that loops would
     otherwise hold the whole batch to ``max_new_tokens``, and a tree that long is not the better tree.
 
-    ``cover``: node names the tree must hold before its top control closes (CoverGuard); None: no guard."""
+    ``cover``: node names the tree must hold before its top control closes (CoverGuard); None: no guard.
+    ``row_cap``: every row stops at that many tokens (reason "max_tokens"), for a batch without a greedy row
+    whose length would set the cap (the search's later rounds pass the first round's)."""
     import torch
 
 
@@ -376,6 +378,8 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                 if sample_length_factor and greedy_first and k > 1 and why[0] == "eos" and 0 not in live:
                     n0 = len(outs[0])
                     cap = max(int(sample_length_factor * n0), n0 + sample_length_slack)
+                if row_cap is not None:
+                    cap = row_cap if cap is None else min(cap, row_cap)
                 for b, (i, t) in enumerate(zip(live, chosen)):
                     if matchers is not None and not matchers[i].accept_token(t):
                         why[i] = "grammar"  # cannot happen under the mask; stop the row rather than loop
