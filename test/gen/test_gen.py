@@ -234,3 +234,13 @@ def test_samples_are_simulated_on_a_task(tiny_model_dir):
     assert res.selection["of"] == 2 and "simulation passed 0/1 seeds" in res.selection["reason"]
     assert not res.ok and res.simulation is not None and res.to_dict()["simulation"]["passed"] is False
     assert "visit a sequence of locations" in res.prompt and '<MoveTo x="7" y="1"/>' in res.prompt  # one-shot
+
+
+def test_more_rounds_only_where_the_simulator_judges(tiny_model_dir, typed_palette):
+    """Without a task one batch is decoded whatever --rounds says (coverage alone picked hot trees that fit
+    the counts, not the job); with a task and nothing passing, every round runs (test_repair)."""
+    pal = Palette.from_files([typed_palette])
+    res = generate(GenerationRequest(description="Go to (1, 2) then (3, 4).", palette=pal, model=str(tiny_model_dir),
+                                     samples=2, rounds=3, temperature=1.0, seed=1, grammar=SMALL, max_new_tokens=120,
+                                     repair=0))
+    assert res.selection["rounds"] == 1 and res.selection["of"] == 2 and len(res.attempts) == 2

@@ -54,8 +54,7 @@ def register(sub) -> None:
                    help="let the tree end before every action the description names is in it (default: the top "
                         "control stays open until they are)")
     g.add_argument("--rounds", type=int, default=DEFAULT_ROUNDS, metavar="N",
-                   help="with --samples > 1: while the best candidate is incomplete (invalid; without --task, missing "
-                        "a named action, value or structure cue; with --task, failing the simulation), decode another "
+                   help="with --task and --samples > 1: while no candidate passes the simulation, decode another "
                         f"batch with other seeds, up to N batches in all (default {DEFAULT_ROUNDS}; 1: one batch)")
     g.add_argument("--no-verdict-edits", action="store_true",
                    help="with --task: do not edit a failing tree by the simulator's wrong-order verdicts (default: "

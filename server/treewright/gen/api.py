@@ -48,10 +48,11 @@ Progress = Callable[[str, "float | None"], None]
 #: candidates decoded as one batch by default (row 0 greedy): with bf16 decoding a batch of 8 costs about
 #: 1.3x one row on 2 cores, and under a task the simulator keeps the first that does the job
 DEFAULT_SAMPLES = 8
-#: batches of DEFAULT_SAMPLES at most: while the best candidate is incomplete (invalid; without a task,
-#: missing a named action, value or structure cue; with one, failing the simulation), another batch with
-#: other seeds (measured on the open descriptions: a second and third batch find a complete tree for some
-#: descriptions where the first has none)
+#: batches of DEFAULT_SAMPLES at most, with a task: while no candidate passes the simulation (after the
+#: verdict edits), another batch with other seeds. Only where the simulator judges: without a task the judge
+#: would be coverage, and on the open descriptions more batches found hot samples that use every counted
+#: action and value in trees that do not do the job (a Fallback between the two waypoints, "Water 3
+#: liters" for "row 3"), so there one batch it is
 DEFAULT_ROUNDS = 3
 
 
@@ -76,7 +77,7 @@ class GenerationRequest:
     simulate: bool = False
     ground: bool = True  # restrict literal values to those of the description and palette (gen/grounding.py)
     cover: bool = True  # keep the top control open until every node the description names is in (decode.CoverGuard)
-    rounds: int = DEFAULT_ROUNDS  # batches at most: another (other seeds) while the best is incomplete (_complete)
+    rounds: int = DEFAULT_ROUNDS  # with a task: batches at most, another (other seeds) while none passes
     verdict_edits: bool = True  # with a task: edit a failing tree by the simulator's verdict (gen/verdict_edits.py)
     sim_seeds: list[int] | None = None
     seed: int = 0
@@ -303,7 +304,7 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
     rounds_done = 0
     for rnd in range(rounds):
         if rnd > 0:
-            if _complete(winner, do_sim):
+            if not _another_round(winner, do_sim):
                 break
             check_cancel()
             if deadline is not None and time.time() > deadline:
@@ -311,7 +312,7 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
         if progress:
             msg = (f"Generating {k} candidate{'s' if k > 1 else ''} as one batch" if k > 1 else "Generating")
             if rnd > 0:
-                msg = f"{msg} (round {rnd + 1} of {rounds}: the best so far {_incomplete(winner, do_sim)})"
+                msg = f"{msg} (round {rnd + 1} of {rounds}: the best so far {_incomplete(winner)})"
             progress(msg, None)
         ta = time.time()
         # later rounds: other seeds, every row sampled (the greedy row would repeat round 1's)
@@ -456,24 +457,18 @@ def _good(c: Candidate, do_sim: bool) -> bool:
 ROUND_SEED_STEP = 7919
 
 
-def _complete(c: Candidate | None, do_sim: bool) -> bool:
-    """Nothing left for another round to find: valid and, with a task, passing the simulation; without one,
-    covering every action, value and structure cue the description names."""
-    if c is None:
-        return False
-    if do_sim:
-        return _good(c, do_sim)
-    return not c.errors and c.coverage.score >= 1.0 - 1e-9
+def _another_round(c: Candidate | None, do_sim: bool) -> bool:
+    """Whether another batch may find more: only under a task (the simulator judges, see DEFAULT_ROUNDS),
+    while the best candidate is invalid or fails the simulation."""
+    return do_sim and (c is None or not _good(c, do_sim))
 
 
-def _incomplete(c: Candidate | None, do_sim: bool) -> str:
+def _incomplete(c: Candidate | None) -> str:
     if c is None:
         return "is missing"
     if c.errors:
         return f"has {len(c.errors)} error(s)"
-    if do_sim:
-        return "fails the simulation"
-    return f"covers {c.coverage.summary()}"
+    return "fails the simulation"
 
 
 def _reason(c: Candidate, do_sim: bool) -> str:
