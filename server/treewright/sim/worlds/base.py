@@ -187,6 +187,15 @@ class World:
         self.events.append(ev)
         return ev
 
+    @contextlib.contextmanager
+    def acting_as(self, path: str | None):
+        """Events logged inside carry ``path`` as "by" (the leaf, or the motion a leaf started)."""
+        self.acting = path
+        try:
+            yield
+        finally:
+            self.acting = None
+
     def events_of(self, kind: str) -> list[Event]:
         return [e for e in self.events if e.kind == kind]
 
@@ -207,11 +216,8 @@ class World:
         for _ in range(n):
             for m in list(self.motions):
                 if m.status == "RUNNING":
-                    self.acting = m.by
-                    try:
+                    with self.acting_as(m.by):
                         m.update(self)
-                    finally:
-                        self.acting = None
             self.motions = [m for m in self.motions if m.status == "RUNNING"]
             self.p.stepSimulation()
             self.physics_steps += 1

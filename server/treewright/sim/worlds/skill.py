@@ -53,11 +53,8 @@ class SkillLeaf(Leaf):
         return S.SUCCESS if ok else S.FAILURE
 
     def on_start(self):
-        self.world.acting = self.info.path
-        try:
+        with self.world.acting_as(self.info.path):
             return self._start()
-        finally:
-            self.world.acting = None
 
     def _start(self):
         S = Status
@@ -73,11 +70,8 @@ class SkillLeaf(Leaf):
         return self._done(bool(ok), reason)
 
     def on_running(self):
-        self.world.acting = self.info.path
-        try:
+        with self.world.acting_as(self.info.path):
             return self._running()
-        finally:
-            self.world.acting = None
 
     def _running(self):
         S = Status
