@@ -7,9 +7,6 @@
         <EvaluateProcessing/>
       </RetryUntilSuccessful>
       <PressButton label="Button C"/>
-      <RetryUntilSuccessful num_attempts="-1">
-        <EvaluateProcessing/>
-      </RetryUntilSuccessful>
     </Sequence>
   </BehaviorTree>
 </root>
