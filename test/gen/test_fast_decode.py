@@ -1,12 +1,16 @@
 """Decoding speed levers that must not change what is generated: the adapter merged into the weights
 (same tokens as peft's unmerged layers at temperature 0), int8 decoder weights (still inside the
 grammar), the token steps' thread count under load, and clear errors for bad settings."""
+import subprocess
+import sys
+import time
+
 import pytest
 import torch
 
 from treewright.gen import prompts as P
 from treewright.gen.backend import FP32_ATTENTION, ModelError, _sdpa_fp32, get_model, load_model, resolve_model
-from treewright.gen.decode import decode_batch, step_threads
+from treewright.gen.decode import decode_batch, runnable_now, step_threads
 from treewright.gen.grammar import build_grammar
 from treewright.gen.train import palette_from_xml
 
@@ -229,9 +233,17 @@ def test_bad_quantize_settings_are_clear_errors(tiny_model_dir, monkeypatch):
 
 
 def test_token_steps_use_one_thread_on_a_busy_machine_and_restore_the_setting(tiny_model_dir, monkeypatch):
-    assert step_threads(cores=2, load=3.5) == 1
-    assert step_threads(cores=2, load=0.3) is None
-    assert step_threads(cores=1, load=9.0) is None
+    assert step_threads(cores=2, load=3.5, runnable=0) == 1
+    assert step_threads(cores=2, load=0.3, runnable=0) is None
+    assert step_threads(cores=2, load=0.3, runnable=2) == 1  # a load that began a moment ago
+    assert step_threads(cores=1, load=9.0, runnable=9) is None
+    burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+    try:
+        time.sleep(0.5)
+        assert runnable_now() >= 2  # the two burners, this instant (the load average would take a minute)
+    finally:
+        for b in burners:
+            b.kill()
     monkeypatch.setenv("TREEWRIGHT_DECODE_THREADS", "3")
     assert step_threads(cores=2, load=0.0) == 3
     monkeypatch.setenv("TREEWRIGHT_DECODE_THREADS", "1")

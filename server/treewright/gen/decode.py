@@ -128,14 +128,32 @@ class _Head:
         return None, x
 
 
-def step_threads(cores: int | None = None, load: float | None = None) -> int | None:
+def runnable_now(samples: int = 5, gap_s: float = 0.002) -> int | None:
+    """Threads the kernel has runnable, this one excluded (the 4th field of /proc/loadavg): the least of
+    ``samples`` readings ``gap_s`` apart, so a process that runs for a moment does not count and one that
+    keeps a core busy does. None where there is no such file."""
+    seen = []
+    for i in range(max(1, samples)):
+        try:
+            with open("/proc/loadavg", encoding="ascii") as fh:
+                seen.append(max(0, int(fh.read().split()[3].split("/")[0]) - 1))
+        except (OSError, IndexError, ValueError):
+            return None
+        if i + 1 < samples:
+            time.sleep(gap_s)
+    return min(seen)
+
+
+def step_threads(cores: int | None = None, load: float | None = None, runnable: int | None = None) -> int | None:
     """Torch threads for the token-by-token steps (None: leave torch's setting).
 
     One token's matrix-vector products are too small to share well between cores, and with
     another CPU-bound process on the machine torch's threads wait on each other at every layer
-    (measured on 2 cores under load: 0.3 tokens/s with 2 threads, 1.2 with 1). So the steps run on
-    one thread when the machine is busy (1-minute load average above 3/4 of the cores), and on
-    torch's setting otherwise; TREEWRIGHT_DECODE_THREADS (a number) overrides both."""
+    (measured on 2 cores under load: 0.3 tokens/s with 2 threads, 1.2 with 1; with the prepacked
+    linear layers 11 against 19 tokens/s). So the steps run on one thread when the machine is busy,
+    and on torch's setting otherwise. Busy: the 1-minute load average above 3/4 of the cores, or, since
+    that average lags a load that has just begun by a minute, as many other runnable threads right now
+    as 3/4 of the cores (runnable_now). TREEWRIGHT_DECODE_THREADS (a number) overrides both."""
     env = os.environ.get("TREEWRIGHT_DECODE_THREADS", "").strip()
     if env:
         try:
@@ -144,12 +162,16 @@ def step_threads(cores: int | None = None, load: float | None = None) -> int | N
             n = 0
         return n if n > 0 else None
     cores = cores or os.cpu_count() or 1
+    if cores <= 1:
+        return None
     if load is None:
         try:
             load = os.getloadavg()[0]
         except OSError:
-            return None
-    return 1 if cores > 1 and load > 0.75 * cores else None
+            load = 0.0
+    if runnable is None:
+        runnable = runnable_now() or 0
+    return 1 if load > 0.75 * cores or runnable >= 0.75 * cores else None
 
 
 _TAG = re.compile(r"<(/?)([A-Za-z_][\w.:-]*)((?:\s+[\w.:-]+\s*=\s*(?:\"[^\"]*\"|'[^']*'))*)\s*(/?)>")
