@@ -4,9 +4,11 @@
 plain kernel costs a batch of 4 rows about 1.5-1.7x one row on these cores (measured on the decoder's
 seven projection shapes of Gemma 3 270M, 18 layers, 2 threads). The same weight packed once for a batch of
 4 (``torch.ops.mkldnn._reorder_linear_weight``, the op torch's own compiler uses for CPU linear layers)
-costs 4 rows about what one row costs, and one row about what it cost before. ``pack_linears`` swaps
-every bf16 ``nn.Linear`` of the decoder stack for a PackedLinear holding only the packed weight (no
-second copy). The output head is left alone (decode.py reads its rows directly).
+costs 4 rows about what one row costs. One row alone (a single greedy sample) still runs the plain kernel
+on the plain weight, where the packed one measured 10-30 % slower, so ``--samples 1`` decodes exactly as
+before. ``pack_linears`` swaps every bf16 ``nn.Linear`` of the decoder stack for a PackedLinear that holds
+both (the packed copy costs 0.2 GB for Gemma 3 270M). The output head is left alone (decode.py reads its
+rows directly).
 
 Where torch has no oneDNN, the weight is not bf16, or the packed layer does not reproduce the plain one
 on a probe input (within bf16 rounding), the layer stays as it was. TREEWRIGHT_PACKED_LINEAR=0 turns
@@ -34,10 +36,13 @@ def _module_class():
             super().__init__()
             self.in_features, self.out_features = lin.in_features, lin.out_features
             self.batch = batch
+            self.weight = lin.weight  # one row (greedy --samples 1) runs the plain kernel on it, as before
+            self.bias = lin.bias
             self.packed = torch.ops.mkldnn._reorder_linear_weight(lin.weight.detach(), batch)
-            self.bias = None if lin.bias is None else lin.bias.detach()
 
         def forward(self, x):
+            if x.numel() == self.in_features:
+                return torch.nn.functional.linear(x, self.weight, self.bias)
             if not x.is_contiguous():
                 x = x.contiguous()
             return torch.ops.mkldnn._linear_pointwise(x, self.packed, self.bias, "none", [], "")
