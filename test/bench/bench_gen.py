@@ -136,6 +136,26 @@ def main() -> int:
     out["levers"] = lev
     d1, d4 = lev[f"{default_name} k1"], lev[f"{default_name} k4"]
     out["default_vs_plain"] = d1["vs_plain"]
+    # the headline ratios again as pairs run back to back (baseline, default one row, default 4 rows; 3
+    # times), the median of each pair's ratio: on a shared VM the machine's speed drifts by 2x within minutes,
+    # which the single figures above (minutes apart) do not cancel
+    dflt = fast[default_name]
+    pairs = []
+    for _ in range(3):
+        tb, nb = run(False)
+        t0 = time.perf_counter()
+        (c1,), _ = decode_batch(dflt, prompt, k=1, ebnf=gebnf, max_new_tokens=a.tokens, temperature=0, seed=0)
+        t1 = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        c4, _ = decode_batch(dflt, prompt, k=4, ebnf=gebnf, max_new_tokens=a.tokens, temperature=1.0, seed=0)
+        t4 = time.perf_counter() - t0
+        n4 = sum(c.new_tokens for c in c4)
+        pairs.append({"plain_tokens_per_s": nb / tb, "default_tokens_per_s": c1.new_tokens / t1,
+                      "vs_plain": (c1.new_tokens / t1) / (nb / tb),
+                      "k4_cost_vs_k1": (t4 / max(1, n4 / 4)) / (t1 / max(1, c1.new_tokens))})
+    out["paired"] = pairs
+    out["paired_default_vs_plain"] = sorted(p["vs_plain"] for p in pairs)[1]
+    out["paired_k4_cost_vs_k1"] = sorted(p["k4_cost_vs_k1"] for p in pairs)[1]
     # K samples of one prompt against one: wall time per sample row of the same length
     out["k4_cost_vs_k1"] = (d4["s"] / max(1, d4["tokens"] / 4)) / (d1["s"] / max(1, d1["tokens"]))
     out["same_tokens_as_unmerged"] = {n: texts[n] == texts["peft unmerged"] for n in [*fast, *unpacked]}
@@ -154,6 +174,20 @@ def main() -> int:
         for b in burners:
             b.kill()
     out["under_load"] = loaded
+    # the case: one other CPU-bound process (the run above puts one on every core)
+    burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"])]
+    try:
+        time.sleep(2.0)
+        rs = []
+        for _ in range(3):
+            t0 = time.perf_counter()
+            cs, _ = decode_batch(fast[default_name], prompt, k=1, ebnf=gebnf, max_new_tokens=a.tokens, temperature=0, seed=0)
+            rs.append(cs[0].new_tokens / (time.perf_counter() - t0))
+    finally:
+        for b in burners:
+            b.kill()
+    one = sorted(rs)[1]
+    out["under_one_burner"] = {"tokens_per_s": one, "vs_quiet": one / lev[f"{default_name} k1"]["tokens_per_s"]}
     del unmerged, fast, unpacked
 
     # a checked t1 tree with the default settings and one sample, the model already loaded (median of 3)
@@ -190,9 +224,14 @@ def main() -> int:
               f"({v['vs_plain']:.2f}x plain greedy)")
     print(f"default ({out['default']}): {out['default_vs_plain']:.2f}x plain transformers + peft greedy without a grammar; "
           f"4 samples in one batch cost {out['k4_cost_vs_k1']:.2f}x one sample")
+    print(f"paired, back to back (median of 3): default {out['paired_default_vs_plain']:.2f}x plain greedy; 4 samples cost "
+          f"{out['paired_k4_cost_vs_k1']:.2f}x one (" + "; ".join(f"{p['plain_tokens_per_s']:.1f} vs {p['default_tokens_per_s']:.1f} tokens/s, "
+                                                        f"K=4 {p['k4_cost_vs_k1']:.2f}x" for p in out["paired"]) + ")")
     print("same greedy tokens as peft unmerged: " + ", ".join(f"{k} {v}" for k, v in out["same_tokens_as_unmerged"].items()))
     for k, v in out["under_load"].items():
         print(f"{k:>22} with {os.cpu_count()} CPU burners: {v['tokens_per_s']:.1f} tokens/s ({v['vs_quiet']:.2f}x its quiet figure)")
+    u = out["under_one_burner"]
+    print(f"{default_name:>22} with 1 CPU burner: {u['tokens_per_s']:.1f} tokens/s ({u['vs_quiet']:.2f}x its quiet figure)")
     c = out["t1_complete_tree"]
     print(f"t1 complete checked tree (--samples 1, model loaded, median of 3): {c['s']:.1f} s, ok={c['ok']}, attempts={c['attempts']}, "
           f"{c['generated_tokens']} generated + {c['prompt_tokens']} prompt tokens")

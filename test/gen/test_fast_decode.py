@@ -233,14 +233,19 @@ def test_bad_quantize_settings_are_clear_errors(tiny_model_dir, monkeypatch):
 
 
 def test_token_steps_use_one_thread_on_a_busy_machine_and_restore_the_setting(tiny_model_dir, monkeypatch):
-    assert step_threads(cores=2, load=3.5, runnable=0) == 1
-    assert step_threads(cores=2, load=0.3, runnable=0) is None
-    assert step_threads(cores=2, load=0.3, runnable=2) == 1  # a load that began a moment ago
+    assert step_threads(cores=2, load=0.3, runnable=0) is None  # quiet: torch's setting
+    assert step_threads(cores=2, load=0.3, runnable=1) == 1  # one busy process beside: a core left to it
+    assert step_threads(cores=16, load=0.3, runnable=4) == 12
+    assert step_threads(cores=2, load=9.0, runnable=5) == 1
     assert step_threads(cores=1, load=9.0, runnable=9) is None
+    assert step_threads(cores=2, load=3.5, runnable=0) is None  # the instant reading wins over the lagging average
+    assert step_threads(cores=2, load=0.0, runnable=0) is None
+    assert runnable_now() is not None  # readable here (Linux)
     burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
     try:
         time.sleep(0.5)
         assert runnable_now() >= 2  # the two burners, this instant (the load average would take a minute)
+        assert step_threads(cores=2) == 1
     finally:
         for b in burners:
             b.kill()

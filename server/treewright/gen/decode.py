@@ -128,17 +128,35 @@ class _Head:
         return None, x
 
 
+def _own_running() -> int:
+    """This process's threads in state R (running or runnable): torch's OpenMP workers spin for a while
+    after a parallel region, and must not count as someone else's load."""
+    n = 0
+    try:
+        for tid in os.listdir("/proc/self/task"):
+            try:
+                with open(f"/proc/self/task/{tid}/stat", encoding="ascii", errors="replace") as fh:
+                    if fh.read().rsplit(")", 1)[1].split()[0] == "R":
+                        n += 1
+            except (OSError, IndexError):
+                continue
+    except OSError:
+        return 1
+    return max(1, n)
+
+
 def runnable_now(samples: int = 5, gap_s: float = 0.002) -> int | None:
-    """Threads the kernel has runnable, this one excluded (the 4th field of /proc/loadavg): the least of
-    ``samples`` readings ``gap_s`` apart, so a process that runs for a moment does not count and one that
-    keeps a core busy does. None where there is no such file."""
+    """Threads of other processes the kernel has runnable (the 4th field of /proc/loadavg less this process's
+    running threads): the least of ``samples`` readings ``gap_s`` apart, so a process that runs for a moment
+    does not count and one that keeps a core busy does. None where there is no such file."""
     seen = []
     for i in range(max(1, samples)):
         try:
             with open("/proc/loadavg", encoding="ascii") as fh:
-                seen.append(max(0, int(fh.read().split()[3].split("/")[0]) - 1))
+                total = int(fh.read().split()[3].split("/")[0])
         except (OSError, IndexError, ValueError):
             return None
+        seen.append(max(0, total - _own_running()))
         if i + 1 < samples:
             time.sleep(gap_s)
     return min(seen)
@@ -147,13 +165,13 @@ def runnable_now(samples: int = 5, gap_s: float = 0.002) -> int | None:
 def step_threads(cores: int | None = None, load: float | None = None, runnable: int | None = None) -> int | None:
     """Torch threads for the token-by-token steps (None: leave torch's setting).
 
-    One token's matrix-vector products are too small to share well between cores, and with
-    another CPU-bound process on the machine torch's threads wait on each other at every layer
-    (measured on 2 cores under load: 0.3 tokens/s with 2 threads, 1.2 with 1; with the prepacked
-    linear layers 11 against 19 tokens/s). So the steps run on one thread when the machine is busy,
-    and on torch's setting otherwise. Busy: the 1-minute load average above 3/4 of the cores, or, since
-    that average lags a load that has just begun by a minute, as many other runnable threads right now
-    as 3/4 of the cores (runnable_now). TREEWRIGHT_DECODE_THREADS (a number) overrides both."""
+    One token's matrix-vector products are too small to share well between cores, and when another
+    CPU-bound process holds a core, torch's threads wait on each other at every layer: measured on 2 cores
+    with one busy process beside, 14 tokens/s on 2 threads against 38 on 1 (the quiet figure is 47); with one
+    per core, 11 against 19. So the steps leave a core to every other runnable thread: cores minus the
+    others' runnable threads right now (runnable_now; at least 1), and one thread when the 1-minute load
+    average is above 3/4 of the cores (where /proc gives no instant reading). TREEWRIGHT_DECODE_THREADS (a
+    number) overrides both."""
     env = os.environ.get("TREEWRIGHT_DECODE_THREADS", "").strip()
     if env:
         try:
@@ -164,14 +182,16 @@ def step_threads(cores: int | None = None, load: float | None = None, runnable: 
     cores = cores or os.cpu_count() or 1
     if cores <= 1:
         return None
+    if runnable is None:
+        runnable = runnable_now()
+    if runnable is not None and runnable > 0:
+        return max(1, cores - runnable)
     if load is None:
         try:
             load = os.getloadavg()[0]
         except OSError:
             load = 0.0
-    if runnable is None:
-        runnable = runnable_now() or 0
-    return 1 if load > 0.75 * cores or runnable >= 0.75 * cores else None
+    return 1 if load > 0.75 * cores and runnable is None else None
 
 
 _TAG = re.compile(r"<(/?)([A-Za-z_][\w.:-]*)((?:\s+[\w.:-]+\s*=\s*(?:\"[^\"]*\"|'[^']*'))*)\s*(/?)>")
