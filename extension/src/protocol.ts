@@ -118,6 +118,8 @@ export interface SeedReport {
   events: Record<string, unknown>[];
   path: unknown[];
   images: Record<string, string>;
+  order: Record<string, string> | null;
+  surplus: Record<string, string[]> | null;
 }
 /** `treewright.simulate` with a task: the report (SimulationReport.to_dict, also report.json). */
 export interface SimulationReport {

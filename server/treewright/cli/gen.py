@@ -57,8 +57,10 @@ def register(sub) -> None:
                    help="with --task and --samples > 1: while no candidate passes the simulation, decode another "
                         f"batch with other seeds, up to N batches in all (default {DEFAULT_ROUNDS}; 1: one batch)")
     g.add_argument("--no-verdict-edits", action="store_true",
-                   help="with --task: do not edit a failing tree by the simulator's wrong-order verdicts (default: "
-                        "the branch that acted too late is moved before the one that acted first, then simulated again)")
+                   help="with --task: do not edit a failing tree by the simulator's verdict (default: on a wrong "
+                        "order the branch that acted too late moves before the one that acted first; when the job "
+                        "was done but the tree did not end, the branch that acted only afterwards is removed; "
+                        "each edit is simulated again)")
     g.add_argument("--sample-temperature", type=float, default=1.0, metavar="T",
                    help="temperature of the first sampled candidate; the next ones get 1.25 T, 1.5 T, ... (default 1.0)")
     g.add_argument("--max-new-tokens", type=int, default=768)

@@ -137,6 +137,8 @@ class SeedReport(TypedDict):
     events: list[dict[str, Any]]
     path: list[Any]
     images: dict[str, str]
+    order: dict[str, str] | None  # a wrong order's leaves (sim.rules.Verdict.order)
+    surplus: dict[str, list[str]] | None  # the leaves that acted after the job was done (Verdict.surplus)
 
 
 class SimulationReport(TypedDict):
