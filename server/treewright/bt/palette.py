@@ -28,11 +28,13 @@ RESERVED_ATTRS = frozenset(
      "_onHalted", "_onFailure", "_onSuccess", "_post", "_description", "_uid", "_fullpath"]
 )
 SCRIPT_ATTRS = frozenset(["_failureIf", "_successIf", "_skipIf", "_while", "_onHalted", "_onFailure", "_onSuccess", "_post"])
+#: the built-in sequences: each child runs after the one before succeeds, so a child that did no part of the
+#: job can go without changing what the others do
+SEQUENCE_CONTROLS = frozenset(["Sequence", "AsyncSequence", "SequenceWithMemory", "ReactiveSequence"])
 #: the built-in controls that tick their children one after another in document order, so that moving a
 #: child earlier makes it act earlier (not Parallel*, whose children run together, nor IfThenElse,
 #: WhileDoElse, TryCatch and Switch*, whose children have fixed roles by position)
-IN_ORDER_CONTROLS = frozenset(["Sequence", "AsyncSequence", "SequenceWithMemory", "ReactiveSequence",
-                               "Fallback", "AsyncFallback", "ReactiveFallback"])
+IN_ORDER_CONTROLS = SEQUENCE_CONTROLS | frozenset(["Fallback", "AsyncFallback", "ReactiveFallback"])
 DEFAULT_CHILDREN = {"Action": (0, 0), "Condition": (0, 0), "Control": (1, None), "Decorator": (1, 1), "SubTree": (0, 0)}
 
 

@@ -37,7 +37,7 @@ from . import prompts as P
 from .backend import ModelError, get_model
 from .prompts import actions_named_in  # noqa: F401  (part of this module's API)
 from .decode import decode_batch
-from .verdict_edits import Reordered, edit_by_verdict
+from .verdict_edits import edit_by_verdict
 from .grammar import GrammarOptions, build_grammar
 from .grounding import ground
 from .rank import coverage, named_nodes
@@ -520,12 +520,6 @@ def _failing_seed(sim: dict | None) -> dict | None:
     return None
 
 
-def _describe(e) -> str:
-    if isinstance(e, Reordered):
-        return f"moved {e.moved} before {e.before}"
-    return f"removed {e.removed} (it acted only after the job was done)"
-
-
 def _verdict_edit_search(cands: list[Candidate], req: GenerationRequest, description: str, palette: Palette,
                          progress, cancel, deadline) -> tuple[Candidate | None, list[str]]:
     """The first edit chain (gen/verdict_edits.py) that turns a valid, failing candidate into a passing one:
@@ -551,7 +545,7 @@ def _verdict_edit_search(cands: list[Candidate], req: GenerationRequest, descrip
             nxt = _candidate(c.index, e.text, c.stop, description, palette)
             if nxt.errors:
                 break
-            steps.append(_describe(e))
+            steps.append(e.describe())
             if progress:
                 progress(f"Candidate {c.index + 1}: {steps[-1]} (the simulator's verdict); simulating", None)
             nxt.simulation = _simulate(nxt.text, req, progress, cancel)

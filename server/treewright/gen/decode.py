@@ -184,14 +184,14 @@ def step_threads(cores: int | None = None, load: float | None = None, runnable: 
         return None
     if runnable is None:
         runnable = runnable_now()
-    if runnable is not None and runnable > 0:
-        return max(1, cores - runnable)
+    if runnable is not None:
+        return max(1, cores - runnable) if runnable > 0 else None
     if load is None:
         try:
             load = os.getloadavg()[0]
         except OSError:
-            load = 0.0
-    return 1 if load > 0.75 * cores and runnable is None else None
+            return None
+    return 1 if load > 0.75 * cores else None
 
 
 _TAG = re.compile(r"<(/?)([A-Za-z_][\w.:-]*)((?:\s+[\w.:-]+\s*=\s*(?:\"[^\"]*\"|'[^']*'))*)\s*(/?)>")

@@ -16,6 +16,7 @@ this off.
 """
 from __future__ import annotations
 
+import functools
 import os
 
 
@@ -26,7 +27,9 @@ def available() -> bool:
             and hasattr(torch.ops.mkldnn, "_linear_pointwise"))
 
 
-def _module_class():
+@functools.cache
+def packed_linear_class():
+    """The PackedLinear module class, built on first use (importing this module does not import torch)."""
     import torch
 
     class PackedLinear(torch.nn.Module):
@@ -51,16 +54,6 @@ def _module_class():
             return f"in_features={self.in_features}, out_features={self.out_features}, packed for batch {self.batch}"
 
     return PackedLinear
-
-
-_CLASS = None
-
-
-def packed_linear_class():
-    global _CLASS
-    if _CLASS is None:
-        _CLASS = _module_class()
-    return _CLASS
 
 
 def pack_linears(model, batch: int = 4) -> int:

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 from ..bt.document import element_children, node_type
 from ..bt.edits import move_before, remove_element
-from ..bt.palette import IN_ORDER_CONTROLS
+from ..bt.palette import IN_ORDER_CONTROLS, SEQUENCE_CONTROLS
 from ..bt.parse import parse_xml
 from ..bt.text import apply_edits
 
@@ -34,6 +34,9 @@ class Reordered:
     moved: str  # the moved child's start tag, as written
     before: str  # the sibling it now precedes
     parent: str  # the control they sit in
+
+    def describe(self) -> str:
+        return f"moved {self.moved} before {self.before}"
 
 
 def _trees(root) -> dict[str, object]:
@@ -100,20 +103,19 @@ def reorder(text: str, hint: dict | None) -> Reordered | None:
     return Reordered(new, _tag(parsed, a), _tag(parsed, b), node_type(parent))
 
 
-_SEQUENCES = frozenset(["Sequence", "SequenceWithMemory", "ReactiveSequence", "AsyncSequence"])
-
-
 @dataclass
 class Trimmed:
     text: str
     removed: str  # the removed branch's start tag, as written
     parent: str
 
+    def describe(self) -> str:
+        return f"removed {self.removed} (it acted only after the job was done)"
+
 
 def trim(text: str, hint: dict | None) -> Trimmed | None:
     """The tree without the branch that acted only after the job was done (rules.Verdict.surplus): from the
-    first leaf in ``hint["after"]``, the highest ancestor that sits in a sequence (bt.palette.IN_ORDER_CONTROLS'
-    sequences: a sequence's child can go without changing what the others do) and holds no leaf of
+    first leaf in ``hint["after"]``, the highest ancestor that sits in a sequence (bt.palette.SEQUENCE_CONTROLS: a sequence's child can go without changing what the others do) and holds no leaf of
     ``hint["needed"]``, removed as a minimal text edit. None where no such branch exists (the leaf shares
     its branch with the job, or is a sequence's only child)."""
     if not hint or not hint.get("after"):
@@ -126,14 +128,14 @@ def trim(text: str, hint: dict | None) -> Trimmed | None:
     if chain is None:
         return None
     segs = path.split("/")
-    needed = [n for n in hint.get("needed") or []]
+    needed = list(hint.get("needed") or [])
     best = None
     for i in range(len(chain) - 1, 0, -1):
         el, parent = chain[i], chain[i - 1]
         prefix = "/".join(segs[: i + 1])
         if any(n == prefix or n.startswith(prefix + "/") for n in needed):
             break  # this branch also did part of the job
-        if parent.tag != "BehaviorTree" and node_type(parent) in _SEQUENCES and len(element_children(parent)) > 1:
+        if parent.tag != "BehaviorTree" and node_type(parent) in SEQUENCE_CONTROLS and len(element_children(parent)) > 1:
             best = (el, parent)
     if best is None:
         return None
