@@ -39,9 +39,10 @@ def main():
         tree = state[1]
         if cmd[0] == "run":
             st = tree.tick_while_running(5)
-            if state[2] is not None:
-                state[2].flush()
-            time.sleep(0.05)  # let FileLogger2's writer thread (10 ms cycle) write the last transitions
+            # FileLogger2's writer thread (10 ms cycle) and flush() share the file stream without a lock in
+            # BT.CPP 4.8, so a flush while the thread writes can put a block of records in the file twice.
+            # Let the thread drain its queue first, then flush once, when it has nothing left to write.
+            time.sleep(0.2)
             if state[2] is not None:
                 state[2].flush()
             print("done", bt.to_string(st), flush=True)

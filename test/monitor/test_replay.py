@@ -38,13 +38,18 @@ NAMES = {1: "seq", 2: "Script", 3: "w1", 4: "sub1", 5: "Sequence", 6: "Script", 
 def real_log(tmp_path_factory) -> Path:
     """A .btlog written by BT.CPP's FileLogger2 for one run of data/tree1.xml."""
 
-    log = tmp_path_factory.mktemp("btlog") / "run.btlog"
-    r = Runner(DATA / "tree1.xml", free_port_pair(), log)
-    try:
-        assert r.send("run", "done") == "done SUCCESS"
-    finally:
-        r.stop()
-    return log
+    # BT.CPP 4.8's logger can still write a block twice (its race, see bt_runner's "run"; replay's handling
+    # of that is tested on its own below): the tests that compare exact bytes take a run without it.
+    for attempt in range(5):
+        log = tmp_path_factory.mktemp("btlog") / "run.btlog"
+        r = Runner(DATA / "tree1.xml", free_port_pair(), log)
+        try:
+            assert r.send("run", "done") == "done SUCCESS"
+        finally:
+            r.stop()
+        if not read_btlog(log).notes:
+            return log
+    raise AssertionError(f"BT.CPP's FileLogger2 wrote a block twice in 5 runs out of 5: {read_btlog(log).notes}")
 
 
 def test_replay_of_a_real_btlog_gives_btcpps_transitions_in_order(real_log):
