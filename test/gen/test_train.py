@@ -197,18 +197,19 @@ def test_cli_train_from_the_data_engine_records_a_rebuildable_build(tiny_model_d
     out = tmp_path / "run"
     rc = main(["train", "--model", str(tiny_model_dir), "--out", str(out), "--engine", "30", "--synthetic", "4",
                "--engine-weights", "explore=40,skip=0", "--engine-seed", "5", "--phrasing", "2",
-               "--repairs", "2", "--batch-size", "4", "--micro-batch", "2", "--max-steps", "1", "--save-every", "0", "--val-fraction", "0.1"])
+               "--repairs", "2", "--compose", "3", "--batch-size", "4", "--micro-batch", "2", "--max-steps", "1", "--save-every", "0", "--val-fraction", "0.1"])
     assert rc == 0
     b = json.loads((out / "record.json").read_text())["settings"]["data_stats"]["engine_build"]
     assert b == {"n_world": 30, "n_palette": 4, "seed": 5, "weights": {"explore": 40.0, "skip": 0.0}, "phrasing": 2,
-                 "repairs": 2}
+                 "repairs": 2, "compose": 3}
     exs, _ = DE.build(b["n_world"], b["n_palette"], seed=b["seed"], weights=b["weights"], phrasing=b["phrasing"],
-                      repairs=b["repairs"])
+                      repairs=b["repairs"], compose=b["compose"])
     assert D.data_hash(exs) == json.loads((out / "data_stats.json").read_text())["sha256"]
     srcs = [e["source"] for e in D.read_jsonl(out / "data.jsonl")]
     assert sum(s.startswith("engine:explore") for s in srcs) > 15 and not any(s.startswith("engine:skip") for s in srcs)
     kept = json.loads((out / "data_stats.json").read_text())["repairs"]["kept"]
     assert 0 < kept <= 2 and sum(s.startswith("engine-repair:") for s in srcs) == kept
+    assert sum(s == "composed" for s in srcs) == 3
     with pytest.raises(SystemExit):
         main(["train", "--out", str(tmp_path / "r2"), "--engine", "5", "--engine-weights", "exploring=2"])
     assert "explore" in capsys.readouterr().err
@@ -221,3 +222,20 @@ def test_train_defaults_are_the_papers():
     assert (a.r, a.alpha, a.dropout, a.lr, a.batch_size, a.micro_batch, a.val_fraction) == (8, 16, 0.05, 3e-4, 256, 4, 0.05)
     assert a.targets.split(",") == ["q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj"]
     assert TrainConfig().grad_accum == 64
+
+
+def test_cli_train_loads_full_precision_layers_whatever_decoding_uses(tiny_model_dir, tmp_path, monkeypatch):
+    """Decoding on a bf16 CPU loads the model in bf16 with prepacked linear layers (gen/packed.py), which
+    peft cannot wrap and which no gradient goes through: `treewright train` loads fp32 layers itself."""
+    from treewright.gen import backend
+
+    monkeypatch.setenv("TREEWRIGHT_QUANTIZE", "bf16")
+    backend.clear_cache()
+    out = tmp_path / "run"
+    rc = main(["train", "--model", str(tiny_model_dir), "--out", str(out), "--synthetic", "8", "--no-btgenbot",
+               "--batch-size", "2", "--micro-batch", "2", "--max-steps", "1", "--save-every", "0", "--val-fraction", "0.25"])
+    assert rc == 0 and json.loads((out / "record.json").read_text())["steps_done"] == 1
+    from safetensors.torch import load_file
+    weights = load_file(str(out / "best" / "adapter_model.safetensors"))
+    assert weights and all(str(w.dtype) in ("torch.float32", "torch.float16") for w in weights.values())
+    backend.clear_cache()

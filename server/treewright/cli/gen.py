@@ -98,6 +98,11 @@ def register(sub) -> None:
     t.add_argument("--engine-weights", metavar="FAMILY=W,...", type=_weights,
                    help="with --engine: the mix of world idioms, e.g. priority=3.5,skip=3 (others keep their default "
                         "weight); families: " + ", ".join(_families()))
+    t.add_argument("--compose", type=int, default=0, metavar="N",
+                   help="with --engine: N composed jobs more: idioms nested as robot tasks nest them (a list of stops "
+                        "with an action, a conditional action or a guard at each; retry then give up; if/otherwise with "
+                        "the description's label; until; repeat N; first and last steps; recovery on failure), on "
+                        "random palettes")
     t.add_argument("--repairs", type=int, default=0, metavar="N",
                    help="with --engine: N repair pairs more: a world example's tree with two children swapped or "
                         "one dropped, the simulator's verdict on it (as the repair loop words it) and the right tree")
@@ -200,9 +205,10 @@ def run_train(args) -> int:
         dseed = args.seed if args.engine_seed is None else args.engine_seed
         exs, stats = DE.build(args.engine, args.synthetic, seed=dseed, simulate=args.verify,
                               progress=_progress(False), weights=args.engine_weights, phrasing=args.phrasing,
-                              repairs=args.repairs)
+                              repairs=args.repairs, compose=args.compose)
         stats["engine_build"] = {"n_world": args.engine, "n_palette": args.synthetic, "seed": dseed,
-                                 "weights": args.engine_weights, "phrasing": args.phrasing, "repairs": args.repairs}
+                                 "weights": args.engine_weights, "phrasing": args.phrasing, "repairs": args.repairs,
+                                 "compose": args.compose}
         D.write_jsonl(exs, data_file)
     else:
         exs, stats = D.build_dataset(args.synthetic, seed=args.seed, btgenbot=not args.no_btgenbot)
@@ -211,7 +217,9 @@ def run_train(args) -> int:
     write_text(out / "data_stats.json", json.dumps(stats, indent=2))
     print(f"[treewright] {len(exs)} examples, data sha256 {stats['sha256'][:16]}...", file=sys.stderr)
     try:
-        lm = get_model(args.model, adapter="none", device=args.device, dtype=args.dtype, progress=_progress(False))
+        # training needs the full-precision layers (fp32 on CPU): the bf16 load is for decoding (packed, merged)
+        lm = get_model(args.model, adapter="none", device=args.device, dtype=args.dtype, progress=_progress(False),
+                       quantize="fp")
     except ModelError as e:
         raise UsageError(str(e)) from e
     cfg = TrainConfig(

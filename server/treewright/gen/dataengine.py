@@ -35,6 +35,7 @@ from xml.sax.saxutils import quoteattr
 from .. import TASKS
 from ..taskdir import TaskError, read_task_json
 from . import prompts as P
+from .compose import composed_examples
 from .data import LeakGuard, synthetic_examples
 
 # --- values -----------------------------------------------------------------------------------------
@@ -730,10 +731,11 @@ def repair_examples(examples: list[Example], n: int, seed: int, progress=None) -
 
 def build(n_world: int, n_palette: int, seed: int = 0, simulate: bool = False, seeds_per_task: int = 1,
           progress=None, verify_every: int = 1, weights: dict | None = None,
-          phrasing: int = 1, repairs: int = 0) -> tuple[list[dict], dict]:
+          phrasing: int = 1, repairs: int = 0, compose: int = 0) -> tuple[list[dict], dict]:
     """Training examples (dicts as data.read_jsonl returns) and statistics. With ``simulate``, world
     examples whose variant fails in the simulator are dropped (every ``verify_every``-th is simulated).
-    ``repairs``: that many repair pairs more (repair_examples), from other world examples of the same mix."""
+    ``repairs``: that many repair pairs more (repair_examples), from other world examples of the same mix.
+    ``compose``: that many composed jobs more (compose.composed_examples: nested idioms on random palettes)."""
 
     guard = LeakGuard()
     wex = world_examples(n_world, seed, weights, phrasing)
@@ -748,6 +750,9 @@ def build(n_world: int, n_palette: int, seed: int = 0, simulate: bool = False, s
         rex, stats["repairs"] = repair_examples(world_examples(repairs * 2, seed + 2, weights, phrasing), repairs,
                                                 seed + 3, progress)
         exs += rex
+    if compose:
+        exs += composed_examples(compose, seed + 4)
+        stats["composed"] = compose
     kept = [e for e in exs if not guard.leaks(e)]
     stats["removed_as_eval_leak"] = len(exs) - len(kept)
     random.Random(seed).shuffle(kept)
