@@ -167,3 +167,8 @@ def test_t9_grounded_grammar_compiles_with_a_tokenizer(tiny_model_dir):
     ok = '<Sequence><MoveTo location="Station A"/><Pick from="station" item="Component A"/></Sequence>'
     assert _is_grammar_accept_string(gr, _doc(ok))
     assert not _is_grammar_accept_string(gr, _doc('<MoveTo location="Station E"/>'))
+
+
+def test_one_as_a_pronoun_is_no_number():
+    assert numbers_in("grab the next one, then another one; pick one of the bins, one by one") == []
+    assert numbers_in("take one photo at each of the 3 stops") == ["1", "3"]

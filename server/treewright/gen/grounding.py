@@ -70,6 +70,11 @@ NUMBER_WORDS = {
 }
 _NUMBER = re.compile(r"(?<![A-Za-z0-9_.])-?\d+(?:\.\d+)?")
 _NUMBER_WORD = re.compile(r"\b(" + "|".join(NUMBER_WORDS) + r")\b", re.I)
+#: "one" as a pronoun, not a count: "the next one", "another one", "each one", "one of the", "one by one",
+#: "no one", "the one that"
+_PRONOUN_ONE = (re.compile(r"\b(?:the|by|next|another|each|every|this|that|which|any|no|last|first|other|new|right|"
+                           r"same|red|blue|green|big|small|closest|nearest)\s+(one)\b", re.I),
+                re.compile(r"\b(one)\s+(?:of|by|another|that|which|who)\b", re.I))
 _QUOTED = re.compile(
     r'"([^"\n]{1,200})"'
     r"|(?<![A-Za-z0-9])'([^'\n]{1,200})'(?![A-Za-z0-9])"
@@ -96,10 +101,13 @@ def _add(out: list[str], seen: set[str], v: str) -> None:
 
 
 def numbers_in(text: str, words: bool = True) -> list[str]:
-    """Numbers as written and (with ``words``) number words as digits, in order of appearance."""
+    """Numbers as written and (with ``words``) number words as digits, in order of appearance; "one" as a
+    pronoun ("the next one", "one of the bins") is no number."""
     found = [(m.start(), m.group()) for m in _NUMBER.finditer(text or "")]
     if words:
-        found += [(m.start(), str(NUMBER_WORDS[m.group().lower()])) for m in _NUMBER_WORD.finditer(text or "")]
+        pronoun = {m.start(1) for rx in _PRONOUN_ONE for m in rx.finditer(text or "")}
+        found += [(m.start(), str(NUMBER_WORDS[m.group().lower()])) for m in _NUMBER_WORD.finditer(text or "")
+                  if m.start() not in pronoun]
     return [v for _, v in sorted(found)]
 
 
