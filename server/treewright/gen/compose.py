@@ -274,7 +274,7 @@ def _stops(job: _Job, k: int):
     return sk, [(str(x),) for x in nums], listed, noun
 
 
-def _stop_job(job: _Job) -> tuple[str, list[str], dict]:
+def _stop_job(job: _Job) -> tuple[str, list[str]]:
     """A list of stops with, at each: nothing, an action, a conditional action, or a guard before the move."""
     rng = job.rng
     k = rng.randint(2, 5)
@@ -282,13 +282,13 @@ def _stop_job(job: _Job) -> tuple[str, list[str], dict]:
     kind = rng.choices(["plain", "action", "cond_action", "guard", "inline"], [1, 3, 3, 3, 2])[0]
     moves = [job.leaf(move, v) for v in stops]
     verb = rng.choice(["Visit", "Go to", "Drive to", "Move to"]) if move not in MOVES_XY[1:] else "Fly to"
-    lead = f"{verb} {listed}" if not listed.startswith(("row", "bay", "aisle", "bed", "floor")) else f"{verb} {listed}"
+    lead = f"{verb} {listed}"
     if kind == "plain":
         if rng.random() < 0.5:
             text = f"{verb} {listed}, in this order."
         else:
             text = _and(rng, [p for p, _ in moves]) + "."
-        return text, _seq([[x] for _, x in moves]), {"stops": k}
+        return text, _seq([[x] for _, x in moves])
     if kind in ("action", "inline"):
         ask, vmk = rng.choice(STOP_ACTIONS)
         vals = vmk(rng) if vmk else ()
@@ -303,7 +303,7 @@ def _stop_job(job: _Job) -> tuple[str, list[str], dict]:
         else:
             text = f"{lead}. " + rng.choice([f"At each {noun}, {acts[0][0]}.", f"{acts[0][0]} at every {noun}.",
                                               f"At every {noun} {acts[0][0]}."])
-        return text, _seq(per), {"stops": k}
+        return text, _seq(per)
     if kind == "cond_action":
         csk, _ = rng.choice(CONDITIONS)
         ask, vmk = rng.choice(STOP_ACTIONS)
@@ -313,7 +313,7 @@ def _stop_job(job: _Job) -> tuple[str, list[str], dict]:
         per = [_seq([[mx], _seq([_seq([[cx]], "Inverter"), [ax]], "Fallback")]) for _, mx in moves]
         text = f"{lead}. " + rng.choice([f"At each {noun}, if {cp}, {ap}.", f"At every {noun}, {ap} only if {cp}.",
                                           f"At each {noun}: if {cp}, {ap}; otherwise go on."])
-        return text, _seq(per), {"stops": k}
+        return text, _seq(per)
     # guard before each move, with an alternative when it does not hold
     tsk, tvm = rng.choice(THRESHOLD_CONDITIONS + [(c, None) for c, _ in CONDITIONS[5:]])
     cp, cx = job.leaf(tsk, tvm(rng) if tvm else ())
@@ -323,10 +323,10 @@ def _stop_job(job: _Job) -> tuple[str, list[str], dict]:
     text = f"{lead}. " + rng.choice([f"Before each move check that {cp}, otherwise {ap}.",
                                       f"Before every move, make sure {cp}; if not, {ap}.",
                                       f"Each time, before moving, check that {cp}, otherwise {ap} first."])
-    return text, _seq(per), {"stops": k}
+    return text, _seq(per)
 
 
-def _retry_job(job: _Job) -> tuple[str, list[str], dict]:
+def _retry_job(job: _Job) -> tuple[str, list[str]]:
     """A step (after an optional move) with up to N attempts; if it still fails, an alternative."""
     rng = job.rng
     n = rng.choice([2, 3, 4, 5])
@@ -353,15 +353,16 @@ def _retry_job(job: _Job) -> tuple[str, list[str], dict]:
     text = rng.choice([f"{what}, with up to {_n(rng, n)} attempts. If it still fails, {ap}.",
                        f"{what}; try up to {_n(rng, n)} times, and if that fails, {ap}.",
                        f"{what} (at most {_n(rng, n)} attempts). On failure, {ap}."])
-    return text, _seq([retry, [ax]], "Fallback"), {}
+    return text, _seq([retry, [ax]], "Fallback")
 
 
 def _retry_plain(job, n, parts, retry):
+    """Up to N attempts with nothing to report (a report needs the stop the job was at)."""
     what = _and(job.rng, parts)
-    return f"{what}, up to {_n(job.rng, n)} attempts.", retry, {}
+    return f"{what}, up to {_n(job.rng, n)} attempts.", retry
 
 
-def _ifelse_job(job: _Job) -> tuple[str, list[str], dict]:
+def _ifelse_job(job: _Job) -> tuple[str, list[str]]:
     """Optionally a first step, then if C (with the description's label) do A, otherwise B."""
     rng = job.rng
     pre = []
@@ -385,10 +386,10 @@ def _ifelse_job(job: _Job) -> tuple[str, list[str], dict]:
         branch = _seq([[cx], [ax], [bx]], "IfThenElse")
     else:
         branch = _seq([_seq([[cx], [ax]]), [bx]], "Fallback")
-    return text, (_seq(pre + [branch]) if pre else branch), {}
+    return text, (_seq(pre + [branch]) if pre else branch)
 
 
-def _until_job(job: _Job) -> tuple[str, list[str], dict]:
+def _until_job(job: _Job) -> tuple[str, list[str]]:
     rng = job.rng
     csk = rng.choice(UNTIL_CONDS)
     cp, cx = job.leaf(csk)
@@ -402,7 +403,7 @@ def _until_job(job: _Job) -> tuple[str, list[str], dict]:
         parts.append(ap)
     text = rng.choice([f"Keep going until {cp}: {_and(rng, parts)}.", f"{_and(rng, parts)}, over and over, "
                        f"until {cp}.", f"Repeat until {cp}: {_and(rng, parts)}."])
-    return text, _seq([_seq(xs + [[cx]])], "RetryUntilSuccessful", num_attempts=-1), {}
+    return text, _seq([_seq(xs + [[cx]])], "RetryUntilSuccessful", num_attempts=-1)
 
 
 CORES = [(_stop_job, 5), (_retry_job, 2), (_ifelse_job, 1.5), (_until_job, 1)]
@@ -411,7 +412,7 @@ CORES = [(_stop_job, 5), (_retry_job, 2), (_ifelse_job, 1.5), (_until_job, 1)]
 def _compose(rng: random.Random) -> tuple[str, list[str], _Job]:
     job = _Job(rng)
     core = rng.choices([c for c, _ in CORES], [w for _, w in CORES])[0]
-    text, body, _info = core(job)
+    text, body = core(job)
     # around it: repeat N times, a first and last step, a recovery on failure
     if core is _stop_job and rng.random() < 0.3:
         n = rng.choice([2, 3, 4, 5, 6, 10])
