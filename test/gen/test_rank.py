@@ -48,3 +48,23 @@ def test_named_nodes_are_spelled_as_the_palette_spells_them(tmp_path):
     pal = Palette.from_files([f])
     desc = 'Go somewhere, empty the tray. The available actions are: "moveTo", "emptyTray", "Teleport"'
     assert named_nodes(desc, pal) == ["MoveTo", "EmptyTray"]  # Teleport is in no palette: no tree can hold it
+
+
+def test_an_alternative_needs_two_children_and_until_needs_its_condition(tmp_path):
+    from treewright.bt.palette import resolve
+
+    f = tmp_path / "p.xml"
+    f.write_text('<root BTCPP_format="4"><TreeNodesModel><Condition ID="DoorOpen"/><Action ID="Push"/>'
+                 '<Action ID="Dock"/></TreeNodesModel></root>')
+    pal = resolve([str(f)])[0]
+    desc = "Push until the door is open; otherwise dock."
+    good = ('<root BTCPP_format="4"><BehaviorTree ID="M"><Fallback><RetryUntilSuccessful num_attempts="-1">'
+            '<Sequence><Push/><DoorOpen/></Sequence></RetryUntilSuccessful><Dock/></Fallback></BehaviorTree></root>')
+    # a Fallback with one child, a loop that never checks the door
+    hollow = ('<root BTCPP_format="4"><BehaviorTree ID="M"><Fallback><RetryUntilSuccessful num_attempts="-1">'
+              '<Sequence><Push/><Dock/></Sequence></RetryUntilSuccessful></Fallback></BehaviorTree></root>')
+    assert coverage(desc, pal, good).cues_missing == []
+    assert set(coverage(desc, pal, hollow).cues_missing) == {"a loop for 'until'",
+                                                             "an alternative for 'otherwise/on failure'"}
+    # text that does not parse (a candidate cut off) is judged by its tags, as before
+    assert coverage(desc, pal, hollow[:-30]).cues_missing == []

@@ -9,8 +9,9 @@ is given) by the simulator.
   every candidate misses them alike, so the ranking is not changed by them;
 - **cues**: the structure follows the words: "up to N attempts/times/tries" or "at most N attempts" →
   a RetryUntilSuccessful with num_attempts N; "repeat N times" → a Repeat with num_cycles N; "until" →
-  a loop (RetryUntilSuccessful, Repeat or KeepRunningUntilFailure); "otherwise", "if ... fails", "in
-  case of failure", "on failure" → an alternative (Fallback, ReactiveFallback, IfThenElse, WhileDoElse).
+  a loop (RetryUntilSuccessful, Repeat or KeepRunningUntilFailure) with one of the palette's conditions
+  under it (the check that ends it); "otherwise", "if ... fails", "in case of failure", "on failure" → an
+  alternative (Fallback, ReactiveFallback, IfThenElse, WhileDoElse) with two children at least.
 The score is the mean of the three fractions that apply.
 """
 from __future__ import annotations
@@ -18,6 +19,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from ..bt.document import element_children, node_type
+from ..bt.parse import parse_xml
 from . import grounding as G
 from .prompts import actions_named_in
 
@@ -133,12 +136,40 @@ def coverage(description: str, palette, text: str) -> Coverage:
                 cov.cues.append(cue)
                 if n not in by.get((tag, attr), []):
                     cov.cues_missing.append(cue)
+    root = _element_tree(text)
+    conditions = {m.name for m in palette.user.values() if m.category == "Condition"} if palette is not None else set()
     if _CUE_UNTIL.search(body):
         cov.cues.append("a loop for 'until'")
-        if not any(t in _LOOPS for t in tags):
+        if not _has_until_loop(root, tags, conditions):
             cov.cues_missing.append("a loop for 'until'")
     if _CUE_ALT.search(body):
         cov.cues.append("an alternative for 'otherwise/on failure'")
-        if not any(t in _ALTERNATIVES for t in tags):
+        if not _has_alternative(root, tags):
             cov.cues_missing.append("an alternative for 'otherwise/on failure'")
     return cov
+
+
+def _element_tree(text: str):
+    """The tree's root element when the text parses (safely: bt.parse), else None."""
+    if not text:
+        return None
+    return parse_xml(text).root
+
+
+def _has_alternative(root, tags: list[str]) -> bool:
+    """An alternative the words can mean: a Fallback, IfThenElse, ... with two children at least (a Fallback
+    with one child has nothing to fall back on). Text that does not parse: the tag alone."""
+    if root is None:
+        return any(t in _ALTERNATIVES for t in tags)
+    return any(len(element_children(el)) >= 2 for el in root.iter(*_ALTERNATIVES))
+
+
+def _has_until_loop(root, tags: list[str], conditions: set[str]) -> bool:
+    """A loop that can end when the condition holds: one with a condition under it (where the palette has
+    conditions; a loop that never checks one only ends by chance). Text that does not parse: the tag alone."""
+    if root is None:
+        return any(t in _LOOPS for t in tags)
+    for el in root.iter(*_LOOPS):
+        if not conditions or any(isinstance(d.tag, str) and node_type(d) in conditions for d in el.iter()):
+            return True
+    return False
