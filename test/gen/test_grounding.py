@@ -172,3 +172,22 @@ def test_t9_grounded_grammar_compiles_with_a_tokenizer(tiny_model_dir):
 def test_one_as_a_pronoun_is_no_number():
     assert numbers_in("grab the next one, then another one; pick one of the bins, one by one") == []
     assert numbers_in("take one photo at each of the 3 stops") == ["1", "3"]
+
+
+def test_a_point_is_written_whole_or_not_at_all():
+    """x/y and lat/lon pairs of optional ports: both or neither (a small model otherwise writes
+    <FlyTo lon="45.46"/>), together at the first one's place; a third coordinate and the other ports stay
+    optional on their own."""
+    root = parse_xml('<root BTCPP_format="4"><TreeNodesModel>'
+                     '<Action ID="FlyTo"><input_port name="lat" type="double"/><input_port name="speed" type="double"/>'
+                     '<input_port name="lon" type="double"/><input_port name="alt" type="double"/></Action>'
+                     '<Action ID="Go"><input_port name="x" type="double"/><input_port name="y" type="double" default="0"/>'
+                     '</Action></TreeNodesModel></root>').root
+    pal = Palette("4", models_from_tree_nodes_model(root[0], "test"))
+    g = xgr.Grammar.from_ebnf(build_grammar(pal, OPTS, ground("Fly to (45.46, 9.19) at 3 m/s, 12 m up; go to 2.", pal)))
+    assert accepts(g, '<FlyTo lat="45.46" lon="9.19"/>') and accepts(g, '<FlyTo lat="45.46" lon="9.19" speed="3" alt="12"/>')
+    assert accepts(g, "<FlyTo/>") and accepts(g, '<FlyTo speed="3"/>')
+    assert not accepts(g, '<FlyTo lon="45.46"/>') and not accepts(g, '<FlyTo lat="45.46"/>')
+    assert not accepts(g, '<FlyTo lat="45.46" speed="3"/>')
+    # y has a default: x alone is a whole point
+    assert accepts(g, '<Go x="2"/>')

@@ -118,10 +118,35 @@ def _value_rule(model: NodeModel, port: PortModel, opts: GrammarOptions, grounde
     return (grounded and grounded.for_port(model, port)) or _free_rule(port)
 
 
+#: the coordinates of one point: a node with both ports of a pair as optional input ports without a default
+#: gets both or neither (a third coordinate, z or altitude, stays optional on its own) (a small model otherwise writes <FlyTo lon="45.46"/>, the
+#: latitude's value in the longitude and no latitude at all). Names compared in lower case.
+COORDINATE_GROUPS = (("x", "y"), ("lat", "lon"), ("lat", "lng"), ("latitude", "longitude"))
+
+
+def _coordinate_group(model: NodeModel) -> list[str]:
+    """The palette ports of ``model`` that make one point (COORDINATE_GROUPS), in the palette's order; [] if none."""
+    if model.builtin:
+        return []
+    free = {p.name.lower(): p.name for p in model.ports.values()
+            if p.direction == "input" and not p.required and p.default is None}
+    for group in COORDINATE_GROUPS:
+        if all(g in free for g in group):
+            names = {free[g] for g in group}
+            return [n for n in model.ports if n in names]
+    return []
+
+
 def _attrs(model: NodeModel, opts: GrammarOptions, grounded: _GroundedRules | None = None) -> str:
     parts = ['( " name=\\"" vname "\\"" )?']
+    group = _coordinate_group(model)
     for p in model.ports.values():
         a = f'" {p.name}=\\"" {_value_rule(model, p, opts, grounded)} "\\""'
+        if p.name in group:
+            if p.name == group[0]:  # the whole point at its first port's place
+                parts.append("( " + " ".join(f'" {q}=\\"" {_value_rule(model, model.ports[q], opts, grounded)} "\\""'
+                                             for q in group) + " )?")
+            continue
         parts.append(a if p.required else f"( {a} )?")
     return " ".join(parts)
 
