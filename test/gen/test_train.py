@@ -66,7 +66,8 @@ def _check_record_data(rec: dict, guard) -> int:
     build = (s.get("data_stats") or {}).get("engine_build")
     if build:
         exs, _ = DE.build(build["n_world"], build["n_palette"], seed=build["seed"], weights=build.get("weights"),
-                          phrasing=build.get("phrasing", 1))
+                          phrasing=build.get("phrasing", 1), repairs=build.get("repairs", 0),
+                          compose=build.get("compose", 0))
         assert D.data_hash(exs) == rec["data_sha256"] and len(exs) == rec["data"]["examples"]
         assert not any(guard.leaks(e) for e in exs)
     else:  # the first adapter: palette-driven pairs and BTGenBot rows
