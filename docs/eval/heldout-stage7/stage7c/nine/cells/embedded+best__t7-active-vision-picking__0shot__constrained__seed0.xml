@@ -1,0 +1,41 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Fallback>
+      <Sequence>
+        <Sequence>
+          <Fallback>
+            <RetryUntilSuccessful num_attempts="5">
+              <PerformObservation/>
+            </RetryUntilSuccessful>
+            <EstimateGrasp/>
+          </Fallback>
+        </Sequence>
+        <Sequence>
+          <Fallback>
+            <MoveToRestPosition/>
+            <Pick/>
+          </Fallback>
+        </Sequence>
+      </Sequence>
+      <MoveToDropPosition/>
+    <Fallback>
+      <Sequence>
+        <Inverter>
+          <Sequence>
+            <EstimateGrasp/>
+            <MoveToRestPosition/>
+          </Sequence>
+        </Inverter>
+        <Pick/>
+      </Sequence>
+      <MoveToDropPosition/>
+    </Fallback>
+  <Sequence>
+    <Sequence>
+      <MoveToDropPosition/>
+    </Sequence>
+      <Drop/>
+  </Sequence>
+</Fallback>
+</BehaviorTree>
+</root>
