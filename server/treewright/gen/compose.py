@@ -200,12 +200,11 @@ STEP_ACTIONS = [
 
 
 class _Job:
-    """One composed example being built: the nodes used (name -> (skill, category)) and the parts."""
+    """One composed example being built: the nodes it uses (name -> (skill, category))."""
 
     def __init__(self, rng: random.Random):
         self.rng = rng
         self.nodes: dict[str, tuple[Sk, str]] = {}
-        self.values: set[str] = set()
 
     def name(self, sk: Sk) -> str:
         for n, (s, _) in self.nodes.items():
@@ -342,10 +341,11 @@ def _retry_job(job: _Job) -> tuple[str, list[str]]:
     inner = xs[0] if len(xs) == 1 else _seq(xs)
     retry = _seq([inner], "RetryUntilSuccessful", num_attempts=n)
     alt, avm = rng.choice(ALTERNATIVES)
-    if avm == "stop":
-        avals = (place,) if place else (rng.choice(["station 2", "A3", "Bay 7"]),)
+    if avm == "stop":  # a report names the stop: without one, the attempts alone
         if not place:
+            rng.choice(["station 2", "A3", "Bay 7"])  # a draw kept: the stage-7 records' data stays reproducible
             return _retry_plain(job, n, parts, retry)
+        avals = (place,)
     else:
         avals = avm(rng) if avm else ()
     ap, ax = job.leaf(alt, avals)

@@ -119,8 +119,8 @@ def _value_rule(model: NodeModel, port: PortModel, opts: GrammarOptions, grounde
 
 
 #: the coordinates of one point: a node with both ports of a pair as optional input ports without a default
-#: gets both or neither (a third coordinate, z or altitude, stays optional on its own) (a small model otherwise writes <FlyTo lon="45.46"/>, the
-#: latitude's value in the longitude and no latitude at all). Names compared in lower case.
+#: gets both or neither (a small model otherwise writes <FlyTo lon="45.46"/>: the latitude's value in the
+#: longitude, no latitude); a third coordinate (z, altitude) stays optional on its own. Lower-case names.
 COORDINATE_GROUPS = (("x", "y"), ("lat", "lon"), ("lat", "lng"), ("latitude", "longitude"))
 
 
@@ -140,14 +140,15 @@ def _coordinate_group(model: NodeModel) -> list[str]:
 def _attrs(model: NodeModel, opts: GrammarOptions, grounded: _GroundedRules | None = None) -> str:
     parts = ['( " name=\\"" vname "\\"" )?']
     group = _coordinate_group(model)
+    def attr(p: PortModel) -> str:
+        return f'" {p.name}=\\"" {_value_rule(model, p, opts, grounded)} "\\""'
+
     for p in model.ports.values():
-        a = f'" {p.name}=\\"" {_value_rule(model, p, opts, grounded)} "\\""'
         if p.name in group:
             if p.name == group[0]:  # the whole point at its first port's place
-                parts.append("( " + " ".join(f'" {q}=\\"" {_value_rule(model, model.ports[q], opts, grounded)} "\\""'
-                                             for q in group) + " )?")
+                parts.append("( " + " ".join(attr(model.ports[q]) for q in group) + " )?")
             continue
-        parts.append(a if p.required else f"( {a} )?")
+        parts.append(attr(p) if p.required else f"( {attr(p)} )?")
     return " ".join(parts)
 
 
