@@ -40,7 +40,11 @@ def register(sub) -> None:
     e.add_argument("--model", metavar="NAME|PATH", action="append", default=None,
                    help="a config in models/ or a local model folder (repeatable; default: embedded)")
     e.add_argument("--adapter", metavar="PATH", default=None,
-                   help="LoRA adapter folder for every --model ('none': the base model alone)")
+                   help="LoRA adapter folder for every --model ('none': the base model alone); it decodes every "
+                        "row unless --mix-adapter is given too")
+    e.add_argument("--mix-adapter", metavar="PATH", default=None,
+                   help="a second LoRA adapter for the last half of each search's rows (default: the model "
+                        "config's, dropped by --adapter; 'none': no mix)")
     e.add_argument("--tasks", default="all", metavar="all|ID,...",
                    help="tasks under tasks/ (ids, unique prefixes or the paper's numbers 1-9; default all)")
     e.add_argument("--shots", default="0,1", metavar="0,1", help="prompt styles: 0 zero-shot, 1 one-shot (default both)")
@@ -93,6 +97,8 @@ def _command_line(args, opts) -> str:
         parts += ["--model", m]
     if opts.adapter is not None:
         parts += ["--adapter", opts.adapter]
+    if opts.mix_adapter is not None:
+        parts += ["--mix-adapter", opts.mix_adapter]
     parts += ["--tasks", "all" if args.tasks == "all" else ",".join(opts.tasks)]
     parts += ["--shots", ",".join(map(str, opts.shots)), "--modes", ",".join(opts.modes)]
     for s in opts.seeds:
@@ -128,7 +134,7 @@ def _run_descriptions(args) -> int:
 
     try:
         rep = run_open(args.descriptions, args.output, samples=max(1, args.samples), seed=(args.seed or [0])[0],
-                       model=(args.model or ["embedded"])[0], adapter=args.adapter, cover=not args.no_cover,
+                       model=(args.model or ["embedded"])[0], adapter=args.adapter, mix_adapter=args.mix_adapter, cover=not args.no_cover,
                        rounds=max(1, args.rounds),
                        progress=None if args.quiet else (lambda m: print(f"[treewright eval] {m}", file=sys.stderr, flush=True)))
     except OpenSetError as e:
@@ -165,7 +171,7 @@ def run_eval_command(args) -> int:
         require("ray")  # a missing extra: one line that says which to install (treewright.cli.main), before any cell
     workers = args.workers if args.workers is not None else (1 if executor.kind == "local" else 0)
     opts = EvalOptions(
-        out_dir=out, models=args.model or ["embedded"], adapter=args.adapter,
+        out_dir=out, models=args.model or ["embedded"], adapter=args.adapter, mix_adapter=args.mix_adapter,
         tasks=[] if args.tasks.strip() == "all" else _names(args.tasks), shots=_ints(args.shots, "--shots"),
         modes=_names(args.modes), seeds=args.seed if args.seed is not None else [0],
         sim_seeds=_ints(args.sim_seeds, "--sim-seeds") if args.sim_seeds else None, repair=max(0, args.repair),
@@ -182,7 +188,7 @@ def run_eval_command(args) -> int:
     meta = {"command": _command_line(args, opts), "settings": opts.settings()}
     try:
         summary = run_eval(opts, progress=not args.quiet, log=log)
-        identities = {model_label(m, opts.adapter): model_identity(m, opts.adapter) for m in opts.models}
+        identities = {model_label(m, opts.adapter): model_identity(m, opts.adapter, opts.mix_adapter) for m in opts.models}
     except EvalError as e:
         raise UsageError(str(e)) from e
     except KeyboardInterrupt:

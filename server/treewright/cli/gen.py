@@ -35,7 +35,11 @@ def register(sub) -> None:
                    "nodes not in any palette are declared as port-less actions")
     g.add_argument("--model", metavar="NAME|PATH", default="embedded",
                    help="a config in models/ (embedded, btgenbot-llamachat-7b, btgenbot-codellama-7b) or a local folder")
-    g.add_argument("--adapter", metavar="PATH", help="LoRA adapter folder ('none': base model alone)")
+    g.add_argument("--adapter", metavar="PATH", help="LoRA adapter folder ('none': base model alone); it decodes "
+                   "every candidate unless --mix-adapter is given too")
+    g.add_argument("--mix-adapter", metavar="PATH", help="a second LoRA adapter that decodes the last half of the "
+                   "--samples candidates, ranked with the rest (default: the model config's, models/embedded.json "
+                   "names models/embedded-mix-adapter; dropped by --adapter; 'none': no mix)")
     g.add_argument("--shots", type=int, choices=(0, 1), default=None,
                    help="0: zero-shot; 1: one-shot with the task's example (default: 1 for the Llama-2 models with --task, as in the paper; 0 for the embedded model, trained zero-shot)")
     g.add_argument("--example", metavar="FILE", help="one-shot example tree (with --example-description)")

@@ -65,14 +65,15 @@ def load_cases(path: str | Path) -> list[OpenCase]:
 
 
 def run_case(case: OpenCase, *, samples: int | None = None, seed: int = 0, model: str = "embedded",
-             adapter: str | None = None, cancel=None, cover: bool = True, rounds: int = DEFAULT_ROUNDS) -> dict:
+             adapter: str | None = None, cancel=None, cover: bool = True, rounds: int = DEFAULT_ROUNDS,
+             mix_adapter: str | None = None) -> dict:
     try:
         palette = resolve_palette([str(case.palette)])[0]
     except PaletteError as e:
         raise OpenSetError(f"case {case.id!r}: {e}") from e
     t0 = time.time()
     res = generate(GenerationRequest(description=case.description, palette=palette, model=model, adapter=adapter,
-                                     samples=samples or DEFAULT_SAMPLES, seed=seed, cover=cover, rounds=rounds),
+                                     mix_adapter=mix_adapter, samples=samples or DEFAULT_SAMPLES, seed=seed, cover=cover, rounds=rounds),
                    cancel=cancel)
     cov = coverage(case.description, palette, res.text)
     errors = [d for d in res.diagnostics if int(d.severity) == 1]
@@ -137,7 +138,7 @@ def render_markdown(rep: dict) -> str:
 
 
 def run_open(cases_file: str | Path, out_dir: str | Path, *, samples: int | None = None, seed: int = 0,
-             model: str = "embedded", adapter: str | None = None,
+             model: str = "embedded", adapter: str | None = None, mix_adapter: str | None = None,
              progress: Callable[[str], None] | None = None, cancel=None, cover: bool = True,
              rounds: int = DEFAULT_ROUNDS) -> dict:
     cases = load_cases(cases_file)
@@ -147,9 +148,9 @@ def run_open(cases_file: str | Path, out_dir: str | Path, *, samples: int | None
     for i, c in enumerate(cases):
         if progress:
             progress(f"[{i + 1}/{len(cases)}] {c.id}")
-        rows.append(run_case(c, samples=samples, seed=seed, model=model, adapter=adapter, cancel=cancel, cover=cover,
+        rows.append(run_case(c, samples=samples, seed=seed, model=model, adapter=adapter, mix_adapter=mix_adapter, cancel=cancel, cover=cover,
                              rounds=rounds))
-    rep = {"cases_file": Path(cases_file).as_posix(), "model": model, "adapter": adapter, "cover": cover, "rounds": rounds,
+    rep = {"cases_file": Path(cases_file).as_posix(), "model": model, "adapter": adapter, "mix_adapter": mix_adapter, "cover": cover, "rounds": rounds,
            "samples": samples or DEFAULT_SAMPLES, "seed": seed, "rows": rows, "summary": summarize(rows)}
     atomic.write_text(out / "open.json", json.dumps(rep, indent=1))
     atomic.write_text(out / "open.md", render_markdown(rep))

@@ -42,6 +42,7 @@ class EvalOptions:
     out_dir: str
     models: list[str] = field(default_factory=lambda: ["embedded"])
     adapter: str | None = None
+    mix_adapter: str | None = None  # None: the model config's (an --adapter drops it); "none": no mix
     tasks: list[str] = field(default_factory=list)
     shots: list[int] = field(default_factory=lambda: [0, 1])
     modes: list[str] = field(default_factory=lambda: ["raw", "fixed", "constrained", "repair"])
@@ -97,10 +98,11 @@ def _file_hash(p: Path, limit: int | None = None) -> str | None:
         return None
 
 
-def model_identity(model: str, adapter: str | None) -> dict:
-    """The resolved model (no loading): config, base, adapter and the adapter weights' hash."""
+def model_identity(model: str, adapter: str | None, mix_adapter: str | None = None) -> dict:
+    """The resolved model (no loading): config, base, adapter and the adapter weights' hash (and the mix
+    adapter's)."""
     try:
-        spec = resolve_model(model, adapter)
+        spec = resolve_model(model, adapter, mix_adapter)
         decode_weights = default_quantize()
     except ModelError as e:
         raise EvalError(str(e)) from e
@@ -114,12 +116,14 @@ def model_identity(model: str, adapter: str | None) -> dict:
     if spec.adapter is not None:
         d["adapter_sha256"] = next((h for h in (_file_hash(spec.adapter / n) for n in
                                                 ("adapter_model.safetensors", "adapter_model.bin")) if h), None)
+    if spec.mix_adapter is not None:
+        d["mix_adapter_sha256"] = _file_hash(spec.mix_adapter / "adapter_model.safetensors")
     return d
 
 
 def fingerprint(identity: dict, opts: EvalOptions) -> str:
     """Same model files and settings -> same fingerprint, on any machine (paths are left out)."""
-    model = {k: v for k, v in identity.items() if k not in ("base", "adapter")}
+    model = {k: v for k, v in identity.items() if k not in ("base", "adapter", "mix_adapter")}
     blob = json.dumps({"model": model, "settings": opts.settings()}, sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
@@ -137,7 +141,7 @@ def _tb() -> str:
 def _request(cell: Cell, opts: EvalOptions, constrain: bool, repair: int, samples: int = 1):
     search = samples > 1
     return GenerationRequest(
-        task_id=cell.task, model=cell.model, adapter=cell.adapter, shots=cell.shots, constrain=constrain,
+        task_id=cell.task, model=cell.model, adapter=cell.adapter, mix_adapter=opts.mix_adapter, shots=cell.shots, constrain=constrain,
         repair=repair, seed=cell.seed, samples=samples, simulate=search, sim_seeds=opts.sim_seeds if search else None,
         temperature=opts.temperature, max_new_tokens=opts.max_new_tokens,
         device=opts.device, dtype=opts.dtype, time_budget_s=opts.time_budget_s, cover=opts.cover,
@@ -356,7 +360,7 @@ def run_eval(opts: EvalOptions, progress: bool = True, log: Callable[[str], None
         raise EvalError(str(e)) from e
     if not cells:
         raise EvalError("nothing to evaluate (no model, task, shot style, mode or seed selected)")
-    identities = {m: model_identity(m, opts.adapter) for m in opts.models}
+    identities = {m: model_identity(m, opts.adapter, opts.mix_adapter) for m in opts.models}
     fps = {m: fingerprint(identities[m], opts) for m in opts.models}
     out_dir.mkdir(parents=True, exist_ok=True)
     update_plan(out_dir, cells)
@@ -481,6 +485,6 @@ def run_cells_portable(cell_dicts: list[dict], opts_dict: dict) -> dict[str, str
     cells = [Cell.from_dict(d) for d in cell_dicts]
     with tempfile.TemporaryDirectory(prefix="treewright-eval-") as tmp:
         opts = EvalOptions(**dict(opts_dict, out_dir=tmp, workers=1))
-        identity = model_identity(cells[0].model, cells[0].adapter)
+        identity = model_identity(cells[0].model, cells[0].adapter, opts.mix_adapter)
         run_group(cells, opts, fingerprint(identity, opts), identity)
         return {p.name: p.read_text(encoding="utf-8") for p in sorted(Path(tmp, "cells").iterdir()) if p.is_file()}

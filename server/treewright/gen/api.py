@@ -69,6 +69,7 @@ class GenerationRequest:
     actions: list[str] | None = None
     model: str = "embedded"
     adapter: str | None = None
+    mix_adapter: str | None = None  # None: the model config's mix adapter (half the search's rows); "none": no mix
     shots: int | None = None  # None: 1 with a task, else 0
     example: P.Example | None = None
     constrain: bool = True
@@ -106,6 +107,7 @@ class Attempt:
     stop: str  # eos | max_tokens | time | cancelled
     simulation: dict | None = None
     prompt: str = ""  # the repair prompt (repair attempts only; the first prompt is GenerationResult.prompt)
+    mix: bool = False  # decoded with the mix adapter
 
     def to_dict(self) -> dict:
         return dict(self.__dict__)
@@ -153,7 +155,7 @@ def request_from_args(args) -> GenerationRequest:
     req = GenerationRequest(
         description=args.description, task_id=args.task, palette_files=list(args.palette or []),
         actions=[a.strip() for a in args.actions.split(",") if a.strip()] if args.actions else None,
-        model=args.model, adapter=args.adapter, shots=args.shots, constrain=not args.no_constrain,
+        model=args.model, adapter=args.adapter, mix_adapter=getattr(args, "mix_adapter", None), shots=args.shots, constrain=not args.no_constrain,
         repair=max(0, args.repair), samples=max(1, args.samples), simulate=bool(args.task and (args.simulate or args.samples > 1)),
         seed=args.seed, temperature=args.temperature, max_new_tokens=args.max_new_tokens,
         device=args.device, dtype=args.dtype, time_budget_s=args.time_budget, ground=not args.no_ground,
@@ -259,7 +261,8 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
     palette, shown = resolve_palette(req, description)
     check_cancel()
     try:
-        lm = get_model(req.model, req.adapter, req.device, req.dtype, progress, cancel, quantize=req.quantize)
+        lm = get_model(req.model, req.adapter, req.device, req.dtype, progress, cancel, quantize=req.quantize,
+                       mix_adapter=req.mix_adapter)
     except ModelError as e:
         raise GenerationError(str(e)) from e
     if shots is None:
@@ -295,6 +298,9 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
     parts = P.PromptParts(description, palette, shown, example, [], req.ports_in_prompt)
     prompt = P.build_prompt(parts, style, lm.tokenizer)
     rounds = max(1, req.rounds) if k > 1 else 1
+    # with a mix adapter the last half of the rows decode with it (their own greedy row first): the two
+    # adapters' candidates are ranked together, by the validator, the simulation and coverage
+    mix_rows = [i >= k - k // 2 for i in range(k)] if (k > 1 and getattr(lm, "row_adapter", None) is not None) else None
     cands: list[Candidate] = []
     seen: dict[str, Candidate] = {}
     edits: list[str] = []
@@ -319,7 +325,8 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
         outs, n_p = decode_batch(lm, prompt, k=k, ebnf=ebnf, max_new_tokens=req.max_new_tokens,
                                  temperature=req.sample_temperature if req.temperature <= 0 else req.temperature,
                                  seed=req.seed + ROUND_SEED_STEP * rnd, cancel=cancel, deadline=deadline, progress=progress,
-                                 greedy_first=req.temperature <= 0 and rnd == 0, cover=cover, row_cap=row_cap)
+                                 greedy_first=req.temperature <= 0 and rnd == 0, cover=cover, row_cap=row_cap,
+                                 mix_rows=mix_rows)
         dt_r = time.time() - ta
         rounds_done = rnd + 1
         if rnd == 0 and outs[0].greedy and outs[0].stop == "eos":
@@ -331,8 +338,9 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
         for i, c in enumerate(outs):
             total_new += c.new_tokens
             cand = _candidate(rnd * k + i, c.text, c.stop, description, palette)
+            cand.mix = c.mix
             att = Attempt(rnd * k + i, 0, n_p if i == 0 else 0, c.new_tokens, round(dt_r, 3), c.text, cand.text,
-                          len(cand.errors), cand.fixes, c.stop)
+                          len(cand.errors), cand.fixes, c.stop, mix=c.mix)
             attempts.append(att)
             cand.attempt = att
             if cand.text in seen:
@@ -412,6 +420,7 @@ class Candidate:
     stop: str
     simulation: dict | None = None
     attempt: Attempt | None = None
+    mix: bool = False  # decoded with the mix adapter
 
     @property
     def errors(self) -> list:
@@ -432,6 +441,8 @@ class Candidate:
 
     def summary(self) -> dict:
         d = {"candidate": self.index, "errors": len(self.errors), "coverage": round(self.coverage.score, 3)}
+        if self.mix:
+            d["adapter"] = "mix"
         if self.simulation is not None:
             d["simulation"] = "passed" if self.simulation.get("passed") else "failed"
         return d
@@ -504,6 +515,8 @@ def _select(cands: list[Candidate], do_sim: bool, req: GenerationRequest, progre
     n = distinct or len(cands)
     head = (f"candidate {w.index + 1} of {of} ({n} distinct)" if n > 1 else
             ("the only candidate" if of == 1 else f"candidate 1 of {of} (all {of} the same tree)"))
+    if w.mix:
+        head += ", from the mix adapter"
     return w, f"{head}: {_reason(w, do_sim)}"
 
 

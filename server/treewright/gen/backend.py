@@ -67,12 +67,16 @@ class ModelSpec:
     config_file: Path | None = None
     notes: str = ""
     chat_template: str | None = None  # used when the tokenizer has none (the embedded base model)
+    mix_adapter: Path | None = None  # a second LoRA adapter for half the search's rows (gen/rowadapter.py)
 
     def to_dict(self) -> dict:
-        return {
+        d = {
             "name": self.name, "kind": self.kind, "base": str(self.base) if self.base else None,
             "adapter": str(self.adapter) if self.adapter else None, "prompt_style": self.prompt_style,
         }
+        if self.mix_adapter is not None:
+            d["mix_adapter"] = str(self.mix_adapter)
+        return d
 
 
 def list_model_configs() -> dict[str, Path]:
@@ -81,10 +85,13 @@ def list_model_configs() -> dict[str, Path]:
     return {p.stem: p for p in sorted(MODELS.glob("*.json")) if not p.name.startswith("_")}
 
 
-def resolve_model(name_or_path: str | None = None, adapter: str | Path | None = None) -> ModelSpec:
+def resolve_model(name_or_path: str | None = None, adapter: str | Path | None = None,
+                  mix_adapter: str | Path | None = None) -> ModelSpec:
     """A ModelSpec for a config name (models/<name>.json) or a local folder.
 
-    ``adapter`` overrides the config's adapter; pass "none" to load the base alone.
+    ``adapter`` overrides the config's adapter; pass "none" to load the base alone. ``mix_adapter``
+    overrides the config's mix adapter ("none": no mix); an ``adapter`` given without one drops the
+    config's mix too (the adapter asked for decodes every row).
     """
     name = name_or_path or EMBEDDED
     configs = list_model_configs()
@@ -98,7 +105,7 @@ def resolve_model(name_or_path: str | None = None, adapter: str | Path | None = 
             name=cfg.get("name", name), kind=cfg.get("kind", "hf"),
             base=_expand(cfg.get("base"), MODELS), adapter=_expand(cfg.get("adapter"), MODELS),
             prompt_style=cfg.get("prompt_style", "auto"), config_file=cfg_path, notes=cfg.get("notes", ""),
-            chat_template=cfg.get("chat_template"),
+            chat_template=cfg.get("chat_template"), mix_adapter=_expand(cfg.get("mix_adapter"), MODELS),
         )
     else:
         p = Path(os.path.expanduser(name))
@@ -118,6 +125,9 @@ def resolve_model(name_or_path: str | None = None, adapter: str | Path | None = 
             spec = ModelSpec(name=str(p), base=p)
     if adapter is not None:
         spec.adapter = None if str(adapter).lower() == "none" else Path(os.path.expanduser(str(adapter)))
+        spec.mix_adapter = None
+    if mix_adapter is not None:
+        spec.mix_adapter = None if str(mix_adapter).lower() == "none" else Path(os.path.expanduser(str(mix_adapter)))
     if spec.kind == "hf":
         if spec.base is None or not spec.base.is_dir():
             raise ModelError(
@@ -126,6 +136,8 @@ def resolve_model(name_or_path: str | None = None, adapter: str | Path | None = 
             )
     if spec.adapter is not None and not (spec.adapter / "adapter_config.json").is_file():
         raise ModelError(f"adapter {spec.adapter} has no adapter_config.json (a peft LoRA folder is expected)")
+    if spec.mix_adapter is not None and not (spec.mix_adapter / "adapter_config.json").is_file():
+        raise ModelError(f"mix adapter {spec.mix_adapter} has no adapter_config.json (a peft LoRA folder is expected)")
     return spec
 
 
@@ -394,6 +406,7 @@ class LoadedModel:
     load_s: float = 0.0
     lock: threading.Lock = field(default_factory=threading.Lock)
     quantize: str = "fp"
+    row_adapter: object = None  # gen/rowadapter.RowAdapter: the spec's mix adapter on marked batch rows
 
     @property
     def prompt_style(self) -> str:
@@ -527,7 +540,9 @@ def load_model(
             raise ModelError(f"cannot load model from {base}: {e}") from e
         if low is not None:
             tok, model = low
-            return _finish(spec, model, tok, device, "bfloat16", t0, quantize)
+            lm = _finish(spec, model, tok, device, "bfloat16", t0, quantize)
+            _attach_mix(lm, progress)
+            return lm
     try:
         tok = AutoTokenizer.from_pretrained(str(base), local_files_only=True)
         model = AutoModelForCausalLM.from_pretrained(str(base), **kwargs)
@@ -542,7 +557,24 @@ def load_model(
         model = prepare_for_inference(model, device, quantize)
     elif quantize != "fp":
         raise ModelError("int8 needs the adapter merged (merge=True) and a float model")
-    return _finish(spec, model, tok, device, "bfloat16" if quantize == "bf16" else dtype, t0, quantize)
+    lm = _finish(spec, model, tok, device, "bfloat16" if quantize == "bf16" else dtype, t0, quantize)
+    if merge and dtype != "8bit":
+        _attach_mix(lm, progress)
+    return lm
+
+
+def _attach_mix(lm: "LoadedModel", progress: Progress) -> None:
+    """Hook the spec's mix adapter onto the loaded (merged) model's linear layers (gen/rowadapter.py)."""
+    spec = lm.spec
+    if spec.mix_adapter is None:
+        return
+    from .rowadapter import RowAdapter, RowAdapterError
+
+    progress(f"Adding mix adapter {spec.mix_adapter} for half the search's rows", None)
+    try:
+        lm.row_adapter = RowAdapter(lm.model, spec.mix_adapter, spec.adapter)
+    except (RowAdapterError, OSError) as e:
+        raise ModelError(f"cannot use mix adapter {spec.mix_adapter}: {e}") from e
 
 
 #: the attention implementation bf16 models use on CPU (registered with transformers on first use)
@@ -647,12 +679,14 @@ def get_model(
     progress: Progress | None = None,
     cancel: threading.Event | None = None,
     quantize: str | None = None,
+    mix_adapter: str | Path | None = None,
 ) -> LoadedModel:
     """Load once per process and keep (the language server calls this for every request).
-    ``quantize`` None or "auto": default_quantize (TREEWRIGHT_QUANTIZE, else bf16 where the CPU has it)."""
-    spec = resolve_model(name_or_path, adapter)
+    ``quantize`` None or "auto": default_quantize (TREEWRIGHT_QUANTIZE, else bf16 where the CPU has it).
+    ``mix_adapter``: see resolve_model."""
+    spec = resolve_model(name_or_path, adapter, mix_adapter)
     q = quantize if quantize and quantize != "auto" else default_quantize(device)
-    key = (spec.kind, str(spec.base), str(spec.adapter), device or "auto", dtype or "auto", q)
+    key = (spec.kind, str(spec.base), str(spec.adapter), str(spec.mix_adapter), device or "auto", dtype or "auto", q)
     with _CACHE_LOCK:
         if key in _CACHE:
             return _CACHE[key]

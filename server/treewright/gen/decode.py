@@ -39,6 +39,7 @@ class Completion:
     new_tokens: int
     stop: str  # eos | max_tokens | time
     greedy: bool
+    mix: bool = False  # decoded with the mix adapter (gen/rowadapter.py)
 
 
 def stop_token_ids(tokenizer, style: str) -> list[int]:
@@ -317,7 +318,8 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                  seed: int, top_p: float = 1.0, spread: float = 0.25, greedy_first: bool = True, pruned_head: bool = True, cancel: threading.Event | None = None,
                  deadline: float | None = None, progress: Progress | None = None,
                  sample_length_factor: float | None = 2.0, sample_length_slack: int = 64,
-                 cover: list[str] | None = None, row_cap: int | None = None) -> tuple[list[Completion], int]:
+                 cover: list[str] | None = None, row_cap: int | None = None,
+                 mix_rows: list[bool] | None = None) -> tuple[list[Completion], int]:
     """K completions of one prompt (row 0 greedy) and the prompt's token count.
 
     Once the greedy row has ended after n tokens, the sampled rows still running stop at
@@ -326,7 +328,10 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
 
     ``cover``: node names the tree must hold before its top control closes (CoverGuard); None: no guard.
     ``row_cap``: every row stops at that many tokens (reason "max_tokens"), for a batch without a greedy row
-    whose length would set the cap (the search's later rounds pass the first round's)."""
+    whose length would set the cap (the search's later rounds pass the first round's).
+    ``mix_rows``: one flag per row; the flagged rows decode with the model's mix adapter (``lm.row_adapter``,
+    gen/rowadapter.py) in place of its own, the prompt too. Each group has its own greedy first row (when
+    ``greedy_first``) and its own rising temperatures. Ignored where the model has no mix adapter."""
     import torch
 
 
@@ -361,17 +366,30 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
     head = _Head(model, V) if (ebnf is not None and pruned_head) else None
     guard = CoverGuard(tok, V, cover, k, token_budget=max_new_tokens // 2) if cover else None
 
+    mixer = getattr(lm, "row_adapter", None)
+    mix = [bool(f) for f in mix_rows][:k] + [False] * max(0, k - len(mix_rows)) if (mixer is not None and mix_rows) else None
+    if mix is not None and (k < 2 or not any(mix)):
+        mix = None
+    # a row's place in its group (the model's own rows, the mix adapter's rows): its greedy row and temperature
+    place = [sum(1 for j in range(i) if (mix[j] if mix else False) == (mix[i] if mix else False)) for i in range(k)]
+
+    def is_greedy(i: int) -> bool:
+        return (place[i] == 0 and greedy_first) or temperature <= 0
+
     def temp_of(i: int) -> float:
         """Sampled rows get rising temperatures (T, T(1+spread), ...): a fine-tuned model is so sure
         of itself that samples at one temperature mostly repeat the greedy tree."""
         first = 1 if greedy_first else 0
-        return temperature * (1.0 + spread * max(0, i - first))
+        return temperature * (1.0 + spread * max(0, place[i] - first))
     threads_before = torch.get_num_threads()
     steps_threads = step_threads() if lm.device == "cpu" else None
     try:
         with lm.lock, torch.no_grad():
             check()
             inp = torch.tensor([ids], device=lm.device)
+            if mix is not None:
+                inp = inp.repeat(2, 1)  # the prompt once under each adapter
+                mixer.rows([False, True])
             if head is not None:
                 out = head.decoder(input_ids=inp, use_cache=True)
                 hidden = out.last_hidden_state[:, -1, :]
@@ -380,7 +398,11 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                 hidden = out.logits[:, -1, :].float()  # "hidden" is the logits themselves on the full-head path
             cache = out.past_key_values
             grow_in_place(cache, attention_dtype(model), spare=max_new_tokens + 1)
-            if k > 1:
+            if mix is not None:
+                pick = torch.tensor([1 if f else 0 for f in mix], device=lm.device)
+                cache.batch_select_indices(pick)
+                hidden = hidden[pick].clone()
+            elif k > 1:
                 cache.batch_repeat_interleave(k)
                 hidden = hidden.expand(k, -1).clone()
             if steps_threads:
@@ -396,7 +418,7 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                         matchers[i].fill_next_token_bitmask(bitmask, b)
                 chosen = []
                 for b, i in enumerate(live):
-                    greedy = (i == 0 and greedy_first) or temperature <= 0
+                    greedy = is_greedy(i)
                     if head is not None:
                         idx, row = head.allowed_logits(hidden[b], bitmask[b])
                         if guard is not None:
@@ -450,6 +472,8 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                     cache.batch_select_indices(torch.tensor(keep, device=lm.device))
                 nxt = torch.tensor([chosen[b] for b in keep], device=lm.device)[:, None]
                 live = [live[b] for b in keep]
+                if mix is not None:
+                    mixer.rows([mix[i] for i in live])
                 if head is not None:
                     out = head.decoder(input_ids=nxt, past_key_values=cache, use_cache=True)
                     hidden = out.last_hidden_state[:, -1, :]
@@ -459,9 +483,11 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                 cache = out.past_key_values
     finally:
         torch.set_num_threads(threads_before)
+        if mixer is not None:
+            mixer.rows(None)
     res = []
     for i in range(k):
         text = tok.decode([t for t in outs[i] if t not in stops and t != pad], skip_special_tokens=True)
-        res.append(Completion(text, len(outs[i]), "eos" if why[i] == "grammar" else why[i],
-                              (i == 0 and greedy_first) or temperature <= 0))
+        res.append(Completion(text, len(outs[i]), "eos" if why[i] == "grammar" else why[i], is_greedy(i),
+                              bool(mix and mix[i])))
     return res, n_prompt
