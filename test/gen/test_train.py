@@ -81,11 +81,13 @@ def _check_record_data(rec: dict, guard) -> int:
     return 1 + (_check_record_data(prev, guard) if prev else 0)
 
 
-def test_the_shipped_adapter_was_trained_without_the_eval_tasks():
-    """The shipped adapter's record names its data by hash and by how it was built; rebuilding the data
-    from the record reproduces that hash, and no rebuilt pair leaks an evaluation task. Every adapter it
-    was warm started from (their records are kept inside, down to the first one) is checked the same way."""
-    d = ROOT / "models" / "embedded-adapter"
+@pytest.mark.parametrize("shipped", ["embedded-adapter", "embedded-mix-adapter"])
+def test_the_shipped_adapter_was_trained_without_the_eval_tasks(shipped):
+    """The shipped adapters' records (the model's own and its mix adapter) name their data by hash and by
+    how it was built; rebuilding the data from the record reproduces that hash, and no rebuilt pair leaks an
+    evaluation task. Every adapter each was warm started from (their records are kept inside, down to the
+    first one) is checked the same way."""
+    d = ROOT / "models" / shipped
     rec = json.loads((d / "record.json").read_text())
     assert (d / "adapter_config.json").is_file() and (d / "loss_curve.png").stat().st_size > 1000
     s = rec["settings"]
