@@ -68,7 +68,8 @@ def test_marked_rows_compute_the_mix_adapters_logits_and_the_others_the_own(tiny
     torch.testing.assert_close(got[0], want_own, atol=1e-5, rtol=1e-5)
     torch.testing.assert_close(got[2], want_own, atol=1e-5, rtol=1e-5)
     torch.testing.assert_close(got[1], want_mix, atol=1e-4, rtol=1e-4)
-    # no row marked: the hooks add nothing, the model is its own adapter's bit for bit
+    # no row marked: the hooks are off, the model is its own adapter's bit for bit
+    assert not any(m._forward_hooks for m in lm.model.modules())
     assert torch.equal(plain, want_own)
 
 

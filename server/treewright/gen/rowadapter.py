@@ -9,8 +9,8 @@ adds, on the marked rows only, the low-rank difference between the two adapters,
 
 (s = lora_alpha / r, or lora_alpha / sqrt(r) with rsLoRA). So one row computes (W + D_own) x and a
 marked row (W + D_own + D_mix - D_own) x = (W + D_mix) x, in float32 for the difference. The hooks do
-nothing while no rows are marked (``rows(None)``), so one sample (``--samples 1``) decodes exactly as
-without the mix.
+not exist while no rows are marked (``rows(None)`` takes them off), so one sample (``--samples 1``)
+decodes exactly as without the mix.
 
 Only plain LoRA (no DoRA, no LoRA bias, no embedding or conv targets) is taken; anything else gets a
 ModelError that says so. Importing this module does not import torch.
@@ -73,16 +73,14 @@ class RowAdapter:
 
         self.path = Path(mix)
         self._mask = None
-        self._any = False
         mods = dict(model.named_modules())
         theirs = lora_factors(self.path)
         mine = lora_factors(Path(own)) if own is not None else {}
         self.handles = []
-        self.layers = 0
+        self._layers = []
         for path in sorted(set(theirs) | set(mine)):
             mod = mods.get(path)
             if mod is None:
-                self.remove()
                 raise RowAdapterError(f"{self.path}: the model has no layer {path} (an adapter for another model?)")
             As, Bs = [], []
             if path in theirs:
@@ -95,15 +93,13 @@ class RowAdapter:
                 Bs.append(-s * b)
             A = torch.cat(As, 0).contiguous()
             B = torch.cat(Bs, 1).contiguous()
-            self.handles.append(mod.register_forward_hook(self._hook(A, B)))
-            self.layers += 1
+            self._layers.append((mod, self._hook(A, B)))
+        self.layers = len(self._layers)
 
     def _hook(self, A, B):
         import torch
 
         def hook(_mod, inp, out):
-            if not self._any:
-                return None
             x = inp[0]
             h = torch.nn.functional.linear(x.to(torch.float32), A)
             m = self._mask.view(-1, *([1] * (h.dim() - 1)))
@@ -112,16 +108,16 @@ class RowAdapter:
         return hook
 
     def rows(self, flags) -> None:
-        """Mark the rows of the next forward calls (a list of bools, one per batch row); None: no row."""
+        """Mark the rows of the next forward calls (a list of bools, one per batch row); None or no True: no
+        row, and the hooks are taken off (a model without marked rows runs exactly as without the mix)."""
         import torch
 
         if flags is None or not any(flags):
-            self._mask, self._any = None, False
-        else:
-            self._mask = torch.tensor([1.0 if f else 0.0 for f in flags], dtype=torch.float32)
-            self._any = True
-
-    def remove(self) -> None:
-        for h in self.handles:
-            h.remove()
-        self.handles = []
+            self._mask = None
+            for h in self.handles:
+                h.remove()
+            self.handles = []
+            return
+        self._mask = torch.tensor([1.0 if f else 0.0 for f in flags], dtype=torch.float32)
+        if not self.handles:
+            self.handles = [mod.register_forward_hook(hook) for mod, hook in self._layers]
