@@ -75,6 +75,14 @@ def test_strings_quotes_palette_docs_and_spans():
     assert quoted_in("press 'Button R' or \u201cStop\u201d") == ["Button R", "Stop"]
 
 
+def test_a_decimal_is_one_word_of_a_span():
+    # the model wrote <Pour liquid="0" .../> for "pour 0.04 liters of rum": "0" was a span, cut from 0.04
+    s = spans_in("pour 0.04 liters of rum, serve at seat 6. Then v1.2 here")
+    assert "0.04" in s and "pour 0.04 liters" in s and "0" not in s and "04" not in s
+    assert "6" in s and "seat 6" in s and "6 Then" not in s  # a full stop still ends the run
+    assert "v1.2" in s and "v1" not in s
+
+
 def test_span_cap_keeps_short_spans_first():
     text = " ".join(f"w{i}" for i in range(100))
     assert spans_in(text)[:3] == ["w0", "w1", "w2"]

@@ -80,9 +80,10 @@ _QUOTED = re.compile(
     r"|(?<![A-Za-z0-9])'([^'\n]{1,200})'(?![A-Za-z0-9])"
     r"|\u201c([^\u201d\n]{1,200})\u201d"
     r"|\u2018([^\u2019\n]{1,200})\u2019")
-_WORD = re.compile(r"[A-Za-z0-9_-]+")
-#: words separated only by blanks (a run of 1-4 of them is a span; punctuation ends a run)
-_RUN = re.compile(r"[A-Za-z0-9_-]+(?:[ \t]+[A-Za-z0-9_-]+)*")
+#: a word; a decimal point between digits stays inside it ("0.04" is one word, not "0" and "04")
+_WORD = re.compile(r"[A-Za-z0-9_-]+(?:\.[0-9]+)*")
+#: words separated only by blanks (a run of 1-4 of them is a span; other punctuation ends a run)
+_RUN = re.compile(r"[A-Za-z0-9_-]+(?:\.[0-9]+)*(?:[ \t]+[A-Za-z0-9_-]+(?:\.[0-9]+)*)*")
 MAX_SPAN_WORDS = 4
 MAX_SPANS = 1500
 
