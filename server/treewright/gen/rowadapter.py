@@ -78,6 +78,7 @@ class RowAdapter:
         mine = lora_factors(Path(own)) if own is not None else {}
         self.handles = []
         self._layers = []
+        self.factor_bytes = 0  # the float32 factors the hooks hold
         for path in sorted(set(theirs) | set(mine)):
             mod = mods.get(path)
             if mod is None:
@@ -93,6 +94,7 @@ class RowAdapter:
                 Bs.append(-s * b)
             A = torch.cat(As, 0).contiguous()
             B = torch.cat(Bs, 1).contiguous()
+            self.factor_bytes += (A.numel() + B.numel()) * A.element_size()
             self._layers.append((mod, self._hook(A, B)))
         self.layers = len(self._layers)
 
