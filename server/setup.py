@@ -23,7 +23,9 @@ IN_PACKAGE = Path("treewright") / "data"
 DATA = {
     "schemas": ["*.json"],  # built-in node tables (validator, completion, XSD writer, grammar) and the task schema
     "tasks": ["README.md", "*/*.json", "*/*.xml", "*/*.md"],  # the nine tasks: text, palette, example, reference
-    "models": ["*.json", "embedded-adapter/*.json", "embedded-adapter/*.safetensors"],  # model configs, the shipped adapter
+    # model configs, the shipped adapters (the embedded model's own and its mix adapter)
+    "models": ["*.json", "embedded-adapter/*.json", "embedded-adapter/*.safetensors",
+               "embedded-mix-adapter/*.json", "embedded-mix-adapter/*.safetensors"],
 }
 
 

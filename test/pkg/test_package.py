@@ -49,6 +49,8 @@ def test_wheel_carries_the_data_and_the_sdist_too(built):
               "treewright/data/schemas/task.schema.json", "treewright/data/models/embedded.json",
               "treewright/data/models/embedded-adapter/adapter_model.safetensors",
               "treewright/data/models/embedded-adapter/adapter_config.json",
+              "treewright/data/models/embedded-mix-adapter/adapter_model.safetensors",
+              "treewright/data/models/embedded-mix-adapter/adapter_config.json",
               "treewright/eval/paper_figures.json", "treewright/sim/worlds/nav.py"]:
         assert f in names, f
     tasks = sorted(p.name for p in (REPO / "tasks").iterdir() if (p / "task.json").is_file())
@@ -152,9 +154,11 @@ def test_simulate_and_generate_with_the_heavy_packages(fresh, tiny_model_dir):
     assert j["tree"].lstrip().startswith("<root") and "MoveTo" in j["prompt"]  # the packaged task's palette
 
     # the embedded default resolves to the configs and adapter inside the package (nothing is loaded)
-    code = "from treewright.gen.backend import resolve_model; print(resolve_model('embedded').adapter)"
-    adapter = run([venv / "bin" / "python", "-c", code], cwd=work, env=fresh["env"], check=True).stdout.strip()
+    code = ("from treewright.gen.backend import resolve_model; s = resolve_model('embedded'); "
+            "print(s.adapter); print(s.mix_adapter)")
+    adapter, mix = run([venv / "bin" / "python", "-c", code], cwd=work, env=fresh["env"], check=True).stdout.split()
     assert adapter.endswith("site-packages/treewright/data/models/embedded-adapter")
+    assert mix.endswith("site-packages/treewright/data/models/embedded-mix-adapter")
 
 
 def test_which_extra_a_missing_module_belongs_to():
