@@ -8,7 +8,7 @@ adds, on the marked rows only, the low-rank difference between the two adapters,
     y += x A^T B^T,   A = [A_mix; A_own],   B = [s_mix B_mix, -s_own B_own]
 
 (s = lora_alpha / r, or lora_alpha / sqrt(r) with rsLoRA). So one row computes (W + D_own) x and a
-marked row (W + D_own + D_mix - D_own) x = (W + D_mix) x, in float32 for the difference. The hooks do
+marked row (W + D_own + D_mix - D_own) x = (W + D_mix) x, the difference in float32. The hooks do
 not exist while no rows are marked (``rows(None)`` takes them off), so one sample (``--samples 1``)
 decodes exactly as without the mix.
 
@@ -78,7 +78,9 @@ class RowAdapter:
         mine = lora_factors(Path(own)) if own is not None else {}
         self.handles = []
         self._layers = []
-        self.factor_bytes = 0  # the float32 factors the hooks hold
+        # the factors and the difference in float32 (measured: bf16 products this small cost more on CPU)
+        self.dtype = torch.float32
+        self.factor_bytes = 0
         for path in sorted(set(theirs) | set(mine)):
             mod = mods.get(path)
             if mod is None:
@@ -92,20 +94,19 @@ class RowAdapter:
                 a, b, s = mine[path]
                 As.append(a)
                 Bs.append(-s * b)
-            A = torch.cat(As, 0).contiguous()
-            B = torch.cat(Bs, 1).contiguous()
-            self.factor_bytes += (A.numel() + B.numel()) * A.element_size()
-            self._layers.append((mod, self._hook(A, B)))
+            A = torch.cat(As, 0).to(self.dtype).contiguous()  # (r, in)
+            Bt = torch.cat(Bs, 1).t().to(self.dtype).contiguous()  # (r, out)
+            self.factor_bytes += (A.numel() + Bt.numel()) * A.element_size()
+            self._layers.append((mod, self._hook(A, Bt)))
         self.layers = len(self._layers)
 
-    def _hook(self, A, B):
+    def _hook(self, A, Bt):
         import torch
 
         def hook(_mod, inp, out):
-            x = inp[0]
-            h = torch.nn.functional.linear(x.to(torch.float32), A)
-            m = self._mask.view(-1, *([1] * (h.dim() - 1)))
-            return out + torch.nn.functional.linear(h * m, B).to(out.dtype)
+            h = torch.nn.functional.linear(inp[0].to(torch.float32), A)
+            h.mul_(self._mask.view(-1, *([1] * (h.dim() - 1))))
+            return out.add_(torch.matmul(h, Bt))  # in place: the layer's fresh output, cast back to its dtype
 
         return hook
 
@@ -120,6 +121,6 @@ class RowAdapter:
                 h.remove()
             self.handles = []
             return
-        self._mask = torch.tensor([1.0 if f else 0.0 for f in flags], dtype=torch.float32)
+        self._mask = torch.tensor([1.0 if f else 0.0 for f in flags], dtype=self.dtype)
         if not self.handles:
             self.handles = [mod.register_forward_hook(hook) for mod, hook in self._layers]
