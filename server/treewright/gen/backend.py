@@ -29,6 +29,7 @@ from .. import MODELS
 from ..atomic import write_text
 from ..cancel import Cancelled
 from .packed import pack_linears
+from .rowadapter import RowAdapter, RowAdapterError
 
 Progress = Callable[[str, "float | None"], None]
 
@@ -568,8 +569,6 @@ def _attach_mix(lm: "LoadedModel", progress: Progress) -> None:
     spec = lm.spec
     if spec.mix_adapter is None:
         return
-    from .rowadapter import RowAdapter, RowAdapterError
-
     progress(f"Adding mix adapter {spec.mix_adapter} for half the search's rows", None)
     try:
         lm.row_adapter = RowAdapter(lm.model, spec.mix_adapter, spec.adapter)
