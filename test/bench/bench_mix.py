@@ -68,7 +68,7 @@ def main() -> int:
     out = {"decode_weights": lm.dtype, "mix_factors_mb": mix_mb, "mix_layers": ra.layers, "runs": runs,
            "mix_vs_plain_k8": med("mix_vs_plain_k8"), "k8_mix_vs_k1": med("k8_mix_vs_k1"),
            "k8_vs_k1": sorted(r["k8_step_s"] / r["k1_step_s"] for r in runs)[1]}
-    print(f"weights {lm.dtype}; mix adapter: {ra.layers} layers, {mix_mb:.1f} MB of factors ({ra.dtype})")
+    print(f"weights {lm.dtype}; mix adapter: {ra.layers} layers, {mix_mb:.1f} MB of float32 factors")
     for i, r in enumerate(runs):
         print(f"pair {i + 1}: a step of 8 rows {r['k8_step_s'] * 1e3:.1f} ms, with the mix {r['k8_mix_step_s'] * 1e3:.1f} ms, "
               f"1 row {r['k1_step_s'] * 1e3:.1f} ms")

@@ -338,7 +338,6 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
         for i, c in enumerate(outs):
             total_new += c.new_tokens
             cand = _candidate(rnd * k + i, c.text, c.stop, description, palette)
-            cand.mix = c.mix
             att = Attempt(rnd * k + i, 0, n_p if i == 0 else 0, c.new_tokens, round(dt_r, 3), c.text, cand.text,
                           len(cand.errors), cand.fixes, c.stop, mix=c.mix)
             attempts.append(att)
@@ -420,7 +419,11 @@ class Candidate:
     stop: str
     simulation: dict | None = None
     attempt: Attempt | None = None
-    mix: bool = False  # decoded with the mix adapter
+
+    @property
+    def mix(self) -> bool:
+        """Decoded with the mix adapter."""
+        return self.attempt is not None and self.attempt.mix
 
     @property
     def errors(self) -> list:

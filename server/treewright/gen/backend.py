@@ -125,21 +125,25 @@ def resolve_model(name_or_path: str | None = None, adapter: str | Path | None = 
         else:
             spec = ModelSpec(name=str(p), base=p)
     if adapter is not None:
-        spec.adapter = None if str(adapter).lower() == "none" else Path(os.path.expanduser(str(adapter)))
+        spec.adapter = _adapter_arg(adapter)
         spec.mix_adapter = None
     if mix_adapter is not None:
-        spec.mix_adapter = None if str(mix_adapter).lower() == "none" else Path(os.path.expanduser(str(mix_adapter)))
+        spec.mix_adapter = _adapter_arg(mix_adapter)
     if spec.kind == "hf":
         if spec.base is None or not spec.base.is_dir():
             raise ModelError(
                 f"model {spec.name!r}: base folder {spec.base} does not exist; download it (README: "
                 "'Using the BTGenBot 7B models') or edit " + str(spec.config_file or "the path")
             )
-    if spec.adapter is not None and not (spec.adapter / "adapter_config.json").is_file():
-        raise ModelError(f"adapter {spec.adapter} has no adapter_config.json (a peft LoRA folder is expected)")
-    if spec.mix_adapter is not None and not (spec.mix_adapter / "adapter_config.json").is_file():
-        raise ModelError(f"mix adapter {spec.mix_adapter} has no adapter_config.json (a peft LoRA folder is expected)")
+    for label, folder in (("adapter", spec.adapter), ("mix adapter", spec.mix_adapter)):
+        if folder is not None and not (folder / "adapter_config.json").is_file():
+            raise ModelError(f"{label} {folder} has no adapter_config.json (a peft LoRA folder is expected)")
     return spec
+
+
+def _adapter_arg(value: str | Path) -> Path | None:
+    """An adapter given on the command line: a folder, or "none" for no adapter."""
+    return None if str(value).lower() == "none" else Path(os.path.expanduser(str(value)))
 
 
 # --- the embedded default: GGUF in a package -> safetensors cache -------------------------

@@ -367,11 +367,12 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
     guard = CoverGuard(tok, V, cover, k, token_budget=max_new_tokens // 2) if cover else None
 
     mixer = getattr(lm, "row_adapter", None)
-    mix = [bool(f) for f in mix_rows][:k] + [False] * max(0, k - len(mix_rows)) if (mixer is not None and mix_rows) else None
-    if mix is not None and (k < 2 or not any(mix)):
-        mix = None
+    group = [bool(f) for f in (mix_rows or [])[:k]] + [False] * max(0, k - len(mix_rows or []))
+    mix = group if (mixer is not None and k > 1 and any(group)) else None
+    if mix is None:
+        group = [False] * k
     # a row's place in its group (the model's own rows, the mix adapter's rows): its greedy row and temperature
-    place = [sum(1 for j in range(i) if (mix[j] if mix else False) == (mix[i] if mix else False)) for i in range(k)]
+    place = [group[:i].count(group[i]) for i in range(k)]
 
     def is_greedy(i: int) -> bool:
         return (place[i] == 0 and greedy_first) or temperature <= 0
@@ -402,6 +403,7 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                 pick = torch.tensor([1 if f else 0 for f in mix], device=lm.device)
                 cache.batch_select_indices(pick)
                 hidden = hidden[pick].clone()
+                mixer.rows(mix)  # the steps: one flag per row
             elif k > 1:
                 cache.batch_repeat_interleave(k)
                 hidden = hidden.expand(k, -1).clone()
@@ -471,9 +473,9 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                 if len(keep) < len(live):
                     cache.batch_select_indices(torch.tensor(keep, device=lm.device))
                 nxt = torch.tensor([chosen[b] for b in keep], device=lm.device)[:, None]
+                if mix is not None and len(keep) < len(live):
+                    mixer.rows([mix[live[b]] for b in keep])  # the mask follows the rows still decoding
                 live = [live[b] for b in keep]
-                if mix is not None:
-                    mixer.rows([mix[i] for i in live])
                 if head is not None:
                     out = head.decoder(input_ids=nxt, past_key_values=cache, use_cache=True)
                     hidden = out.last_hidden_state[:, -1, :]
@@ -483,11 +485,11 @@ def decode_batch(lm, prompt: str, *, k: int = 1, ebnf: str | None, max_new_token
                 cache = out.past_key_values
     finally:
         torch.set_num_threads(threads_before)
-        if mixer is not None:
+        if mix is not None:
             mixer.rows(None)
     res = []
     for i in range(k):
         text = tok.decode([t for t in outs[i] if t not in stops and t != pad], skip_special_tokens=True)
         res.append(Completion(text, len(outs[i]), "eos" if why[i] == "grammar" else why[i], is_greedy(i),
-                              bool(mix and mix[i])))
+                              group[i]))
     return res, n_prompt

@@ -42,10 +42,10 @@ def lora_factors(adapter: Path) -> dict[str, tuple[object, object, float]]:
         raise RowAdapterError(f"{adapter}: per-module ranks or alphas are not supported by the row mix")
     r, alpha = int(cfg["r"]), float(cfg["lora_alpha"])
     scale = alpha / math.sqrt(r) if cfg.get("use_rslora") else alpha / r
-    files = [adapter / "adapter_model.safetensors"]
-    if not files[0].is_file():
+    weights = adapter / "adapter_model.safetensors"
+    if not weights.is_file():
         raise RowAdapterError(f"{adapter}: no adapter_model.safetensors")
-    w = load_file(str(files[0]))
+    w = load_file(str(weights))
     out: dict[str, tuple[object, object, float]] = {}
     for k, a in w.items():
         if not k.endswith(".lora_A.weight"):
@@ -53,10 +53,7 @@ def lora_factors(adapter: Path) -> dict[str, tuple[object, object, float]]:
         kb = k[: -len(".lora_A.weight")] + ".lora_B.weight"
         if kb not in w:
             raise RowAdapterError(f"{adapter}: {k} has no matching lora_B")
-        path = k[: -len(".lora_A.weight")]
-        for p in ("base_model.model.",):
-            if path.startswith(p):
-                path = path[len(p):]
+        path = k[: -len(".lora_A.weight")].removeprefix("base_model.model.")
         if a.dim() != 2:
             raise RowAdapterError(f"{adapter}: {k} is not a linear layer's LoRA")
         out[path] = (a.to(torch.float32), w[kb].to(torch.float32), scale)
@@ -78,8 +75,7 @@ class RowAdapter:
         mine = lora_factors(Path(own)) if own is not None else {}
         self.handles = []
         self._layers = []
-        # the factors and the difference in float32 (measured: bf16 products this small cost more on CPU)
-        self.dtype = torch.float32
+        # the factors and the difference stay float32 (measured: bf16 products this small cost more on CPU)
         self.factor_bytes = 0
         for path in sorted(set(theirs) | set(mine)):
             mod = mods.get(path)
@@ -94,8 +90,8 @@ class RowAdapter:
                 a, b, s = mine[path]
                 As.append(a)
                 Bs.append(-s * b)
-            A = torch.cat(As, 0).to(self.dtype).contiguous()  # (r, in)
-            Bt = torch.cat(Bs, 1).t().to(self.dtype).contiguous()  # (r, out)
+            A = torch.cat(As, 0).contiguous()  # (r, in)
+            Bt = torch.cat(Bs, 1).t().contiguous()  # (r, out)
             self.factor_bytes += (A.numel() + Bt.numel()) * A.element_size()
             self._layers.append((mod, self._hook(A, Bt)))
         self.layers = len(self._layers)
@@ -121,6 +117,6 @@ class RowAdapter:
                 h.remove()
             self.handles = []
             return
-        self._mask = torch.tensor([1.0 if f else 0.0 for f in flags], dtype=self.dtype)
+        self._mask = torch.tensor([1.0 if f else 0.0 for f in flags], dtype=torch.float32)
         if not self.handles:
             self.handles = [mod.register_forward_hook(hook) for mod, hook in self._layers]
