@@ -64,6 +64,8 @@ def register(sub) -> None:
                    help=f"search mode: candidates per cell (default {DEFAULT_SAMPLES}, as treewright generate)")
     e.add_argument("--no-cover", action="store_true",
                    help="generate as `treewright generate --no-cover` (the top control may close before every named action is in)")
+    e.add_argument("--no-draft", action="store_true",
+                   help="generate as `treewright generate --no-draft` (search mode: only the decoded trees are ranked)")
     e.add_argument("--rounds", type=int, default=DEFAULT_ROUNDS, metavar="N",
                    help=f"search mode: batches at most, as `treewright generate --rounds` (default {DEFAULT_ROUNDS})")
     e.add_argument("--no-verdict-edits", action="store_true",
@@ -107,6 +109,8 @@ def _command_line(args, opts) -> str:
         parts += ["--sim-seeds", ",".join(map(str, opts.sim_seeds))]
     if not opts.cover:
         parts += ["--no-cover"]
+    if not opts.draft:
+        parts += ["--no-draft"]
     if opts.rounds != DEFAULT_ROUNDS:
         parts += ["--rounds", str(opts.rounds)]
     if not opts.verdict_edits:
@@ -135,7 +139,7 @@ def _run_descriptions(args) -> int:
     try:
         rep = run_open(args.descriptions, args.output, samples=max(1, args.samples), seed=(args.seed or [0])[0],
                        model=(args.model or ["embedded"])[0], adapter=args.adapter, mix_adapter=args.mix_adapter, cover=not args.no_cover,
-                       rounds=max(1, args.rounds),
+                       rounds=max(1, args.rounds), draft=not args.no_draft,
                        progress=None if args.quiet else (lambda m: print(f"[treewright eval] {m}", file=sys.stderr, flush=True)))
     except OpenSetError as e:
         raise UsageError(str(e)) from e
@@ -178,7 +182,7 @@ def run_eval_command(args) -> int:
         samples=max(1, args.samples),
         max_new_tokens=args.max_new_tokens, temperature=args.temperature, time_budget_s=args.time_budget,
         device=args.device, dtype=args.dtype, workers=workers, executor=str(executor), retry_failed=args.retry_failed,
-        threads=args.threads, cover=not args.no_cover, verdict_edits=not args.no_verdict_edits, rounds=max(1, args.rounds), max_depth=args.max_depth, max_children=args.max_children,
+        threads=args.threads, cover=not args.no_cover, draft=not args.no_draft, verdict_edits=not args.no_verdict_edits, rounds=max(1, args.rounds), max_depth=args.max_depth, max_children=args.max_children,
     )
 
     def log(msg):

@@ -57,6 +57,10 @@ def register(sub) -> None:
     g.add_argument("--no-cover", action="store_true",
                    help="let the tree end before every action the description names is in it (default: the top "
                         "control stays open until they are)")
+    g.add_argument("--no-draft", action="store_true",
+                   help="rank only the decoded trees (default: with --samples > 1 the search also ranks a rule-based "
+                        "draft read from the description's words: its actions, values, retries, repeats, if/otherwise, "
+                        "until and recovery clauses; the decoded trees win ties)")
     g.add_argument("--rounds", type=int, default=DEFAULT_ROUNDS, metavar="N",
                    help="with --task and --samples > 1: while no candidate passes the simulation, decode another "
                         f"batch with other seeds, up to N batches in all (default {DEFAULT_ROUNDS}; 1: one batch)")

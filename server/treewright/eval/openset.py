@@ -66,14 +66,15 @@ def load_cases(path: str | Path) -> list[OpenCase]:
 
 def run_case(case: OpenCase, *, samples: int | None = None, seed: int = 0, model: str = "embedded",
              adapter: str | None = None, cancel=None, cover: bool = True, rounds: int = DEFAULT_ROUNDS,
-             mix_adapter: str | None = None) -> dict:
+             mix_adapter: str | None = None, draft: bool = True) -> dict:
     try:
         palette = resolve_palette([str(case.palette)])[0]
     except PaletteError as e:
         raise OpenSetError(f"case {case.id!r}: {e}") from e
     t0 = time.time()
     res = generate(GenerationRequest(description=case.description, palette=palette, model=model, adapter=adapter,
-                                     mix_adapter=mix_adapter, samples=samples or DEFAULT_SAMPLES, seed=seed, cover=cover, rounds=rounds),
+                                     mix_adapter=mix_adapter, samples=samples or DEFAULT_SAMPLES, seed=seed, cover=cover, rounds=rounds,
+                                     draft=draft),
                    cancel=cancel)
     cov = coverage(case.description, palette, res.text)
     errors = [d for d in res.diagnostics if int(d.severity) == 1]
@@ -83,7 +84,7 @@ def run_case(case: OpenCase, *, samples: int | None = None, seed: int = 0, model
         "actions": cov.actions, "actions_missing": cov.actions_missing,
         "cues": cov.cues, "cues_missing": cov.cues_missing,
         "values": cov.values, "values_missing": cov.values_missing,
-        "selection": (res.selection or {}).get("reason"), "seconds": round(time.time() - t0, 2),
+        "selection": (res.selection or {}).get("reason"), "source": _source(res), "seconds": round(time.time() - t0, 2),
         "generated_tokens": res.tokens.get("generated"),
     }
 
@@ -106,6 +107,15 @@ def summarize(rows: list[dict]) -> dict:
     }
 
 
+def _source(res) -> str:
+    """Which candidate won: the rule-based draft, the mix adapter's rows or the model's own adapter."""
+    i = (res.selection or {}).get("candidate")
+    a = res.attempts[i] if isinstance(i, int) and 0 <= i < len(res.attempts) else None
+    if a is None:
+        return "-"
+    return "draft" if a.draft else ("mix" if a.mix else "own")
+
+
 def render_markdown(rep: dict) -> str:
     s = rep["summary"]
     n = s["cases"]
@@ -115,7 +125,9 @@ def render_markdown(rep: dict) -> str:
         f"{n} cases from `{rep['cases_file']}`, model `{rep['model']}`, {rep['samples']} candidates per case "
         f"(the default of `treewright generate`), seed {rep['seed']}; no simulation (there is no task)"
         + ("; with `--no-cover` (the top control may close before every named action is in)." if rep.get("cover") is False
-           else "; named actions kept in by the cover guard (the default)."),
+           else "; named actions kept in by the cover guard (the default)")
+        + ("; without the rule-based draft (`--no-draft`)." if rep.get("draft") is False
+           else "; the rule-based draft ranked with the decoded trees (the default)."),
         "",
         f"- valid (no validator error): **{s['valid']}/{n}**",
         f"- every named action used: **{s['every_action_used']}/{n}** ({s['actions'][0]}/{s['actions'][1]} actions)",
@@ -123,8 +135,8 @@ def render_markdown(rep: dict) -> str:
         f"- values exactly as written: **{s['values'][0]}/{s['values'][1]}**",
         f"- cases with everything above: **{s['everything']}/{n}**",
         "",
-        "| case | valid | actions | structure | values | missing | s |",
-        "|---|---|---|---|---|---|---|",
+        "| case | valid | actions | structure | values | missing | from | s |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for r in rep["rows"]:
         miss = r["actions_missing"] + r["cues_missing"] + r["values_missing"] + r["errors"][:1]
@@ -132,15 +144,16 @@ def render_markdown(rep: dict) -> str:
                      f"{len(r['actions']) - len(r['actions_missing'])}/{len(r['actions'])} | "
                      f"{len(r['cues']) - len(r['cues_missing'])}/{len(r['cues'])} | "
                      f"{len(r['values']) - len(r['values_missing'])}/{len(r['values'])} | "
-                     f"{'; '.join(m.replace('|', '/') for m in miss) or '-'} | {r['seconds']} |")
-    lines += ["", "The trees are in `open.json` (`rows[].tree`)."]
+                     f"{'; '.join(m.replace('|', '/') for m in miss) or '-'} | {r.get('source', '-')} | {r['seconds']} |")
+    lines += ["", "from: which candidate won (own: the model's own adapter, mix: the mix adapter, draft: the rule-based "
+              "draft). The trees are in `open.json` (`rows[].tree`)."]
     return "\n".join(lines) + "\n"
 
 
 def run_open(cases_file: str | Path, out_dir: str | Path, *, samples: int | None = None, seed: int = 0,
              model: str = "embedded", adapter: str | None = None, mix_adapter: str | None = None,
              progress: Callable[[str], None] | None = None, cancel=None, cover: bool = True,
-             rounds: int = DEFAULT_ROUNDS) -> dict:
+             rounds: int = DEFAULT_ROUNDS, draft: bool = True) -> dict:
     cases = load_cases(cases_file)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -149,8 +162,8 @@ def run_open(cases_file: str | Path, out_dir: str | Path, *, samples: int | None
         if progress:
             progress(f"[{i + 1}/{len(cases)}] {c.id}")
         rows.append(run_case(c, samples=samples, seed=seed, model=model, adapter=adapter, mix_adapter=mix_adapter, cancel=cancel, cover=cover,
-                             rounds=rounds))
-    rep = {"cases_file": Path(cases_file).as_posix(), "model": model, "adapter": adapter, "mix_adapter": mix_adapter, "cover": cover, "rounds": rounds,
+                             rounds=rounds, draft=draft))
+    rep = {"cases_file": Path(cases_file).as_posix(), "model": model, "adapter": adapter, "mix_adapter": mix_adapter, "cover": cover, "rounds": rounds, "draft": draft,
            "samples": samples or DEFAULT_SAMPLES, "seed": seed, "rows": rows, "summary": summarize(rows)}
     atomic.write_text(out / "open.json", json.dumps(rep, indent=1))
     atomic.write_text(out / "open.md", render_markdown(rep))

@@ -66,6 +66,7 @@ class EvalOptions:
     cover: bool = True  # decode.CoverGuard, as `treewright generate` (--no-cover)
     rounds: int = DEFAULT_ROUNDS  # search mode: batches at most (gen/api.py, --rounds)
     verdict_edits: bool = True  # search mode: edits by the simulator's verdicts (--no-verdict-edits)
+    draft: bool = True  # search mode: the rule-based draft ranked with the decoded trees (--no-draft)
 
     def settings(self) -> dict:
         """What changes a cell's result besides its key (part of the fingerprint)."""
@@ -73,7 +74,7 @@ class EvalOptions:
                 "temperature": self.temperature, "time_budget_s": self.time_budget_s,
                 "grammar": {"max_depth": self.max_depth, "max_children": self.max_children,
                             "max_value_chars": self.max_value_chars, "max_ws": self.max_ws}, "cover": self.cover,
-                "verdict_edits": self.verdict_edits, "rounds": self.rounds}
+                "verdict_edits": self.verdict_edits, "rounds": self.rounds, "draft": self.draft}
 
 
 class EvalError(Exception):
@@ -145,7 +146,7 @@ def _request(cell: Cell, opts: EvalOptions, constrain: bool, repair: int, sample
         repair=repair, seed=cell.seed, samples=samples, simulate=search, sim_seeds=opts.sim_seeds if search else None,
         temperature=opts.temperature, max_new_tokens=opts.max_new_tokens,
         device=opts.device, dtype=opts.dtype, time_budget_s=opts.time_budget_s, cover=opts.cover,
-        verdict_edits=opts.verdict_edits, rounds=opts.rounds, grammar=GrammarOptions(max_depth=max(1, opts.max_depth), max_children=max(1, opts.max_children),
+        verdict_edits=opts.verdict_edits, rounds=opts.rounds, draft=opts.draft, grammar=GrammarOptions(max_depth=max(1, opts.max_depth), max_children=max(1, opts.max_children),
                                max_value_chars=max(1, opts.max_value_chars), max_ws=max(0, opts.max_ws)),
     )
 

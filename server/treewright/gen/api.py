@@ -37,6 +37,7 @@ from . import prompts as P
 from .backend import ModelError, get_model
 from .prompts import actions_named_in  # noqa: F401  (part of this module's API)
 from .decode import decode_batch
+from .draft import draft as draft_tree
 from .verdict_edits import edit_by_verdict
 from .grammar import GrammarOptions, build_grammar
 from .grounding import ground
@@ -78,6 +79,7 @@ class GenerationRequest:
     simulate: bool = False
     ground: bool = True  # restrict literal values to those of the description and palette (gen/grounding.py)
     cover: bool = True  # keep the top control open until every node the description names is in (decode.CoverGuard)
+    draft: bool = True  # the search (samples > 1) also ranks the rule-based draft of the description (gen/draft.py)
     rounds: int = DEFAULT_ROUNDS  # with a task: batches at most, another (other seeds) while none passes
     verdict_edits: bool = True  # with a task: edit a failing tree by the simulator's verdict (gen/verdict_edits.py)
     sim_seeds: list[int] | None = None
@@ -108,6 +110,7 @@ class Attempt:
     simulation: dict | None = None
     prompt: str = ""  # the repair prompt (repair attempts only; the first prompt is GenerationResult.prompt)
     mix: bool = False  # decoded with the mix adapter
+    draft: bool = False  # the rule-based draft (gen/draft.py), not decoded
 
     def to_dict(self) -> dict:
         return dict(self.__dict__)
@@ -159,7 +162,7 @@ def request_from_args(args) -> GenerationRequest:
         repair=max(0, args.repair), samples=max(1, args.samples), simulate=bool(args.task and (args.simulate or args.samples > 1)),
         seed=args.seed, temperature=args.temperature, max_new_tokens=args.max_new_tokens,
         device=args.device, dtype=args.dtype, time_budget_s=args.time_budget, ground=not args.no_ground,
-        cover=not getattr(args, "no_cover", False), rounds=max(1, getattr(args, "rounds", DEFAULT_ROUNDS)), verdict_edits=not getattr(args, "no_verdict_edits", False),
+        cover=not getattr(args, "no_cover", False), draft=not getattr(args, "no_draft", False), rounds=max(1, getattr(args, "rounds", DEFAULT_ROUNDS)), verdict_edits=not getattr(args, "no_verdict_edits", False),
         quantize=getattr(args, "quantize", None),
         sample_temperature=args.sample_temperature,
         grammar=GrammarOptions(max_depth=max(1, args.max_depth), max_children=max(1, args.max_children)),
@@ -337,7 +340,7 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
         fresh: list[Candidate] = []
         for i, c in enumerate(outs):
             total_new += c.new_tokens
-            cand = _candidate(rnd * k + i, c.text, c.stop, description, palette)
+            cand = _candidate(len(attempts), c.text, c.stop, description, palette)
             att = Attempt(rnd * k + i, 0, n_p if i == 0 else 0, c.new_tokens, round(dt_r, 3), c.text, cand.text,
                           len(cand.errors), cand.fixes, c.stop, mix=c.mix)
             attempts.append(att)
@@ -346,6 +349,12 @@ def generate(request: GenerationRequest, progress: Progress | None = None,
                 continue
             seen[cand.text] = cand
             fresh.append(cand)
+        if rnd == 0 and k > 1 and req.draft:
+            d = _draft_candidate(len(attempts), description, palette, seen)
+            if d is not None:
+                attempts.append(d.attempt)
+                seen[d.text] = d
+                fresh.append(d)
         fresh.sort(key=lambda c: c.key())
         if fresh:
             w, w_why = _select(fresh, do_sim, req, progress, cancel, deadline, of=k * (rnd + 1), distinct=len(seen))
@@ -426,6 +435,11 @@ class Candidate:
         return self.attempt is not None and self.attempt.mix
 
     @property
+    def draft(self) -> bool:
+        """The rule-based draft of the description (gen/draft.py)."""
+        return self.attempt is not None and self.attempt.draft
+
+    @property
     def errors(self) -> list:
         return _errors(self.diags)
 
@@ -439,13 +453,16 @@ class Candidate:
         return sum(1 for s in sims if s.get("passed")) / len(sims) if sims else 0.0
 
     def key(self):
-        """Validator first, then the simulation (passed < not run < failed, then seeds passed), then coverage."""
-        return (len(self.errors), self.sim_rank(), -self.seeds_passed(), -self.coverage.score, self.index)
+        """Validator first, then the simulation (passed < not run < failed, then seeds passed), then coverage;
+        on a tie the model's tree before the draft, then the first decoded."""
+        return (len(self.errors), self.sim_rank(), -self.seeds_passed(), -self.coverage.score, self.draft, self.index)
 
     def summary(self) -> dict:
         d = {"candidate": self.index, "errors": len(self.errors), "coverage": round(self.coverage.score, 3)}
         if self.mix:
             d["adapter"] = "mix"
+        if self.draft:
+            d["source"] = "draft"
         if self.simulation is not None:
             d["simulation"] = "passed" if self.simulation.get("passed") else "failed"
         return d
@@ -461,6 +478,21 @@ def _candidate(i: int, raw: str, stop: str, description: str, palette: Palette) 
         if len(_errors(fr.diagnostics)) < len(_errors(diags)):
             text, diags, fixes = fr.text, fr.diagnostics, fr.applied
     return Candidate(i, text, diags, fixes, coverage(description, palette, text), stop)
+
+
+def _draft_candidate(index: int, description: str, palette: Palette, seen: dict) -> Candidate | None:
+    """The rule-based draft as one more candidate (None: the words name no palette node, or a model row
+    wrote the same tree)."""
+    t0 = time.time()
+    text = draft_tree(description, palette)
+    if not text:
+        return None
+    cand = _candidate(index, text, "draft", description, palette)
+    if cand.text in seen:
+        return None
+    cand.attempt = Attempt(index, 0, 0, 0, round(time.time() - t0, 3), text, cand.text, len(cand.errors), cand.fixes,
+                           "draft", draft=True)
+    return cand
 
 
 def _good(c: Candidate, do_sim: bool) -> bool:
@@ -520,6 +552,8 @@ def _select(cands: list[Candidate], do_sim: bool, req: GenerationRequest, progre
             ("the only candidate" if of == 1 else f"candidate 1 of {of} (all {of} the same tree)"))
     if w.mix:
         head += ", from the mix adapter"
+    if w.draft:
+        head = f"the rule-based draft of the description (candidate {w.index + 1}, beside {of} decoded)"
     return w, f"{head}: {_reason(w, do_sim)}"
 
 

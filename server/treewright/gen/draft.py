@@ -1,0 +1,943 @@
+"""A rule-based draft of the tree, read from the description's words: one more candidate for the search.
+
+The small model often loses the structure a description spells out (the third of three stops, the
+``until`` loop, the otherwise branch). The draft reads the description the way a robotics engineer
+would and builds the idioms' trees from the palette:
+
+- **mentions**: a palette node is mentioned where the words of its ID appear close together
+  ("presses the call button" → ``PressCallButton``, "the floor is clean" → ``FloorIsClean``); an
+  action also by its verb alone ("grasps the mug" → ``GraspDish``), with a few robot verbs standing
+  for each other (visit / go / drive / travel ...);
+- **values**: quoted names, numbers and coordinate pairs go to the ports of the node they stand next
+  to, by the port's type and name ("0.25 ml" → ``volume_ml``, reservoir "buffer" → ``reservoir``); a
+  node given a list of values ("visit "T1", "T2" and "T3"", "drive to (2, 1), then to (7, 4)") is
+  written once per value;
+- **structure**: "up to N attempts" → RetryUntilSuccessful; "repeat N times" / "N times" → Repeat;
+  "if C, A; otherwise B" → IfThenElse; "if C, A" → Fallback(Inverter(C), A); "A until C" → a
+  RetryUntilSuccessful(-1) over A then C; "in case of failure / if anything fails, R" → Fallback(the
+  job, R); "at each X, ..." → the steps once per stop of the list before it.
+
+``draft(description, palette)`` gives the tree's XML, or None when the words name no palette node.
+The draft is never the only candidate: the search ranks it with the model's trees (validator,
+simulation, coverage), and the model's trees win ties.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from xml.sax.saxutils import quoteattr
+
+from . import grounding as G
+
+# --- words ------------------------------------------------------------------------------------------
+
+_STOP = {"a", "an", "the", "is", "are", "has", "have", "in", "into", "to", "at", "on", "of", "for", "from", "with",
+         "and", "or", "up", "it", "its", "by", "all", "be", "not", "off", "out", "down", "over"}
+#: robot verbs that stand for each other when the palette's verb is not in the text
+_VERB_GROUPS = [
+    {"go", "goto", "move", "drive", "travel", "navigate", "head", "visit", "approach", "reach", "fly", "walk",
+     "proceed", "patrol", "roll", "sail", "swim", "transit", "enter", "follow", "cross"},
+    {"set", "adjust", "lower", "raise", "change", "tune", "configure", "switch", "turn"},
+    {"pick", "grasp", "grab", "take", "collect", "fetch", "lift", "get", "retrieve"},
+    {"place", "put", "drop", "deposit", "release", "set", "leave", "stow"},
+    {"scan", "inspect", "examine", "survey", "check", "look", "read"},
+    {"report", "notify", "alert", "tell", "send", "announce", "inform", "signal", "warn", "call", "message"},
+    {"photograph", "photo", "capture", "snap", "shoot", "image", "picture"},
+    {"charge", "recharge", "dock"},
+    {"say", "speak", "greet", "announce"},
+    {"wait", "pause", "sleep", "hold"},
+    {"return", "home"},
+    {"retract", "pull", "withdraw", "retreat"},
+    {"drill", "bore"},
+    {"clean", "scrub", "brush", "wash", "wipe"},
+    {"load", "fill"},
+    {"unload", "empty"},
+]
+_SYN: dict[str, set[str]] = {}
+
+
+def stem(w: str) -> str:
+    """A crude stem that maps a verb's and a noun's forms to one string (passes/pass, mowed/mow, placing/place)."""
+    w = w.lower()
+    if len(w) > 4 and w.endswith("ies"):
+        w = w[:-3] + "y"
+    elif len(w) > 4 and re.search(r"(ss|x|z|ch|sh)es$", w):
+        w = w[:-2]
+    elif len(w) > 3 and w.endswith("s") and not w.endswith("ss"):
+        w = w[:-1]
+    if len(w) > 5 and w.endswith("ing"):
+        w = w[:-3]
+    elif len(w) > 4 and w.endswith("ed"):
+        w = w[:-2]
+    if len(w) > 3 and w[-1] == w[-2] and w[-1] not in "aeiou":
+        w = w[:-1]  # dropp -> drop, pass -> pas (both forms alike)
+    if len(w) > 3 and w.endswith("e"):
+        w = w[:-1]
+    return w
+
+
+for _g in _VERB_GROUPS:
+    for _v in _g:
+        _SYN.setdefault(stem(_v), set()).update(stem(x) for x in _g)
+
+
+def same_word(text_stem: str, word: str) -> bool:
+    """A text word is an ID's word: the same stem, or the ID's word of 4 letters or more begins it
+    ("charger" for Charge, "scanner" for Scan)."""
+    return text_stem == word or (len(word) >= 4 and text_stem.startswith(word) and len(text_stem) - len(word) <= 3)
+
+
+#: a condition's word that says how things are, not what: "IsBatteryOk" is mentioned by "the battery is above 20 %"
+_STATE_WORDS = {"ok", "okay", "good", "fine", "ready", "valid", "enough", "sufficient", "true", "state", "status"}
+
+
+def name_words(name: str) -> list[str]:
+    """An ID's words: CamelCase, snake_case and digits split ("PickUpTip" → pick, up, tip)."""
+    return [w.lower() for w in re.findall(r"[A-Z]+(?![a-z])|[A-Z]?[a-z]+|\d+", name)]
+
+
+# --- the sentence as tokens ---------------------------------------------------------------------------
+
+@dataclass
+class Tok:
+    kind: str  # word | quoted | number | tuple | punct
+    text: str  # as written (quoted: the inside; tuple: "(2, 1)")
+    stem: str = ""
+    parts: tuple = ()  # a tuple's numbers
+
+
+_TOKEN = re.compile(
+    r'"(?P<q1>[^"\n]{1,200})"|\u201c(?P<q2>[^\u201d\n]{1,200})\u201d|(?<![A-Za-z0-9])\'(?P<q3>[^\'\n]{1,200})\'(?![A-Za-z0-9])'
+    r"|\((?P<tup>\s*-?\d+(?:\.\d+)?(?:\s*,\s*-?\d+(?:\.\d+)?){1,3}\s*)\)"
+    r"|(?P<num>(?<![A-Za-z0-9_.])-?\d+(?:\.\d+)?(?![A-Za-z]))"
+    r"|(?P<word>[A-Za-z][A-Za-z0-9_'-]*)"
+    r"|(?P<punct>[,;:.!?()])")
+
+
+def tokens(text: str) -> list[Tok]:
+    out = []
+    for m in _TOKEN.finditer(text):
+        q = m.group("q1") or m.group("q2") or m.group("q3")
+        if q is not None:
+            out.append(Tok("quoted", q))
+        elif m.group("tup"):
+            parts = tuple(p.strip() for p in m.group("tup").split(","))
+            out.append(Tok("tuple", "(" + ", ".join(parts) + ")", parts=parts))
+        elif m.group("num"):
+            out.append(Tok("number", m.group("num")))
+        elif m.group("word"):
+            w = m.group("word")
+            if w.lower() in G.NUMBER_WORDS and w.lower() not in ("one", "once"):
+                out.append(Tok("number", str(G.NUMBER_WORDS[w.lower()]), stem=w.lower()))
+            else:
+                out.append(Tok("word", w, stem(w)))
+        else:
+            out.append(Tok("punct", m.group("punct")))
+    return out
+
+
+_SENTENCE = re.compile(r"(?<=[.!?])\s+(?=[A-Z\"\u201c(])|\n+")
+
+
+def sentences(text: str) -> list[str]:
+    return [s.strip() for s in _SENTENCE.split(text or "") if s.strip()]
+
+
+# --- the palette's nodes as words ---------------------------------------------------------------------
+
+@dataclass
+class NodeWords:
+    name: str
+    category: str
+    words: list[str]  # stems of the ID's content words
+    verb: str | None  # the first word of an action (its verb)
+    ports: list = field(default_factory=list)
+
+
+def _node_words(palette) -> list[NodeWords]:
+    out = []
+    for m in palette.user.values():
+        if m.category not in ("Action", "Condition"):
+            continue
+        ws = [stem(w) for w in name_words(m.name) if w not in _STOP and not w.isdigit()]
+        if not ws:
+            continue
+        verb = ws[0] if m.category == "Action" else None
+        ports = [p for p in m.ports.values() if p.direction in ("input", "inout")]
+        out.append(NodeWords(m.name, m.category, ws, verb, ports))
+    return out
+
+
+# --- mentions -------------------------------------------------------------------------------------------
+
+@dataclass
+class Mention:
+    node: NodeWords
+    start: int  # token indices in the sentence
+    end: int
+    score: float
+    negated: bool = False
+    values: list = field(default_factory=list)  # token indices
+
+
+_BOUNDARY = {",", ";", ":"}
+_CONNECTORS = {"then", "and", "first", "firstly", "next", "finally", "lastly", "afterwards", "after", "that", "also",
+               "so", "now", "last", "second", "third"}
+_BOUND_WORDS = {"then", "until", "otherwise", "else", "before", "after", "if", "unless", "when", "while"}
+
+
+def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set[str] | None = None) -> Mention | None:
+    """The mention of ``node`` whose first word is token i, or None. ``unique``: the words of this node that no
+    other palette node has (a noun alone may mention it: "bore a hole" → DrillHole)."""
+    t = toks[i]
+    if i in used:
+        return None
+    if t.kind == "quoted" and t.text == node.name:
+        return Mention(node, i, i, 3.0)  # the ID itself, quoted: "... with "DriveToBed""
+    if t.kind != "word":
+        return None
+    first = next((k for k, w in enumerate(node.words) if same_word(t.stem, w)), None)
+    if first is not None:
+        pass
+    elif node.verb is not None and t.stem in _SYN.get(node.verb, ()):
+        first = 0
+    if first is None:
+        return None
+    got = {first: i}
+    j = i + 1
+    span = 2 * len(node.words) + 2
+    while j < len(toks) and j - i <= span:
+        tj = toks[j]
+        if tj.kind == "punct" and tj.text in _BOUNDARY | {".", "!", "?"}:
+            break
+        if tj.kind == "word" and tj.text.lower() in _BOUND_WORDS:
+            break
+        if tj.kind == "word" and j not in used:
+            for k, w in enumerate(node.words):
+                if k not in got and same_word(tj.stem, w):
+                    got[k] = j
+                    break
+        j += 1
+    n = len(got)
+    full = n == len(node.words) or (node.category == "Condition" and n == len(node.words) - 1 and n >= 1
+                                    and all(node.words[k] in _STATE_WORDS for k in range(len(node.words)) if k not in got))
+    verb_ok = node.verb is not None and 0 in got
+    nouns_ok = node.verb is not None and not verb_ok and (
+        (n >= 2 and n >= len(node.words) - 1)
+        or (n == 1 and len(node.words) <= 2 and len(toks[i].stem) >= 4 and unique is not None and toks[i].stem in unique))
+    if not full and not nouns_ok and not (verb_ok and (toks[i].stem == node.verb or len(node.words) <= 2 or n >= 2)):
+        return None
+    if node.category == "Condition" and not full:
+        return None
+    end = max(got.values())
+    leads = verb_ok and got[0] == i
+    score = n / len(node.words) + (0.1 * n) + ((0.5 if toks[i].stem == node.verb else 0.25) if leads else
+                                              (-0.3 if verb_ok else 0))
+    neg = any(toks[k].kind == "word" and toks[k].text.lower() in ("not", "no", "isn't", "aren't", "never")
+              for k in range(max(0, i - 1), end + 1))
+    return Mention(node, i, end, score, neg and node.category == "Condition")
+
+
+def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
+    """The palette nodes the sentence mentions, in order; each word stands for one node at most (the best
+    match first: an ID's every word before a verb alone)."""
+    own = {n.name: {w for w in n.words if not any(w in o.words for o in nodes if o is not n)} for n in nodes}
+    found = [m for i in range(len(toks)) for n in nodes if (m := _match(n, toks, i, set(), own[n.name]))]
+    found.sort(key=lambda m: (-m.score, m.start))
+    used: set[int] = set()
+    out = []
+    for m in found:
+        words = {m.start, m.end}
+        if words & used:
+            continue
+        # re-match around the words taken: a node whose words another node took is no mention
+        mm = _match(m.node, toks, m.start, used, own[m.node.name])
+        if mm is None:
+            continue
+        out.append(mm)
+        used.update(range(mm.start, mm.end + 1))
+    out.sort(key=lambda m: m.start)
+    # "drives to the bed with "DriveToBed"": the words and the quoted ID are one mention
+    merged: list[Mention] = []
+    for m in out:
+        prev = merged[-1] if merged else None
+        if prev is not None and prev.node is m.node and not any(
+                toks[k].kind == "punct" and toks[k].text in (",", ";", ":") for k in range(prev.end, m.start)) \
+                and ((toks[m.start].kind == "quoted") != (toks[prev.start].kind == "quoted")) and m.start - prev.end <= 8:
+            merged[-1] = Mention(m.node, prev.start, m.end, max(prev.score, m.score), prev.negated or m.negated)
+            continue
+        merged.append(m)
+    return merged
+
+
+# --- values to ports --------------------------------------------------------------------------------------
+
+_NUMERIC = ("int", "unsigned", "double", "float", "long", "short", "size_t", "uint", "int64", "int32")
+
+
+def _port_kind(p) -> str:
+    t = (p.type or "").lower()
+    if "bool" in t:
+        return "bool"
+    if any(x in t for x in ("double", "float")):
+        return "real"
+    if any(x in t for x in _NUMERIC):
+        return "int"
+    return "string"
+
+
+def _is_int(v: str) -> bool:
+    return re.fullmatch(r"-?\d+", v) is not None
+
+
+_COORDS = [("x", "y", "z"), ("lat", "lon", "alt"), ("latitude", "longitude", "altitude"), ("x", "y", "theta"),
+           ("x", "y", "yaw")]
+
+
+def _coord_ports(node: NodeWords, n: int) -> list:
+    names = {p.name.lower(): p for p in node.ports}
+    for c in _COORDS:
+        if all(x in names for x in c[:n]):
+            return [names[x] for x in c[:n]]
+    nums = [p for p in node.ports if _port_kind(p) in ("real", "int")]
+    return nums[:n] if len(nums) >= n else []
+
+
+def _context(toks: list[Tok], i: int) -> set[str]:
+    """The words that say what value token i is: the two words before it and the one after (a unit)."""
+    out = set()
+    for k in (i - 2, i - 1, i + 1):
+        if 0 <= k < len(toks) and toks[k].kind == "word":
+            out.add(toks[k].stem)
+            out.add(toks[k].text.lower())
+    return out
+
+
+def _affinity(p, ctx: set[str]) -> float:
+    ws = {stem(w) for w in name_words(p.name)} | {w for w in name_words(p.name)}
+    return 1.0 if ws & ctx else 0.0
+
+
+def _same_kind(p, tok: Tok) -> float:
+    """1 where the port's type is the value's own (a number for a numeric port, a name for a string port)."""
+    k = _port_kind(p)
+    return 1.0 if (tok.kind == "number") == (k in ("int", "real")) else 0.0
+
+
+def _fits(p, tok: Tok) -> bool:
+    k = _port_kind(p)
+    if tok.kind == "number":
+        return k in ("real", "string") or (k == "int" and _is_int(tok.text))
+    if tok.kind == "quoted":
+        return k == "string" or (k == "bool" and tok.text.lower() in ("true", "false"))
+    return False
+
+
+def assign(node: NodeWords, toks: list[Tok], idx: list[int]) -> list[dict]:
+    """The attribute sets of the leaves a mention stands for: one set, or one per value of a list."""
+    tuples = [i for i in idx if toks[i].kind == "tuple"]
+    scalars = [i for i in idx if toks[i].kind in ("number", "quoted")]
+    if tuples:
+        ports = _coord_ports(node, len(toks[tuples[0]].parts))
+        if ports:
+            base = _scalars(node, toks, scalars, exclude={p.name for p in ports})
+            out = []
+            for i in tuples:
+                parts = toks[i].parts
+                if len(parts) != len(ports):
+                    continue
+                out.append({**base, **{p.name: v for p, v in zip(ports, parts)}})
+            return out or [base]
+    # a list: several values that all fit one port best, and no other port wants them
+    per_port: dict[str, list[int]] = {}
+    for i in scalars:
+        best = _best_port(node, toks, i)
+        if best is not None:
+            per_port.setdefault(best.name, []).append(i)
+    lists = {k: v for k, v in per_port.items() if len(v) >= 2}
+    if len(lists) == 1 and all(toks[i].kind == toks[next(iter(lists.values()))[0]].kind for i in next(iter(lists.values()))) \
+            and sum(1 for p in node.ports if _fits(p, toks[next(iter(lists.values()))[0]])
+                    and _same_kind(p, toks[next(iter(lists.values()))[0]])) <= 1:
+        (pname, items), = lists.items()
+        rest = [i for i in scalars if i not in items]
+        base = _scalars(node, toks, rest, exclude={pname})
+        return [{**base, pname: toks[i].text} for i in items]
+    return [_scalars(node, toks, scalars)]
+
+
+def _best_port(node: NodeWords, toks: list[Tok], i: int):
+    ctx = _context(toks, i)
+    best, bs = None, -1.0
+    for p in node.ports:
+        if not _fits(p, toks[i]):
+            continue
+        s = _affinity(p, ctx) * 2
+        k = _port_kind(p)
+        if toks[i].kind == "number" and k in ("int", "real"):
+            s += 1
+        if toks[i].kind == "quoted" and k == "string":
+            s += 1
+        if s > bs:
+            best, bs = p, s
+    return best
+
+
+def _scalars(node: NodeWords, toks: list[Tok], idx: list[int], exclude: set[str] = frozenset()) -> dict:
+    """Values to ports, the best fits first (a port's name among the words around the value, then its type)."""
+    pairs = []
+    for i in idx:
+        ctx = _context(toks, i)
+        for order, p in enumerate(node.ports):
+            if p.name in exclude or not _fits(p, toks[i]):
+                continue
+            k = _port_kind(p)
+            s = _affinity(p, ctx) * 2 + (1 if (toks[i].kind == "number") == (k in ("int", "real")) else 0)
+            pairs.append((-s, idx.index(i), order, p, i))
+    pairs.sort(key=lambda t: t[:3])
+    out: dict[str, str] = {}
+    taken: set[int] = set()
+    for _s, _o, _po, p, i in pairs:
+        if p.name in out or i in taken:
+            continue
+        out[p.name] = toks[i].text
+        taken.add(i)
+    return out
+
+
+# --- the tree ------------------------------------------------------------------------------------------------
+
+@dataclass
+class Node:
+    tag: str
+    attrs: dict = field(default_factory=dict)
+    children: list = field(default_factory=list)
+
+
+def seq(items: list[Node], tag: str = "Sequence") -> Node:
+    flat = []
+    for it in items:
+        flat.extend(it.children if (it.tag == tag == "Sequence" and not it.attrs) else [it])
+    return flat[0] if len(flat) == 1 and tag == "Sequence" else Node(tag, {}, flat)
+
+
+def render(n: Node, depth: int = 2) -> list[str]:
+    pad = "  " * depth
+    a = "".join(f" {k}={quoteattr(str(v))}" for k, v in n.attrs.items())
+    if not n.children:
+        return [f"{pad}<{n.tag}{a}/>"]
+    return [f"{pad}<{n.tag}{a}>"] + [ln for c in n.children for ln in render(c, depth + 1)] + [f"{pad}</{n.tag}>"]
+
+
+def to_xml(n: Node) -> str:
+    return "\n".join(['<root BTCPP_format="4" main_tree_to_execute="MainTree">', '  <BehaviorTree ID="MainTree">']
+                     + render(n) + ["  </BehaviorTree>", "</root>"])
+
+
+# --- cues ------------------------------------------------------------------------------------------------------
+
+_N = r"(\d+|" + "|".join(sorted(G.NUMBER_WORDS, key=len, reverse=True)) + r")"
+_RETRY = re.compile(r"\b(?:up to|at most|a maximum of|maximum|max\.?|no more than)\s+" + _N +
+                    r"\s+(?:attempts?|times|tries|retries)\b|\b" + _N + r"\s+(?:attempts|tries)\b|\bretry(?:ing)?\s+"
+                    + _N + r"\s+times\b", re.I)
+_REPEAT = re.compile(r"\b" + _N + r"\s+times\b|\btwice\b|\bthrice\b", re.I)
+_FAILURE = re.compile(r"^(?:and\s+)?(?:in case of (?:a )?failure|if anything (?:else )?fails|on failure|if (?:that|this|it) "
+                      r"(?:still )?fails|if (?:all|every) (?:attempts?|tries) fail|should (?:anything|it|that) fail"
+                      r"|if something goes wrong|if any step fails|on any failure|upon failure|if it does not work)\b", re.I)
+_IF = re.compile(r"^(?:and\s+|then\s+)?(?:if|when|whenever|in case)\b", re.I)
+_ELSE = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else|if not|if it (?:is|does) not|when not)\b", re.I)
+_EACH = re.compile(r"^(?:then\s+)?(?:at|for|in|on)\s+(?:each|every)\s+(?:one\b|of\s+(?:them|these|those|the\s+([A-Za-z]+))"
+                   r"|([A-Za-z]+))", re.I)
+#: "Rooms "312", "314": at each one, ..." / "..., and at each one ...": the list and its steps are two sentences
+_MID_EACH = re.compile(r"(?:\s*[,;:]\s*(?:and\s+)?|\s+and\s+)(?=(?:at|for|on)\s+(?:each|every)\b)", re.I)
+_FAILS = re.compile(r"\b(?:fails?|failed|cannot|can't|can not|could not|couldn't|unable|does not work|doesn't work"
+                    r"|does not succeed|is not successful)\b", re.I)
+_CONDITIONAL = re.compile(r"^(?:and\s+|then\s+)?(?:if|when|whenever|unless|until|in case|while)\b", re.I)
+_UNTIL = re.compile(r"^(?:and\s+)?until\b", re.I)
+_AGAIN = re.compile(r"\b(?:again|retry|re-?try|once more)\b", re.I)
+_BEFORE_EACH = re.compile(r"^(?:and\s+)?before\s+(?:each|every|any)\s+([A-Za-z]+)", re.I)
+_REF = re.compile(r"\b(?:this|these|that|those|the whole|everything|all of (?:it|this)|the (?:above|same))\b", re.I)
+_FIRST = re.compile(r"^(?:first(?:ly)?|start by|begin by|to begin|initially)\b", re.I)
+
+
+def _num(s: str) -> str:
+    s = s.lower()
+    return str(G.NUMBER_WORDS[s]) if s in G.NUMBER_WORDS else s
+
+
+@dataclass
+class Seg:
+    text: str
+    toks: list  # token indices of the sentence
+    mentions: list = field(default_factory=list)
+    ellipsis: dict = field(default_factory=dict)  # node name -> (position, node, value tokens): written again, new values
+
+
+def _segments(toks: list[Tok]) -> list[list[int]]:
+    segs, cur = [], []
+    for i, t in enumerate(toks):
+        boundary = (t.kind == "punct" and t.text in _BOUNDARY) or \
+                   (t.kind == "word" and t.text.lower() in ("then", "until", "otherwise", "else") and cur
+                    and not (t.text.lower() == "then" and toks[cur[-1]].text.lower() == "and"))
+        if t.kind == "word" and t.text.lower() == "and" and i + 1 < len(toks) and toks[i + 1].text.lower() == "then" and cur:
+            boundary = True
+        if boundary and cur:
+            segs.append(cur)
+            cur = []
+        if t.kind == "punct" and t.text in _BOUNDARY | {".", "!", "?"}:
+            continue
+        cur.append(i)
+    if cur:
+        segs.append(cur)
+    # "Then, 4 times, ...": a segment of connecting words only says nothing
+    return [sg for sg in segs if not all(toks[i].kind == "word" and toks[i].text.lower() in _CONNECTORS for i in sg)]
+
+
+# --- the builder ---------------------------------------------------------------------------------------------
+
+class _Draft:
+    def __init__(self, description: str, palette):
+        self.nodes = _node_words(palette)
+        self.names = {n.name.lower() for n in self.nodes}
+        self.items: list[Node] = []  # the job so far
+        self.first_done = 0  # items before this index are a "first" step a later "repeat" leaves out
+        self.pending_values: list[tuple[list[Tok], list[int]]] = []
+        self.orphans: list[tuple[list[Tok], int]] = []  # values of sentences that mention no node
+        self.used: set[str] = set()
+
+    def leaves(self, toks, ms: list[Mention]) -> list[Node]:
+        out = []
+        for m in ms:
+            for attrs in assign(m.node, toks, m.values):
+                leaf = Node(m.node.name, attrs)
+                out.append(Node("Inverter", {}, [leaf]) if m.negated else leaf)
+            self.used.add(m.node.name)
+        return out
+
+    def sentence(self, text: str) -> None:
+        toks = tokens(text)
+        ms = mentions(toks, self.nodes)
+        segs = [Seg(" ".join(toks[i].text for i in sg), sg, [m for m in ms if sg[0] <= m.start <= sg[-1]])
+                for sg in _segments(toks)]
+        # "At each of the beds "bed A", "bed B" and "bed C", ...": the stops are the values before the first mention
+        stops: list[int] = []
+        if segs and _EACH.match(segs[0].text):
+            first = ms[0].start if ms else len(toks)
+            stops = [i for i in range(first) if toks[i].kind in ("quoted", "tuple") and toks[i].text.lower() not in self.names]
+            stops = stops if len(stops) >= 2 else []
+        cue_nums = set()
+        for sg in segs:
+            for rx in (_RETRY, _REPEAT):
+                for mm in rx.finditer(sg.text):
+                    n = next((g for g in mm.groups() if g), None) or ""
+                    cue_nums.update(i for i in sg.toks if toks[i].kind == "number" and
+                                    (toks[i].text == _num(n) or toks[i].stem == n.lower()))
+        # values belong to the mention around them, else the nearest before that can take them, else the next
+        for i, t in enumerate(toks):
+            if t.kind not in ("quoted", "number", "tuple") or i in cue_nums:
+                continue
+            if t.kind == "quoted" and t.text.lower() in self.names:
+                continue
+            seg = next((sg for sg in segs if i in sg.toks), None)
+            if seg is None:
+                continue
+            if i in stops:
+                continue
+            owner = next((m for m in ms if m.start <= i <= m.end and _takes(m.node, t)), None) or _owner(toks, i, seg.mentions)
+            if owner is None and not _CONDITIONAL.match(seg.text):
+                before = [m for m in ms if m.end < seg.toks[0]]
+                prev = next((m for m in reversed(before) if _takes(m.node, t)), None)
+                if prev is not None and not seg.mentions and prev is before[-1]:
+                    owner = prev  # a list: "visit "T1", "T2" and "T3"", "drive to (2, 1), then to (7, 4)"
+                elif prev is not None:
+                    seg.ellipsis.setdefault(prev.node.name, (i, prev.node, []))[2].append(i)  # "..., then to pose "side""
+            if owner is not None:
+                owner.values.append(i)
+        if not ms:
+            vals = [i for i, t in enumerate(toks) if t.kind in ("quoted", "tuple") or (t.kind == "number" and i not in cue_nums)]
+            if len(vals) >= 2:
+                self.pending_values.append((toks, vals))
+            else:
+                self.orphans += [(toks, i) for i in vals]
+        self._build(toks, segs, (toks, stops) if len(stops) >= 2 else None)
+
+    def _build(self, toks, segs: list[Seg], stops=None) -> None:
+        start = len(self.items)
+        br: dict[str, list[Node]] = {"main": [], "then": [], "else": [], "recovery": []}
+        last: dict[str, int] = {k: 0 for k in br}  # where each branch's last segment's items begin
+        mode = "main"
+        open_from = 0  # main: items after the last loop built in this sentence
+        cond = guard = None
+        rec_scope, again = None, None
+        lead = None  # "Repeat 20 times: ...": the rest of the sentence is repeated
+        until_cond, until_from = None, 0  # "Repeat until C: A, B"
+        first = segs[0].text if segs else ""
+        each, before_each, is_first = _EACH.match(first), _BEFORE_EACH.match(first), bool(_FIRST.match(first))
+        for si, sg in enumerate(segs):
+            t = sg.text
+            cue = _RETRY.search(t) or _REPEAT.search(t)
+            retry = bool(_RETRY.search(t))
+            n = (next((g for g in cue.groups() if g), None) or ("2" if "twice" in t.lower() else "3")) if cue else None
+            if si == 0 and len(segs) > 1 and not sg.mentions and cue and not _EACH.match(t):
+                lead = (retry, n)
+                continue
+            fail = _FAILURE.match(t)
+            if fail or (_IF.match(t) and _FAILS.search(t)):
+                rec_scope = "sentence" if br["main"] else "job"
+                mode = "recovery"
+                after = fail.end() if fail else len(t)
+                br["recovery"].extend(self.leaves(toks, [m for m in sg.mentions if _char_at(sg, toks, m.start) >= after]))
+                continue
+            if _ELSE.match(t):
+                if cond is not None:
+                    mode = "else"
+                elif br[mode] and _cond_leaf(br[mode][-1], self.nodes):
+                    guard = br[mode].pop()  # "check that C, otherwise A": Fallback(C, A)
+                    mode = "else"
+                if mode == "else":
+                    last["else"] = len(br["else"])
+                    br["else"].extend(self.leaves(toks, sg.mentions))
+                    continue
+            if _IF.match(t):
+                cms = [m for m in sg.mentions if m.node.category == "Condition"]
+                c = self.leaves(toks, cms[:1]) if cms else self._value_condition(toks, sg)
+                if c and br[mode] and br[mode][-1].tag == c[0].tag and not br[mode][-1].children:
+                    c[0].attrs = {**br[mode].pop().attrs, **c[0].attrs}  # "checks C with ...; if C, ...": one check
+                if c:
+                    cond, mode = c[0], "then"
+                    last["then"] = len(br["then"])
+                    br["then"].extend(self.leaves(toks, [m for m in sg.mentions if m not in cms[:1]]))
+                    continue
+            ms = [m for m in sg.mentions if not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[2]]
+            parts = [(m.start, self.leaves(toks, [m])) for m in ms] + \
+                [(pos, [Node(nd.name, assign(nd, toks, vs)[0])]) for pos, nd, vs in sg.ellipsis.values()]
+            new = [x for _, xs in sorted(parts, key=lambda p: p[0]) for x in xs]
+            if _UNTIL.match(t):
+                cms = [x for x in new if _cond_leaf(x, self.nodes)]
+                if cms:
+                    others = [x for x in new if x is not cms[0]]
+                    if not br["main"][open_from:] and si + 1 < len(segs) and mode == "main":
+                        until_cond, until_from = cms[0], len(br["main"])
+                        br["main"].extend(others)
+                        continue
+                    cur = br[mode]
+                    body = cur[max(last[mode], open_from if mode == "main" else 0):] or cur[-1:]
+                    loop = Node("RetryUntilSuccessful", {"num_attempts": _num(n) if (cue and retry) else "-1"},
+                                [seq(body + others + cms[:1])])
+                    del cur[len(cur) - len(body):]
+                    cur.append(loop)
+                    if mode == "main":
+                        open_from = len(cur)
+                    continue
+            cur = br[mode]
+            if cue:
+                if mode == "recovery" and not new and (_AGAIN.search(t) or (si and _AGAIN.search(segs[si - 1].text))):
+                    again = n  # "..., then try again, at most 4 attempts"
+                    continue
+                refs = (not retry) and bool(new) and (bool(_REF.search(t)) or all(x.tag in _tags(cur + self.items) for x in new))
+                if new and not refs:
+                    at = _cue_token(toks, sg, cue)
+                    before = [m for m in sg.mentions if m.start < at]
+                    if len(sg.mentions) > 1 and before:
+                        # "spray 50 ml of cleaner and wipe the pane 2 times": the pane is wiped twice
+                        k = sum(len(assign(m.node, toks, m.values)) for m in before[:-1])
+                        kk = k + len(assign(before[-1].node, toks, before[-1].values))
+                        new = new[:k] + [self._wrap(new[k:kk], retry, n)] + new[kk:]
+                        last[mode] = len(cur)
+                        cur.extend(new)
+                        continue
+                    last[mode] = len(cur)
+                    cur.append(self._wrap(new, retry, n))
+                    continue
+                # the cue is about what came before: the last segment's items, or (its own sentence) the job so far
+                if cur:
+                    frm = last[mode] if retry else (open_from if mode == "main" else last[mode])
+                    grp = cur[frm:] or cur[-1:]
+                    del cur[len(cur) - len(grp):]
+                elif mode == "main" and self.items:
+                    frm = self.first_done if not retry else len(self.items) - 1
+                    grp = self.items[frm:]
+                    del self.items[frm:]
+                    start = len(self.items)
+                else:
+                    grp = []
+                if grp:
+                    last[mode] = len(cur)
+                    cur.append(self._wrap(grp, retry, n))
+                    if mode == "main":
+                        open_from = len(cur)
+                continue
+            if new:
+                last[mode] = len(cur)
+                cur.extend(new)
+        sent = br["main"]
+        if guard is not None:
+            sent.append(Node("Fallback", {}, [guard, seq(br["else"])]) if br["else"] else guard)
+        if until_cond is not None:
+            body = sent[until_from:]
+            sent = sent[:until_from] + [Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [seq(body + [until_cond])])]
+        if cond is not None:
+            if br["else"]:
+                sent.append(Node("IfThenElse", {}, [cond, seq(br["then"]) if br["then"] else Node("AlwaysSuccess"),
+                                                    seq(br["else"])]))
+            elif br["then"]:
+                sent.append(Node("Fallback", {}, [_negate(cond), seq(br["then"])]))
+            else:
+                sent.append(cond)
+        if lead is not None and sent:
+            sent = [self._wrap(sent, lead[0], lead[1])]
+        if before_each is not None and sent:
+            if self._insert_before(before_each.group(1), sent):
+                sent = []
+        if each is not None:
+            sent = self._each(each.group(1) or each.group(2), sent, stops)
+        rec = br["recovery"]
+        if rec:
+            if rec_scope == "sentence" and sent:
+                sent = [self._recover(sent, rec, again)]
+            else:
+                job = self.items[start:] if False else self.items + sent
+                self.items, start, self.first_done = [], 0, 0
+                sent = [self._recover(job, rec, again)] if job else rec
+        self.items[start:] = self.items[start:] + sent
+        if is_first:
+            self.first_done = len(self.items)
+
+    def _recover(self, job: list[Node], rec: list[Node], again: str | None) -> Node:
+        """Fallback(the job, the recovery); "then try again, at most N attempts": the recovery fails so that
+        the retry around them ticks the job again."""
+        if again is None:
+            return Node("Fallback", {}, [seq(job), seq(rec)])
+        return Node("RetryUntilSuccessful", {"num_attempts": _num(again)},
+                    [Node("Fallback", {}, [seq(job), Node("ForceFailure", {}, [seq(rec)])])])
+
+    def _value_condition(self, toks, sg: Seg) -> list[Node]:
+        """ "If it is "red", ...": the one palette condition that takes the clause's value, with it."""
+        vals = [i for i in sg.toks if toks[i].kind in ("quoted", "number")]
+        if not vals:
+            return []
+        fits = [n for n in self.nodes if n.category == "Condition" and n.name not in self.used
+                and any(_takes(n, toks[i]) for i in vals)]
+        if len(fits) != 1:
+            return []
+        self.used.add(fits[0].name)
+        return [Node(fits[0].name, assign(fits[0], toks, vals)[0])]
+
+    def _insert_before(self, noun: str, guard: list[Node]) -> bool:
+        """ "Before each move, check C, otherwise A": the guard before every leaf the noun names (a move:
+        the palette's moving actions)."""
+        s = stem(noun)
+        names = {n.name for n in self.nodes if n.category == "Action" and
+                 (any(same_word(s, w) for w in n.words) or (s in _SYN.get("go", ()) and n.verb in _SYN.get("go", ())))}
+        hit = False
+
+        def walk(items: list[Node]) -> list[Node]:
+            nonlocal hit
+            out = []
+            for it in items:
+                if it.tag in names and not it.children:
+                    hit = True
+                    out.append(seq([Node(g.tag, dict(g.attrs), list(g.children)) for g in guard] + [it]))
+                else:
+                    it.children = walk(it.children)
+                    out.append(it)
+            return out
+        self.items = walk(self.items)
+        return hit
+
+    def _wrap(self, grp: list[Node], retry: bool, n: str) -> Node:
+        if retry:
+            return Node("RetryUntilSuccessful", {"num_attempts": _num(n)}, [seq(grp)])
+        return Node("Repeat", {"num_cycles": _num(n)}, [seq(grp)])
+
+    def _each(self, noun: str | None, body: list[Node], stops=None) -> list[Node]:
+        """ "At each X, body": the body once per stop: the stops listed in the sentence itself, else the list
+        of the sentence before (a node written once per value, or values that named no node). The stop's
+        value goes to the body's first leaf that takes it ("drive there"), else to a stop node before it."""
+        if stops is None:
+            for k in range(len(self.items) - 1, -1, -1):
+                run = _run_of_same(self.items, k)
+                if len(run) >= 2:
+                    leaves = [self.items[j] for j in run]
+                    del self.items[run[0]:run[-1] + 1]
+                    out = []
+                    for st in leaves:
+                        b = _copy(body)
+                        same = next((x for x in _leaves(b) if x.tag == st.tag), None)
+                        if same is not None:  # "Rooms ...: at each one, go to the room, ...": that leaf is the stop
+                            same.attrs = {**same.attrs, **st.attrs}
+                            out.append(seq(b))
+                        else:
+                            out.append(seq([st] + b))
+                    return out
+            if self.pending_values:
+                stops = self.pending_values.pop()
+        if stops is None:
+            return body
+        ptoks, vals = stops
+        tok = ptoks[vals[0]]
+        s = stem(noun) if noun else ""
+        byname = {n.name: n for n in self.nodes}
+        inside = [lf for lf in _leaves(body) if lf.tag in byname and _takes(byname[lf.tag], tok)]
+        inside.sort(key=lambda lf: (not any(same_word(s, w) for w in byname[lf.tag].words),
+                                    byname[lf.tag].verb not in _SYN.get("go", ()), bool(lf.attrs)))
+        if inside:
+            target = inside[0]
+            out = []
+            for v in vals:
+                b = _copy(body)
+                lf = next(x for x in _leaves(b) if x.tag == target.tag and x.attrs == target.attrs)
+                lf.attrs = {**assign(byname[target.tag], ptoks, [v])[0], **{k: x for k, x in lf.attrs.items()}}
+                out.append(seq(b))
+            return out
+        node = self._stop_node(noun, tok)
+        if node is None:
+            return body
+        self.used.add(node.name)
+        return [seq([Node(node.name, assign(node, ptoks, [v])[0])] + _copy(body)) for v in vals]
+
+    def _stop_node(self, noun: str | None, tok: Tok | None = None) -> NodeWords | None:
+        acts = [n for n in self.nodes if n.category == "Action" and n.name not in self.used and (tok is None or _takes(n, tok))]
+        if noun:
+            s = stem(noun)
+            hit = [n for n in acts if any(same_word(s, w) for w in n.words)]
+            if hit:
+                return hit[0]
+        moves = [n for n in acts if n.verb in _SYN.get("go", set())]
+        if moves:
+            return moves[0]
+        return acts[0] if (acts and tok is not None) else None  # the one action that takes such values
+
+    def tree(self) -> Node | None:
+        if not self.items:
+            return None
+        # a value of a sentence that named no node goes to a port its words name ("patient "P-0457"" → patient_id)
+        byname = {n.name: n for n in self.nodes}
+        for toks, i in self.orphans:
+            ctx = _context(toks, i)
+            for lf in _leaves(self.items):
+                nd = byname.get(lf.tag)
+                p = next((p for p in (nd.ports if nd else []) if p.name not in lf.attrs and _fits(p, toks[i])
+                          and _affinity(p, ctx)), None)
+                if p is not None:
+                    lf.attrs[p.name] = toks[i].text
+                    break
+        return seq(self.items) if len(self.items) > 1 else self.items[0]
+
+
+def _cue_token(toks: list[Tok], sg: Seg, cue) -> int:
+    """The token where a cue found in the segment's text begins."""
+    pos = 0
+    for i in sg.toks:
+        if pos >= cue.start():
+            return i
+        pos += len(toks[i].text) + 1
+    return sg.toks[-1]
+
+
+def _leaves(items: list[Node]) -> list[Node]:
+    out = []
+    for it in items:
+        out += _leaves(it.children) if it.children else [it]
+    return out
+
+
+def _owner(toks: list[Tok], i: int, ms: list[Mention]) -> Mention | None:
+    """The segment's mention that value i belongs to: a port named by the words around it first ("0.75 liters"
+    → the node with a ``liters`` port), then the nearest mention before it, then the nearest after."""
+    best, bk = None, None
+    for m in ms:
+        node = m.node
+        if not _takes(node, toks[i]):
+            continue
+        aff = max((_affinity(p, _context(toks, i)) + _same_kind(p, toks[i]) for p in node.ports
+                   if toks[i].kind == "tuple" or _fits(p, toks[i])), default=0.0)
+        dist = (i - m.end) if m.end < i else 1000 + (m.start - i)
+        key = (-aff, dist)
+        if bk is None or key < bk:
+            best, bk = m, key
+    return best
+
+
+def _copy(items: list[Node]) -> list[Node]:
+    return [Node(n.tag, dict(n.attrs), _copy(n.children)) for n in items]
+
+
+def _tags(items: list[Node]) -> set[str]:
+    out = set()
+    for it in items:
+        out.add(it.tag)
+        out |= _tags(it.children)
+    return out
+
+
+def _takes(node: NodeWords, tok: Tok) -> bool:
+    if tok.kind == "tuple":
+        return bool(_coord_ports(node, len(tok.parts)))
+    return any(_fits(p, tok) for p in node.ports)
+
+
+def _char_at(sg: Seg, toks: list[Tok], i: int) -> int:
+    """Where token i begins in the segment's text."""
+    return len(" ".join(toks[j].text for j in sg.toks[: sg.toks.index(i)])) if i in sg.toks else 0
+
+
+def _run_of_same(items: list[Node], k: int) -> list[int]:
+    """The indices of the run of leaves of one node type (one written per value of a list) ending at k."""
+    it = items[k]
+    if it.children or not it.attrs:
+        return []
+    j = k
+    while j - 1 >= 0 and items[j - 1].tag == it.tag and not items[j - 1].children \
+            and set(items[j - 1].attrs) == set(it.attrs):
+        j -= 1
+    return list(range(j, k + 1))
+
+
+def _cond_leaf(n: Node, nodes: list[NodeWords]) -> bool:
+    conds = {x.name for x in nodes if x.category == "Condition"}
+    return n.tag in conds or (n.tag == "Inverter" and n.children and n.children[0].tag in conds)
+
+
+def _negate(n: Node) -> Node:
+    return n.children[0] if n.tag == "Inverter" else Node("Inverter", {}, [n])
+
+
+_SUMMARY = re.compile(r"^(?:the (?:robot|drone|rover|arm|vehicle|agent)(?:'s (?:job|task) is| is tasked| has| must| needs)"
+                      r"|the (?:task|goal|job|mission) (?:is|of))\b", re.I)
+_LIST_SENTENCE = re.compile(r"\b(?:available (?:actions|nodes|skills)|actions|nodes|skills|conditions?|use|using|palette)\b", re.I)
+
+
+def _is_list_sentence(s: str, names: set[str]) -> bool:
+    """ "The available actions are: "A", "B"" / "Use "A" and "B"." / "Actions: ...": the quoted names and a few
+    words, naming the palette rather than the job."""
+    qs = G.quoted_in(s)
+    if not qs or not any(q.lower() in names for q in qs):
+        return False
+    rest = G.without_quoted(s)
+    words = re.findall(r"[A-Za-z]+", rest)
+    return bool(_LIST_SENTENCE.search(rest)) and len(words) <= 8
+
+
+def draft(description: str, palette) -> str | None:
+    """The draft tree's XML for the description on the palette, or None (no palette node is mentioned)."""
+    if palette is None or not description:
+        return None
+    d = _Draft(description, palette)
+    text = re.sub(r"\s+", " ", description)
+    # "The available actions are: ..." names the palette, not the job (the paper's tasks put it last)
+    m = re.search(r"\bthe available actions are\b", text, re.I)
+    body = text[: m.start()] if m else text
+    body = _MID_EACH.sub("\n", body)
+    sents = sentences(body)
+    if len(sents) > 1 and _SUMMARY.match(sents[0]):
+        # "The robot is tasked to inspect the welds ...": a summary of the steps the next sentences give; its
+        # values may still fill a port their words name
+        toks = tokens(sents[0])
+        d.orphans += [(toks, i) for i, t in enumerate(toks) if t.kind in ("quoted", "number", "tuple")]
+        sents = sents[1:]
+    for s in sents:
+        for part in re.split(r"(?<=[.!?])\s*;\s*|\s*;\s*(?=(?:then|finally|after that)\b)", s):
+            if part and not _is_list_sentence(part, d.names):
+                d.sentence(part)
+    t = d.tree()
+    return to_xml(t) if t is not None else None
