@@ -224,7 +224,8 @@ def test_samples_are_simulated_on_a_task(tiny_model_dir):
     """With a task and several samples, each valid tree goes to the simulator; a
     random model's trees fail the task, so every sample is drawn and none is ok."""
     res = generate(GenerationRequest(task_id="t1-navigation", model=str(tiny_model_dir), samples=2, sim_seeds=[1], shots=1,
-                                     temperature=1.0, seed=5, grammar=SMALL, max_new_tokens=700, repair=1, rounds=1))
+                                     temperature=1.0, seed=5, grammar=SMALL, max_new_tokens=700, repair=1, rounds=1,
+                                     draft=False))
     sims = [a.simulation for a in res.attempts if a.simulation is not None]
     # two candidates in one batch, both simulated and failing; then one repair prompted with the
     # simulation's verdict, simulated too
@@ -244,3 +245,43 @@ def test_more_rounds_only_where_the_simulator_judges(tiny_model_dir, typed_palet
                                      samples=2, rounds=3, temperature=1.0, seed=1, grammar=SMALL, max_new_tokens=120,
                                      repair=0))
     assert res.selection["rounds"] == 1 and res.selection["of"] == 2 and len(res.attempts) == 2
+
+
+DRAFT_PALETTE = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="DriveTo"><input_port name="x" type="double"/><input_port name="y" type="double"/></Action>
+  <Action ID="TakeSample"><input_port name="depth_cm" type="int"/></Action>
+  <Action ID="ReturnToLander"/>
+</TreeNodesModel></root>"""
+DRAFT_DESCRIPTION = ("Drive to (2, 1), then to (7.5, -4). At each point, take a sample 30 cm deep, trying up to 2 times. "
+                     'In case of failure, return to the lander. Use "DriveTo", "TakeSample" and "ReturnToLander".')
+
+
+def test_the_search_ranks_the_rule_based_draft_and_says_when_it_won(tiny_model_dir, tmp_path):
+    """A random model's trees cover little of the description; the draft covers it all, so it wins and the
+    selection says so. --no-draft ranks only decoded trees, and one sample never has a draft."""
+    from treewright.gen.draft import draft
+
+    f = tmp_path / "rover.xml"
+    f.write_text(DRAFT_PALETTE)
+    pal = Palette.from_files([f])
+    req = dict(description=DRAFT_DESCRIPTION, palette=pal, model=str(tiny_model_dir), grammar=SMALL,
+               max_new_tokens=60, repair=0, seed=3)
+    res = generate(GenerationRequest(samples=2, **req))
+    won = res.attempts[res.selection["candidate"]]
+    assert won.draft and won.stop == "draft" and "rule-based draft" in res.selection["reason"]
+    assert res.ok and res.text == draft(DRAFT_DESCRIPTION, pal) and res.selection["coverage"]["actions_missing"] == []
+    assert [a.draft for a in res.attempts] == [False, False, True] and res.selection["of"] == 2
+    off = generate(GenerationRequest(samples=2, draft=False, **req))
+    assert not any(a.draft for a in off.attempts) and "draft" not in off.selection["reason"]
+    one = generate(GenerationRequest(samples=1, **req))
+    assert len(one.attempts) == 1 and not one.attempts[0].draft
+
+
+def test_on_a_task_the_draft_is_simulated_like_the_decoded_trees(tiny_model_dir):
+    """t1's description is a list of points: the draft visits them in order, the simulator passes it, and it
+    is returned; the random model's trees fail."""
+    res = generate(GenerationRequest(task_id="t1-navigation", model=str(tiny_model_dir), samples=2, sim_seeds=[1],
+                                     temperature=1.0, seed=5, grammar=SMALL, max_new_tokens=200, repair=0, rounds=1))
+    won = res.attempts[res.selection["candidate"]]
+    assert won.draft and won.simulation["passed"] and res.ok
+    assert "simulation passed 1/1 seeds" in res.selection["reason"] and "rule-based draft" in res.selection["reason"]

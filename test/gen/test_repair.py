@@ -21,7 +21,7 @@ WRONG_ORDER = GOOD.replace('<MoveTo x="2" y="3"/>', "@").replace('<MoveTo x="4" 
 
 
 def _request(model, **kw):
-    kw = {"repair": 1, "samples": 1} | kw
+    kw = {"repair": 1, "samples": 1, "draft": False} | kw  # the model's trees and their edits, not the draft
     return GenerationRequest(task_id=TASK, model=str(model), simulate=True, sim_seeds=[1],
                              constrain=False, max_new_tokens=220, shots=0, **kw)
 

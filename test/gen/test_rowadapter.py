@@ -93,7 +93,8 @@ def test_a_mixed_batch_decodes_each_adapters_greedy_tree_and_one_sample_only_the
 
 def test_generate_takes_half_its_candidates_from_the_mix_and_one_sample_from_the_own(tiny_model_dir, own, mix):
     req = dict(description="Move to (1, 2), then to (3, 4).", palette=PAL, model=str(tiny_model_dir), adapter=str(own),
-               mix_adapter=str(mix), repair=0, rounds=1, max_new_tokens=40)
+               mix_adapter=str(mix), repair=0, rounds=1, max_new_tokens=40,
+               draft=False)  # the decoded rows only (the draft: test_gen)
     res = generate(GenerationRequest(samples=4, **req))
     assert [a.mix for a in res.attempts] == [False, False, True, True]
     assert res.model["mix_adapter"] == str(mix)

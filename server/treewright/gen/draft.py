@@ -37,7 +37,9 @@ _STOP = {"a", "an", "the", "is", "are", "has", "have", "in", "into", "to", "at",
 _VERB_GROUPS = [
     {"go", "goto", "move", "drive", "travel", "navigate", "head", "visit", "approach", "reach", "fly", "walk",
      "proceed", "patrol", "roll", "sail", "swim", "transit", "enter", "follow", "cross"},
-    {"set", "adjust", "lower", "raise", "change", "tune", "configure", "switch", "turn"},
+    {"adjust", "change", "tune", "configure"},
+    {"lower", "down", "descend", "sink"},
+    {"raise", "up", "lift", "hoist", "ascend", "climb"},
     {"pick", "grasp", "grab", "take", "collect", "fetch", "lift", "get", "retrieve"},
     {"place", "put", "drop", "deposit", "release", "set", "leave", "stow"},
     {"scan", "inspect", "examine", "survey", "check", "look", "read"},
@@ -51,9 +53,15 @@ _VERB_GROUPS = [
     {"drill", "bore"},
     {"clean", "scrub", "brush", "wash", "wipe"},
     {"load", "fill"},
-    {"unload", "empty"},
+    {"unload", "empty", "dump", "drain", "discharge"},
+    {"cut", "trim", "prune", "clip", "snip", "chop"},
+    {"stop", "halt", "abort", "cancel", "freeze"},
+    {"spray", "rinse", "hose", "squirt"},
+    {"tamp", "firm", "compact", "press"},
 ]
 _SYN: dict[str, set[str]] = {}
+#: words that stand for a verb only after its noun ("blade up"), never alone ("picks up a tip")
+_PARTICLES = {"up", "down"}
 
 
 def stem(w: str) -> str:
@@ -74,6 +82,17 @@ def stem(w: str) -> str:
     if len(w) > 3 and w.endswith("e"):
         w = w[:-1]
     return w
+
+
+#: verbs that a more particular verb may stand for, one way only: "lower the forks" sets their height, but
+#: "lower" and "raise" are no synonyms of each other
+_BROADER = {stem(k): {stem(x) for x in v} for k, v in {
+    "set": ("lower", "raise", "adjust", "change", "tune", "configure", "switch", "turn"),
+}.items()}
+
+
+def _synonyms(verb: str) -> set[str]:
+    return _SYN.get(verb, set()) | _BROADER.get(verb, set())
 
 
 for _g in _VERB_GROUPS:
@@ -110,7 +129,7 @@ _TOKEN = re.compile(
     r'"(?P<q1>[^"\n]{1,200})"|\u201c(?P<q2>[^\u201d\n]{1,200})\u201d|(?<![A-Za-z0-9])\'(?P<q3>[^\'\n]{1,200})\'(?![A-Za-z0-9])'
     r"|\((?P<tup>\s*-?\d+(?:\.\d+)?(?:\s*,\s*-?\d+(?:\.\d+)?){1,3}\s*)\)"
     r"|(?P<num>(?<![A-Za-z0-9_.])-?\d+(?:\.\d+)?(?![A-Za-z]))"
-    r"|(?P<word>[A-Za-z][A-Za-z0-9_'-]*)"
+    r"|(?P<word>[A-Za-z][A-Za-z0-9_']*(?:-\d[A-Za-z0-9]*)*)"
     r"|(?P<punct>[,;:.!?()])")
 
 
@@ -178,6 +197,7 @@ class Mention:
     score: float
     negated: bool = False
     values: list = field(default_factory=list)  # token indices
+    nouns_only: bool = False  # found by nouns without the verb ("bore a hole" → DrillHole)
 
 
 _BOUNDARY = {",", ";", ":"}
@@ -186,7 +206,8 @@ _CONNECTORS = {"then", "and", "first", "firstly", "next", "finally", "lastly", "
 _BOUND_WORDS = {"then", "until", "otherwise", "else", "before", "after", "if", "unless", "when", "while"}
 
 
-def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set[str] | None = None) -> Mention | None:
+def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set[str] | None = None,
+           heads: set[int] | None = None) -> Mention | None:
     """The mention of ``node`` whose first word is token i, or None. ``unique``: the words of this node that no
     other palette node has (a noun alone may mention it: "bore a hole" → DrillHole)."""
     t = toks[i]
@@ -197,10 +218,9 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     if t.kind != "word":
         return None
     first = next((k for k, w in enumerate(node.words) if same_word(t.stem, w)), None)
-    if first is not None:
-        pass
-    elif node.verb is not None and t.stem in _SYN.get(node.verb, ()):
-        first = 0
+    if first is None and node.verb is not None and t.stem in _synonyms(node.verb) and t.stem not in _PARTICLES \
+            and not (i > 0 and toks[i - 1].text.lower() in ("the", "a", "an", "this", "that")):
+        first = 0  # a robot verb standing for the ID's verb (not a noun: "do the following")
     if first is None:
         return None
     got = {first: i}
@@ -214,8 +234,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
             break
         if tj.kind == "word" and j not in used:
             for k, w in enumerate(node.words):
-                if k not in got and same_word(tj.stem, w):
-                    got[k] = j
+                if k not in got and (same_word(tj.stem, w) or (k == 0 and node.verb is not None and tj.stem in _synonyms(node.verb))):
+                    got[k] = j  # "blade down" → LowerBlade: a verb's particle after its noun
                     break
         j += 1
     n = len(got)
@@ -224,7 +244,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     verb_ok = node.verb is not None and 0 in got
     nouns_ok = node.verb is not None and not verb_ok and (
         (n >= 2 and n >= len(node.words) - 1)
-        or (n == 1 and len(node.words) <= 2 and len(toks[i].stem) >= 4 and unique is not None and toks[i].stem in unique))
+        or (n == 1 and len(node.words) <= 2 and unique is not None and toks[i].stem in unique
+            and (len(toks[i].stem) >= 4 or (heads is not None and i in heads))))
     if not full and not nouns_ok and not (verb_ok and (toks[i].stem == node.verb or len(node.words) <= 2 or n >= 2)):
         return None
     if node.category == "Condition" and not full:
@@ -235,14 +256,15 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
                                               (-0.3 if verb_ok else 0))
     neg = any(toks[k].kind == "word" and toks[k].text.lower() in ("not", "no", "isn't", "aren't", "never")
               for k in range(max(0, i - 1), end + 1))
-    return Mention(node, i, end, score, neg and node.category == "Condition")
+    return Mention(node, i, end, score, neg and node.category == "Condition", nouns_only=not full and nouns_ok)
 
 
 def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
     """The palette nodes the sentence mentions, in order; each word stands for one node at most (the best
     match first: an ID's every word before a verb alone)."""
     own = {n.name: {w for w in n.words if not any(w in o.words for o in nodes if o is not n)} for n in nodes}
-    found = [m for i in range(len(toks)) for n in nodes if (m := _match(n, toks, i, set(), own[n.name]))]
+    heads = {sg[0] for sg in _segments(toks) if sg}  # a step's first word is its verb ("dry for 45 seconds")
+    found = [m for i in range(len(toks)) for n in nodes if (m := _match(n, toks, i, set(), own[n.name], heads))]
     found.sort(key=lambda m: (-m.score, m.start))
     used: set[int] = set()
     out = []
@@ -251,7 +273,7 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
         if words & used:
             continue
         # re-match around the words taken: a node whose words another node took is no mention
-        mm = _match(m.node, toks, m.start, used, own[m.node.name])
+        mm = _match(m.node, toks, m.start, used, own[m.node.name], heads)
         if mm is None:
             continue
         out.append(mm)
@@ -265,6 +287,7 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
                 toks[k].kind == "punct" and toks[k].text in (",", ";", ":") for k in range(prev.end, m.start)) \
                 and ((toks[m.start].kind == "quoted") != (toks[prev.start].kind == "quoted")) and m.start - prev.end <= 8:
             merged[-1] = Mention(m.node, prev.start, m.end, max(prev.score, m.score), prev.negated or m.negated)
+            merged[-1].nouns_only = False
             continue
         merged.append(m)
     return merged
@@ -411,6 +434,8 @@ class Node:
     tag: str
     attrs: dict = field(default_factory=dict)
     children: list = field(default_factory=list)
+    stop: bool = False  # a Sequence of one stop of a list (its move, then its steps): a later "at each" adds to it
+    per_stop: bool = False  # a step "at each stop" of the list in its sentence
 
 
 def seq(items: list[Node], tag: str = "Sequence") -> Node:
@@ -439,14 +464,18 @@ _N = r"(\d+|" + "|".join(sorted(G.NUMBER_WORDS, key=len, reverse=True)) + r")"
 _RETRY = re.compile(r"\b(?:up to|at most|a maximum of|maximum|max\.?|no more than)\s+" + _N +
                     r"\s+(?:attempts?|times|tries|retries)\b|\b" + _N + r"\s+(?:attempts|tries)\b|\bretry(?:ing)?\s+"
                     + _N + r"\s+times\b", re.I)
+#: what may follow a count and refer back to the step: "up to 3 attempts per grab"
+_CUE_TAIL = re.compile(r"\s*(?:per|each|for each|for every|every|a)\s+[A-Za-z]+", re.I)
 _REPEAT = re.compile(r"\b" + _N + r"\s+times\b|\btwice\b|\bthrice\b", re.I)
 _FAILURE = re.compile(r"^(?:and\s+)?(?:in case of (?:a )?failure|if anything (?:else )?fails|on failure|if (?:that|this|it) "
                       r"(?:still )?fails|if (?:all|every) (?:attempts?|tries) fail|should (?:anything|it|that) fail"
                       r"|if something goes wrong|if any step fails|on any failure|upon failure|if it does not work)\b", re.I)
 _IF = re.compile(r"^(?:and\s+|then\s+)?(?:if|when|whenever|in case)\b", re.I)
 _ELSE = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else|if not|if it (?:is|does) not|when not)\b", re.I)
-_EACH = re.compile(r"^(?:then\s+)?(?:at|for|in|on)\s+(?:each|every)\s+(?:one\b|of\s+(?:them|these|those|the\s+([A-Za-z]+))"
+_EACH = re.compile(r"^(?:then\s+)?(?:at|for|in|on)\s+(?:each|every)\s+(?:one\b|of\s+(?:them|these|those|(?:the\s+)?([A-Za-z]+))"
                    r"|([A-Za-z]+))", re.I)
+#: "..., dropping salt at each stop": the step is done at every stop of the list it follows
+_PER_STOP = re.compile(r"\b(?:at|after|for|on)\s+(?:each|every)\s+(?:one|of them|[A-Za-z]+)\b", re.I)
 #: "Rooms "312", "314": at each one, ..." / "..., and at each one ...": the list and its steps are two sentences
 _MID_EACH = re.compile(r"(?:\s*[,;:]\s*(?:and\s+)?|\s+and\s+)(?=(?:at|for|on)\s+(?:each|every)\b)", re.I)
 _FAILS = re.compile(r"\b(?:fails?|failed|cannot|can't|can not|could not|couldn't|unable|does not work|doesn't work"
@@ -502,6 +531,7 @@ class _Draft:
         self.first_done = 0  # items before this index are a "first" step a later "repeat" leaves out
         self.pending_values: list[tuple[list[Tok], list[int]]] = []
         self.orphans: list[tuple[list[Tok], int]] = []  # values of sentences that mention no node
+        self.summary: set[str] | None = None  # the first sentence is a summary: the nodes the others name
         self.used: set[str] = set()
 
     def leaves(self, toks, ms: list[Mention]) -> list[Node]:
@@ -516,18 +546,29 @@ class _Draft:
     def sentence(self, text: str) -> None:
         toks = tokens(text)
         ms = mentions(toks, self.nodes)
+        if self.summary is not None:
+            ms = [m for m in ms if m.node.name not in self.summary and not m.nouns_only]
+            self.summary = None
         segs = [Seg(" ".join(toks[i].text for i in sg), sg, [m for m in ms if sg[0] <= m.start <= sg[-1]])
                 for sg in _segments(toks)]
         # "At each of the beds "bed A", "bed B" and "bed C", ...": the stops are the values before the first mention
         stops: list[int] = []
         if segs and _EACH.match(segs[0].text):
             first = ms[0].start if ms else len(toks)
-            stops = [i for i in range(first) if toks[i].kind in ("quoted", "tuple") and toks[i].text.lower() not in self.names]
+            stops = [i for i in range(first) if toks[i].kind in ("quoted", "tuple", "number")
+                     and toks[i].text.lower() not in self.names]
             stops = stops if len(stops) >= 2 else []
         cue_nums = set()
         for sg in segs:
             for rx in (_RETRY, _REPEAT):
                 for mm in rx.finditer(sg.text):
+                    tail = _CUE_TAIL.match(sg.text, mm.end())
+                    a, b = _cue_token(toks, sg, mm.start()), _cue_token(toks, sg, tail.end() if tail else mm.end())
+                    inside = [m for m in sg.mentions if a <= m.start < b and m.nouns_only is False
+                              and toks[m.start].kind == "word" and a < m.start]
+                    for m in inside:  # "(up to 3 attempts per grab)": the grab is the step before, not another
+                        sg.mentions.remove(m)
+                        ms.remove(m)
                     n = next((g for g in mm.groups() if g), None) or ""
                     cue_nums.update(i for i in sg.toks if toks[i].kind == "number" and
                                     (toks[i].text == _num(n) or toks[i].stem == n.lower()))
@@ -550,14 +591,22 @@ class _Draft:
                     owner = prev  # a list: "visit "T1", "T2" and "T3"", "drive to (2, 1), then to (7, 4)"
                 elif prev is not None:
                     seg.ellipsis.setdefault(prev.node.name, (i, prev.node, []))[2].append(i)  # "..., then to pose "side""
+                elif t.kind == "tuple":
+                    # "plow to (0, 0), then (25, 0)": a point goes to the palette's node that takes points
+                    movers = [n for n in self.nodes if n.category == "Action" and _takes(n, t)]
+                    movers.sort(key=lambda n: n.verb not in _SYN.get("go", ()))
+                    if movers:
+                        seg.ellipsis.setdefault(movers[0].name, (i, movers[0], []))[2].append(i)
             if owner is not None:
                 owner.values.append(i)
-        if not ms:
-            vals = [i for i, t in enumerate(toks) if t.kind in ("quoted", "tuple") or (t.kind == "number" and i not in cue_nums)]
-            if len(vals) >= 2:
-                self.pending_values.append((toks, vals))
-            else:
-                self.orphans += [(toks, i) for i in vals]
+        owned = {v for m in ms for v in m.values} | {v for sg in segs for _p, _n, vs in sg.ellipsis.values() for v in vs}
+        vals = [i for i, t in enumerate(toks) if i not in owned and i not in stops and i not in cue_nums
+                and (t.kind in ("quoted", "tuple", "number")) and not (t.kind == "quoted" and t.text.lower() in self.names)]
+        lists = [i for i in vals if toks[i].kind in ("quoted", "tuple")]
+        if len(lists) >= 2:
+            self.pending_values.append((toks, lists))  # "Prune rows "A3", "A4" and "B1"": the stops of an "at each"
+            vals = [i for i in vals if i not in lists]
+        self.orphans += [(toks, i) for i in vals]
         self._build(toks, segs, (toks, stops) if len(stops) >= 2 else None)
 
     def _build(self, toks, segs: list[Seg], stops=None) -> None:
@@ -577,7 +626,7 @@ class _Draft:
             cue = _RETRY.search(t) or _REPEAT.search(t)
             retry = bool(_RETRY.search(t))
             n = (next((g for g in cue.groups() if g), None) or ("2" if "twice" in t.lower() else "3")) if cue else None
-            if si == 0 and len(segs) > 1 and not sg.mentions and cue and not _EACH.match(t):
+            if not br["main"] and mode == "main" and si + 1 < len(segs) and not sg.mentions and cue and not _EACH.match(t):
                 lead = (retry, n)
                 continue
             fail = _FAILURE.match(t)
@@ -609,7 +658,7 @@ class _Draft:
                     continue
             ms = [m for m in sg.mentions if not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[2]]
             parts = [(m.start, self.leaves(toks, [m])) for m in ms] + \
-                [(pos, [Node(nd.name, assign(nd, toks, vs)[0])]) for pos, nd, vs in sg.ellipsis.values()]
+                [(pos, [Node(nd.name, a) for a in assign(nd, toks, vs)]) for pos, nd, vs in sg.ellipsis.values()]
             new = [x for _, xs in sorted(parts, key=lambda p: p[0]) for x in xs]
             if _UNTIL.match(t):
                 cms = [x for x in new if _cond_leaf(x, self.nodes)]
@@ -667,9 +716,12 @@ class _Draft:
                         open_from = len(cur)
                 continue
             if new:
+                if mode == "main" and _PER_STOP.search(t) and not _EACH.match(t):
+                    for x in new:
+                        x.per_stop = x.tag not in {nd.name for _p, nd, _v in sg.ellipsis.values()}
                 last[mode] = len(cur)
                 cur.extend(new)
-        sent = br["main"]
+        sent = self._per_stop(br["main"])
         if guard is not None:
             sent.append(Node("Fallback", {}, [guard, seq(br["else"])]) if br["else"] else guard)
         if until_cond is not None:
@@ -701,6 +753,21 @@ class _Draft:
         self.items[start:] = self.items[start:] + sent
         if is_first:
             self.first_done = len(self.items)
+
+    def _per_stop(self, sent: list[Node]) -> list[Node]:
+        """ "plow to (0, 0), then (25, 0), dropping salt at each stop": the step after every stop of the list."""
+        ps = [x for x in sent if x.per_stop]
+        if not ps:
+            return sent
+        rest = [x for x in sent if not x.per_stop]
+        for x in ps:
+            x.per_stop = False
+        for k in range(len(rest) - 1, -1, -1):
+            run = _run_of_same(rest, k)
+            if len(run) >= 2:
+                groups = [Node("Sequence", {}, [rest[j]] + _copy(ps), stop=True) for j in run]
+                return rest[:run[0]] + groups + rest[run[-1] + 1:]
+        return sent
 
     def _recover(self, job: list[Node], rec: list[Node], again: str | None) -> Node:
         """Fallback(the job, the recovery); "then try again, at most N attempts": the recovery fails so that
@@ -754,6 +821,11 @@ class _Draft:
         of the sentence before (a node written once per value, or values that named no node). The stop's
         value goes to the body's first leaf that takes it ("drive there"), else to a stop node before it."""
         if stops is None:
+            groups = [x for x in self.items if x.stop]
+            if len(groups) >= 2:  # the stops an earlier sentence made: their steps get this body too
+                for g in groups:
+                    g.children += _copy(body)
+                return []
             for k in range(len(self.items) - 1, -1, -1):
                 run = _run_of_same(self.items, k)
                 if len(run) >= 2:
@@ -765,9 +837,9 @@ class _Draft:
                         same = next((x for x in _leaves(b) if x.tag == st.tag), None)
                         if same is not None:  # "Rooms ...: at each one, go to the room, ...": that leaf is the stop
                             same.attrs = {**same.attrs, **st.attrs}
-                            out.append(seq(b))
+                            out.append(_stop_group(b))
                         else:
-                            out.append(seq([st] + b))
+                            out.append(_stop_group([st] + b))
                     return out
             if self.pending_values:
                 stops = self.pending_values.pop()
@@ -787,13 +859,13 @@ class _Draft:
                 b = _copy(body)
                 lf = next(x for x in _leaves(b) if x.tag == target.tag and x.attrs == target.attrs)
                 lf.attrs = {**assign(byname[target.tag], ptoks, [v])[0], **{k: x for k, x in lf.attrs.items()}}
-                out.append(seq(b))
+                out.append(_stop_group(b))
             return out
         node = self._stop_node(noun, tok)
         if node is None:
             return body
         self.used.add(node.name)
-        return [seq([Node(node.name, assign(node, ptoks, [v])[0])] + _copy(body)) for v in vals]
+        return [_stop_group([Node(node.name, assign(node, ptoks, [v])[0])] + _copy(body)) for v in vals]
 
     def _stop_node(self, noun: str | None, tok: Tok | None = None) -> NodeWords | None:
         acts = [n for n in self.nodes if n.category == "Action" and n.name not in self.used and (tok is None or _takes(n, tok))]
@@ -808,6 +880,8 @@ class _Draft:
         return acts[0] if (acts and tok is not None) else None  # the one action that takes such values
 
     def tree(self) -> Node | None:
+        with_values = {lf.tag for lf in _leaves(self.items) if lf.attrs}
+        self.items = _prune(self.items, {n.name: n for n in self.nodes}, with_values)
         if not self.items:
             return None
         # a value of a sentence that named no node goes to a port its words name ("patient "P-0457"" → patient_id)
@@ -824,14 +898,54 @@ class _Draft:
         return seq(self.items) if len(self.items) > 1 else self.items[0]
 
 
-def _cue_token(toks: list[Tok], sg: Seg, cue) -> int:
-    """The token where a cue found in the segment's text begins."""
+def _coord_sets(node: NodeWords) -> list[list[str]]:
+    names = {p.name.lower(): p.name for p in node.ports}
+    return [[names[x] for x in c[:2]] for c in _COORDS[:3] if all(x in names for x in c[:2])]
+
+
+def _prune(items: list[Node], byname: dict, with_values: set[str]) -> list[Node]:
+    """A coordinate pair is written both or neither (the grammar's rule for the model too); a leaf whose node
+    takes nothing but coordinates is no step without them, and a bare leaf of a node that the tree writes with
+    its values elsewhere refers to those ("... and go on to the next one", "Prune rows ...: at every row, cut")."""
+    out = []
+    for it in items:
+        if it.children:
+            it.children = _prune(it.children, byname, with_values)
+            if not it.children:
+                continue
+            out.append(it)
+            continue
+        nd = byname.get(it.tag)
+        if nd is not None:
+            for pair in _coord_sets(nd):
+                if sum(p in it.attrs for p in pair) == 1:
+                    for p in pair:
+                        it.attrs.pop(p, None)
+            coords = {p for pair in _coord_sets(nd) for p in pair}
+            if coords and coords == {p.name for p in nd.ports} and not it.attrs:
+                continue
+            if not it.attrs and nd.ports and it.tag in with_values:
+                continue
+        out.append(it)
+    return out
+
+
+def _cue_token(toks: list[Tok], sg: Seg, at) -> int:
+    """The token of the segment at character ``at`` of its text (a match: its start)."""
+    at = at if isinstance(at, int) else at.start()
     pos = 0
     for i in sg.toks:
-        if pos >= cue.start():
+        if pos >= at:
             return i
         pos += len(toks[i].text) + 1
-    return sg.toks[-1]
+    return sg.toks[-1] + 1
+
+
+def _stop_group(items: list[Node]) -> Node:
+    n = seq(items)
+    if n.tag == "Sequence" and n.children:
+        n.stop = True
+    return n
 
 
 def _leaves(items: list[Node]) -> list[Node]:
@@ -902,7 +1016,9 @@ def _negate(n: Node) -> Node:
     return n.children[0] if n.tag == "Inverter" else Node("Inverter", {}, [n])
 
 
-_SUMMARY = re.compile(r"^(?:the (?:robot|drone|rover|arm|vehicle|agent)(?:'s (?:job|task) is| is tasked| has| must| needs)"
+_BULLET = re.compile(r"(?:^|(?<=[\s;:.]))[-\u2022*]\s+")
+_ID_LIST = re.compile(r'\(\s*"[^"\n]{1,100}"(?:\s*,\s*(?:and\s+)?"[^"\n]{1,100}")+\s*\)')
+_SUMMARY = re.compile(r"^(?:the behaviou?r tree represents|the (?:robot|drone|rover|arm|vehicle|agent)(?:'s (?:job|task) is| is tasked| has| must| needs)"
                       r"|the (?:task|goal|job|mission) (?:is|of))\b", re.I)
 _LIST_SENTENCE = re.compile(r"\b(?:available (?:actions|nodes|skills)|actions|nodes|skills|conditions?|use|using|palette)\b", re.I)
 
@@ -927,16 +1043,20 @@ def draft(description: str, palette) -> str | None:
     # "The available actions are: ..." names the palette, not the job (the paper's tasks put it last)
     m = re.search(r"\bthe available actions are\b", text, re.I)
     body = text[: m.start()] if m else text
+    # a written procedure: "1) rinse; 2) foam ..." / "- travel ...; - at each one ...": a step a sentence
+    body = G.STEP_MARKER.sub("\n", body)
+    body = _BULLET.sub("\n", body)
+    # ("A", "B", "C"): a list of the palette's IDs in brackets names the palette, not a step
+    body = _ID_LIST.sub(lambda mm: "" if all(q.lower() in d.names for q in G.quoted_in(mm.group())) else mm.group(), body)
     body = _MID_EACH.sub("\n", body)
     sents = sentences(body)
     if len(sents) > 1 and _SUMMARY.match(sents[0]):
-        # "The robot is tasked to inspect the welds ...": a summary of the steps the next sentences give; its
-        # values may still fill a port their words name
-        toks = tokens(sents[0])
-        d.orphans += [(toks, i) for i, t in enumerate(toks) if t.kind in ("quoted", "number", "tuple")]
-        sents = sents[1:]
+        # "The robot is tasked to inspect the welds ...": a summary; the nodes the next sentences name are
+        # their steps, not the summary's, and a noun alone there is the robot ("a mobile manipulator")
+        later = {m.node.name for x in sents[1:] for m in mentions(tokens(x), d.nodes)}
+        d.summary = later
     for s in sents:
-        for part in re.split(r"(?<=[.!?])\s*;\s*|\s*;\s*(?=(?:then|finally|after that)\b)", s):
+        for part in re.split(r"(?<=[.!?])\s*;\s*|\s*;\s*(?=(?:then|finally|after that)\b)", s.strip(" ;")):
             if part and not _is_list_sentence(part, d.names):
                 d.sentence(part)
     t = d.tree()

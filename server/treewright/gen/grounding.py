@@ -74,7 +74,22 @@ _NUMBER_WORD = re.compile(r"\b(" + "|".join(NUMBER_WORDS) + r")\b", re.I)
 #: "no one", "the one that"
 _PRONOUN_ONE = (re.compile(r"\b(?:the|by|next|another|each|every|this|that|which|any|no|last|first|other|new|right|"
                            r"same|red|blue|green|big|small|closest|nearest)\s+(one)\b", re.I),
-                re.compile(r"\b(one)\s+(?:of|by|another|that|which|who)\b", re.I))
+                re.compile(r"\b(one)\s+(?:of|by|another|after|that|which|who)\b", re.I))
+#: "once" as a conjunction, not a count: "Once inside, ...", "once the door is open"
+_CONJUNCTION_ONCE = (re.compile(r"(?:^|[.;:!?]\s+)(once)\b", re.I),
+                     re.compile(r"\b(once)\s+(?:the|it|its|inside|done|finished|there|all|a|an|you|we|they|complete|"
+                                r"completed|arrived|ready|in|at|on|this|that|every|each|he|she|both)\b", re.I),
+                     re.compile(r"\b(once)\s*,", re.I))
+#: the number of a step in a written procedure: "1) ...", "(2) ...", "3. ..." at the start or after ";" / a blank
+STEP_MARKER = re.compile(r"(?:^|(?<=\n)|(?<=[;:.!?]\s))(?:\(\d{1,2}\)|\d{1,2}\)|\d{1,2}\.(?=\s))(?=\s)")
+
+
+def without_step_markers(text: str) -> str:
+    """The text with the numbers of a procedure's steps blanked ("1) rinse; 2) dry" → "  rinse;   dry"); the
+    length is kept, so positions stay."""
+    return STEP_MARKER.sub(lambda m: " " * len(m.group()), text or "")
+
+
 _QUOTED = re.compile(
     r'"([^"\n]{1,200})"'
     r"|(?<![A-Za-z0-9])'([^'\n]{1,200})'(?![A-Za-z0-9])"
@@ -104,9 +119,10 @@ def _add(out: list[str], seen: set[str], v: str) -> None:
 def numbers_in(text: str, words: bool = True) -> list[str]:
     """Numbers as written and (with ``words``) number words as digits, in order of appearance; "one" as a
     pronoun ("the next one", "one of the bins") is no number."""
+    text = without_step_markers(text)
     found = [(m.start(), m.group()) for m in _NUMBER.finditer(text or "")]
     if words:
-        pronoun = {m.start(1) for rx in _PRONOUN_ONE for m in rx.finditer(text or "")}
+        pronoun = {m.start(1) for rx in _PRONOUN_ONE + _CONJUNCTION_ONCE for m in rx.finditer(text or "")}
         found += [(m.start(), str(NUMBER_WORDS[m.group().lower()])) for m in _NUMBER_WORD.finditer(text or "")
                   if m.start() not in pronoun]
     return [v for _, v in sorted(found)]

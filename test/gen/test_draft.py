@@ -1,0 +1,182 @@
+"""The rule-based draft (gen/draft.py): each clause of part 3 gives its idiom's tree, values go to the ports
+their words and types name, and every draft is valid on its palette. The descriptions and palettes here are
+written for these tests (none of the eval sets)."""
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from treewright.bt.palette import Palette
+from treewright.bt import palette as BP
+from treewright.check import check_text
+from treewright.gen.compose import composed_examples
+from treewright.gen.draft import draft, stem, tokens
+from treewright.gen.rank import coverage
+
+KITCHEN = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="MoveToCounter"><input_port name="counter" type="std::string"/></Action>
+  <Action ID="GraspCup"><input_port name="cup" type="std::string"/></Action>
+  <Action ID="PourCoffee"><input_port name="ml" type="int"/><input_port name="blend" type="std::string"/></Action>
+  <Action ID="HandOver"><input_port name="guest" type="std::string"/></Action>
+  <Condition ID="CupIsEmpty"/>
+  <Condition ID="GuestIsWaiting"><input_port name="guest" type="std::string"/></Condition>
+  <Action ID="SayText"><input_port name="text" type="std::string"/></Action>
+  <Action ID="ParkArm"/>
+</TreeNodesModel></root>"""
+
+ROVER = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="DriveTo"><input_port name="x" type="double"/><input_port name="y" type="double"/></Action>
+  <Action ID="TakeSoilSample"><input_port name="depth_cm" type="int"/></Action>
+  <Action ID="SendReport"><input_port name="station" type="std::string"/></Action>
+  <Condition ID="BatteryAbove"><input_port name="percent" type="double"/></Condition>
+  <Action ID="ReturnToLander"/>
+</TreeNodesModel></root>"""
+
+
+def _pal(tmp_path, text, name="p.xml"):
+    f = tmp_path / name
+    f.write_text(text)
+    return Palette("4").with_models(list(BP.resolve([str(f)])[0].user.values()))
+
+
+def _tree(xml: str) -> ET.Element:
+    root = ET.fromstring(xml)
+    return root.find("BehaviorTree")[0]
+
+
+def _shape(el: ET.Element) -> str:
+    """The tree as one line: Tag(attr=v)[children]."""
+    a = ",".join(f"{k}={v}" for k, v in el.attrib.items())
+    kids = "".join(_shape(c) for c in el)
+    return el.tag + (f"({a})" if a else "") + (f"[{kids}]" if kids else "") + " "
+
+
+@pytest.fixture
+def kitchen(tmp_path):
+    return _pal(tmp_path, KITCHEN, "kitchen.xml")
+
+
+@pytest.fixture
+def rover(tmp_path):
+    return _pal(tmp_path, ROVER, "rover.xml")
+
+
+def _valid(xml, pal):
+    _, diags = check_text(xml, pal)
+    errs = [d for d in diags if int(d.severity) == 1]
+    assert not errs, [d.message for d in errs]
+
+
+def test_words_forms_and_ids():
+    assert stem("pours") == stem("pouring") == stem("poured") == stem("Pour")
+    assert stem("passes") == stem("pass") and stem("dropped") == stem("drop")
+    kinds = [(t.kind, t.text) for t in tokens('Go to (2, -1.5), pick "red cup" 3 times')]
+    assert ("tuple", "(2, -1.5)") in kinds and ("quoted", "red cup") in kinds and ("number", "3") in kinds
+
+
+def test_a_sequence_with_values_on_the_ports_their_words_name(kitchen):
+    d = ('Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". '
+         'The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"')
+    x = draft(d, kitchen)
+    _valid(x, kitchen)
+    assert _shape(_tree(x)) == ("Sequence[MoveToCounter(counter=C2) GraspCup(cup=mug 7) "
+                                "PourCoffee(ml=180,blend=espresso) HandOver(guest=Ana) ] ")
+
+
+def test_a_list_of_points_is_one_move_per_point_and_at_each_repeats_the_steps(rover):
+    x = draft("Drive to (2, 1), then to (7.5, -4). At each point, take a soil sample 30 cm deep. "
+              'Use "DriveTo" and "TakeSoilSample".', rover)
+    _valid(x, rover)
+    assert _shape(_tree(x)) == ("Sequence[DriveTo(x=2,y=1) TakeSoilSample(depth_cm=30) "
+                                "DriveTo(x=7.5,y=-4) TakeSoilSample(depth_cm=30) ] ")
+
+
+def test_up_to_n_attempts_retries_the_step_before_it_and_recovery_takes_the_job(rover):
+    x = draft("Drive to (3, 3), take a soil sample 10 cm deep, trying up to 4 times, and send the report to "
+              '"base-1". In case of failure, return to the lander.', rover)
+    _valid(x, rover)
+    t = _tree(x)
+    assert t.tag == "Fallback" and t[1].tag == "ReturnToLander"
+    assert _shape(t[0]) == ("Sequence[DriveTo(x=3,y=3) RetryUntilSuccessful(num_attempts=4)[TakeSoilSample(depth_cm=10) ] "
+                            "SendReport(station=base-1) ] ")
+
+
+def test_repeat_n_times_repeats_what_came_before_but_not_the_first_step(kitchen):
+    x = draft('First move to counter "A". Grasp cup "c1" and pour 90 ml. Repeat 3 times. Finally park the arm. '
+              'Use "MoveToCounter", "GraspCup", "PourCoffee" and "ParkArm".', kitchen)
+    _valid(x, kitchen)
+    assert _shape(_tree(x)) == ("Sequence[MoveToCounter(counter=A) Repeat(num_cycles=3)[Sequence[GraspCup(cup=c1) "
+                                "PourCoffee(ml=90) ] ] ParkArm ] ")
+
+
+def test_a_leading_count_repeats_the_rest_of_the_sentence(kitchen):
+    x = draft('Five times: grasp cup "c1", then pour 60 ml. Actions: "GraspCup", "PourCoffee"', kitchen)
+    assert _shape(_tree(x)) == "Repeat(num_cycles=5)[Sequence[GraspCup(cup=c1) PourCoffee(ml=60) ] ] "
+
+
+def test_if_otherwise_is_an_if_then_else_on_the_condition(kitchen):
+    x = draft('If guest "Bo" is waiting, hand over the cup to guest "Bo"; otherwise say "order ready". '
+              'Use "GuestIsWaiting", "HandOver" and "SayText".', kitchen)
+    _valid(x, kitchen)
+    assert _shape(_tree(x)) == ('IfThenElse[GuestIsWaiting(guest=Bo) HandOver(guest=Bo) SayText(text=order ready) ] ')
+
+
+def test_if_without_otherwise_skips_the_step_when_the_condition_fails(kitchen):
+    x = draft('Grasp cup "c9". If the cup is empty, pour 120 ml. Use "GraspCup", "CupIsEmpty", "PourCoffee".', kitchen)
+    _valid(x, kitchen)
+    t = _tree(x)
+    assert _shape(t) == "Sequence[GraspCup(cup=c9) Fallback[Inverter[CupIsEmpty ] PourCoffee(ml=120) ] ] "
+
+
+def test_until_loops_over_the_step_and_ends_on_the_condition(kitchen):
+    x = draft('Pour 30 ml of "decaf" until the cup is empty, then park the arm. '
+              'Use "PourCoffee", "CupIsEmpty", "ParkArm".', kitchen)
+    _valid(x, kitchen)
+    assert _shape(_tree(x)) == ("Sequence[RetryUntilSuccessful(num_attempts=-1)[Sequence[PourCoffee(ml=30,blend=decaf) "
+                                "CupIsEmpty ] ] ParkArm ] ")
+
+
+def test_before_each_move_puts_the_guard_and_its_alternative_before_every_move(rover):
+    x = draft("Drive to (1, 1) and then to (4, 0). Before each move, check that the battery is above 30 percent, "
+              'otherwise return to the lander. Use "DriveTo", "BatteryAbove", "ReturnToLander".', rover)
+    _valid(x, rover)
+    guard = "Fallback[BatteryAbove(percent=30) ReturnToLander ] "
+    assert _shape(_tree(x)) == f"Sequence[{guard}DriveTo(x=1,y=1) {guard}DriveTo(x=4,y=0) ] "
+
+
+def test_try_again_after_a_recovery_retries_the_job_with_the_recovery_failing(rover):
+    x = draft('Send the report to "hub". On failure, return to the lander, then try again, at most 3 attempts. '
+              'Use "SendReport" and "ReturnToLander".', rover)
+    _valid(x, rover)
+    assert _shape(_tree(x)) == ("RetryUntilSuccessful(num_attempts=3)[Fallback[SendReport(station=hub) "
+                                "ForceFailure[ReturnToLander ] ] ] ")
+
+
+def test_quoted_ids_inline_are_mentions(kitchen):
+    x = draft('The robot is tasked to serve coffee. It takes cup "blue" with "GraspCup", pours 200 ml through '
+              '"PourCoffee" with up to 2 attempts, and finally parks with "ParkArm".', kitchen)
+    _valid(x, kitchen)
+    assert _shape(_tree(x)) == ("Sequence[GraspCup(cup=blue) RetryUntilSuccessful(num_attempts=2)[PourCoffee(ml=200) ] "
+                                "ParkArm ] ")
+
+
+def test_no_draft_when_the_words_name_no_node(kitchen):
+    assert draft("Sing a song about the weather.", kitchen) is None
+    assert draft("", kitchen) is None and draft("Go to counter A", None) is None
+
+
+def test_drafts_of_composed_jobs_are_valid(tmp_path):
+    """Over the data engine's composed jobs (random palettes; their phrasings often name a node by other words
+    than its ID's, "plug in" for Connect, which only the model learns): every draft is valid on its palette,
+    nearly every job gets one, and a good share of them use each named action and value and follow each cue."""
+    exs = composed_examples(60, seed=4242)
+    full = none = 0
+    for i, ex in enumerate(exs):
+        pal = _pal(tmp_path, ex["palette"], f"c{i}.xml")
+        x = draft(ex["description"], pal)
+        if x is None:
+            none += 1
+            continue
+        _valid(x, pal)
+        cov = coverage(ex["description"], pal, x)
+        full += not (cov.actions_missing or cov.values_missing or cov.cues_missing)
+    assert none <= 3 and full >= 15, (none, full)
