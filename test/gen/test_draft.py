@@ -180,3 +180,11 @@ def test_drafts_of_composed_jobs_are_valid(tmp_path):
         cov = coverage(ex["description"], pal, x)
         full += not (cov.actions_missing or cov.values_missing or cov.cues_missing)
     assert none <= 3 and full >= 15, (none, full)
+
+
+def test_an_overlong_description_gets_no_draft(kitchen):
+    from treewright.gen import draft as D
+
+    step = 'Grasp cup "c1" and pour 90 ml. '
+    assert draft(step * 3, kitchen) is not None
+    assert draft(step * (D.MAX_CHARS // len(step) + 1), kitchen) is None

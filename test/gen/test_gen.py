@@ -285,3 +285,26 @@ def test_on_a_task_the_draft_is_simulated_like_the_decoded_trees(tiny_model_dir)
     won = res.attempts[res.selection["candidate"]]
     assert won.draft and won.simulation["passed"] and res.ok
     assert "simulation passed 1/1 seeds" in res.selection["reason"] and "rule-based draft" in res.selection["reason"]
+
+
+def test_on_a_coverage_tie_the_draft_ranks_first_and_a_better_decoded_tree_still_wins(tmp_path):
+    from treewright.gen import api
+    from treewright.gen.draft import draft
+
+    f = tmp_path / "rover.xml"
+    f.write_text(DRAFT_PALETTE)
+    pal = Palette.from_files([f])
+    text = draft(DRAFT_DESCRIPTION, pal)
+    # the same names, values and cue tags in the wrong places: coverage ties with the draft
+    wrong = ('<root BTCPP_format="4" main_tree_to_execute="MainTree"><BehaviorTree ID="MainTree"><Fallback>'
+             '<RetryUntilSuccessful num_attempts="2"><Sequence><TakeSample depth_cm="30"/><DriveTo x="2" y="1"/>'
+             '<DriveTo x="7.5" y="-4"/></Sequence></RetryUntilSuccessful><ReturnToLander/></Fallback></BehaviorTree></root>')
+    decoded = api._candidate(0, wrong, "eos", DRAFT_DESCRIPTION, pal)
+    decoded.attempt = api.Attempt(0, 0, 0, 0, 0.0, wrong, decoded.text, 0, [], "eos")
+    d = api._draft_candidate(1, DRAFT_DESCRIPTION, pal, {})
+    assert d.text == text and decoded.coverage.score == d.coverage.score == 1.0
+    assert sorted([decoded, d], key=lambda c: c.key())[0] is d
+    # a draft that covers less loses to a decoded tree that covers more
+    d_less = api._draft_candidate(1, DRAFT_DESCRIPTION.replace("trying up to 2 times. ", ""), pal, {})
+    d_less.coverage = api.coverage(DRAFT_DESCRIPTION, pal, d_less.text)
+    assert d_less.coverage.score < 1.0 and sorted([d_less, decoded], key=lambda c: c.key())[0] is decoded

@@ -144,7 +144,8 @@ async def test_generate_inserts_below_the_comment(client: LanguageClient, tiny_m
     assert inserted.startswith("  <") and inserted.endswith("\n"), inserted  # indented like the comment
     from treewright.gen.api import DEFAULT_SAMPLES
 
-    assert DEFAULT_SAMPLES == 8 and res["attempts"] == DEFAULT_SAMPLES and isinstance(res["ok"], bool) and "GoTo" in res["palette_nodes"]
+    # 8 decoded candidates and the rule-based draft ("visit ..." mentions GoTo)
+    assert DEFAULT_SAMPLES == 8 and res["attempts"] == DEFAULT_SAMPLES + 1 and isinstance(res["ok"], bool) and "GoTo" in res["palette_nodes"]
     # the editor's Generate uses generate's default (8 candidates, one batch) and says which won and why
     assert res["selection"]["of"] == DEFAULT_SAMPLES and "candidate" in res["selection"]["reason"]
     kinds = _kinds(client)

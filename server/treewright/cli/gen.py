@@ -60,7 +60,7 @@ def register(sub) -> None:
     g.add_argument("--no-draft", action="store_true",
                    help="rank only the decoded trees (default: with --samples > 1 the search also ranks a rule-based "
                         "draft read from the description's words: its actions, values, retries, repeats, if/otherwise, "
-                        "until and recovery clauses; the decoded trees win ties)")
+                        "until and recovery clauses; it wins a coverage tie, and under a task the simulator judges it like the others)")
     g.add_argument("--rounds", type=int, default=DEFAULT_ROUNDS, metavar="N",
                    help="with --task and --samples > 1: while no candidate passes the simulation, decode another "
                         f"batch with other seeds, up to N batches in all (default {DEFAULT_ROUNDS}; 1: one batch)")

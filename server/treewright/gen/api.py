@@ -454,8 +454,9 @@ class Candidate:
 
     def key(self):
         """Validator first, then the simulation (passed < not run < failed, then seeds passed), then coverage;
-        on a tie the model's tree before the draft, then the first decoded."""
-        return (len(self.errors), self.sim_rank(), -self.seeds_passed(), -self.coverage.score, self.draft, self.index)
+        on a tie the rule-based draft first (decoded trees that match its coverage were wrong in structure in
+        every held-out case read: docs/eval/open/draft.md), then the first decoded."""
+        return (len(self.errors), self.sim_rank(), -self.seeds_passed(), -self.coverage.score, not self.draft, self.index)
 
     def summary(self) -> dict:
         d = {"candidate": self.index, "errors": len(self.errors), "coverage": round(self.coverage.score, 3)}

@@ -19,7 +19,8 @@ would and builds the idioms' trees from the palette:
 
 ``draft(description, palette)`` gives the tree's XML, or None when the words name no palette node.
 The draft is never the only candidate: the search ranks it with the model's trees (validator,
-simulation, coverage), and the model's trees win ties.
+simulation, coverage); on a coverage tie the draft wins (the decoded trees that tied with it had their
+structure wrong in every held-out case read).
 """
 from __future__ import annotations
 
@@ -1034,9 +1035,15 @@ def _is_list_sentence(s: str, names: set[str]) -> bool:
     return bool(_LIST_SENTENCE.search(rest)) and len(words) <= 8
 
 
+#: beyond these a description is no task description (a pasted file): no draft (its matching grows with both)
+MAX_CHARS = 6000
+MAX_NODES = 400
+
+
 def draft(description: str, palette) -> str | None:
-    """The draft tree's XML for the description on the palette, or None (no palette node is mentioned)."""
-    if palette is None or not description:
+    """The draft tree's XML for the description on the palette, or None (no palette node is mentioned, or the
+    description or palette is beyond MAX_CHARS / MAX_NODES)."""
+    if palette is None or not description or len(description) > MAX_CHARS or len(palette.user) > MAX_NODES:
         return None
     d = _Draft(description, palette)
     text = re.sub(r"\s+", " ", description)
