@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 from xml.sax.saxutils import quoteattr
 
 from . import grounding as G
+from .grammar import COORDINATE_GROUPS
 
 # --- words ------------------------------------------------------------------------------------------
 
@@ -314,15 +315,19 @@ def _is_int(v: str) -> bool:
     return re.fullmatch(r"-?\d+", v) is not None
 
 
-_COORDS = [("x", "y", "z"), ("lat", "lon", "alt"), ("latitude", "longitude", "altitude"), ("x", "y", "theta"),
-           ("x", "y", "yaw")]
+#: the third value of a point, after a coordinate pair (grammar.COORDINATE_GROUPS): height or heading
+_THIRD = ("z", "alt", "altitude", "theta", "yaw", "heading")
 
 
 def _coord_ports(node: NodeWords, n: int) -> list:
+    """The ports a point of n values fills: a coordinate pair (and a third coordinate), else n numeric ports."""
     names = {p.name.lower(): p for p in node.ports}
-    for c in _COORDS:
-        if all(x in names for x in c[:n]):
-            return [names[x] for x in c[:n]]
+    for pair in COORDINATE_GROUPS:
+        if all(x in names for x in pair):
+            third = [names[x] for x in _THIRD if x in names][:1]
+            ports = [names[x] for x in pair] + third
+            if len(ports) >= n:
+                return ports[:n]
     nums = [p for p in node.ports if _port_kind(p) in ("real", "int")]
     return nums[:n] if len(nums) >= n else []
 
@@ -901,7 +906,7 @@ class _Draft:
 
 def _coord_sets(node: NodeWords) -> list[list[str]]:
     names = {p.name.lower(): p.name for p in node.ports}
-    return [[names[x] for x in c[:2]] for c in _COORDS[:3] if all(x in names for x in c[:2])]
+    return [[names[x] for x in pair] for pair in COORDINATE_GROUPS if all(x in names for x in pair)]
 
 
 def _prune(items: list[Node], byname: dict, with_values: set[str]) -> list[Node]:
