@@ -42,13 +42,13 @@ _VERB_GROUPS = [
     {"adjust", "change", "tune", "configure"},
     {"lower", "down", "descend", "sink"},
     {"raise", "up", "lift", "hoist", "ascend", "climb"},
-    {"pick", "grasp", "grab", "take", "collect", "fetch", "lift", "get", "retrieve"},
+    {"pick", "grasp", "grab", "take", "collect", "fetch", "lift", "get", "retrieve", "gather", "harvest"},
     {"place", "put", "drop", "deposit", "release", "set", "leave", "stow"},
     {"scan", "inspect", "examine", "survey", "check", "look", "read"},
     {"report", "notify", "alert", "tell", "send", "announce", "inform", "signal", "warn", "call", "message"},
     {"photograph", "photo", "capture", "snap", "shoot", "image", "picture"},
     {"charge", "recharge", "dock"},
-    {"say", "speak", "greet", "announce"},
+    {"say", "speak", "greet", "announce", "narrate", "tell", "recite", "broadcast"},
     {"wait", "pause", "sleep", "hold"},
     {"return", "home"},
     {"retract", "pull", "withdraw", "retreat"},
@@ -132,7 +132,7 @@ _TOKEN = re.compile(
     r"|\((?P<tup>\s*-?\d+(?:\.\d+)?(?:\s*,\s*-?\d+(?:\.\d+)?){1,3}\s*)\)"
     r"|(?P<num>(?<![A-Za-z0-9_.])-?\d+(?:\.\d+)?(?![A-Za-z]))"
     r"|(?P<word>[A-Za-z][A-Za-z0-9_']*(?:-\d[A-Za-z0-9]*)*)"
-    r"|(?P<punct>[,;:.!?()])")
+    r"|(?P<punct>->|=>|[,;:.!?()])")
 
 
 def tokens(text: str) -> list[Tok]:
@@ -157,7 +157,7 @@ def tokens(text: str) -> list[Tok]:
     return out
 
 
-_SENTENCE = re.compile(r"(?<=[.!?])\s+(?=[A-Z\"\u201c(])|\n+")
+_SENTENCE = re.compile(r"(?<=[.!?])\s+(?=[A-Za-z\"\u201c(/])|\n+|\s*//+\s*")
 
 
 def sentences(text: str) -> list[str]:
@@ -202,7 +202,7 @@ class Mention:
     nouns_only: bool = False  # found by nouns without the verb ("bore a hole" → DrillHole)
 
 
-_BOUNDARY = {",", ";", ":"}
+_BOUNDARY = {",", ";", ":", "->", "=>"}
 _CONNECTORS = {"then", "and", "first", "firstly", "next", "finally", "lastly", "afterwards", "after", "that", "also",
                "so", "now", "last", "second", "third"}
 _BOUND_WORDS = {"then", "until", "otherwise", "else", "before", "after", "if", "unless", "when", "while"}
@@ -244,7 +244,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     full = n == len(node.words) or (node.category == "Condition" and n == len(node.words) - 1 and n >= 1
                                     and all(node.words[k] in _STATE_WORDS for k in range(len(node.words)) if k not in got))
     verb_ok = node.verb is not None and 0 in got
-    nouns_ok = node.verb is not None and not verb_ok and (
+    pointed = i > 0 and toks[i - 1].text.lower() in ("that", "this", "these", "those", "same", "each", "every")
+    nouns_ok = node.verb is not None and not verb_ok and not pointed and (
         (n >= 2 and n >= len(node.words) - 1)
         or (n == 1 and len(node.words) <= 2 and unique is not None and toks[i].stem in unique
             and (len(toks[i].stem) >= 4 or (heads is not None and i in heads))))
@@ -472,13 +473,16 @@ _RETRY = re.compile(r"\b(?:up to|at most|a maximum of|maximum|max\.?|no more tha
                     + _N + r"\s+times\b", re.I)
 #: what may follow a count and refer back to the step: "up to 3 attempts per grab"
 _CUE_TAIL = re.compile(r"\s*(?:per|each|for each|for every|every|a)\s+[A-Za-z]+", re.I)
-_REPEAT = re.compile(r"\b" + _N + r"\s+times\b|\btwice\b|\bthrice\b", re.I)
-_FAILURE = re.compile(r"^(?:and\s+)?(?:in case of (?:a )?failure|if anything (?:else )?fails|on failure|if (?:that|this|it) "
-                      r"(?:still )?fails|if (?:all|every) (?:attempts?|tries) fail|should (?:anything|it|that) fail"
-                      r"|if something goes wrong|if any step fails|on any failure|upon failure|if it does not work)\b", re.I)
+_REPEAT = re.compile(r"\b" + _N + r"\s+(?:times|rounds|laps|cycles|runs)\b|\btwice\b|\bthrice\b", re.I)
+_FAILURE = re.compile(r"^(?:and\s+|but\s+)?(?:in case of (?:a |any )?(?:failure|error|problem)|if anything (?:else )?fails"
+                      r"|on (?:any )?(?:failure|error)|if (?:that|this|it) (?:still )?fails|if (?:all|every) (?:attempts?|tries) fail"
+                      r"|should (?:anything|it|that|this) fail|if (?:anything|something) goes wrong|if any step fails"
+                      r"|upon failure|if it does not work|should (?:the |a |an |any )?[a-z][\w -]{0,40}? fail"
+                      r"|if (?:the |a |an |any )?[a-z][\w -]{0,40}? (?:fails|goes wrong)|[a-z][\w -]{0,40}? fails$)", re.I)
 _IF = re.compile(r"^(?:and\s+|then\s+)?(?:if|when|whenever|in case)\b", re.I)
 _ELSE = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else|if not|if it (?:is|does) not|when not)\b", re.I)
-_EACH = re.compile(r"^(?:then\s+)?(?:at|for|in|on)\s+(?:each|every)\s+(?:one\b|of\s+(?:them|these|those|(?:the\s+)?([A-Za-z]+))"
+_ELSE_IF = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else)\s*,?\s*(?:if|when)\b", re.I)
+_EACH = re.compile(r"^(?:then\s+)?(?:at|for|in|on|after)\s+(?:each|every)\s+(?:one\b|of\s+(?:them|these|those|(?:the\s+)?([A-Za-z]+))"
                    r"|([A-Za-z]+))", re.I)
 #: "..., dropping salt at each stop": the step is done at every stop of the list it follows
 _PER_STOP = re.compile(r"\b(?:at|after|for|on)\s+(?:each|every)\s+(?:one|of them|[A-Za-z]+)\b", re.I)
@@ -593,16 +597,20 @@ class _Draft:
             if owner is None and not _CONDITIONAL.match(seg.text):
                 before = [m for m in ms if m.end < seg.toks[0]]
                 prev = next((m for m in reversed(before) if _takes(m.node, t)), None)
-                if prev is not None and not seg.mentions and prev is before[-1]:
-                    owner = prev  # a list: "visit "T1", "T2" and "T3"", "drive to (2, 1), then to (7, 4)"
+                nxt = None if (prev is not None or t.kind == "number") else next(
+                    (m for m in ms if m.start > i and _takes(m.node, t)), None)
+                if nxt is not None:
+                    owner = nxt  # "swing by the "reef", "shark" and "jellyfish" tanks ("MoveToTank")"
                 elif prev is not None:
-                    seg.ellipsis.setdefault(prev.node.name, (i, prev.node, []))[2].append(i)  # "..., then to pose "side""
+                    # the step written again with this value: "visit "T1", "T2" and "T3"", "then to (2, 6) for row 2"
+                    pos = (before.index(prev), i)
+                    seg.ellipsis.setdefault(prev.node.name, (pos, prev.node, []))[2].append(i)
                 elif t.kind == "tuple":
                     # "plow to (0, 0), then (25, 0)": a point goes to the palette's node that takes points
                     movers = [n for n in self.nodes if n.category == "Action" and _takes(n, t)]
                     movers.sort(key=lambda n: n.verb not in _SYN.get("go", ()))
                     if movers:
-                        seg.ellipsis.setdefault(movers[0].name, (i, movers[0], []))[2].append(i)
+                        seg.ellipsis.setdefault(movers[0].name, ((-1, i), movers[0], []))[2].append(i)
             if owner is not None:
                 owner.values.append(i)
         owned = {v for m in ms for v in m.values} | {v for sg in segs for _p, _n, vs in sg.ellipsis.values() for v in vs}
@@ -622,6 +630,8 @@ class _Draft:
         mode = "main"
         open_from = 0  # main: items after the last loop built in this sentence
         cond = guard = None
+        chain: list = []  # the choices an "else if" continues: (condition, then-branch)
+        else_seen = False
         rec_scope, again = None, None
         lead = None  # "Repeat 20 times: ...": the rest of the sentence is repeated
         until_cond, until_from = None, 0  # "Repeat until C: A, B"
@@ -642,6 +652,15 @@ class _Draft:
                 after = fail.end() if fail else len(t)
                 br["recovery"].extend(self.leaves(toks, [m for m in sg.mentions if _char_at(sg, toks, m.start) >= after]))
                 continue
+            if _ELSE_IF.match(t) and cond is not None:
+                cms = [m for m in sg.mentions if m.node.category == "Condition"]
+                c = self.leaves(toks, cms[:1]) if cms else self._value_condition(toks, sg)
+                if c:  # "else if D -> B": a choice inside the otherwise branch
+                    chain.append((cond, br["then"]))
+                    cond, br["then"], mode = c[0], [], "then"
+                    last["then"] = 0
+                    br["then"].extend(self._seg_leaves(toks, sg, [m for m in sg.mentions if m not in cms[:1]]))
+                    continue
             if _ELSE.match(t):
                 if cond is not None:
                     mode = "else"
@@ -649,23 +668,24 @@ class _Draft:
                     guard = br[mode].pop()  # "check that C, otherwise A": Fallback(C, A)
                     mode = "else"
                 if mode == "else":
+                    else_seen = True
                     last["else"] = len(br["else"])
-                    br["else"].extend(self.leaves(toks, sg.mentions))
+                    br["else"].extend(self._seg_leaves(toks, sg))
                     continue
             if _IF.match(t):
                 cms = [m for m in sg.mentions if m.node.category == "Condition"]
                 c = self.leaves(toks, cms[:1]) if cms else self._value_condition(toks, sg)
-                if c and br[mode] and br[mode][-1].tag == c[0].tag and not br[mode][-1].children:
-                    c[0].attrs = {**br[mode].pop().attrs, **c[0].attrs}  # "checks C with ...; if C, ...": one check
+                prev_items = br[mode] or (self.items if mode == "main" and not self.items[start:] else [])
+                if c and prev_items and prev_items[-1].tag == c[0].tag and not prev_items[-1].children:
+                    c[0].attrs = {**prev_items.pop().attrs, **c[0].attrs}  # "checks C with ...; if C, ...": one check
+                    start = min(start, len(self.items))
                 if c:
                     cond, mode = c[0], "then"
                     last["then"] = len(br["then"])
-                    br["then"].extend(self.leaves(toks, [m for m in sg.mentions if m not in cms[:1]]))
+                    br["then"].extend(self._seg_leaves(toks, sg, [m for m in sg.mentions if m not in cms[:1]]))
                     continue
             ms = [m for m in sg.mentions if not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[2]]
-            parts = [(m.start, self.leaves(toks, [m])) for m in ms] + \
-                [(pos, [Node(nd.name, a) for a in assign(nd, toks, vs)]) for pos, nd, vs in sg.ellipsis.values()]
-            new = [x for _, xs in sorted(parts, key=lambda p: p[0]) for x in xs]
+            new = self._seg_leaves(toks, sg, ms)
             if _UNTIL.match(t):
                 cms = [x for x in new if _cond_leaf(x, self.nodes)]
                 if cms:
@@ -688,7 +708,16 @@ class _Draft:
                 if mode == "recovery" and not new and (_AGAIN.search(t) or (si and _AGAIN.search(segs[si - 1].text))):
                     again = n  # "..., then try again, at most 4 attempts"
                     continue
-                refs = (not retry) and bool(new) and (bool(_REF.search(t)) or all(x.tag in _tags(cur + self.items) for x in new))
+                refs = bool(new) and ((not retry and bool(_REF.search(t))) or all(x.tag in _tags(cur + self.items) and not x.attrs for x in new))
+                # "allowing at most 2 tries per measurement": the step the tail names is the one retried
+                tail = _CUE_TAIL.match(t, cue.end())
+                named = stem(tail.group().split()[-1]) if tail else None
+                if retry and named and not new:
+                    hit = next((k for k in range(len(cur) - 1, -1, -1) if not cur[k].children and
+                                any(same_word(named, w) for w in name_words(cur[k].tag) for w in [stem(w)])), None)
+                    if hit is not None:
+                        cur[hit] = self._wrap([cur[hit]], True, n)
+                        continue
                 if new and not refs:
                     at = _cue_token(toks, sg, cue)
                     before = [m for m in sg.mentions if m.start < at]
@@ -734,13 +763,16 @@ class _Draft:
             body = sent[until_from:]
             sent = sent[:until_from] + [Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [seq(body + [until_cond])])]
         if cond is not None:
-            if br["else"]:
-                sent.append(Node("IfThenElse", {}, [cond, seq(br["then"]) if br["then"] else Node("AlwaysSuccess"),
-                                                    seq(br["else"])]))
-            elif br["then"]:
-                sent.append(Node("Fallback", {}, [_negate(cond), seq(br["then"])]))
-            else:
-                sent.append(cond)
+            for c0, t0 in reversed(chain + [(cond, br["then"])]):
+                if br["else"] or else_seen:
+                    node = Node("IfThenElse", {}, [c0, seq(t0) if t0 else Node("AlwaysSuccess"),
+                                                   seq(br["else"]) if br["else"] else Node("AlwaysSuccess")])
+                elif t0:
+                    node = Node("Fallback", {}, [_negate(c0), seq(t0)])
+                else:
+                    node = c0
+                br["else"], else_seen = [node], True
+            sent.append(br["else"][0])
         if lead is not None and sent:
             sent = [self._wrap(sent, lead[0], lead[1])]
         if before_each is not None and sent:
@@ -759,6 +791,13 @@ class _Draft:
         self.items[start:] = self.items[start:] + sent
         if is_first:
             self.first_done = len(self.items)
+
+    def _seg_leaves(self, toks, sg: Seg, ms: list[Mention] | None = None) -> list[Node]:
+        """The segment's leaves in the order of the words: its mentions, and the steps it writes again with
+        new values (in the order those steps came first)."""
+        parts = [((1, m.start), self.leaves(toks, [m])) for m in (sg.mentions if ms is None else ms)] + \
+            [((0,) + pos, [Node(nd.name, a) for a in assign(nd, toks, vs)]) for pos, nd, vs in sg.ellipsis.values()]
+        return [x for _, xs in sorted(parts, key=lambda p: p[0]) for x in xs]
 
     def _per_stop(self, sent: list[Node]) -> list[Node]:
         """ "plow to (0, 0), then (25, 0), dropping salt at each stop": the step after every stop of the list."""
@@ -840,7 +879,7 @@ class _Draft:
                     out = []
                     for st in leaves:
                         b = _copy(body)
-                        same = next((x for x in _leaves(b) if x.tag == st.tag), None)
+                        same = next((x for x in b if x.tag == st.tag and not x.children), None)
                         if same is not None:  # "Rooms ...: at each one, go to the room, ...": that leaf is the stop
                             same.attrs = {**same.attrs, **st.attrs}
                             out.append(_stop_group(b))
@@ -855,7 +894,8 @@ class _Draft:
         tok = ptoks[vals[0]]
         s = stem(noun) if noun else ""
         byname = {n.name: n for n in self.nodes}
-        inside = [lf for lf in _leaves(body) if lf.tag in byname and _takes(byname[lf.tag], tok)]
+        top = [x for it in body for x in ([it] if not it.children else (it.children if it.tag == "Sequence" else []))]
+        inside = [lf for lf in top if not lf.children and lf.tag in byname and _takes(byname[lf.tag], tok)]
         inside.sort(key=lambda lf: (not any(same_word(s, w) for w in byname[lf.tag].words),
                                     byname[lf.tag].verb not in _SYN.get("go", ()), bool(lf.attrs)))
         if inside:
@@ -894,13 +934,17 @@ class _Draft:
         byname = {n.name: n for n in self.nodes}
         for toks, i in self.orphans:
             ctx = _context(toks, i)
+            target = None
             for lf in _leaves(self.items):
                 nd = byname.get(lf.tag)
                 p = next((p for p in (nd.ports if nd else []) if p.name not in lf.attrs and _fits(p, toks[i])
                           and _affinity(p, ctx)), None)
                 if p is not None:
-                    lf.attrs[p.name] = toks[i].text
+                    target = (lf.tag, p.name)
                     break
+            for lf in _leaves(self.items) if target else []:
+                if lf.tag == target[0] and target[1] not in lf.attrs:
+                    lf.attrs[target[1]] = toks[i].text  # every copy of the step (one per stop)
         return seq(self.items) if len(self.items) > 1 else self.items[0]
 
 
@@ -916,9 +960,12 @@ def _prune(items: list[Node], byname: dict, with_values: set[str]) -> list[Node]
     out = []
     for it in items:
         if it.children:
+            n0 = len(it.children)
             it.children = _prune(it.children, byname, with_values)
             if not it.children:
                 continue
+            if it.tag == "IfThenElse" and n0 == 3 and len(it.children) == 2:
+                it.children.append(Node("AlwaysSuccess"))  # "otherwise it moves on": nothing to do
             out.append(it)
             continue
         nd = byname.get(it.tag)
@@ -972,6 +1019,10 @@ def _owner(toks: list[Tok], i: int, ms: list[Mention]) -> Mention | None:
         aff = max((_affinity(p, _context(toks, i)) + _same_kind(p, toks[i]) for p in node.ports
                    if toks[i].kind == "tuple" or _fits(p, toks[i])), default=0.0)
         dist = (i - m.end) if m.end < i else 1000 + (m.start - i)
+        if m.start > i and toks[m.start].kind == "quoted" and all(
+                toks[k].text.lower() in ("with", "using", "via", "through", "by", "(", "from") for k in range(i + 1, m.start)) \
+                and m.start > i + 1:
+            aff += 1.5  # "broadcast "UV cycle starting" with "AnnounceWarning"": the value is that node's
         key = (-aff, dist)
         if bk is None or key < bk:
             best, bk = m, key
