@@ -188,3 +188,49 @@ def test_an_overlong_description_gets_no_draft(kitchen):
     step = 'Grasp cup "c1" and pour 90 ml. '
     assert draft(step * 3, kitchen) is not None
     assert draft(step * (D.MAX_CHARS // len(step) + 1), kitchen) is None
+
+
+SORTER = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="GrabParcel"/>
+  <Condition ID="IsFragile"/>
+  <Condition ID="IsHeavy"/>
+  <Action ID="PushToChute"><input_port name="chute" type="std::string"/></Action>
+  <Action ID="PhotographParcel"><input_port name="exposure_s" type="double"/><input_port name="lens" type="std::string"/></Action>
+  <Action ID="StopBelt"/>
+</TreeNodesModel></root>"""
+
+
+@pytest.fixture
+def sorter(tmp_path):
+    return _pal(tmp_path, SORTER, "sorter.xml")
+
+
+def test_comment_style_with_arrows_and_an_else_if_chain(sorter):
+    x = draft('// 5 times: "GrabParcel"; if "IsFragile" -> "PushToChute" chute "soft"; else if "IsHeavy" -> chute "heavy"; '
+              'else -> chute "normal".', sorter)
+    _valid(x, sorter)
+    assert _shape(_tree(x)) == ("Repeat(num_cycles=5)[Sequence[GrabParcel IfThenElse[IsFragile PushToChute(chute=soft) "
+                                "IfThenElse[IsHeavy PushToChute(chute=heavy) PushToChute(chute=normal) ] ] ] ] ")
+
+
+def test_a_count_of_things_repeats_the_step_and_a_value_before_with_id_is_that_nodes(sorter):
+    x = draft('Take 4 photos of 0.5 s each with lens "macro" ("PhotographParcel"), then grab the parcel.', sorter)
+    _valid(x, sorter)
+    assert _shape(_tree(x)) == ("Sequence[Repeat(num_cycles=4)[PhotographParcel(exposure_s=0.5,lens=macro) ] "
+                                "GrabParcel ] ")
+
+
+def test_should_x_fail_is_a_recovery_and_otherwise_nothing_keeps_the_else(sorter):
+    x = draft('Grab the parcel. If it is fragile, push it to chute "soft"; otherwise go on. Should the grab or the push '
+              'fail, stop the belt. Use "GrabParcel", "IsFragile", "PushToChute", "StopBelt".', sorter)
+    _valid(x, sorter)
+    assert _shape(_tree(x)) == ("Fallback[Sequence[GrabParcel IfThenElse[IsFragile PushToChute(chute=soft) AlwaysSuccess ] ] "
+                                "StopBelt ] ")
+
+
+def test_after_each_adds_to_every_stop(rover):
+    x = draft('At each of the points (1, 2) and (3, 4), drive there and take a soil sample 5 cm deep. After each sample, '
+              'send the report to "hub". Use "DriveTo", "TakeSoilSample", "SendReport".', rover)
+    _valid(x, rover)
+    stop = "DriveTo(x={},y={}) TakeSoilSample(depth_cm=5) SendReport(station=hub) "
+    assert _shape(_tree(x)) == "Sequence[" + stop.format(1, 2) + stop.format(3, 4) + "] "

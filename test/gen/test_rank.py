@@ -68,3 +68,15 @@ def test_an_alternative_needs_two_children_and_until_needs_its_condition(tmp_pat
                                                              "an alternative for 'otherwise/on failure'"}
     # text that does not parse (a candidate cut off) is judged by its tags, as before
     assert coverage(desc, pal, hollow[:-30]).cues_missing == []
+
+
+def test_more_phrasings_ask_for_an_alternative_or_a_repeat():
+    alt = "an alternative for 'otherwise/on failure'"
+    flat = '<root><Sequence><Lift/><Swing/><Lower/></Sequence></root>'
+    for desc in ("Lift the box; else wave.", "Lift and swing; should the lift or the swing fail, lower it.",
+                 "Lift it. If anything goes wrong, lower it.", "Lift it. On error, lower it.",
+                 "// lift or swing fails -> lower"):
+        assert alt in _cov(desc, flat).cues_missing, desc
+    assert "Repeat num_cycles=3" in _cov("Do 3 rounds of grooming.", flat).cues_missing
+    assert "Repeat num_cycles=4" in _cov("Drill a hole. Do this 4 times.", flat).cues_missing
+    assert _cov("Lift the box 4 meters.", flat).cues == []  # a measure is no cue

@@ -105,8 +105,16 @@ for _g in _VERB_GROUPS:
 def same_word(text_stem: str, word: str) -> bool:
     """A text word is an ID's word: the same stem, or the ID's word of 4 letters or more begins it
     ("charger" for Charge, "scanner" for Scan)."""
-    return text_stem == word or (len(word) >= 4 and text_stem.startswith(word) and len(text_stem) - len(word) <= 3)
+    if text_stem == word:
+        return True
+    if len(word) < 4 or not text_stem.startswith(word):
+        return False
+    rest = text_stem[len(word):]
+    return len(rest) <= 3 or rest in _SUFFIXES or rest[1:] in _SUFFIXES  # measur-ement
 
+
+#: endings that make a noun of an ID's word: "placement" for Place, "inspection" for Inspect
+_SUFFIXES = {"ment", "ion", "ation", "ance", "ence", "ment", "ure", "age"}
 
 #: a condition's word that says how things are, not what: "IsBatteryOk" is mentioned by "the battery is above 20 %"
 _STATE_WORDS = {"ok", "okay", "good", "fine", "ready", "valid", "enough", "sufficient", "true", "state", "status"}
@@ -200,6 +208,8 @@ class Mention:
     negated: bool = False
     values: list = field(default_factory=list)  # token indices
     nouns_only: bool = False  # found by nouns without the verb ("bore a hole" → DrillHole)
+    count: str | None = None  # "takes 10 exposures": the step is done that many times
+    weak: bool = False  # one word only, a robot verb standing for the ID's verb ("take" for Grab)
 
 
 _BOUNDARY = {",", ";", ":", "->", "=>"}
@@ -220,6 +230,9 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     if t.kind != "word":
         return None
     first = next((k for k, w in enumerate(node.words) if same_word(t.stem, w)), None)
+    if first == 0 and node.verb is not None and t.stem != node.verb and i > 0 \
+            and toks[i - 1].text.lower() in ("the", "a", "an", "its", "this"):
+        return None  # "the crawler withdraws": a noun made of the verb names the robot
     if first is None and node.verb is not None and t.stem in _synonyms(node.verb) and t.stem not in _PARTICLES \
             and not (i > 0 and toks[i - 1].text.lower() in ("the", "a", "an", "this", "that")):
         first = 0  # a robot verb standing for the ID's verb (not a noun: "do the following")
@@ -259,7 +272,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
                                               (-0.3 if verb_ok else 0))
     neg = any(toks[k].kind == "word" and toks[k].text.lower() in ("not", "no", "isn't", "aren't", "never")
               for k in range(max(0, i - 1), end + 1))
-    return Mention(node, i, end, score, neg and node.category == "Condition", nouns_only=not full and nouns_ok)
+    return Mention(node, i, end, score, neg and node.category == "Condition", nouns_only=not full and nouns_ok,
+                   weak=n == 1 and verb_ok and toks[got[0]].stem != node.verb)
 
 
 def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
@@ -282,13 +296,17 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
         out.append(mm)
         used.update(range(mm.start, mm.end + 1))
     out.sort(key=lambda m: m.start)
+    # "take 4 photos": a robot verb standing for a node by itself is a light verb when another node's mention
+    # follows it closely (its object)
+    out = [m for k, m in enumerate(out) if not (
+        m.weak and k + 1 < len(out) and out[k + 1].start - m.end <= 3 and out[k + 1].node is not m.node)]
     # "drives to the bed with "DriveToBed"": the words and the quoted ID are one mention
     merged: list[Mention] = []
     for m in out:
         prev = merged[-1] if merged else None
         if prev is not None and prev.node is m.node and not any(
                 toks[k].kind == "punct" and toks[k].text in (",", ";", ":") for k in range(prev.end, m.start)) \
-                and ((toks[m.start].kind == "quoted") != (toks[prev.start].kind == "quoted")) and m.start - prev.end <= 8:
+                and ((toks[m.start].kind == "quoted") != (toks[prev.start].kind == "quoted")) and m.start - prev.end <= 12:
             merged[-1] = Mention(m.node, prev.start, m.end, max(prev.score, m.score), prev.negated or m.negated)
             merged[-1].nouns_only = False
             continue
@@ -547,9 +565,11 @@ class _Draft:
     def leaves(self, toks, ms: list[Mention]) -> list[Node]:
         out = []
         for m in ms:
+            made = []
             for attrs in assign(m.node, toks, m.values):
                 leaf = Node(m.node.name, attrs)
-                out.append(Node("Inverter", {}, [leaf]) if m.negated else leaf)
+                made.append(Node("Inverter", {}, [leaf]) if m.negated else leaf)
+            out += [self._wrap(made, False, m.count)] if (m.count and made) else made
             self.used.add(m.node.name)
         return out
 
@@ -613,6 +633,12 @@ class _Draft:
                         seg.ellipsis.setdefault(movers[0].name, ((-1, i), movers[0], []))[2].append(i)
             if owner is not None:
                 owner.values.append(i)
+        for m in ms:  # "takes 10 exposures of 30.0 s": a count of the step, unless a port counts that noun
+            for v in list(m.values):
+                if _is_count(toks, v) and not any(_port_kind(p) == "int" and _affinity(p, {toks[v + 1].stem})
+                                                  for p in m.node.ports):
+                    m.values.remove(v)
+                    m.count = toks[v].text
         owned = {v for m in ms for v in m.values} | {v for sg in segs for _p, _n, vs in sg.ellipsis.values() for v in vs}
         vals = [i for i, t in enumerate(toks) if i not in owned and i not in stops and i not in cue_nums
                 and (t.kind in ("quoted", "tuple", "number")) and not (t.kind == "quoted" and t.text.lower() in self.names)]
@@ -894,8 +920,7 @@ class _Draft:
         tok = ptoks[vals[0]]
         s = stem(noun) if noun else ""
         byname = {n.name: n for n in self.nodes}
-        top = [x for it in body for x in ([it] if not it.children else (it.children if it.tag == "Sequence" else []))]
-        inside = [lf for lf in top if not lf.children and lf.tag in byname and _takes(byname[lf.tag], tok)]
+        inside = [lf for lf in _top_leaves(body) if lf.tag in byname and _takes(byname[lf.tag], tok)]
         inside.sort(key=lambda lf: (not any(same_word(s, w) for w in byname[lf.tag].words),
                                     byname[lf.tag].verb not in _SYN.get("go", ()), bool(lf.attrs)))
         if inside:
@@ -983,6 +1008,21 @@ def _prune(items: list[Node], byname: dict, with_values: set[str]) -> list[Node]
     return out
 
 
+#: plural words after a number that are units, not things counted ("30 seconds", "2 meters")
+_UNITS = {"seconds", "secs", "minutes", "mins", "hours", "hrs", "meters", "metres", "millimeters", "centimeters", "degrees",
+          "liters", "litres", "milliliters", "grams", "kilograms", "kilos", "percent", "volts", "amps", "watts", "pixels",
+          "inches", "feet", "miles", "kilometers", "bars", "newtons", "ms", "rpm", "steps", "cm", "mm", "kg", "km"}
+
+
+def _is_count(toks: list[Tok], i: int) -> bool:
+    """ "10 exposures", "8 plates": a whole number of 2 or more before a plural noun that is no unit."""
+    t = toks[i]
+    if t.kind != "number" or not _is_int(t.text) or int(t.text) < 2 or i + 1 >= len(toks):
+        return False
+    w = toks[i + 1]
+    return w.kind == "word" and w.text.lower().endswith("s") and len(w.text) >= 4 and w.text.lower() not in _UNITS
+
+
 def _cue_token(toks: list[Tok], sg: Seg, at) -> int:
     """The token of the segment at character ``at`` of its text (a match: its start)."""
     at = at if isinstance(at, int) else at.start()
@@ -994,10 +1034,23 @@ def _cue_token(toks: list[Tok], sg: Seg, at) -> int:
     return sg.toks[-1] + 1
 
 
+def _top_leaves(items: list[Node]) -> list[Node]:
+    """The leaves of a sequence of steps, through Sequences and decorators but not into a choice's branches."""
+    out = []
+    for it in items:
+        if not it.children:
+            out.append(it)
+        elif it.tag in ("Sequence", "RetryUntilSuccessful", "Repeat", "Timeout", "Delay"):
+            out += _top_leaves(it.children)
+    return out
+
+
 def _stop_group(items: list[Node]) -> Node:
+    """One stop's steps as a Sequence marked as a stop (a later "after each ..." adds to every stop)."""
     n = seq(items)
-    if n.tag == "Sequence" and n.children:
-        n.stop = True
+    if n.tag != "Sequence" or n.attrs:
+        n = Node("Sequence", {}, [n])
+    n.stop = True
     return n
 
 

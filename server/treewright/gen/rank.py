@@ -8,10 +8,12 @@ is given) by the simulator.
   attribute value of the tree. Numbers that are thresholds or readings may legitimately not appear;
   every candidate misses them alike, so the ranking is not changed by them;
 - **cues**: the structure follows the words: "up to N attempts/times/tries" or "at most N attempts" →
-  a RetryUntilSuccessful with num_attempts N; "repeat N times" → a Repeat with num_cycles N; "until" →
+  a RetryUntilSuccessful with num_attempts N; "repeat N times", "N rounds / laps / cycles", "do this N times"
+  → a Repeat with num_cycles N; "until" →
   a loop (RetryUntilSuccessful, Repeat or KeepRunningUntilFailure) with one of the palette's conditions
-  under it (the check that ends it); "otherwise", "if ... fails", "in case of failure", "on failure" → an
-  alternative (Fallback, ReactiveFallback, IfThenElse, WhileDoElse) with two children at least.
+  under it (the check that ends it); "otherwise", "else", "if ... fails", "in case of failure / an error",
+  "on failure / error", "if anything goes wrong", "should ... fail" → an alternative (Fallback,
+  ReactiveFallback, IfThenElse, WhileDoElse) with two children at least.
 The score is the mean of the three fractions that apply.
 """
 from __future__ import annotations
@@ -30,10 +32,13 @@ _N = r"(\d+|" + "|".join(sorted((w for w in G.NUMBER_WORDS), key=len, reverse=Tr
 _CUE_RETRY = re.compile(r"\b(?:up to|at most|maximum of|max(?:imum)?)\s+" + _N + r"\s+(?:attempts?|times|tries|retries)\b"
                         r"|\b" + _N + r"\s+(?:attempts|tries)\b"
                         r"|\bafter\s+" + _N + r"\s+(?:observations|attempts|tries|failures)\b", re.I)
-_CUE_REPEAT = re.compile(r"\brepeat(?:s|ed)?\b[^.;]*?\b" + _N + r"\s+times\b|\b" + _N + r"\s+times\b[^.;]*\brepeat", re.I)
+_CUE_REPEAT = re.compile(r"\brepeat(?:s|ed)?\b[^.;]*?\b" + _N + r"\s+times\b|\b" + _N + r"\s+times\b[^.;]*\brepeat"
+                         r"|\b" + _N + r"\s+(?:rounds|laps|cycles)\b"
+                         r"|\b(?:do|does|run|runs|perform|performs)\s+(?:this|it|that|these steps)\s+" + _N + r"\s+times\b", re.I)
 _CUE_UNTIL = re.compile(r"\buntil\b", re.I)
-_CUE_ALT = re.compile(r"\botherwise\b|\bif\b[^.;]*\bfails?\b|\bin case of failure\b|\bon failure\b|\bif that fails\b"
-                      r"|\bor else\b", re.I)
+_CUE_ALT = re.compile(r"\botherwise\b|\belse\b|\bif\b[^.;]*\bfails?\b|\bin case of (?:an? |any )?(?:failure|error|problem)\b"
+                      r"|\bon (?:any )?(?:failure|error)\b|\bif that fails\b|\bif (?:anything|something) goes wrong\b"
+                      r"|\bshould\b[^.;]{0,40}\bfail\b|\b\w+ fails\s*(?:->|:)", re.I)
 
 
 def _num(s: str) -> str:
