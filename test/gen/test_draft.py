@@ -60,6 +60,13 @@ def rover(tmp_path):
     return _pal(tmp_path, ROVER, "rover.xml")
 
 
+def _drafted(description, pal) -> str:
+    """The draft's tree as one line (_shape), after checking that it is valid on the palette."""
+    x = draft(description, pal)
+    _valid(x, pal)
+    return _shape(_tree(x))
+
+
 def _valid(xml, pal):
     _, diags = check_text(xml, pal)
     errs = [d for d in diags if int(d.severity) == 1]
@@ -76,17 +83,13 @@ def test_words_forms_and_ids():
 def test_a_sequence_with_values_on_the_ports_their_words_name(kitchen):
     d = ('Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". '
          'The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"')
-    x = draft(d, kitchen)
-    _valid(x, kitchen)
-    assert _shape(_tree(x)) == ("Sequence[MoveToCounter(counter=C2) GraspCup(cup=mug 7) "
+    assert _drafted(d, kitchen) == ("Sequence[MoveToCounter(counter=C2) GraspCup(cup=mug 7) "
                                 "PourCoffee(ml=180,blend=espresso) HandOver(guest=Ana) ] ")
 
 
 def test_a_list_of_points_is_one_move_per_point_and_at_each_repeats_the_steps(rover):
-    x = draft("Drive to (2, 1), then to (7.5, -4). At each point, take a soil sample 30 cm deep. "
-              'Use "DriveTo" and "TakeSoilSample".', rover)
-    _valid(x, rover)
-    assert _shape(_tree(x)) == ("Sequence[DriveTo(x=2,y=1) TakeSoilSample(depth_cm=30) "
+    assert _drafted("Drive to (2, 1), then to (7.5, -4). At each point, take a soil sample 30 cm deep. "
+              'Use "DriveTo" and "TakeSoilSample".', rover) == ("Sequence[DriveTo(x=2,y=1) TakeSoilSample(depth_cm=30) "
                                 "DriveTo(x=7.5,y=-4) TakeSoilSample(depth_cm=30) ] ")
 
 
@@ -101,10 +104,8 @@ def test_up_to_n_attempts_retries_the_step_before_it_and_recovery_takes_the_job(
 
 
 def test_repeat_n_times_repeats_what_came_before_but_not_the_first_step(kitchen):
-    x = draft('First move to counter "A". Grasp cup "c1" and pour 90 ml. Repeat 3 times. Finally park the arm. '
-              'Use "MoveToCounter", "GraspCup", "PourCoffee" and "ParkArm".', kitchen)
-    _valid(x, kitchen)
-    assert _shape(_tree(x)) == ("Sequence[MoveToCounter(counter=A) Repeat(num_cycles=3)[Sequence[GraspCup(cup=c1) "
+    assert _drafted('First move to counter "A". Grasp cup "c1" and pour 90 ml. Repeat 3 times. Finally park the arm. '
+              'Use "MoveToCounter", "GraspCup", "PourCoffee" and "ParkArm".', kitchen) == ("Sequence[MoveToCounter(counter=A) Repeat(num_cycles=3)[Sequence[GraspCup(cup=c1) "
                                 "PourCoffee(ml=90) ] ] ParkArm ] ")
 
 
@@ -114,10 +115,8 @@ def test_a_leading_count_repeats_the_rest_of_the_sentence(kitchen):
 
 
 def test_if_otherwise_is_an_if_then_else_on_the_condition(kitchen):
-    x = draft('If guest "Bo" is waiting, hand over the cup to guest "Bo"; otherwise say "order ready". '
-              'Use "GuestIsWaiting", "HandOver" and "SayText".', kitchen)
-    _valid(x, kitchen)
-    assert _shape(_tree(x)) == ('IfThenElse[GuestIsWaiting(guest=Bo) HandOver(guest=Bo) SayText(text=order ready) ] ')
+    assert _drafted('If guest "Bo" is waiting, hand over the cup to guest "Bo"; otherwise say "order ready". '
+              'Use "GuestIsWaiting", "HandOver" and "SayText".', kitchen) == ('IfThenElse[GuestIsWaiting(guest=Bo) HandOver(guest=Bo) SayText(text=order ready) ] ')
 
 
 def test_if_without_otherwise_skips_the_step_when_the_condition_fails(kitchen):
@@ -128,10 +127,8 @@ def test_if_without_otherwise_skips_the_step_when_the_condition_fails(kitchen):
 
 
 def test_until_loops_over_the_step_and_ends_on_the_condition(kitchen):
-    x = draft('Pour 30 ml of "decaf" until the cup is empty, then park the arm. '
-              'Use "PourCoffee", "CupIsEmpty", "ParkArm".', kitchen)
-    _valid(x, kitchen)
-    assert _shape(_tree(x)) == ("Sequence[RetryUntilSuccessful(num_attempts=-1)[Sequence[PourCoffee(ml=30,blend=decaf) "
+    assert _drafted('Pour 30 ml of "decaf" until the cup is empty, then park the arm. '
+              'Use "PourCoffee", "CupIsEmpty", "ParkArm".', kitchen) == ("Sequence[RetryUntilSuccessful(num_attempts=-1)[Sequence[PourCoffee(ml=30,blend=decaf) "
                                 "CupIsEmpty ] ] ParkArm ] ")
 
 
@@ -144,18 +141,14 @@ def test_before_each_move_puts_the_guard_and_its_alternative_before_every_move(r
 
 
 def test_try_again_after_a_recovery_retries_the_job_with_the_recovery_failing(rover):
-    x = draft('Send the report to "hub". On failure, return to the lander, then try again, at most 3 attempts. '
-              'Use "SendReport" and "ReturnToLander".', rover)
-    _valid(x, rover)
-    assert _shape(_tree(x)) == ("RetryUntilSuccessful(num_attempts=3)[Fallback[SendReport(station=hub) "
+    assert _drafted('Send the report to "hub". On failure, return to the lander, then try again, at most 3 attempts. '
+              'Use "SendReport" and "ReturnToLander".', rover) == ("RetryUntilSuccessful(num_attempts=3)[Fallback[SendReport(station=hub) "
                                 "ForceFailure[ReturnToLander ] ] ] ")
 
 
 def test_quoted_ids_inline_are_mentions(kitchen):
-    x = draft('The robot is tasked to serve coffee. It takes cup "blue" with "GraspCup", pours 200 ml through '
-              '"PourCoffee" with up to 2 attempts, and finally parks with "ParkArm".', kitchen)
-    _valid(x, kitchen)
-    assert _shape(_tree(x)) == ("Sequence[GraspCup(cup=blue) RetryUntilSuccessful(num_attempts=2)[PourCoffee(ml=200) ] "
+    assert _drafted('The robot is tasked to serve coffee. It takes cup "blue" with "GraspCup", pours 200 ml through '
+              '"PourCoffee" with up to 2 attempts, and finally parks with "ParkArm".', kitchen) == ("Sequence[GraspCup(cup=blue) RetryUntilSuccessful(num_attempts=2)[PourCoffee(ml=200) ] "
                                 "ParkArm ] ")
 
 
@@ -206,26 +199,21 @@ def sorter(tmp_path):
 
 
 def test_comment_style_with_arrows_and_an_else_if_chain(sorter):
-    x = draft('// 5 times: "GrabParcel"; if "IsFragile" -> "PushToChute" chute "soft"; else if "IsHeavy" -> chute "heavy"; '
-              'else -> chute "normal".', sorter)
-    _valid(x, sorter)
-    assert _shape(_tree(x)) == ("Repeat(num_cycles=5)[Sequence[GrabParcel IfThenElse[IsFragile PushToChute(chute=soft) "
+    assert _drafted('// 5 times: "GrabParcel"; if "IsFragile" -> "PushToChute" chute "soft"; else if "IsHeavy" -> chute "heavy"; '
+              'else -> chute "normal".', sorter) == ("Repeat(num_cycles=5)[Sequence[GrabParcel IfThenElse[IsFragile PushToChute(chute=soft) "
                                 "IfThenElse[IsHeavy PushToChute(chute=heavy) PushToChute(chute=normal) ] ] ] ] ")
 
 
 def test_a_count_of_things_repeats_the_step_and_a_value_before_with_id_is_that_nodes(sorter):
-    x = draft('Take 4 photos of 0.5 s each with lens "macro" ("PhotographParcel"), then grab the parcel.', sorter)
-    _valid(x, sorter)
-    assert _shape(_tree(x)) == ("Sequence[Repeat(num_cycles=4)[PhotographParcel(exposure_s=0.5,lens=macro) ] "
-                                "GrabParcel ] ")
+    d = 'Take 4 photos of 0.5 s each with lens "macro" ("PhotographParcel"), then grab the parcel.'
+    assert _drafted(d, sorter) == "Sequence[Repeat(num_cycles=4)[PhotographParcel(exposure_s=0.5,lens=macro) ] GrabParcel ] "
 
 
 def test_should_x_fail_is_a_recovery_and_otherwise_nothing_keeps_the_else(sorter):
-    x = draft('Grab the parcel. If it is fragile, push it to chute "soft"; otherwise go on. Should the grab or the push '
-              'fail, stop the belt. Use "GrabParcel", "IsFragile", "PushToChute", "StopBelt".', sorter)
-    _valid(x, sorter)
-    assert _shape(_tree(x)) == ("Fallback[Sequence[GrabParcel IfThenElse[IsFragile PushToChute(chute=soft) AlwaysSuccess ] ] "
-                                "StopBelt ] ")
+    d = ('Grab the parcel. If it is fragile, push it to chute "soft"; otherwise go on. Should the grab or the push '
+         'fail, stop the belt. Use "GrabParcel", "IsFragile", "PushToChute", "StopBelt".')
+    assert _drafted(d, sorter) == ("Fallback[Sequence[GrabParcel IfThenElse[IsFragile PushToChute(chute=soft) "
+                                   "AlwaysSuccess ] ] StopBelt ] ")
 
 
 def test_after_each_adds_to_every_stop(rover):
