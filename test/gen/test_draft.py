@@ -222,3 +222,20 @@ def test_after_each_adds_to_every_stop(rover):
     _valid(x, rover)
     stop = "DriveTo(x={},y={}) TakeSoilSample(depth_cm=5) SendReport(station=hub) "
     assert _shape(_tree(x)) == "Sequence[" + stop.format(1, 2) + stop.format(3, 4) + "] "
+
+
+def test_a_choice_after_an_at_each_sentence_is_still_at_each_stop_until_finally(rover):
+    d = ('At each of the points (1, 2) and (3, 4) the rover drives there. If the battery is above 20 percent, it takes a '
+         'soil sample 5 cm deep; otherwise it sends the report to "hub". Finally it returns to the lander. '
+         'Use "DriveTo", "BatteryAbove", "TakeSoilSample", "SendReport", "ReturnToLander".')
+    stop = ("DriveTo(x={},y={}) IfThenElse[BatteryAbove(percent=20) TakeSoilSample(depth_cm=5) "
+            "SendReport(station=hub) ] ")
+    assert _drafted(d, rover) == "Sequence[" + stop.format(1, 2) + stop.format(3, 4) + "ReturnToLander ] "
+
+
+def test_retry_the_named_step_if_so_and_keep_checking_until(sorter):
+    d = ('Grab the parcel, then push it to chute "A"; retry the push 3 times. Check "IsFragile": if so, stop the belt, '
+         'else go on. Keep checking "IsHeavy" until it holds.')
+    assert _drafted(d, sorter) == ("Sequence[GrabParcel RetryUntilSuccessful(num_attempts=3)[PushToChute(chute=A) ] "
+                                   "IfThenElse[IsFragile StopBelt AlwaysSuccess ] RetryUntilSuccessful(num_attempts=-1)"
+                                   "[IsHeavy ] ] ")

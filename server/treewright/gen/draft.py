@@ -487,7 +487,7 @@ def to_xml(n: Node) -> str:
 
 _N = r"(\d+|" + "|".join(sorted(G.NUMBER_WORDS, key=len, reverse=True)) + r")"
 _RETRY = re.compile(r"\b(?:up to|at most|a maximum of|maximum|max\.?|no more than)\s+" + _N +
-                    r"\s+(?:attempts?|times|tries|retries)\b|\b" + _N + r"\s+(?:attempts|tries)\b|\bretry(?:ing)?\s+"
+                    r"\s+(?:attempts?|times|tries|retries)\b|\b" + _N + r"\s+(?:attempts|tries)\b|\bretry(?:ing)?\b[^.;,]{0,30}?\b"
                     + _N + r"\s+times\b", re.I)
 #: what may follow a count and refer back to the step: "up to 3 attempts per grab"
 _CUE_TAIL = re.compile(r"\s*(?:per|each|for each|for every|every|a)\s+[A-Za-z]+", re.I)
@@ -499,10 +499,16 @@ _FAILURE = re.compile(r"^(?:and\s+|but\s+)?(?:in case of (?:a |any )?(?:failure|
                       r"|if (?:the |a |an |any )?[a-z][\w -]{0,40}? (?:fails|goes wrong)|[a-z][\w -]{0,40}? fails$)", re.I)
 _IF = re.compile(r"^(?:and\s+|then\s+)?(?:if|when|whenever|in case)\b", re.I)
 _ELSE = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else|if not|if it (?:is|does) not|when not)\b", re.I)
+_IF_SO = re.compile(r"^(?:and\s+|then\s+)?if\s+(?:so|yes|it does|it is|true|that holds|positive)\b", re.I)
 _ELSE_IF = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else)\s*,?\s*(?:if|when)\b", re.I)
 _EACH = re.compile(r"^(?:then\s+)?(?:at|for|in|on|after)\s+(?:each|every)\s+(?:one\b|of\s+(?:them|these|those|(?:the\s+)?([A-Za-z]+))"
                    r"|([A-Za-z]+))", re.I)
 #: "..., dropping salt at each stop": the step is done at every stop of the list it follows
+#: a sentence after an "at each" sentence that goes on about each stop: a choice, or words pointing at the stop
+_CONTINUES = re.compile(r"^(?:then,?\s+|and\s+)?(?:if|when|otherwise|else|unless)\b|.*\b(?:that|this|the same|each) "
+                        r"(?:room|stop|point|spot|place|bed|row|bay|station|location|position|tank|site|one)\b", re.I)
+_ENDS_STOPS = re.compile(r"^(?:finally|at the end|after (?:all|that|the last)|when (?:all|done|finished)|lastly|in the end"
+                         r"|in case|if anything|should|on (?:any )?(?:failure|error))\b", re.I)
 _PER_STOP = re.compile(r"\b(?:at|after|for|on)\s+(?:each|every)\s+(?:one|of them|[A-Za-z]+)\b", re.I)
 #: "Rooms "312", "314": at each one, ..." / "..., and at each one ...": the list and its steps are two sentences
 _MID_EACH = re.compile(r"(?:\s*[,;:]\s*(?:and\s+)?|\s+and\s+)(?=(?:at|for|on)\s+(?:each|every)\b)", re.I)
@@ -560,6 +566,7 @@ class _Draft:
         self.pending_values: list[tuple[list[Tok], list[int]]] = []
         self.orphans: list[tuple[list[Tok], int]] = []  # values of sentences that mention no node
         self.summary: set[str] | None = None  # the first sentence is a summary: the nodes the others name
+        self.each_open = False  # the sentence before made one group of steps per stop
         self.used: set[str] = set()
 
     def leaves(self, toks, ms: list[Mention]) -> list[Node]:
@@ -574,6 +581,11 @@ class _Draft:
         return out
 
     def sentence(self, text: str) -> None:
+        if self.each_open and _CONTINUES.match(text) and not _ENDS_STOPS.match(text):
+            # "At each point it drives there and ... . If "WeedDetected" reports weeds, it sprays ...": still at
+            # each stop (a choice or a step that points back at the stop), until "Finally ..."
+            text = "After each stop, " + text
+        self.each_open = False
         toks = tokens(text)
         ms = mentions(toks, self.nodes)
         if self.summary is not None:
@@ -702,6 +714,9 @@ class _Draft:
                 cms = [m for m in sg.mentions if m.node.category == "Condition"]
                 c = self.leaves(toks, cms[:1]) if cms else self._value_condition(toks, sg)
                 prev_items = br[mode] or (self.items if mode == "main" and not self.items[start:] else [])
+                if not c and _IF_SO.match(t) and prev_items and _cond_leaf(prev_items[-1], self.nodes):
+                    c = [prev_items.pop()]  # "Check "FilmRollEmpty": if so, ...": the check just made
+                    start = min(start, len(self.items))
                 if c and prev_items and prev_items[-1].tag == c[0].tag and not prev_items[-1].children:
                     c[0].attrs = {**prev_items.pop().attrs, **c[0].attrs}  # "checks C with ...; if C, ...": one check
                     start = min(start, len(self.items))
@@ -714,6 +729,10 @@ class _Draft:
             new = self._seg_leaves(toks, sg, ms)
             if _UNTIL.match(t):
                 cms = [x for x in new if _cond_leaf(x, self.nodes)]
+                if not cms and br[mode] and _cond_leaf(br[mode][-1], self.nodes):
+                    # "keep checking "PizzaIsBaked" until it says yes": wait on the check itself
+                    br[mode][-1] = Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [br[mode][-1]])
+                    continue
                 if cms:
                     others = [x for x in new if x is not cms[0]]
                     if not br["main"][open_from:] and si + 1 < len(segs) and mode == "main":
@@ -737,10 +756,12 @@ class _Draft:
                 refs = bool(new) and ((not retry and bool(_REF.search(t))) or all(x.tag in _tags(cur + self.items) and not x.attrs for x in new))
                 # "allowing at most 2 tries per measurement": the step the tail names is the one retried
                 tail = _CUE_TAIL.match(t, cue.end())
-                named = stem(tail.group().split()[-1]) if tail else None
+                named = [stem(tail.group().split()[-1])] if tail else \
+                    [toks[i].stem for i in sg.toks if toks[i].kind == "word" and len(toks[i].stem) >= 3
+                     and toks[i].text.lower() not in _STOP]  # "retry the laying step 2 times"
                 if retry and named and not new:
                     hit = next((k for k in range(len(cur) - 1, -1, -1) if not cur[k].children and
-                                any(same_word(named, w) for w in name_words(cur[k].tag) for w in [stem(w)])), None)
+                                any(same_word(x, stem(w)) for x in named for w in name_words(cur[k].tag))), None)
                     if hit is not None:
                         cur[hit] = self._wrap([cur[hit]], True, n)
                         continue
@@ -806,6 +827,7 @@ class _Draft:
                 sent = []
         if each is not None:
             sent = self._each(each.group(1) or each.group(2), sent, stops)
+            self.each_open = any(x.stop for x in sent + self.items)
         rec = br["recovery"]
         if rec:
             if rec_scope == "sentence" and sent:
