@@ -533,13 +533,25 @@ async function main() {
     await snap("replay-button");
     record("the report's Replay button opens the run in the Live tree panel", ok && Object.keys(simNodes).length === 3 && plotShown
       && /RUNNING/.test(simNodes["2"] ?? ""), replayLink ? `nodes ${fmt(simNodes)}, robot path ${plotShown ? "drawn" : "missing"}` : "no Replay button");
-    if (lf) await lf.locator('svg.graph g.node[data-uid="3"]').first().click({ timeout: 5000 }).catch(() => {});
+    // the replay redraws its graph as it plays, and the webview's frame can be replaced: find the node in the
+    // frames at each try (as the live test does) and click it again if a click landed on a node being redrawn
     where = "";
-    for (let i = 0; i < 50 && !/Ln 6,/.test(where); i++) {
-      where = (await cursor.innerText({ timeout: 1000 }).catch(() => "")) ?? "";
-      await page.waitForTimeout(200);
+    let clicks = 0;
+    for (let attempt = 0; attempt < 5 && !/Ln 6,/.test(where); attempt++) {
+      for (const f of lf ? [lf, ...page.frames()] : page.frames()) {
+        try {
+          const n = f.locator('svg.graph g.node[data-uid="3"]');
+          if (await n.count()) { await n.first().click({ timeout: 5000 }); clicks++; break; }
+        } catch {
+          /* frame gone */
+        }
+      }
+      for (let i = 0; i < 10 && !/Ln 6,/.test(where); i++) {
+        where = (await cursor.innerText({ timeout: 1000 }).catch(() => "")) ?? "";
+        await page.waitForTimeout(200);
+      }
     }
-    record("clicking a replayed node reveals it in nav.xml", /Ln 6,/.test(where), where);
+    record("clicking a replayed node reveals it in nav.xml", /Ln 6,/.test(where), `${where} (${clicks} click${clicks === 1 ? "" : "s"})`);
 
     // 6b. live monitor: a running BT.CPP tree coloured by status in the Live tree panel, mapped onto the open file
     const runner = startRunner(path.join(ws, "live.xml"), livePort);
