@@ -80,19 +80,6 @@ def test_words_forms_and_ids():
     assert ("tuple", "(2, -1.5)") in kinds and ("quoted", "red cup") in kinds and ("number", "3") in kinds
 
 
-def test_a_sequence_with_values_on_the_ports_their_words_name(kitchen):
-    d = ('Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". '
-         'The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"')
-    assert _drafted(d, kitchen) == ("Sequence[MoveToCounter(counter=C2) GraspCup(cup=mug 7) "
-                                "PourCoffee(ml=180,blend=espresso) HandOver(guest=Ana) ] ")
-
-
-def test_a_list_of_points_is_one_move_per_point_and_at_each_repeats_the_steps(rover):
-    assert _drafted("Drive to (2, 1), then to (7.5, -4). At each point, take a soil sample 30 cm deep. "
-              'Use "DriveTo" and "TakeSoilSample".', rover) == ("Sequence[DriveTo(x=2,y=1) TakeSoilSample(depth_cm=30) "
-                                "DriveTo(x=7.5,y=-4) TakeSoilSample(depth_cm=30) ] ")
-
-
 def test_up_to_n_attempts_retries_the_step_before_it_and_recovery_takes_the_job(rover):
     x = draft("Drive to (3, 3), take a soil sample 10 cm deep, trying up to 4 times, and send the report to "
               '"base-1". In case of failure, return to the lander.', rover)
@@ -103,20 +90,9 @@ def test_up_to_n_attempts_retries_the_step_before_it_and_recovery_takes_the_job(
                             "SendReport(station=base-1) ] ")
 
 
-def test_repeat_n_times_repeats_what_came_before_but_not_the_first_step(kitchen):
-    assert _drafted('First move to counter "A". Grasp cup "c1" and pour 90 ml. Repeat 3 times. Finally park the arm. '
-              'Use "MoveToCounter", "GraspCup", "PourCoffee" and "ParkArm".', kitchen) == ("Sequence[MoveToCounter(counter=A) Repeat(num_cycles=3)[Sequence[GraspCup(cup=c1) "
-                                "PourCoffee(ml=90) ] ] ParkArm ] ")
-
-
 def test_a_leading_count_repeats_the_rest_of_the_sentence(kitchen):
     x = draft('Five times: grasp cup "c1", then pour 60 ml. Actions: "GraspCup", "PourCoffee"', kitchen)
     assert _shape(_tree(x)) == "Repeat(num_cycles=5)[Sequence[GraspCup(cup=c1) PourCoffee(ml=60) ] ] "
-
-
-def test_if_otherwise_is_an_if_then_else_on_the_condition(kitchen):
-    assert _drafted('If guest "Bo" is waiting, hand over the cup to guest "Bo"; otherwise say "order ready". '
-              'Use "GuestIsWaiting", "HandOver" and "SayText".', kitchen) == ('IfThenElse[GuestIsWaiting(guest=Bo) HandOver(guest=Bo) SayText(text=order ready) ] ')
 
 
 def test_if_without_otherwise_skips_the_step_when_the_condition_fails(kitchen):
@@ -126,30 +102,12 @@ def test_if_without_otherwise_skips_the_step_when_the_condition_fails(kitchen):
     assert _shape(t) == "Sequence[GraspCup(cup=c9) Fallback[Inverter[CupIsEmpty ] PourCoffee(ml=120) ] ] "
 
 
-def test_until_loops_over_the_step_and_ends_on_the_condition(kitchen):
-    assert _drafted('Pour 30 ml of "decaf" until the cup is empty, then park the arm. '
-              'Use "PourCoffee", "CupIsEmpty", "ParkArm".', kitchen) == ("Sequence[RetryUntilSuccessful(num_attempts=-1)[Sequence[PourCoffee(ml=30,blend=decaf) "
-                                "CupIsEmpty ] ] ParkArm ] ")
-
-
 def test_before_each_move_puts_the_guard_and_its_alternative_before_every_move(rover):
     x = draft("Drive to (1, 1) and then to (4, 0). Before each move, check that the battery is above 30 percent, "
               'otherwise return to the lander. Use "DriveTo", "BatteryAbove", "ReturnToLander".', rover)
     _valid(x, rover)
     guard = "Fallback[BatteryAbove(percent=30) ReturnToLander ] "
     assert _shape(_tree(x)) == f"Sequence[{guard}DriveTo(x=1,y=1) {guard}DriveTo(x=4,y=0) ] "
-
-
-def test_try_again_after_a_recovery_retries_the_job_with_the_recovery_failing(rover):
-    assert _drafted('Send the report to "hub". On failure, return to the lander, then try again, at most 3 attempts. '
-              'Use "SendReport" and "ReturnToLander".', rover) == ("RetryUntilSuccessful(num_attempts=3)[Fallback[SendReport(station=hub) "
-                                "ForceFailure[ReturnToLander ] ] ] ")
-
-
-def test_quoted_ids_inline_are_mentions(kitchen):
-    assert _drafted('The robot is tasked to serve coffee. It takes cup "blue" with "GraspCup", pours 200 ml through '
-              '"PourCoffee" with up to 2 attempts, and finally parks with "ParkArm".', kitchen) == ("Sequence[GraspCup(cup=blue) RetryUntilSuccessful(num_attempts=2)[PourCoffee(ml=200) ] "
-                                "ParkArm ] ")
 
 
 def test_no_draft_when_the_words_name_no_node(kitchen):
@@ -193,29 +151,6 @@ SORTER = """<root BTCPP_format="4"><TreeNodesModel>
 </TreeNodesModel></root>"""
 
 
-@pytest.fixture
-def sorter(tmp_path):
-    return _pal(tmp_path, SORTER, "sorter.xml")
-
-
-def test_comment_style_with_arrows_and_an_else_if_chain(sorter):
-    assert _drafted('// 5 times: "GrabParcel"; if "IsFragile" -> "PushToChute" chute "soft"; else if "IsHeavy" -> chute "heavy"; '
-              'else -> chute "normal".', sorter) == ("Repeat(num_cycles=5)[Sequence[GrabParcel IfThenElse[IsFragile PushToChute(chute=soft) "
-                                "IfThenElse[IsHeavy PushToChute(chute=heavy) PushToChute(chute=normal) ] ] ] ] ")
-
-
-def test_a_count_of_things_repeats_the_step_and_a_value_before_with_id_is_that_nodes(sorter):
-    d = 'Take 4 photos of 0.5 s each with lens "macro" ("PhotographParcel"), then grab the parcel.'
-    assert _drafted(d, sorter) == "Sequence[Repeat(num_cycles=4)[PhotographParcel(exposure_s=0.5,lens=macro) ] GrabParcel ] "
-
-
-def test_should_x_fail_is_a_recovery_and_otherwise_nothing_keeps_the_else(sorter):
-    d = ('Grab the parcel. If it is fragile, push it to chute "soft"; otherwise go on. Should the grab or the push '
-         'fail, stop the belt. Use "GrabParcel", "IsFragile", "PushToChute", "StopBelt".')
-    assert _drafted(d, sorter) == ("Fallback[Sequence[GrabParcel IfThenElse[IsFragile PushToChute(chute=soft) "
-                                   "AlwaysSuccess ] ] StopBelt ] ")
-
-
 def test_after_each_adds_to_every_stop(rover):
     x = draft('At each of the points (1, 2) and (3, 4), drive there and take a soil sample 5 cm deep. After each sample, '
               'send the report to "hub". Use "DriveTo", "TakeSoilSample", "SendReport".', rover)
@@ -233,9 +168,44 @@ def test_a_choice_after_an_at_each_sentence_is_still_at_each_stop_until_finally(
     assert _drafted(d, rover) == "Sequence[" + stop.format(1, 2) + stop.format(3, 4) + "ReturnToLander ] "
 
 
-def test_retry_the_named_step_if_so_and_keep_checking_until(sorter):
-    d = ('Grab the parcel, then push it to chute "A"; retry the push 3 times. Check "IsFragile": if so, stop the belt, '
-         'else go on. Keep checking "IsHeavy" until it holds.')
-    assert _drafted(d, sorter) == ("Sequence[GrabParcel RetryUntilSuccessful(num_attempts=3)[PushToChute(chute=A) ] "
-                                   "IfThenElse[IsFragile StopBelt AlwaysSuccess ] RetryUntilSuccessful(num_attempts=-1)"
-                                   "[IsHeavy ] ] ")
+#: (what it shows, palette, description, the draft as one line)
+IDIOMS = [
+    ('a_sequence_with_values_on_the_ports_their_words_name', 'KITCHEN',
+     'Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"',
+     'Sequence[MoveToCounter(counter=C2) GraspCup(cup=mug 7) PourCoffee(ml=180,blend=espresso) HandOver(guest=Ana) ] '),
+    ('a_list_of_points_is_one_move_per_point_and_at_each_repeats_the_steps', 'ROVER',
+     'Drive to (2, 1), then to (7.5, -4). At each point, take a soil sample 30 cm deep. Use "DriveTo" and "TakeSoilSample".',
+     'Sequence[DriveTo(x=2,y=1) TakeSoilSample(depth_cm=30) DriveTo(x=7.5,y=-4) TakeSoilSample(depth_cm=30) ] '),
+    ('repeat_n_times_repeats_what_came_before_but_not_the_first_step', 'KITCHEN',
+     'First move to counter "A". Grasp cup "c1" and pour 90 ml. Repeat 3 times. Finally park the arm. Use "MoveToCounter", "GraspCup", "PourCoffee" and "ParkArm".',
+     'Sequence[MoveToCounter(counter=A) Repeat(num_cycles=3)[Sequence[GraspCup(cup=c1) PourCoffee(ml=90) ] ] ParkArm ] '),
+    ('if_otherwise_is_an_if_then_else_on_the_condition', 'KITCHEN',
+     'If guest "Bo" is waiting, hand over the cup to guest "Bo"; otherwise say "order ready". Use "GuestIsWaiting", "HandOver" and "SayText".',
+     'IfThenElse[GuestIsWaiting(guest=Bo) HandOver(guest=Bo) SayText(text=order ready) ] '),
+    ('until_loops_over_the_step_and_ends_on_the_condition', 'KITCHEN',
+     'Pour 30 ml of "decaf" until the cup is empty, then park the arm. Use "PourCoffee", "CupIsEmpty", "ParkArm".',
+     'Sequence[RetryUntilSuccessful(num_attempts=-1)[Sequence[PourCoffee(ml=30,blend=decaf) CupIsEmpty ] ] ParkArm ] '),
+    ('try_again_after_a_recovery_retries_the_job_with_the_recovery_failing', 'ROVER',
+     'Send the report to "hub". On failure, return to the lander, then try again, at most 3 attempts. Use "SendReport" and "ReturnToLander".',
+     'RetryUntilSuccessful(num_attempts=3)[Fallback[SendReport(station=hub) ForceFailure[ReturnToLander ] ] ] '),
+    ('quoted_ids_inline_are_mentions', 'KITCHEN',
+     'The robot is tasked to serve coffee. It takes cup "blue" with "GraspCup", pours 200 ml through "PourCoffee" with up to 2 attempts, and finally parks with "ParkArm".',
+     'Sequence[GraspCup(cup=blue) RetryUntilSuccessful(num_attempts=2)[PourCoffee(ml=200) ] ParkArm ] '),
+    ('comment_style_with_arrows_and_an_else_if_chain', 'SORTER',
+     '// 5 times: "GrabParcel"; if "IsFragile" -> "PushToChute" chute "soft"; else if "IsHeavy" -> chute "heavy"; else -> chute "normal".',
+     'Repeat(num_cycles=5)[Sequence[GrabParcel IfThenElse[IsFragile PushToChute(chute=soft) IfThenElse[IsHeavy PushToChute(chute=heavy) PushToChute(chute=normal) ] ] ] ] '),
+    ('a_count_of_things_repeats_the_step_and_a_value_before_with_id_is_that_nodes', 'SORTER',
+     'Take 4 photos of 0.5 s each with lens "macro" ("PhotographParcel"), then grab the parcel.',
+     'Sequence[Repeat(num_cycles=4)[PhotographParcel(exposure_s=0.5,lens=macro) ] GrabParcel ] '),
+    ('should_x_fail_is_a_recovery_and_otherwise_nothing_keeps_the_else', 'SORTER',
+     'Grab the parcel. If it is fragile, push it to chute "soft"; otherwise go on. Should the grab or the push fail, stop the belt. Use "GrabParcel", "IsFragile", "PushToChute", "StopBelt".',
+     'Fallback[Sequence[GrabParcel IfThenElse[IsFragile PushToChute(chute=soft) AlwaysSuccess ] ] StopBelt ] '),
+    ('retry_the_named_step_if_so_and_keep_checking_until', 'SORTER',
+     'Grab the parcel, then push it to chute "A"; retry the push 3 times. Check "IsFragile": if so, stop the belt, else go on. Keep checking "IsHeavy" until it holds.',
+     'Sequence[GrabParcel RetryUntilSuccessful(num_attempts=3)[PushToChute(chute=A) ] IfThenElse[IsFragile StopBelt AlwaysSuccess ] RetryUntilSuccessful(num_attempts=-1)[IsHeavy ] ] '),
+]
+
+
+@pytest.mark.parametrize("pal,description,expected", [c[1:] for c in IDIOMS], ids=[c[0] for c in IDIOMS])
+def test_each_idiom_gives_its_tree(tmp_path, pal, description, expected):
+    assert _drafted(description, _pal(tmp_path, globals()[pal])) == expected
