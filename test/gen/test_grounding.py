@@ -199,3 +199,9 @@ def test_a_point_is_written_whole_or_not_at_all():
     assert not accepts(g, '<FlyTo lat="45.46" speed="3"/>')
     # y has a default: x alone is a whole point
     assert accepts(g, '<Go x="2"/>')
+
+
+def test_a_steps_number_and_once_as_a_conjunction_are_no_values():
+    text = "1) rinse at 80 bar; 2) foam; (3) dry 3.5 s. Once inside, go to (1.5, 2) and (3, 1), one after another"
+    assert numbers_in(text) == ["80", "3.5", "1.5", "2", "3", "1"]  # the points' numbers stay, "1)" "2)" "(3)" go
+    assert numbers_in("Do it once.") == ["1"] and numbers_in("Repeat once more.") == ["1"]
