@@ -114,7 +114,7 @@ def same_word(text_stem: str, word: str) -> bool:
 
 
 #: endings that make a noun of an ID's word: "placement" for Place, "inspection" for Inspect
-_SUFFIXES = {"ment", "ion", "ation", "ance", "ence", "ment", "ure", "age"}
+_SUFFIXES = {"ment", "ion", "ation", "ance", "ence", "ure", "age"}
 
 #: a condition's word that says how things are, not what: "IsBatteryOk" is mentioned by "the battery is above 20 %"
 _STATE_WORDS = {"ok", "okay", "good", "fine", "ready", "valid", "enough", "sufficient", "true", "state", "status"}
@@ -485,7 +485,7 @@ def to_xml(n: Node) -> str:
 
 # --- cues ------------------------------------------------------------------------------------------------------
 
-_N = r"(\d+|" + "|".join(sorted(G.NUMBER_WORDS, key=len, reverse=True)) + r")"
+_N = G.COUNT
 _RETRY = re.compile(r"\b(?:up to|at most|a maximum of|maximum|max\.?|no more than)\s+" + _N +
                     r"\s+(?:attempts?|times|tries|retries)\b|\b" + _N + r"\s+(?:attempts|tries)\b|\bretry(?:ing)?\b[^.;,]{0,30}?\b"
                     + _N + r"\s+times\b", re.I)
@@ -522,11 +522,6 @@ _REF = re.compile(r"\b(?:this|these|that|those|the whole|everything|all of (?:it
 _FIRST = re.compile(r"^(?:first(?:ly)?|start by|begin by|to begin|initially)\b", re.I)
 
 
-def _num(s: str) -> str:
-    s = s.lower()
-    return str(G.NUMBER_WORDS[s]) if s in G.NUMBER_WORDS else s
-
-
 @dataclass
 class Seg:
     text: str
@@ -558,7 +553,7 @@ def _segments(toks: list[Tok]) -> list[list[int]]:
 # --- the builder ---------------------------------------------------------------------------------------------
 
 class _Draft:
-    def __init__(self, description: str, palette):
+    def __init__(self, palette):
         self.nodes = _node_words(palette)
         self.names = {n.name.lower() for n in self.nodes}
         self.items: list[Node] = []  # the job so far
@@ -606,14 +601,14 @@ class _Draft:
                 for mm in rx.finditer(sg.text):
                     tail = _CUE_TAIL.match(sg.text, mm.end())
                     a, b = _cue_token(toks, sg, mm.start()), _cue_token(toks, sg, tail.end() if tail else mm.end())
-                    inside = [m for m in sg.mentions if a <= m.start < b and m.nouns_only is False
-                              and toks[m.start].kind == "word" and a < m.start]
+                    inside = [m for m in sg.mentions if a < m.start < b and not m.nouns_only
+                              and toks[m.start].kind == "word"]
                     for m in inside:  # "(up to 3 attempts per grab)": the grab is the step before, not another
                         sg.mentions.remove(m)
                         ms.remove(m)
                     n = next((g for g in mm.groups() if g), None) or ""
                     cue_nums.update(i for i in sg.toks if toks[i].kind == "number" and
-                                    (toks[i].text == _num(n) or toks[i].stem == n.lower()))
+                                    (toks[i].text == G.count_value(n) or toks[i].stem == n.lower()))
         # values belong to the mention around them, else the nearest before that can take them, else the next
         for i, t in enumerate(toks):
             if t.kind not in ("quoted", "number", "tuple") or i in cue_nums:
@@ -741,7 +736,7 @@ class _Draft:
                         continue
                     cur = br[mode]
                     body = cur[max(last[mode], open_from if mode == "main" else 0):] or cur[-1:]
-                    loop = Node("RetryUntilSuccessful", {"num_attempts": _num(n) if (cue and retry) else "-1"},
+                    loop = Node("RetryUntilSuccessful", {"num_attempts": G.count_value(n) if (cue and retry) else "-1"},
                                 [seq(body + others + cms[:1])])
                     del cur[len(cur) - len(body):]
                     cur.append(loop)
@@ -867,7 +862,7 @@ class _Draft:
         the retry around them ticks the job again."""
         if again is None:
             return Node("Fallback", {}, [seq(job), seq(rec)])
-        return Node("RetryUntilSuccessful", {"num_attempts": _num(again)},
+        return Node("RetryUntilSuccessful", {"num_attempts": G.count_value(again)},
                     [Node("Fallback", {}, [seq(job), Node("ForceFailure", {}, [seq(rec)])])])
 
     def _value_condition(self, toks, sg: Seg) -> list[Node]:
@@ -906,8 +901,8 @@ class _Draft:
 
     def _wrap(self, grp: list[Node], retry: bool, n: str) -> Node:
         if retry:
-            return Node("RetryUntilSuccessful", {"num_attempts": _num(n)}, [seq(grp)])
-        return Node("Repeat", {"num_cycles": _num(n)}, [seq(grp)])
+            return Node("RetryUntilSuccessful", {"num_attempts": G.count_value(n)}, [seq(grp)])
+        return Node("Repeat", {"num_cycles": G.count_value(n)}, [seq(grp)])
 
     def _each(self, noun: str | None, body: list[Node], stops=None) -> list[Node]:
         """ "At each X, body": the body once per stop: the stops listed in the sentence itself, else the list
@@ -1176,7 +1171,7 @@ def draft(description: str, palette) -> str | None:
     description or palette is beyond MAX_CHARS / MAX_NODES)."""
     if palette is None or not description or len(description) > MAX_CHARS or len(palette.user) > MAX_NODES:
         return None
-    d = _Draft(description, palette)
+    d = _Draft(palette)
     text = re.sub(r"\s+", " ", description)
     # "The available actions are: ..." names the palette, not the job (the paper's tasks put it last)
     m = re.search(r"\bthe available actions are\b", text, re.I)

@@ -69,6 +69,14 @@ NUMBER_WORDS = {
     "once": 1, "twice": 2, "thrice": 3,
 }
 _NUMBER = re.compile(r"(?<![A-Za-z0-9_.])-?\d+(?:\.\d+)?")
+#: a count as a regex group: digits or a number word ("up to (3|three) attempts"), longest words first
+COUNT = r"(\d+|" + "|".join(sorted(NUMBER_WORDS, key=len, reverse=True)) + r")"
+
+
+def count_value(s: str) -> str:
+    """A count as digits: "five" -> "5", "3" -> "3"."""
+    w = s.lower()
+    return str(NUMBER_WORDS[w]) if w in NUMBER_WORDS else w
 _NUMBER_WORD = re.compile(r"\b(" + "|".join(NUMBER_WORDS) + r")\b", re.I)
 #: "one" as a pronoun, not a count: "the next one", "another one", "each one", "one of the", "one by one",
 #: "no one", "the one that"

@@ -28,7 +28,7 @@ from .prompts import actions_named_in
 
 _LOOPS = ("RetryUntilSuccessful", "Repeat", "KeepRunningUntilFailure", "RetryUntilSuccesful")
 _ALTERNATIVES = ("Fallback", "ReactiveFallback", "IfThenElse", "WhileDoElse")
-_N = r"(\d+|" + "|".join(sorted((w for w in G.NUMBER_WORDS), key=len, reverse=True)) + r")"
+_N = G.COUNT
 _CUE_RETRY = re.compile(r"\b(?:up to|at most|maximum of|max(?:imum)?)\s+" + _N + r"\s+(?:attempts?|times|tries|retries)\b"
                         r"|\b" + _N + r"\s+(?:attempts|tries)\b"
                         r"|\bafter\s+" + _N + r"\s+(?:observations|attempts|tries|failures)\b", re.I)
@@ -39,11 +39,6 @@ _CUE_UNTIL = re.compile(r"\buntil\b", re.I)
 _CUE_ALT = re.compile(r"\botherwise\b|\belse\b|\bif\b[^.;]*\bfails?\b|\bin case of (?:an? |any )?(?:failure|error|problem)\b"
                       r"|\bon (?:any )?(?:failure|error)\b|\bif that fails\b|\bif (?:anything|something) goes wrong\b"
                       r"|\bshould\b[^.;]{0,40}\bfail\b|\b\w+ fails\s*(?:->|:)", re.I)
-
-
-def _num(s: str) -> str:
-    s = s.lower()
-    return str(G.NUMBER_WORDS[s]) if s in G.NUMBER_WORDS else s
 
 
 @dataclass
@@ -135,7 +130,7 @@ def coverage(description: str, palette, text: str) -> Coverage:
     # structure cues
     for rx, tag, attr in ((_CUE_RETRY, "RetryUntilSuccessful", "num_attempts"), (_CUE_REPEAT, "Repeat", "num_cycles")):
         for mm in rx.finditer(body):
-            n = _num(next(g for g in mm.groups() if g))
+            n = G.count_value(next(g for g in mm.groups() if g))
             cue = f"{tag} {attr}={n}"
             if cue not in cov.cues:
                 cov.cues.append(cue)
