@@ -169,6 +169,18 @@ def test_a_choice_after_an_at_each_sentence_is_still_at_each_stop_until_finally(
 
 
 #: (what it shows, palette, description, the draft as one line)
+ORCHARD = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="MoveToTree"><input_port name="tree" type="int"/></Action>
+  <Action ID="MoveToGate"><input_port name="gate" type="std::string"/></Action>
+  <Action ID="PickFruit"/>
+  <Condition ID="BinIsFull"/>
+  <Action ID="SwapBin"/>
+  <Action ID="SprayTree"><input_port name="ml" type="double"/></Action>
+  <Condition ID="LeavesAreWet"/>
+  <Action ID="RingBell"/>
+  <Action ID="StopMotor"/>
+</TreeNodesModel></root>"""
+
 IDIOMS = [
     ('a_sequence_with_values_on_the_ports_their_words_name', 'KITCHEN',
      'Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"',
@@ -203,6 +215,33 @@ IDIOMS = [
     ('retry_the_named_step_if_so_and_keep_checking_until', 'SORTER',
      'Grab the parcel, then push it to chute "A"; retry the push 3 times. Check "IsFragile": if so, stop the belt, else go on. Keep checking "IsHeavy" until it holds.',
      'Sequence[GrabParcel RetryUntilSuccessful(num_attempts=3)[PushToChute(chute=A) ] IfThenElse[IsFragile StopBelt AlwaysSuccess ] RetryUntilSuccessful(num_attempts=-1)[IsHeavy ] ] '),
+    ('a_bare_list_of_numbers_is_the_stops_of_an_at_each_and_its_sentences_step_is_done_there', 'ORCHARD',
+     'Pick trees 4, 9 and 12 in that order. At each tree, drive over with "MoveToTree", keep picking fruit until the bin is full, then swap the bin.',
+     'Sequence[MoveToTree(tree=4) RetryUntilSuccessful(num_attempts=-1)[Sequence[PickFruit BinIsFull ] ] SwapBin MoveToTree(tree=9) RetryUntilSuccessful(num_attempts=-1)[Sequence[PickFruit BinIsFull ] ] SwapBin MoveToTree(tree=12) RetryUntilSuccessful(num_attempts=-1)[Sequence[PickFruit BinIsFull ] ] SwapBin ] '),
+    ('each_lap_adds_its_steps_to_the_loop_before', 'ORCHARD',
+     'drive to gate "north" 3 laps. each lap, if the leaves are wet, ring the bell, otherwise spray 20 ml. afterwards stop the motor.',
+     'Sequence[Repeat(num_cycles=3)[Sequence[MoveToGate(gate=north) IfThenElse[LeavesAreWet RingBell SprayTree(ml=20) ] ] ] StopMotor ] '),
+    ('go_there_and_keep_doing_until_loops_over_the_doing_only', 'ORCHARD',
+     'Go to tree 5 and keep picking fruit until the bin is full.',
+     'Sequence[MoveToTree(tree=5) RetryUntilSuccessful(num_attempts=-1)[Sequence[PickFruit BinIsFull ] ] ] '),
+    ('do_the_same_at_does_the_step_before_again_with_the_new_value', 'ORCHARD',
+     '1. go to tree 2 and pick fruit until the bin is full; 2. do the same at tree 8.',
+     'Sequence[MoveToTree(tree=2) RetryUntilSuccessful(num_attempts=-1)[Sequence[PickFruit BinIsFull ] ] MoveToTree(tree=8) RetryUntilSuccessful(num_attempts=-1)[Sequence[PickFruit BinIsFull ] ] ] '),
+    ('repeat_steps_by_number_for_other_values', 'ORCHARD',
+     '(1) drive to tree 3; (2) spray 15 ml; (3) repeat (1)-(2) for tree 6 and then for tree 10; (4) ring the bell.',
+     'Sequence[MoveToTree(tree=3) SprayTree(ml=15) MoveToTree(tree=6) SprayTree(ml=15) MoveToTree(tree=10) SprayTree(ml=15) RingBell ] '),
+    ('a_ports_name_before_a_list_mentions_its_node', 'ORCHARD',
+     'Spray 10 ml, then pass gates "A" and "B" and ring the bell.',
+     'Sequence[SprayTree(ml=10) MoveToGate(gate=A) MoveToGate(gate=B) RingBell ] '),
+    ('the_robots_name_is_no_step', 'ORCHARD',
+     'tree sprayer, row 2: drive to tree 4, then cut the motor.',
+     'Sequence[MoveToTree(tree=4) StopMotor ] '),
+    ('a_summary_after_a_leading_clause_is_no_step', 'ORCHARD',
+     'After the storm, the robot is tasked to ring the bell at the trees. It drives to tree 3 and sprays 5 ml, then rings the bell.',
+     'Sequence[MoveToTree(tree=3) SprayTree(ml=5) RingBell ] '),
+    ('words_that_describe_a_quoted_step_are_that_step', 'ORCHARD',
+     '(1) drive to tree 1; (2) wet the leaves using "SprayTree"; (3) ring the bell.',
+     'Sequence[MoveToTree(tree=1) SprayTree RingBell ] '),
 ]
 
 

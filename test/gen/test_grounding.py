@@ -205,3 +205,9 @@ def test_a_steps_number_and_once_as_a_conjunction_are_no_values():
     text = "1) rinse at 80 bar; 2) foam; (3) dry 3.5 s. Once inside, go to (1.5, 2) and (3, 1), one after another"
     assert numbers_in(text) == ["80", "3.5", "1.5", "2", "3", "1"]  # the points' numbers stay, "1)" "2)" "(3)" go
     assert numbers_in("Do it once.") == ["1"] and numbers_in("Repeat once more.") == ["1"]
+
+
+def test_a_reference_to_steps_by_number_and_one_at_a_time_are_no_values():
+    text = "(1) go to row 3; (2) scrub; (3) repeat (1)-(2) for row 4; drop bikes one at a time; redo steps 2 to 4"
+    assert numbers_in(text) == ["3", "4"]
+    assert numbers_in("repeat 5 times") == ["5"] and numbers_in("pick one item") == ["1"]

@@ -38,7 +38,7 @@ _STOP = {"a", "an", "the", "is", "are", "has", "have", "in", "into", "to", "at",
 #: robot verbs that stand for each other when the palette's verb is not in the text
 _VERB_GROUPS = [
     {"go", "goto", "move", "drive", "travel", "navigate", "head", "visit", "approach", "reach", "fly", "walk",
-     "proceed", "patrol", "roll", "sail", "swim", "transit", "enter", "follow", "cross"},
+     "proceed", "patrol", "roll", "sail", "swim", "transit", "enter", "follow", "cross", "park"},
     {"adjust", "change", "tune", "configure"},
     {"lower", "down", "descend", "sink"},
     {"raise", "up", "lift", "hoist", "ascend", "climb"},
@@ -57,7 +57,7 @@ _VERB_GROUPS = [
     {"load", "fill"},
     {"unload", "empty", "dump", "drain", "discharge"},
     {"cut", "trim", "prune", "clip", "snip", "chop"},
-    {"stop", "halt", "abort", "cancel", "freeze"},
+    {"stop", "halt", "abort", "cancel", "freeze", "cut", "end", "terminate"},
     {"spray", "rinse", "hose", "squirt"},
     {"tamp", "firm", "compact", "press"},
 ]
@@ -111,6 +111,13 @@ def same_word(text_stem: str, word: str) -> bool:
         return False
     rest = text_stem[len(word):]
     return len(rest) <= 3 or rest in _SUFFIXES or rest[1:] in _SUFFIXES  # measur-ement
+
+
+def agent_noun(text_stem: str, word: str) -> bool:
+    """ "pusher" for Push, "scanner" for Scan: the noun of the one who does it (the robot, a tool), not the act
+    ("feed pusher, barn 2: ..." names the robot)."""
+    rest = text_stem[len(word):] if text_stem.startswith(word) else ""
+    return rest in ("er", "r", "or") or (len(rest) == 3 and rest[1:] == "er" and rest[0] == word[-1])
 
 
 #: endings that make a noun of an ID's word: "placement" for Place, "inspection" for Inspect
@@ -215,6 +222,9 @@ class Mention:
 _BOUNDARY = {",", ";", ":", "->", "=>"}
 _CONNECTORS = {"then", "and", "first", "firstly", "next", "finally", "lastly", "afterwards", "after", "that", "also",
                "so", "now", "last", "second", "third"}
+#: words that ask for a check: a condition after them is one
+_ASKS = {"if", "check", "checks", "checking", "until", "while", "unless", "whether", "confirm", "confirms", "verify",
+         "verifies", "ensure", "ensures", "wait", "waits", "make", "when", "once"}
 _BOUND_WORDS = {"then", "until", "otherwise", "else", "before", "after", "if", "unless", "when", "while"}
 
 
@@ -229,7 +239,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
         return Mention(node, i, i, 3.0)  # the ID itself, quoted: "... with "DriveToBed""
     if t.kind != "word":
         return None
-    first = next((k for k, w in enumerate(node.words) if same_word(t.stem, w)), None)
+    first = next((k for k, w in enumerate(node.words) if same_word(t.stem, w)
+                  and not (k == 0 and node.verb is not None and agent_noun(t.stem, w))), None)
     if first == 0 and node.verb is not None and t.stem != node.verb and i > 0 \
             and toks[i - 1].text.lower() in ("the", "a", "an", "its", "this"):
         return None  # "the crawler withdraws": a noun made of the verb names the robot
@@ -249,7 +260,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
             break
         if tj.kind == "word" and j not in used:
             for k, w in enumerate(node.words):
-                if k not in got and (same_word(tj.stem, w) or (k == 0 and node.verb is not None and tj.stem in _synonyms(node.verb))):
+                if k not in got and ((same_word(tj.stem, w) and not (k == 0 and node.verb is not None and agent_noun(tj.stem, w)))
+                                     or (k == 0 and node.verb is not None and tj.stem in _synonyms(node.verb))):
                     got[k] = j  # "blade down" → LowerBlade: a verb's particle after its noun
                     break
         j += 1
@@ -295,12 +307,29 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
             continue
         out.append(mm)
         used.update(range(mm.start, mm.end + 1))
+    out += _port_nouns(toks, nodes, used, out)
     out.sort(key=lambda m: m.start)
     # "take 4 photos": a robot verb standing for a node by itself is a light verb when another node's mention
     # follows it closely (its object)
     out = [m for k, m in enumerate(out) if not (
         m.weak and k + 1 < len(out) and out[k + 1].start - m.end <= 3 and out[k + 1].node is not m.node)]
     # "drives to the bed with "DriveToBed"": the words and the quoted ID are one mention
+    # "wet the leaves using "SprayTree"": the words before a quoted action's ID describe that step; a condition
+    # they match (LeavesAreWet) is no check of its own unless a word asks for one
+    def _described(k: int, m: Mention) -> bool:
+        if m.node.category != "Condition" or toks[m.start].kind == "quoted":
+            return False
+        q = next((x for x in out[k + 1:k + 2] if x.node.category == "Action" and toks[x.start].kind == "quoted"), None)
+        if q is None or toks[q.start - 1].text.lower() not in ("with", "using", "via", "through", "by"):
+            return False
+        span = range(m.end + 1, q.start)
+        if any(toks[j].kind == "punct" and toks[j].text in _BOUNDARY for j in span):
+            return False
+        b = m.start
+        while b > 0 and not (toks[b - 1].kind == "punct" and toks[b - 1].text in _BOUNDARY | {".", "!", "?"}):
+            b -= 1
+        return not any(toks[j].text.lower() in _ASKS for j in range(b, m.start))
+    out = [m for k, m in enumerate(out) if not _described(k, m)]
     merged: list[Mention] = []
     for m in out:
         prev = merged[-1] if merged else None
@@ -312,6 +341,31 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
             continue
         merged.append(m)
     return merged
+
+
+def _port_nouns(toks: list[Tok], nodes: list[NodeWords], used: set[int], found: list[Mention]) -> list[Mention]:
+    """ "glide through marks "A", "B" and "C"": a port's name before a list of values it takes mentions the one action
+    with that port, where no mention of that action stands just before (its verb took it: "roll to mark "A"")."""
+    owners: dict[str, list[NodeWords]] = {}
+    for n in nodes:
+        if n.category != "Action":
+            continue
+        for p in n.ports:
+            ws = name_words(p.name)
+            if len(ws) == 1 and len(ws[0]) >= 3:
+                owners.setdefault(stem(ws[0]), []).append(n)
+    out = []
+    for i, t in enumerate(toks):
+        hit = owners.get(t.stem) if t.kind == "word" and i not in used else None
+        if not hit or len(hit) != 1 or i + 3 >= len(toks) or toks[i + 1].kind not in ("quoted", "number", "tuple") \
+                or toks[i + 2].text.lower() not in (",", "and", "or") or toks[i + 3].kind != toks[i + 1].kind and \
+                not (i + 4 < len(toks) and toks[i + 4].kind == toks[i + 1].kind):
+            continue  # a list of two values at least: one value goes to its port by the orphans' rule
+        node = hit[0]
+        if not _takes(node, toks[i + 1]) or any(m.node is node and i - 6 <= m.end < i for m in found + out):
+            continue
+        out.append(Mention(node, i, i, 0.5, nouns_only=True))
+    return out
 
 
 # --- values to ports --------------------------------------------------------------------------------------
@@ -517,6 +571,13 @@ _FAILS = re.compile(r"\b(?:fails?|failed|cannot|can't|can not|could not|couldn't
 _CONDITIONAL = re.compile(r"^(?:and\s+|then\s+)?(?:if|when|whenever|unless|until|in case|while)\b", re.I)
 _UNTIL = re.compile(r"^(?:and\s+)?until\b", re.I)
 _AGAIN = re.compile(r"\b(?:again|retry|re-?try|once more)\b", re.I)
+#: "each lap, ...", "in every round ...": more steps of the loop the sentence before made
+_LOOP_EACH = re.compile(r"^(?:then\s+)?(?:(?:at|in|on|during|for|after|with)\s+)?(?:each|every)\s+(?:single\s+)?"
+                        r"(?:lap|round|cycle|pass|time|iteration|loop|run|repetition|go)\b", re.I)
+#: steps done again: by their numbers ("repeat (1)-(2)", "redo steps 2 to 4"), or the sentence before ("do the
+#: same at ...", "same for ...")
+_REDO = re.compile(G.STEP_REF.pattern + r"|\b(?:do(?:es)?|doing|repeat(?:s)?|the)\s+(?:the\s+)?same(?:\s+(?:thing|steps?))?"
+                   r"(?:\s+(?:again|too|also))?\s+(?=at|for|in|on|with)|^(?:and\s+|then\s+)?same\s+(?=at|for|in|on|with)", re.I)
 _BEFORE_EACH = re.compile(r"^(?:and\s+)?before\s+(?:each|every|any)\s+([A-Za-z]+)", re.I)
 _REF = re.compile(r"\b(?:this|these|that|those|the whole|everything|all of (?:it|this)|the (?:above|same))\b", re.I)
 _FIRST = re.compile(r"^(?:first(?:ly)?|start by|begin by|to begin|initially)\b", re.I)
@@ -563,6 +624,9 @@ class _Draft:
         self.summary: set[str] | None = None  # the first sentence is a summary: the nodes the others name
         self.each_open = False  # the sentence before made one group of steps per stop
         self.used: set[str] = set()
+        self.step: str | None = None  # the number of the procedure's step being read
+        self.steps: dict[str, list[Node]] = {}  # its steps' trees by number ("repeat (1)-(2) for row 4")
+        self.last_sent: list[Node] = []  # the trees the sentence before made ("do the same at ...")
 
     def leaves(self, toks, ms: list[Mention]) -> list[Node]:
         out = []
@@ -583,6 +647,8 @@ class _Draft:
         self.each_open = False
         toks = tokens(text)
         ms = mentions(toks, self.nodes)
+        if not ms and self._redo(text):
+            return
         if self.summary is not None:
             ms = [m for m in ms if m.node.name not in self.summary and not m.nouns_only]
             self.summary = None
@@ -649,7 +715,7 @@ class _Draft:
         owned = {v for m in ms for v in m.values} | {v for sg in segs for _p, _n, vs in sg.ellipsis.values() for v in vs}
         vals = [i for i, t in enumerate(toks) if i not in owned and i not in stops and i not in cue_nums
                 and (t.kind in ("quoted", "tuple", "number")) and not (t.kind == "quoted" and t.text.lower() in self.names)]
-        lists = [i for i in vals if toks[i].kind in ("quoted", "tuple")]
+        lists = [i for i in vals if toks[i].kind in ("quoted", "tuple")] or _number_list(toks, vals)
         if len(lists) >= 2:
             self.pending_values.append((toks, lists))  # "Prune rows "A3", "A4" and "B1"": the stops of an "at each"
             vals = [i for i in vals if i not in lists]
@@ -670,6 +736,9 @@ class _Draft:
         until_cond, until_from = None, 0  # "Repeat until C: A, B"
         first = segs[0].text if segs else ""
         each, before_each, is_first = _EACH.match(first), _BEFORE_EACH.match(first), bool(_FIRST.match(first))
+        loop_each = _LOOP_EACH.match(first)
+        if loop_each:
+            each = None  # "each lap, if C ...": inside the loop just built, not once per stop of a list
         for si, sg in enumerate(segs):
             t = sg.text
             cue = _RETRY.search(t) or _REPEAT.search(t)
@@ -736,6 +805,9 @@ class _Draft:
                         continue
                     cur = br[mode]
                     body = cur[max(last[mode], open_from if mode == "main" else 0):] or cur[-1:]
+                    moves = {nd.name for nd in self.nodes if nd.verb in _SYN.get("go", ())}
+                    while len(body) > 1 and body[0].tag in moves and not body[0].children:
+                        body = body[1:]  # "drive to "X" and drop bikes until ...": the robot goes there once
                     loop = Node("RetryUntilSuccessful", {"num_attempts": G.count_value(n) if (cue and retry) else "-1"},
                                 [seq(body + others + cms[:1])])
                     del cur[len(cur) - len(body):]
@@ -796,7 +868,7 @@ class _Draft:
                 if mode == "main" and _PER_STOP.search(t) and not _EACH.match(t):
                     for x in new:
                         x.per_stop = x.tag not in {nd.name for _p, nd, _v in sg.ellipsis.values()}
-                last[mode] = len(cur)
+                last[mode] = len(cur) + _before_keep(toks, sg, ms, new)
                 cur.extend(new)
         sent = self._per_stop(br["main"])
         if guard is not None:
@@ -820,6 +892,11 @@ class _Draft:
         if before_each is not None and sent:
             if self._insert_before(before_each.group(1), sent):
                 sent = []
+        if loop_each and sent:
+            loop = next((x for x in reversed(self.items) if x.tag in ("Repeat", "RetryUntilSuccessful")), None)
+            if loop is not None:
+                loop.children = [seq(loop.children + sent)]
+                sent = []
         if each is not None:
             sent = self._each(each.group(1) or each.group(2), sent, stops)
             self.each_open = any(x.stop for x in sent + self.items)
@@ -834,6 +911,36 @@ class _Draft:
         self.items[start:] = self.items[start:] + sent
         if is_first:
             self.first_done = len(self.items)
+        self.last_sent = list(sent)
+        if self.step is not None:
+            self.steps.setdefault(self.step, []).extend(sent)
+
+    def _redo(self, text: str) -> bool:
+        """ "do the same at "Union Square"", "repeat (1)-(2) for row 4 and then for row 5": the steps named (by
+        their numbers, else the sentence before) again, once per value given, the value in place of the one
+        they had."""
+        m = _REDO.search(text)
+        if m is None or _REPEAT.search(text):
+            return False  # "do steps 1-4 five times": a repeat of what came before
+        lo = m.group(1) or m.group(3)
+        if lo:
+            lo = int(lo)
+            hi = int(m.group(2) or m.group(4) or lo)
+            src = [x for k in range(lo, hi + 1) for x in self.steps.get(str(k), [])]
+        else:
+            src = self.last_sent
+        if not src:
+            return False
+        toks = tokens(text[m.end():])
+        vals = [i for i, t in enumerate(toks) if t.kind in ("quoted", "number", "tuple") and t.text.lower() not in self.names]
+        made = [_copy(src)] if not vals else [_with_value(_copy(src), toks, i, self.nodes) for i in vals]
+        made = [x for x in made if x is not None]
+        for items in made:
+            self.items.extend(items)
+        self.last_sent = [x for items in made for x in items]
+        if self.step is not None:
+            self.steps.setdefault(self.step, []).extend(self.last_sent)
+        return bool(made)
 
     def _seg_leaves(self, toks, sg: Seg, ms: list[Mention] | None = None) -> list[Node]:
         """The segment's leaves in the order of the words: its mentions, and the steps it writes again with
@@ -919,6 +1026,7 @@ class _Draft:
                 if len(run) >= 2:
                     leaves = [self.items[j] for j in run]
                     del self.items[run[0]:run[-1] + 1]
+                    self._drop_named_again(body, keep=leaves)
                     out = []
                     for st in leaves:
                         b = _copy(body)
@@ -931,6 +1039,7 @@ class _Draft:
                     return out
             if self.pending_values:
                 stops = self.pending_values.pop()
+                self._drop_named_again(body)
         if stops is None:
             return body
         ptoks, vals = stops
@@ -954,6 +1063,13 @@ class _Draft:
             return body
         self.used.add(node.name)
         return [_stop_group([Node(node.name, assign(node, ptoks, [v])[0])] + _copy(body)) for v in vals]
+
+    def _drop_named_again(self, body: list[Node], keep: list[Node] = ()) -> None:
+        """ "Harvest beds 3, 6 and 11. At each bed, ... pick ...": the list's sentence named the job that the
+        stops' steps do; its leaves that the body does again are no steps of their own."""
+        tags = _tags(body)
+        self.items = [x for x in self.items if not (x.tag in tags and not x.children and not any(x is y for y in keep)
+                                                    and any(x is y for y in self.last_sent))]
 
     def _stop_node(self, noun: str | None, tok: Tok | None = None) -> NodeWords | None:
         acts = [n for n in self.nodes if n.category == "Action" and n.name not in self.used and (tok is None or _takes(n, tok))]
@@ -1038,6 +1154,70 @@ def _is_count(toks: list[Tok], i: int) -> bool:
         return False
     w = toks[i + 1]
     return w.kind == "word" and w.text.lower().endswith("s") and len(w.text) >= 4 and w.text.lower() not in _UNITS
+
+
+_KEEP = {"keep", "keeps", "keeping", "continue", "continues", "continuing", "repeatedly"}
+
+
+def _before_keep(toks: list[Tok], sg: Seg, ms: list[Mention], new: list[Node]) -> int:
+    """ "go to "X" and keep loading bikes ... until ...": the leaves before "keep" are no part of the loop that
+    an "until" after them makes (their count; 0 when the segment has no "keep" after a step)."""
+    at = next((i for i in sg.toks if toks[i].kind == "word" and toks[i].text.lower() in _KEEP), None)
+    if at is None:
+        return 0
+    k = sum(len(assign(nd, toks, vs)) for _p, nd, vs in sg.ellipsis.values())
+    k += sum(len(assign(m.node, toks, m.values)) for m in ms if m.start < at)
+    return min(k, len(new))
+
+
+def _with_value(items: list[Node], toks: list[Tok], i: int, nodes: list[NodeWords]) -> list[Node] | None:
+    """The steps with value i in place of the one of its kind they had: the leaf port that fits it best (a port
+    its words name: "for row 4" → ``row``), and every leaf with that port and that old value."""
+    byname = {n.name: n for n in nodes}
+    t = toks[i]
+    ctx = _context(toks, i)
+    best = None
+    for order, lf in enumerate(_leaves(items)):
+        nd = byname.get(lf.tag)
+        for p in nd.ports if nd else []:
+            if p.name not in lf.attrs or (t.kind != "tuple" and not _fits(p, t)):
+                continue
+            key = (-_affinity(p, ctx), -_same_kind(p, t) if t.kind != "tuple" else 0, order)
+            if best is None or key < best[0]:
+                best = (key, lf, p)
+    if best is None:
+        return None
+    _k, lf, p = best
+    if t.kind == "tuple":
+        ports = _coord_ports(byname[lf.tag], len(t.parts))
+        olds = {q.name: lf.attrs.get(q.name) for q in ports}
+        for x in _leaves(items):
+            if all(x.attrs.get(k) == v for k, v in olds.items()):
+                x.attrs.update({q.name: v for q, v in zip(ports, t.parts)})
+        return items
+    old = lf.attrs[p.name]
+    for x in _leaves(items):
+        if x.attrs.get(p.name) == old:
+            x.attrs[p.name] = t.text
+    return items
+
+
+def _number_list(toks: list[Tok], vals: list[int]) -> list[int]:
+    """ "Harvest beds 3, 6 and 11": bare numbers after a noun, joined by commas and "and" (no unit after
+    them): the stops of an "at each" that follows."""
+    run: list[int] = []
+    for i in vals:
+        if toks[i].kind != "number":
+            continue
+        if run and all(toks[k].text.lower() in (",", "and", "or", "then") for k in range(run[-1] + 1, i)) and i > run[-1] + 1:
+            run.append(i)
+        elif len(run) >= 2:
+            break
+        else:
+            run = [i] if i > 0 and toks[i - 1].kind == "word" and toks[i - 1].stem not in G.NUMBER_WORDS else []
+    if len(run) < 2 or (run[-1] + 1 < len(toks) and toks[run[-1] + 1].text.lower() in _UNITS):
+        return []
+    return run
 
 
 def _cue_token(toks: list[Tok], sg: Seg, at) -> int:
@@ -1145,7 +1325,7 @@ def _negate(n: Node) -> Node:
 
 _BULLET = re.compile(r"(?:^|(?<=[\s;:.]))[-\u2022*]\s+")
 _ID_LIST = re.compile(r'\(\s*"[^"\n]{1,100}"(?:\s*,\s*(?:and\s+)?"[^"\n]{1,100}")+\s*\)')
-_SUMMARY = re.compile(r"^(?:the behaviou?r tree represents|the (?:robot|drone|rover|arm|vehicle|agent)(?:'s (?:job|task) is| is tasked| has| must| needs)"
+_SUMMARY = re.compile(r"^(?:[^,.;:]{0,60},\s*)?(?:the behaviou?r tree represents|the (?:robot|drone|rover|arm|vehicle|agent)(?:'s (?:job|task) is| is tasked| has| must| needs)"
                       r"|the (?:task|goal|job|mission) (?:is|of))\b", re.I)
 _LIST_SENTENCE = re.compile(r"\b(?:available (?:actions|nodes|skills)|actions|nodes|skills|conditions?|use|using|palette)\b", re.I)
 
@@ -1158,7 +1338,9 @@ def _is_list_sentence(s: str, names: set[str]) -> bool:
         return False
     rest = G.without_quoted(s)
     words = re.findall(r"[A-Za-z]+", rest)
-    return bool(_LIST_SENTENCE.search(rest)) and len(words) <= 8
+    # one ID after a step's words is that step ("set segment 1 in place using "PlaceSegment"")
+    listed = len(qs) >= 2 or re.match(r"^\W*(?:use|using|available|actions|nodes|skills|palette|conditions?)\b", rest, re.I)
+    return bool(_LIST_SENTENCE.search(rest)) and len(words) <= 8 and bool(listed)
 
 
 #: beyond these a description is no task description (a pasted file): no draft (its matching grows with both)
@@ -1177,7 +1359,7 @@ def draft(description: str, palette) -> str | None:
     m = re.search(r"\bthe available actions are\b", text, re.I)
     body = text[: m.start()] if m else text
     # a written procedure: "1) rinse; 2) foam ..." / "- travel ...; - at each one ...": a step a sentence
-    body = G.STEP_MARKER.sub("\n", body)
+    body = G.STEP_MARKER.sub(lambda mm: "\n\x00" + re.sub(r"\D", "", mm.group()) + "\x00", body)
     body = _BULLET.sub("\n", body)
     # ("A", "B", "C"): a list of the palette's IDs in brackets names the palette, not a step
     body = _ID_LIST.sub(lambda mm: "" if all(q.lower() in d.names for q in G.quoted_in(mm.group())) else mm.group(), body)
@@ -1189,6 +1371,8 @@ def draft(description: str, palette) -> str | None:
         later = {m.node.name for x in sents[1:] for m in mentions(tokens(x), d.nodes)}
         d.summary = later
     for s in sents:
+        if s.startswith("\x00"):
+            d.step, s = s[1:].split("\x00", 1)
         for part in re.split(r"(?<=[.!?])\s*;\s*|\s*;\s*(?=(?:then|finally|after that)\b)", s.strip(" ;")):
             if part and not _is_list_sentence(part, d.names):
                 d.sentence(part)

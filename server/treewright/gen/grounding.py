@@ -79,10 +79,10 @@ def count_value(s: str) -> str:
     return str(NUMBER_WORDS[w]) if w in NUMBER_WORDS else w
 _NUMBER_WORD = re.compile(r"\b(" + "|".join(NUMBER_WORDS) + r")\b", re.I)
 #: "one" as a pronoun, not a count: "the next one", "another one", "each one", "one of the", "one by one",
-#: "no one", "the one that"
+#: "no one", "the one that", "one at a time"
 _PRONOUN_ONE = (re.compile(r"\b(?:the|by|next|another|each|every|this|that|which|any|no|last|first|other|new|right|"
                            r"same|red|blue|green|big|small|closest|nearest)\s+(one)\b", re.I),
-                re.compile(r"\b(one)\s+(?:of|by|another|after|that|which|who)\b", re.I))
+                re.compile(r"\b(one)\s+(?:of|by|another|after|that|which|who|at a time)\b", re.I))
 #: "once" as a conjunction, not a count: "Once inside, ...", "once the door is open"
 _CONJUNCTION_ONCE = (re.compile(r"(?:^|[.;:!?]\s+)(once)\b", re.I),
                      re.compile(r"\b(once)\s+(?:the|it|its|inside|done|finished|there|all|a|an|you|we|they|complete|"
@@ -92,10 +92,16 @@ _CONJUNCTION_ONCE = (re.compile(r"(?:^|[.;:!?]\s+)(once)\b", re.I),
 STEP_MARKER = re.compile(r"(?:^|(?<=\n)|(?<=[;:.!?]\s))(?:\(\d{1,2}\)|\d{1,2}\)|\d{1,2}\.(?=\s))(?=\s)")
 
 
+#: a reference to steps by their numbers: "repeat (1)-(2)", "redo steps 2 to 4", "do step 3"
+STEP_REF = re.compile(r"\b(?:repeat|redo|do|perform|run)\s+(?:the\s+)?(?:steps?\s+(\d{1,2})(?:\s*(?:-|\u2013|to|through|and)\s*"
+                      r"(\d{1,2}))?|\((\d{1,2})\)(?:\s*(?:-|\u2013|to|through|and)\s*\((\d{1,2})\))?)(?=\s|$|[,;.])", re.I)
+
+
 def without_step_markers(text: str) -> str:
     """The text with the numbers of a procedure's steps blanked ("1) rinse; 2) dry" → "  rinse;   dry"); the
     length is kept, so positions stay."""
-    return STEP_MARKER.sub(lambda m: " " * len(m.group()), text or "")
+    blank = STEP_MARKER.sub(lambda m: " " * len(m.group()), text or "")
+    return STEP_REF.sub(lambda m: " " * len(m.group()), blank)
 
 
 _QUOTED = re.compile(
