@@ -188,6 +188,7 @@ class NodeWords:
     words: list[str]  # stems of the ID's content words
     verb: str | None  # the first word of an action (its verb)
     ports: list = field(default_factory=list)
+    outputs: list = field(default_factory=list)  # output port names
 
 
 def _node_words(palette) -> list[NodeWords]:
@@ -200,7 +201,8 @@ def _node_words(palette) -> list[NodeWords]:
             continue
         verb = ws[0] if m.category == "Action" else None
         ports = [p for p in m.ports.values() if p.direction in ("input", "inout")]
-        out.append(NodeWords(m.name, m.category, ws, verb, ports))
+        outs = [p.name for p in m.ports.values() if p.direction in ("output", "inout")]
+        out.append(NodeWords(m.name, m.category, ws, verb, ports, outs))
     return out
 
 
@@ -222,6 +224,8 @@ class Mention:
 _BOUNDARY = {",", ";", ":", "->", "=>"}
 _CONNECTORS = {"then", "and", "first", "firstly", "next", "finally", "lastly", "afterwards", "after", "that", "also",
                "so", "now", "last", "second", "third"}
+#: nouns for the robot itself: the words before them name it ("the room service bot"), no step
+_ROBOT_NOUNS = {"bot", "robot", "drone", "rover", "crawler", "machine", "vehicle", "quad", "arm", "uav", "agv", "amr"}
 #: words that ask for a check: a condition after them is one
 _ASKS = {"if", "check", "checks", "checking", "until", "while", "unless", "whether", "confirm", "confirms", "verify",
          "verifies", "ensure", "ensures", "wait", "waits", "make", "when", "once"}
@@ -244,8 +248,13 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     if first == 0 and node.verb is not None and t.stem != node.verb and i > 0 \
             and toks[i - 1].text.lower() in ("the", "a", "an", "its", "this"):
         return None  # "the crawler withdraws": a noun made of the verb names the robot
+    nxt = " ".join(x.text.lower() for x in toks[i + 1:i + 3])
+    if t.kind == "word" and t.stem in _SYN.get("go", ()) | {"carry", "keep"} and (
+            nxt.startswith("on") or nxt in ("straight on", "right on") or nxt.startswith("ahead")):
+        return None  # "moves on to the next printer", "go on": the job goes on, the robot makes no move
     if first is None and node.verb is not None and t.stem in _synonyms(node.verb) and t.stem not in _PARTICLES \
-            and not (i > 0 and toks[i - 1].text.lower() in ("the", "a", "an", "this", "that")):
+            and not (i > 0 and toks[i - 1].text.lower() in ("the", "a", "an", "this", "that", "next", "each", "every",
+                                                           "another", "last", "first")):
         first = 0  # a robot verb standing for the ID's verb (not a noun: "do the following")
     if first is None:
         return None
@@ -330,9 +339,29 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
             b -= 1
         return not any(toks[j].text.lower() in _ASKS for j in range(b, m.start))
     out = [m for k, m in enumerate(out) if not _described(k, m)]
+    # "until "CargoDoorOpen" is true for stand "B12"": a noun before a value that is a port's name of another node
+    # mentioned here labels that value; "the book return bot": the words before the robot's noun name the robot
+    def _label(m: Mention) -> bool:
+        if not m.nouns_only or m.start != m.end or m.end + 1 >= len(toks) or \
+                toks[m.end + 1].kind not in ("quoted", "number", "tuple"):
+            return False
+        return any(o is not m and o.node is not m.node and any(stem(p.name.lower()) == toks[m.start].stem for p in o.node.ports)
+                   for o in out)
+    def _robot(m: Mention) -> bool:
+        after = toks[m.end + 1:m.end + 3]
+        return toks[m.start].kind == "word" and any(
+            t.text.lower() in _ROBOT_NOUNS and all(x.kind == "word" for x in after[:k + 1]) for k, t in enumerate(after))
+
+    # "picks up the order at the kitchen": a noun alone after a place's preposition is the place, not a step
+    def _place(m: Mention) -> bool:
+        return m.nouns_only and m.start == m.end and m.start >= 2 and toks[m.start - 1].text.lower() in ("the", "a", "an") \
+            and toks[m.start - 2].text.lower() in ("at", "from", "near", "inside", "outside", "beside")
+    out = [m for m in out if not _label(m) and not _robot(m) and not _place(m)]
     merged: list[Mention] = []
     for m in out:
         prev = merged[-1] if merged else None
+        if prev is not None and prev.node is m.node and m.nouns_only:
+            continue  # ""scanBarcode" (it outputs the barcode, ...)": the same step again
         if prev is not None and prev.node is m.node and not any(
                 toks[k].kind == "punct" and toks[k].text in (",", ";", ":") for k in range(prev.end, m.start)) \
                 and ((toks[m.start].kind == "quoted") != (toks[prev.start].kind == "quoted")) and m.start - prev.end <= 12:
@@ -428,8 +457,8 @@ def _same_kind(p, tok: Tok) -> float:
 
 def _fits(p, tok: Tok) -> bool:
     k = _port_kind(p)
-    if tok.kind == "number":
-        return k in ("real", "string") or (k == "int" and _is_int(tok.text))
+    if tok.kind == "number":  # a number written as a word ("three wards") is a count, never a name
+        return (k == "string" and not tok.stem) or k == "real" or (k == "int" and _is_int(tok.text))
     if tok.kind == "quoted":
         return k == "string" or (k == "bool" and tok.text.lower() in ("true", "false"))
     return False
@@ -553,7 +582,8 @@ _FAILURE = re.compile(r"^(?:and\s+|but\s+)?(?:in case of (?:a |any )?(?:failure|
                       r"|if (?:the |a |an |any )?[a-z][\w -]{0,40}? (?:fails|goes wrong)|[a-z][\w -]{0,40}? fails$)", re.I)
 _IF = re.compile(r"^(?:and\s+|then\s+)?(?:if|when|whenever|in case)\b", re.I)
 _ELSE = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else|if not|if it (?:is|does) not|when not)\b", re.I)
-_IF_SO = re.compile(r"^(?:and\s+|then\s+)?if\s+(?:so|yes|it does|it is|true|that holds|positive)\b", re.I)
+_IF_SO = re.compile(r"^(?:and\s+|then\s+)?if\s+(?:so|yes|it does|it is|true|that holds|positive|it's|its|they|they're|theyre"
+                    r"|they are|she|he|all|everything|that|this|these|those)\b", re.I)
 _ELSE_IF = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else)\s*,?\s*(?:if|when)\b", re.I)
 _EACH = re.compile(r"^(?:then\s+)?(?:at|for|in|on|after)\s+(?:each|every)\s+(?:one\b|of\s+(?:them|these|those|(?:the\s+)?([A-Za-z]+))"
                    r"|([A-Za-z]+))", re.I)
@@ -694,6 +724,8 @@ class _Draft:
                     (m for m in ms if m.start > i and _takes(m.node, t)), None)
                 if nxt is not None:
                     owner = nxt  # "swing by the "reef", "shark" and "jellyfish" tanks ("MoveToTank")"
+                elif prev is not None and not _port_taken(prev, toks, i):
+                    owner = prev  # "\"DriveToStand\" to stand \"B12\", max 15 km/h": more of the step before
                 elif prev is not None:
                     # the step written again with this value: "visit "T1", "T2" and "T3"", "then to (2, 6) for row 2"
                     pos = (before.index(prev), i)
@@ -708,8 +740,8 @@ class _Draft:
                 owner.values.append(i)
         for m in ms:  # "takes 10 exposures of 30.0 s": a count of the step, unless a port counts that noun
             for v in list(m.values):
-                if _is_count(toks, v) and not any(_port_kind(p) == "int" and _affinity(p, {toks[v + 1].stem})
-                                                  for p in m.node.ports):
+                if _is_count(toks, v) and not any(_port_kind(p) == "int" and (
+                        _affinity(p, {toks[v + 1].stem}) or set(name_words(p.name)) & _COUNT_PORTS) for p in m.node.ports):
                     m.values.remove(v)
                     m.count = toks[v].text
         owned = {v for m in ms for v in m.values} | {v for sg in segs for _p, _n, vs in sg.ellipsis.values() for v in vs}
@@ -719,7 +751,7 @@ class _Draft:
         if len(lists) >= 2:
             self.pending_values.append((toks, lists))  # "Prune rows "A3", "A4" and "B1"": the stops of an "at each"
             vals = [i for i in vals if i not in lists]
-        self.orphans += [(toks, i) for i in vals]
+        self.orphans += [(toks, i) for i in vals if not _is_count(toks, i)]  # "once all 3 rows are done"
         self._build(toks, segs, (toks, stops) if len(stops) >= 2 else None)
 
     def _build(self, toks, segs: list[Seg], stops=None) -> None:
@@ -781,7 +813,10 @@ class _Draft:
                 if not c and _IF_SO.match(t) and prev_items and _cond_leaf(prev_items[-1], self.nodes):
                     c = [prev_items.pop()]  # "Check "FilmRollEmpty": if so, ...": the check just made
                     start = min(start, len(self.items))
-                if c and prev_items and prev_items[-1].tag == c[0].tag and not prev_items[-1].children:
+                if c and prev_items and prev_items[-1].tag == "RetryUntilSuccessful" and _leaves([prev_items[-1]])[-1].tag == c[0].tag:
+                    c = [prev_items.pop()]  # "ring and check the door, up to 3 tries. if the door opens, ...": the retry's outcome
+                    start = min(start, len(self.items))
+                elif c and prev_items and prev_items[-1].tag == c[0].tag and not prev_items[-1].children:
                     c[0].attrs = {**prev_items.pop().attrs, **c[0].attrs}  # "checks C with ...; if C, ...": one check
                     start = min(start, len(self.items))
                 if c:
@@ -895,7 +930,12 @@ class _Draft:
         if loop_each and sent:
             loop = next((x for x in reversed(self.items) if x.tag in ("Repeat", "RetryUntilSuccessful")), None)
             if loop is not None:
-                loop.children = [seq(loop.children + sent)]
+                kids = seq(loop.children).children if loop.children[0].tag == "Sequence" else list(loop.children)
+                if loop.attrs.get("num_attempts") == "-1" and kids and _cond_leaf(kids[-1], self.nodes):
+                    kids = kids[:-1] + sent + kids[-1:]  # "keep going until C. each round: ...": C ends each round
+                else:
+                    kids = kids + sent
+                loop.children = [seq(kids)]
                 sent = []
         if each is not None:
             sent = self._each(each.group(1) or each.group(2), sent, stops)
@@ -1028,14 +1068,15 @@ class _Draft:
                     del self.items[run[0]:run[-1] + 1]
                     self._drop_named_again(body, keep=leaves)
                     out = []
-                    for st in leaves:
+                    for k, st in enumerate(leaves):
                         b = _copy(body)
                         same = next((x for x in b if x.tag == st.tag and not x.children), None)
                         if same is not None:  # "Rooms ...: at each one, go to the room, ...": that leaf is the stop
                             same.attrs = {**same.attrs, **st.attrs}
-                            out.append(_stop_group(b))
                         else:
-                            out.append(_stop_group([st] + b))
+                            b = [st] + b
+                        self._fit_stop(b, st.attrs, k, len(leaves))
+                        out.append(_stop_group(b))
                     return out
             if self.pending_values:
                 stops = self.pending_values.pop()
@@ -1052,17 +1093,40 @@ class _Draft:
         if inside:
             target = inside[0]
             out = []
-            for v in vals:
+            first = assign(byname[target.tag], ptoks, [vals[0]])[0]
+            for k, v in enumerate(vals):
                 b = _copy(body)
                 lf = next(x for x in _leaves(b) if x.tag == target.tag and x.attrs == target.attrs)
-                lf.attrs = {**assign(byname[target.tag], ptoks, [v])[0], **{k: x for k, x in lf.attrs.items()}}
+                # the first stop's port for every stop (a later value has no words of its own around it)
+                given = {pn: ptoks[v].text for pn in first} if len(first) == 1 and ptoks[v].kind != "tuple" \
+                    else assign(byname[target.tag], ptoks, [v])[0]
+                lf.attrs = _stop_wins(byname[target.tag], lf.attrs, given)
+                self._fit_stop(b, given, k, len(vals))
                 out.append(_stop_group(b))
             return out
         node = self._stop_node(noun, tok)
         if node is None:
             return body
         self.used.add(node.name)
-        return [_stop_group([Node(node.name, assign(node, ptoks, [v])[0])] + _copy(body)) for v in vals]
+        out = []
+        for k, v in enumerate(vals):
+            given = assign(node, ptoks, [v])[0]
+            b = [Node(node.name, given)] + _copy(body)
+            self._fit_stop(b, given, k, len(vals))
+            out.append(_stop_group(b))
+        return out
+
+    def _fit_stop(self, items: list[Node], given: dict, k: int, n: int) -> None:
+        """One stop's steps: its value also goes to the other steps with a port of that name ("at each printer,
+        move there, check "printFinished"" → printer on both), and a step written once per stop ("12 sets on
+        4B, 8 sets on 5A and 15 sets on 6C") keeps the k-th of its n values."""
+        byname = {nd.name: nd for nd in self.nodes}
+        for x in _leaves(items):
+            nd = byname.get(x.tag)
+            for pn, pv in given.items():
+                if nd is not None and pn not in x.attrs and any(p.name == pn for p in nd.ports):
+                    x.attrs[pn] = pv
+        _kth_of_runs(items, k, n)
 
     def _drop_named_again(self, body: list[Node], keep: list[Node] = ()) -> None:
         """ "Harvest beds 3, 6 and 11. At each bed, ... pick ...": the list's sentence named the job that the
@@ -1103,7 +1167,73 @@ class _Draft:
             for lf in _leaves(self.items) if target else []:
                 if lf.tag == target[0] and target[1] not in lf.attrs:
                     lf.attrs[target[1]] = toks[i].text  # every copy of the step (one per stop)
+        _drop_checked_again(self.items)
+        _wire_outputs(self.items, byname)
         return seq(self.items) if len(self.items) > 1 else self.items[0]
+
+
+def _stop_wins(node: NodeWords, attrs: dict, given: dict) -> dict:
+    """A stop's value takes its port; a value the step had there moves to another free port of its kind ("flies
+    to the root of that blade on "WT-14"": blade is the stop's, "WT-14" the turbine's)."""
+    out = dict(attrs)
+    for pn, pv in given.items():
+        old = out.get(pn)
+        out[pn] = pv
+        if old is not None and old != pv:
+            tok = Tok("number" if re.fullmatch(r"-?\d+(?:\.\d+)?", old) else "quoted", old)
+            free = next((p for p in node.ports if p.name not in out and p.name not in given and _fits(p, tok)), None)
+            if free is not None:
+                out[free.name] = old
+    return out
+
+
+def _kth_of_runs(items: list[Node], k: int, n: int) -> None:
+    """In one of n stops: a run of exactly n leaves of one step that differ in their values keeps its k-th."""
+    j = 0
+    while j < len(items):
+        run = [j]
+        while run[-1] + 1 < len(items) and not items[run[-1] + 1].children and not items[j].children \
+                and items[run[-1] + 1].tag == items[j].tag and set(items[run[-1] + 1].attrs) == set(items[j].attrs) \
+                and items[j].attrs:
+            run.append(run[-1] + 1)
+        if len(run) == n and n >= 2 and len({tuple(sorted(items[r].attrs.items())) for r in run}) == n:
+            keep = items[run[k]]
+            items[run[0]:run[-1] + 1] = [keep]
+        elif items[j].children:
+            _kth_of_runs(items[j].children, k, n)
+        j += 1
+
+
+def _wire_outputs(items: list[Node], byname: dict) -> None:
+    """ ""scanBarcode" ..., then if "isReserved" for that barcode": a step's output port and a later step's input
+    port of the same name, with no value given, share the blackboard entry of that name."""
+    leaves = _leaves(items)
+    for k, lf in enumerate(leaves):
+        nd = byname.get(lf.tag)
+        for out in nd.outputs if nd else []:
+            later = [x for x in leaves[k + 1:] if x is not lf and byname.get(x.tag) is not None and out not in x.attrs
+                     and any(p.name == out for p in byname[x.tag].ports)]
+            if later and out not in lf.attrs:
+                lf.attrs[out] = "{" + out + "}"
+                for x in later:
+                    x.attrs[out] = "{" + out + "}"
+
+
+def _drop_checked_again(items: list[Node]) -> None:
+    """ "... until the bin is empty. Once the bin is empty, lower the arm": the check right after the loop that
+    ends on it holds already; it is no step of its own."""
+    k = 1
+    while k < len(items):
+        a, b = items[k - 1], items[k]
+        last = _leaves([a])[-1] if a.tag == "RetryUntilSuccessful" and a.attrs.get("num_attempts") == "-1" else None
+        if last is not None and not b.children and b.tag == last.tag and b.attrs == last.attrs:
+            del items[k]
+            continue
+        if b.children:
+            _drop_checked_again(b.children)
+        k += 1
+    if items and items[0].children:
+        _drop_checked_again(items[0].children)
 
 
 def _coord_sets(node: NodeWords) -> list[list[str]]:
@@ -1200,6 +1330,18 @@ def _with_value(items: list[Node], toks: list[Tok], i: int, nodes: list[NodeWord
         if x.attrs.get(p.name) == old:
             x.attrs[p.name] = t.text
     return items
+
+
+#: a port named so takes a count ("\"HitchCarts\" with 4 carts" → count="4"), not a repeat of the step
+_COUNT_PORTS = {"count", "number", "num", "n", "qty", "quantity", "amount", "total", "items", "pieces"}
+
+
+def _port_taken(m: Mention, toks: list[Tok], i: int) -> bool:
+    """Whether the port value i would go to on m's node already has a value of m (then i is a new step)."""
+    if toks[i].kind == "tuple":
+        return any(toks[v].kind == "tuple" for v in m.values)
+    bp = _best_port(m.node, toks, i)
+    return bp is None or any(toks[v].kind != "tuple" and _best_port(m.node, toks, v) is bp for v in m.values)
 
 
 def _number_list(toks: list[Tok], vals: list[int]) -> list[int]:
@@ -1339,8 +1481,26 @@ def _is_list_sentence(s: str, names: set[str]) -> bool:
     rest = G.without_quoted(s)
     words = re.findall(r"[A-Za-z]+", rest)
     # one ID after a step's words is that step ("set segment 1 in place using "PlaceSegment"")
-    listed = len(qs) >= 2 or re.match(r"^\W*(?:use|using|available|actions|nodes|skills|palette|conditions?)\b", rest, re.I)
+    listed = sum(q.lower() in names for q in qs) >= 2 or re.match(r"^\W*(?:use|using|available|actions|nodes|skills|palette|conditions?)\b", rest, re.I)
     return bool(_LIST_SENTENCE.search(rest)) and len(words) <= 8 and bool(listed)
+
+
+_LINE_START = re.compile(r"^\s*(?:\(?\d{1,2}[.)]|[-*\u2022]\s|->|=>|//)")
+
+
+def _join_lines(text: str) -> str:
+    """The description with its spaces collapsed; a line break stays where a new step begins (a step's number,
+    a bullet, an arrow, a comment) or after a sentence's end: a hard-wrapped sentence is one line."""
+    out = ""
+    for line in text.splitlines():
+        line = re.sub(r"\s+", " ", line).strip()
+        if not line:
+            continue
+        if out and (_LINE_START.match(line) or re.search(r"[.!?:;]$", out)):
+            out += "\n" + line
+        else:
+            out += (" " if out else "") + line
+    return out
 
 
 #: beyond these a description is no task description (a pasted file): no draft (its matching grows with both)
@@ -1354,7 +1514,7 @@ def draft(description: str, palette) -> str | None:
     if palette is None or not description or len(description) > MAX_CHARS or len(palette.user) > MAX_NODES:
         return None
     d = _Draft(palette)
-    text = re.sub(r"\s+", " ", description)
+    text = _join_lines(description)
     # "The available actions are: ..." names the palette, not the job (the paper's tasks put it last)
     m = re.search(r"\bthe available actions are\b", text, re.I)
     body = text[: m.start()] if m else text
