@@ -224,6 +224,11 @@ class Mention:
 _BOUNDARY = {",", ";", ":", "->", "=>"}
 _CONNECTORS = {"then", "and", "first", "firstly", "next", "finally", "lastly", "afterwards", "after", "that", "also",
                "so", "now", "last", "second", "third"}
+#: words that negate a check ("if the panel isnt clean": written without the apostrophe too)
+_NEGATIONS = {"not", "no", "never", "isn't", "aren't", "isnt", "arent", "doesn't", "doesnt", "don't", "dont", "hasn't",
+              "hasnt", "haven't", "havent", "wasn't", "wasnt", "didn't", "didnt", "cannot", "can't", "cant"}
+#: words before an action that say it is not done
+_NOT_DONE = {"dont", "don't", "not", "never", "without", "skip", "skips", "skipping", "no", "doesnt", "doesn't", "nor"}
 #: nouns for the robot itself: the words before them name it ("the room service bot"), no step
 _ROBOT_NOUNS = {"bot", "robot", "drone", "rover", "crawler", "machine", "vehicle", "quad", "arm", "uav", "agv", "amr"}
 #: words that ask for a check: a condition after them is one
@@ -291,7 +296,7 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     leads = verb_ok and got[0] == i
     score = n / len(node.words) + (0.1 * n) + ((0.5 if toks[i].stem == node.verb else 0.25) if leads else
                                               (-0.3 if verb_ok else 0))
-    neg = any(toks[k].kind == "word" and toks[k].text.lower() in ("not", "no", "isn't", "aren't", "never")
+    neg = any(toks[k].kind == "word" and toks[k].text.lower() in _NEGATIONS
               for k in range(max(0, i - 1), end + 1))
     return Mention(node, i, end, score, neg and node.category == "Condition", nouns_only=not full and nouns_ok,
                    weak=n == 1 and verb_ok and toks[got[0]].stem != node.verb)
@@ -356,7 +361,11 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
     def _place(m: Mention) -> bool:
         return m.nouns_only and m.start == m.end and m.start >= 2 and toks[m.start - 1].text.lower() in ("the", "a", "an") \
             and toks[m.start - 2].text.lower() in ("at", "from", "near", "inside", "outside", "beside")
-    out = [m for m in out if not _label(m) and not _robot(m) and not _place(m)]
+    # "don't cut anything", "skip the plowing": an action said not to be done is no step
+    def _not_done(m: Mention) -> bool:
+        return m.node.category == "Action" and toks[m.start].kind == "word" and any(
+            toks[j].text.lower() in _NOT_DONE for j in range(max(0, m.start - 2), m.start))
+    out = [m for m in out if not _label(m) and not _robot(m) and not _place(m) and not _not_done(m)]
     merged: list[Mention] = []
     for m in out:
         prev = merged[-1] if merged else None
@@ -608,6 +617,8 @@ _LOOP_EACH = re.compile(r"^(?:then\s+)?(?:(?:at|in|on|during|for|after|with)\s+)
 #: same at ...", "same for ...")
 _REDO = re.compile(G.STEP_REF.pattern + r"|\b(?:do(?:es)?|doing|repeat(?:s)?|the)\s+(?:the\s+)?same(?:\s+(?:thing|steps?))?"
                    r"(?:\s+(?:again|too|also))?\s+(?=at|for|in|on|with)|^(?:and\s+|then\s+)?same\s+(?=at|for|in|on|with)", re.I)
+_WAIT = re.compile(r"\b(?:wait|waits|waiting|hold|holds|pause|pauses|stand by|stay|stays)\b", re.I)
+_REDO_WORDS = re.compile(r"\b(?:redo|re-do|repeat|retry|re-?try|again|once more)\b", re.I)
 _BEFORE_EACH = re.compile(r"^(?:and\s+)?before\s+(?:each|every|any)\s+([A-Za-z]+)", re.I)
 _REF = re.compile(r"\b(?:this|these|that|those|the whole|everything|all of (?:it|this)|the (?:above|same))\b", re.I)
 _FIRST = re.compile(r"^(?:first(?:ly)?|start by|begin by|to begin|initially)\b", re.I)
@@ -670,6 +681,27 @@ class _Draft:
         return out
 
     def sentence(self, text: str) -> None:
+        if _ELSE.match(text) and not _ELSE_IF.match(text) and self._else_targets():
+            # "If the print is finished, ... . Otherwise, it flags the printer ...": the choice of the sentence
+            # before (at each stop: every stop's) gets this sentence as its otherwise branch
+            targets = self._else_targets()
+            saved, self.items, opened = self.items, [], self.each_open
+            self.each_open = False
+            self.sentence(_ELSE.sub("", text, count=1).lstrip(" ,;:"))
+            body, self.items, self.each_open = self.items, saved, opened
+            if body:
+                for k, (host, stop) in enumerate(targets):
+                    b = _copy(body)
+                    if stop is not None:
+                        first = _leaves(stop.children[:1])
+                        if first and first[0].attrs:
+                            self._fit_stop(b, dict(first[0].attrs), k, len(targets))
+                    last = host[-1]
+                    if last.tag == "Fallback":
+                        host[-1] = Node("IfThenElse", {}, [last.children[0].children[0], last.children[1], seq(b)])
+                    else:
+                        last.children[2] = seq(b)
+            return
         if self.each_open and _CONTINUES.match(text) and not _ENDS_STOPS.match(text):
             # "At each point it drives there and ... . If "WeedDetected" reports weeds, it sprays ...": still at
             # each stop (a choice or a step that points back at the stop), until "Finally ..."
@@ -765,6 +797,8 @@ class _Draft:
         else_seen = False
         rec_scope, again = None, None
         lead = None  # "Repeat 20 times: ...": the rest of the sentence is repeated
+        branch_lead: dict[str, tuple] = {}  # the same inside a branch or after a step: its items from there on
+        redo = None  # "if the panel isnt clean, redo the pass + check, at most 3 tries": the retry's count
         until_cond, until_from = None, 0  # "Repeat until C: A, B"
         first = segs[0].text if segs else ""
         each, before_each, is_first = _EACH.match(first), _BEFORE_EACH.match(first), bool(_FIRST.match(first))
@@ -778,6 +812,9 @@ class _Draft:
             n = (next((g for g in cue.groups() if g), None) or ("2" if "twice" in t.lower() else "3")) if cue else None
             if not br["main"] and mode == "main" and si + 1 < len(segs) and not sg.mentions and cue and not _EACH.match(t):
                 lead = (retry, n)
+                continue
+            if cue and si + 1 < len(segs) and not sg.mentions and not sg.ellipsis and _opens(toks, sg):
+                branch_lead[mode] = (retry, n, len(br[mode]))  # "if so, do 5 rounds of: A, then B": A and B repeated
                 continue
             fail = _FAILURE.match(t)
             if fail or (_IF.match(t) and _FAILS.search(t)):
@@ -813,6 +850,12 @@ class _Draft:
                 if not c and _IF_SO.match(t) and prev_items and _cond_leaf(prev_items[-1], self.nodes):
                     c = [prev_items.pop()]  # "Check "FilmRollEmpty": if so, ...": the check just made
                     start = min(start, len(self.items))
+                elif not c and _IF_SO.match(t) and each is not None:
+                    # at each stop: "check if the vines there are dormant - if they are, ...": each stop's own check
+                    # (the stops' groups give it back in _each)
+                    groups = [x for x in self.items if x.stop]
+                    if groups and groups[-1].children and _cond_leaf(groups[-1].children[-1], self.nodes):
+                        c = [_copy([groups[-1].children[-1]])[0]]
                 if c and prev_items and prev_items[-1].tag == "RetryUntilSuccessful" and _leaves([prev_items[-1]])[-1].tag == c[0].tag:
                     c = [prev_items.pop()]  # "ring and check the door, up to 3 tries. if the door opens, ...": the retry's outcome
                     start = min(start, len(self.items))
@@ -828,6 +871,13 @@ class _Draft:
             new = self._seg_leaves(toks, sg, ms)
             if _UNTIL.match(t):
                 cms = [x for x in new if _cond_leaf(x, self.nodes)]
+                if cms and si and not segs[si - 1].mentions and _WAIT.search(segs[si - 1].text):
+                    # "wait until the bin is full, then ...": the check alone, until it holds
+                    cur = br[mode]
+                    cur += [x for x in new if x is not cms[0]] + [Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [cms[0]])]
+                    if mode == "main":
+                        open_from = len(cur)
+                    continue
                 if not cms and br[mode] and _cond_leaf(br[mode][-1], self.nodes):
                     # "keep checking "PizzaIsBaked" until it says yes": wait on the check itself
                     br[mode][-1] = Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [br[mode][-1]])
@@ -851,6 +901,8 @@ class _Draft:
                         open_from = len(cur)
                     continue
             cur = br[mode]
+            if mode == "then" and (_REDO_WORDS.search(t) or (si and _REDO_WORDS.search(segs[si - 1].text))) and cue and retry:
+                redo = n
             if cue:
                 if mode == "recovery" and not new and (_AGAIN.search(t) or (si and _AGAIN.search(segs[si - 1].text))):
                     again = n  # "..., then try again, at most 4 attempts"
@@ -905,6 +957,12 @@ class _Draft:
                         x.per_stop = x.tag not in {nd.name for _p, nd, _v in sg.ellipsis.values()}
                 last[mode] = len(cur) + _before_keep(toks, sg, ms, new)
                 cur.extend(new)
+        if cond is not None and redo is not None and not br["else"] and not chain:
+            if self._redo_until_check(cond, br, redo, start):
+                cond = None
+        for bname, (r, bn, at) in branch_lead.items():
+            if br[bname][at:]:
+                br[bname][at:] = [self._wrap(br[bname][at:], r, bn)]
         sent = self._per_stop(br["main"])
         if guard is not None:
             sent.append(Node("Fallback", {}, [guard, seq(br["else"])]) if br["else"] else guard)
@@ -981,6 +1039,37 @@ class _Draft:
         if self.step is not None:
             self.steps.setdefault(self.step, []).extend(self.last_sent)
         return bool(made)
+
+    def _else_targets(self) -> list[tuple[list[Node], Node | None]]:
+        """The choices an "Otherwise, ..." sentence ends: the last step of each stop of a list made just before,
+        else the job's last step: a Fallback(Inverter(C), A), or an IfThenElse with nothing to do otherwise."""
+        def open_choice(x: Node) -> bool:
+            return (x.tag == "Fallback" and len(x.children) == 2 and x.children[0].tag == "Inverter") or \
+                (x.tag == "IfThenElse" and len(x.children) == 3 and x.children[2].tag == "AlwaysSuccess")
+        groups = [x for x in self.items if x.stop]
+        if len(groups) >= 2 and all(g.children and open_choice(g.children[-1]) for g in groups):
+            return [(g.children, g) for g in groups]
+        if self.items and open_choice(self.items[-1]):
+            return [(self.items, None)]
+        return []
+
+    def _redo_until_check(self, cond: Node, br: dict, n: str, start: int) -> bool:
+        """ "A, then B followed by check C; if not C, redo B + check, at most 3 tries": RetryUntilSuccessful(3)
+        over the steps from the first one the branch names (B) through the check, in place; no choice."""
+        name = (cond.children[0] if cond.tag == "Inverter" and cond.children else cond).tag
+        named = {lf.tag for lf in _leaves(br["then"])}
+        for host in (br["main"], self.items):
+            ci = next((k for k in range(len(host) - 1, -1, -1) if host[k].tag == name and not host[k].children), None)
+            if ci is None:
+                continue
+            j = ci
+            for k in range(ci - 1, -1, -1):
+                if host[k].tag in named:
+                    j = k
+            host[j:ci + 1] = [self._wrap(host[j:ci + 1], True, n)]
+            br["then"] = []
+            return True
+        return False
 
     def _seg_leaves(self, toks, sg: Seg, ms: list[Mention] | None = None) -> list[Node]:
         """The segment's leaves in the order of the words: its mentions, and the steps it writes again with
@@ -1059,7 +1148,22 @@ class _Draft:
             groups = [x for x in self.items if x.stop]
             if len(groups) >= 2:  # the stops an earlier sentence made: their steps get this body too
                 for g in groups:
-                    g.children += _copy(body)
+                    b = _copy(body)
+                    last = g.children[-1] if g.children else None
+                    choice = b[0] if b and b[0].tag in ("IfThenElse", "Fallback") and b[0].children else None
+                    if choice is not None and last is not None and not last.children and _cond_leaf(last, self.nodes):
+                        c0 = choice.children[0]
+                        inner = c0.children[0] if c0.tag == "Inverter" and c0.children else c0
+                        if inner.tag == last.tag and not inner.children:
+                            g.children.pop()  # the stop's own check (its values) is the choice's condition
+                            if inner is c0:
+                                choice.children[0] = last
+                            else:
+                                c0.children[0] = last
+                    g.children += b
+                    first = _leaves(g.children[:1])
+                    if first and first[0].attrs:
+                        self._fit_stop(g.children, dict(first[0].attrs), groups.index(g), len(groups))
                 return []
             for k in range(len(self.items) - 1, -1, -1):
                 run = _run_of_same(self.items, k)
@@ -1124,8 +1228,15 @@ class _Draft:
         for x in _leaves(items):
             nd = byname.get(x.tag)
             for pn, pv in given.items():
-                if nd is not None and pn not in x.attrs and any(p.name == pn for p in nd.ports):
+                if nd is None or not any(p.name == pn for p in nd.ports):
+                    continue
+                if pn not in x.attrs:
                     x.attrs[pn] = pv
+                elif x.attrs[pn] != pv:
+                    # "log the bay as "charged"": the stop is the bay, "charged" goes to the port left (status)
+                    moved = _stop_wins(nd, x.attrs, {pn: pv})
+                    if len(moved) > len(x.attrs):
+                        x.attrs = moved
         _kth_of_runs(items, k, n)
 
     def _drop_named_again(self, body: list[Node], keep: list[Node] = ()) -> None:
@@ -1334,6 +1445,12 @@ def _with_value(items: list[Node], toks: list[Tok], i: int, nodes: list[NodeWord
 
 #: a port named so takes a count ("\"HitchCarts\" with 4 carts" → count="4"), not a repeat of the step
 _COUNT_PORTS = {"count", "number", "num", "n", "qty", "quantity", "amount", "total", "items", "pieces"}
+
+
+def _opens(toks: list[Tok], sg: Seg) -> bool:
+    """ "4 rounds of: ...", "then 8 times: ...": a count that the steps after it are the body of."""
+    end = sg.toks[-1]
+    return toks[end].text.lower() == "of" or (end + 1 < len(toks) and toks[end + 1].text == ":")
 
 
 def _port_taken(m: Mention, toks: list[Tok], i: int) -> bool:
