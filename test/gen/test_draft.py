@@ -181,6 +181,20 @@ ORCHARD = """<root BTCPP_format="4"><TreeNodesModel>
   <Action ID="StopMotor"/>
 </TreeNodesModel></root>"""
 
+LAB = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="PickUpTip"><input_port name="rack" type="std::string"/></Action>
+  <Action ID="Aspirate"><input_port name="well" type="std::string"/><input_port name="volume_ul" type="double"/></Action>
+  <Action ID="Dispense"><input_port name="well" type="std::string"/><input_port name="volume_ul" type="double"/></Action>
+  <Action ID="MixWell"><input_port name="well" type="std::string"/><input_port name="cycles" type="int"/></Action>
+  <Action ID="EjectTip"/>
+  <Action ID="AdvanceCarriage"><input_port name="length_mm" type="double"/></Action>
+  <Condition ID="CarriageAtEnd"/>
+  <Condition ID="TipIsSeated"><input_port name="min_force" type="double"/></Condition>
+  <Action ID="CheckPressure"/>
+  <Action ID="RecordFault"><input_port name="label" type="std::string"/></Action>
+  <Action ID="ShakePlate"><input_port name="fast" type="bool"/></Action>
+</TreeNodesModel></root>"""
+
 IDIOMS = [
     ('a_sequence_with_values_on_the_ports_their_words_name', 'KITCHEN',
      'Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"',
@@ -260,6 +274,18 @@ IDIOMS = [
     ('a_count_before_a_colon_repeats_what_follows_and_an_action_not_to_do_is_no_step', 'ORCHARD',
      'drive to gate "G1" , then 3 times: pick fruit, swap the bin. then go to gate "G2" and dont spray anything.',
      'Sequence[MoveToGate(gate=G1) Repeat(num_cycles=3)[Sequence[PickFruit SwapBin ] ] MoveToGate(gate=G2) ] '),
+    ('a_comment_title_is_no_step_bare_codes_are_values_and_for_a_list_colon_is_at_each_with_a_cycles_port', 'LAB',
+     '// prep plate P7\npick up a tip from rack T1\n-> for wells C1, C2, C3: aspirate 10 uL from "R1" -> dispense 10 uL into the well -> mix that well, 4 cycles\n-> eject the tip',
+     'Sequence[PickUpTip(rack=T1) Aspirate(volume_ul=10,well=R1) Dispense(volume_ul=10,well=C1) MixWell(cycles=4,well=C1) Aspirate(volume_ul=10,well=R1) Dispense(volume_ul=10,well=C2) MixWell(cycles=4,well=C2) Aspirate(volume_ul=10,well=R1) Dispense(volume_ul=10,well=C3) MixWell(cycles=4,well=C3) EjectTip ] '),
+    ('after_each_step_goes_into_the_loop_a_check_verb_before_that_is_the_check_and_if_it_is_not_is_a_fallback', 'LAB',
+     'The liquid handler is tasked to fill the plate. It advances the carriage in steps of 9 mm until the carriage is at the end; after each step it checks that the tip is seated at 0.5 N and, if it is not, records a fault labelled "tip-loss".',
+     'RetryUntilSuccessful(num_attempts=-1)[Sequence[AdvanceCarriage(length_mm=9) Fallback[TipIsSeated(min_force=0.5) RecordFault(label=tip-loss) ] CarriageAtEnd ] ] '),
+    ('a_count_before_the_steps_own_words_repeats_it', 'LAB',
+     'pick up a tip from rack T1, then 3 plate shakes.',
+     'Sequence[PickUpTip(rack=T1) Repeat(num_cycles=3)[ShakePlate ] ] '),
+    ('with_on_and_without_switch_a_bool_port', 'LAB',
+     'shake the plate with fast on, then shake the plate without fast',
+     'Sequence[ShakePlate(fast=true) ShakePlate(fast=false) ] '),
 ]
 
 

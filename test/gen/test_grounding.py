@@ -211,3 +211,7 @@ def test_a_reference_to_steps_by_number_and_one_at_a_time_are_no_values():
     text = "(1) go to row 3; (2) scrub; (3) repeat (1)-(2) for row 4; drop bikes one at a time; redo steps 2 to 4"
     assert numbers_in(text) == ["3", "4"]
     assert numbers_in("repeat 5 times") == ["5"] and numbers_in("pick one item") == ["1"]
+
+
+def test_a_codes_digits_are_no_number_of_their_own():
+    assert numbers_in("lower into manhole MH-22, cart LC-07, then 3 m") == ["3"]

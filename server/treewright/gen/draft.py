@@ -145,6 +145,7 @@ class Tok:
 _TOKEN = re.compile(
     r'"(?P<q1>[^"\n]{1,200})"|\u201c(?P<q2>[^\u201d\n]{1,200})\u201d|(?<![A-Za-z0-9])\'(?P<q3>[^\'\n]{1,200})\'(?![A-Za-z0-9])'
     r"|\((?P<tup>\s*-?\d+(?:\.\d+)?(?:\s*,\s*-?\d+(?:\.\d+)?){1,3}\s*)\)"
+    r"|(?P<code>(?<![A-Za-z0-9_])(?:[A-Z]{1,3}-?\d{1,4}[A-Za-z]?|\d{1,3}[A-Z])(?![A-Za-z0-9_-]))"
     r"|(?P<num>(?<![A-Za-z0-9_.])-?\d+(?:\.\d+)?(?![A-Za-z]))"
     r"|(?P<word>[A-Za-z][A-Za-z0-9_']*(?:-\d[A-Za-z0-9]*)*)"
     r"|(?P<punct>->|=>|[,;:.!?()])")
@@ -159,6 +160,8 @@ def tokens(text: str) -> list[Tok]:
         elif m.group("tup"):
             parts = tuple(p.strip() for p in m.group("tup").split(","))
             out.append(Tok("tuple", "(" + ", ".join(parts) + ")", parts=parts))
+        elif m.group("code"):
+            out.append(Tok("quoted", m.group("code")))  # "wells B1, B2", "manhole MH-22": a name written bare
         elif m.group("num"):
             out.append(Tok("number", m.group("num")))
         elif m.group("word"):
@@ -219,6 +222,7 @@ class Mention:
     nouns_only: bool = False  # found by nouns without the verb ("bore a hole" → DrillHole)
     count: str | None = None  # "takes 10 exposures": the step is done that many times
     weak: bool = False  # one word only, a robot verb standing for the ID's verb ("take" for Grab)
+    flags: dict = field(default_factory=dict)  # bool ports the words switch ("with the brushes on" → brushes=true)
 
 
 _BOUNDARY = {",", ";", ":", "->", "=>"}
@@ -325,8 +329,15 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
     out.sort(key=lambda m: m.start)
     # "take 4 photos": a robot verb standing for a node by itself is a light verb when another node's mention
     # follows it closely (its object)
+    # follows it closely (its object: "checks that the wall thickness is above ...")
     out = [m for k, m in enumerate(out) if not (
         m.weak and k + 1 < len(out) and out[k + 1].start - m.end <= 3 and out[k + 1].node is not m.node)]
+    # "it checks that the wall thickness is above 6.2 mm": a verb alone before "that"/"whether" asks for the check
+    # the next mention is (not the palette's other node with that verb: check_battery)
+    out = [m for k, m in enumerate(out) if not (
+        m.start == m.end and toks[m.start].kind == "word" and m.node.category == "Action" and len(m.node.words) >= 2
+        and m.end + 1 < len(toks) and toks[m.end + 1].text.lower() in ("that", "whether", "if")
+        and k + 1 < len(out) and out[k + 1].node.category == "Condition" and out[k + 1].start - m.end <= 6)]
     # "drives to the bed with "DriveToBed"": the words and the quoted ID are one mention
     # "wet the leaves using "SprayTree"": the words before a quoted action's ID describe that step; a condition
     # they match (LeavesAreWet) is no check of its own unless a word asks for one
@@ -363,8 +374,14 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
             and toks[m.start - 2].text.lower() in ("at", "from", "near", "inside", "outside", "beside")
     # "don't cut anything", "skip the plowing": an action said not to be done is no step
     def _not_done(m: Mention) -> bool:
-        return m.node.category == "Action" and toks[m.start].kind == "word" and any(
-            toks[j].text.lower() in _NOT_DONE for j in range(max(0, m.start - 2), m.start))
+        if m.node.category != "Action" or toks[m.start].kind != "word":
+            return False
+        for j in range(m.start - 1, max(-1, m.start - 3), -1):
+            if toks[j].kind == "punct":
+                return False  # "if it is not, records ...": the negation is the clause's before
+            if toks[j].text.lower() in _NOT_DONE:
+                return True
+        return False
     out = [m for m in out if not _label(m) and not _robot(m) and not _place(m) and not _not_done(m)]
     merged: list[Mention] = []
     for m in out:
@@ -604,7 +621,7 @@ _ENDS_STOPS = re.compile(r"^(?:finally|at the end|after (?:all|that|the last)|wh
                          r"|in case|if anything|should|on (?:any )?(?:failure|error))\b", re.I)
 _PER_STOP = re.compile(r"\b(?:at|after|for|on)\s+(?:each|every)\s+(?:one|of them|[A-Za-z]+)\b", re.I)
 #: "Rooms "312", "314": at each one, ..." / "..., and at each one ...": the list and its steps are two sentences
-_MID_EACH = re.compile(r"(?:\s*[,;:]\s*(?:and\s+)?|\s+and\s+)(?=(?:at|for|on)\s+(?:each|every)\b)", re.I)
+_MID_EACH = re.compile(r"(?:\s*[,;:]\s*(?:and\s+)?|\s+and\s+)(?=(?:at|for|on)\s+(?:each|every)\b)|\s*;\s*(?=after\s+(?:each|every)\b)", re.I)
 _FAILS = re.compile(r"\b(?:fails?|failed|cannot|can't|can not|could not|couldn't|unable|does not work|doesn't work"
                     r"|does not succeed|is not successful)\b", re.I)
 _CONDITIONAL = re.compile(r"^(?:and\s+|then\s+)?(?:if|when|whenever|unless|until|in case|while)\b", re.I)
@@ -619,6 +636,10 @@ _REDO = re.compile(G.STEP_REF.pattern + r"|\b(?:do(?:es)?|doing|repeat(?:s)?|the
                    r"(?:\s+(?:again|too|also))?\s+(?=at|for|in|on|with)|^(?:and\s+|then\s+)?same\s+(?=at|for|in|on|with)", re.I)
 _WAIT = re.compile(r"\b(?:wait|waits|waiting|hold|holds|pause|pauses|stand by|stay|stays)\b", re.I)
 _REDO_WORDS = re.compile(r"\b(?:redo|re-do|repeat|retry|re-?try|again|once more)\b", re.I)
+#: nouns for one turn of a loop ("after each step it checks ...")
+_LOOP_STEPS = {stem(w) for w in ("step", "pass", "stroke", "iteration", "cycle", "round", "lap", "time", "move", "advance")}
+#: "for wells B1, B2, B3, B4: ...": the steps after the colon at each value of the list (two groups, like _EACH)
+_FOR_LIST = re.compile(r"^(?:then\s+)?for\s+(?:the\s+|all\s+)?([A-Za-z]+)()", re.I)
 _BEFORE_EACH = re.compile(r"^(?:and\s+)?before\s+(?:each|every|any)\s+([A-Za-z]+)", re.I)
 _REF = re.compile(r"\b(?:this|these|that|those|the whole|everything|all of (?:it|this)|the (?:above|same))\b", re.I)
 _FIRST = re.compile(r"^(?:first(?:ly)?|start by|begin by|to begin|initially)\b", re.I)
@@ -674,7 +695,7 @@ class _Draft:
         for m in ms:
             made = []
             for attrs in assign(m.node, toks, m.values):
-                leaf = Node(m.node.name, attrs)
+                leaf = Node(m.node.name, {**m.flags, **attrs})
                 made.append(Node("Inverter", {}, [leaf]) if m.negated else leaf)
             out += [self._wrap(made, False, m.count)] if (m.count and made) else made
             self.used.add(m.node.name)
@@ -712,13 +733,13 @@ class _Draft:
         if not ms and self._redo(text):
             return
         if self.summary is not None:
-            ms = [m for m in ms if m.node.name not in self.summary and not m.nouns_only]
+            ms = [m for m in ms if m.node.name not in self.summary and not m.nouns_only and not m.weak]
             self.summary = None
         segs = [Seg(" ".join(toks[i].text for i in sg), sg, [m for m in ms if sg[0] <= m.start <= sg[-1]])
                 for sg in _segments(toks)]
         # "At each of the beds "bed A", "bed B" and "bed C", ...": the stops are the values before the first mention
         stops: list[int] = []
-        if segs and _EACH.match(segs[0].text):
+        if segs and (_EACH.match(segs[0].text) or (_FOR_LIST.match(segs[0].text) and not segs[0].mentions)):
             first = ms[0].start if ms else len(toks)
             stops = [i for i in range(first) if toks[i].kind in ("quoted", "tuple", "number")
                      and toks[i].text.lower() not in self.names]
@@ -726,7 +747,7 @@ class _Draft:
         cue_nums = set()
         for sg in segs:
             for rx in (_RETRY, _REPEAT):
-                for mm in rx.finditer(sg.text):
+                for mm in (rx.finditer(sg.text) if rx is _RETRY else self._repeats(sg.text)):
                     tail = _CUE_TAIL.match(sg.text, mm.end())
                     a, b = _cue_token(toks, sg, mm.start()), _cue_token(toks, sg, tail.end() if tail else mm.end())
                     inside = [m for m in sg.mentions if a < m.start < b and not m.nouns_only
@@ -748,6 +769,9 @@ class _Draft:
                 continue
             if i in stops:
                 continue
+            if t.kind == "number" and _is_count(toks, i) and any(
+                    m.start == i + 1 or (m.start == i + 2 and toks[i + 1].kind == "word") for m in ms if not _takes(m.node, t)):
+                continue  # "then 3 plate shakes": the count of the step it stands before
             owner = next((m for m in ms if m.start <= i <= m.end and _takes(m.node, t)), None) or _owner(toks, i, seg.mentions)
             if owner is None and not _CONDITIONAL.match(seg.text):
                 before = [m for m in ms if m.end < seg.toks[0]]
@@ -776,7 +800,15 @@ class _Draft:
                         _affinity(p, {toks[v + 1].stem}) or set(name_words(p.name)) & _COUNT_PORTS) for p in m.node.ports):
                     m.values.remove(v)
                     m.count = toks[v].text
+        for sg in segs:
+            for m in sg.mentions:
+                m.flags = _flags(m.node, toks, sg.toks)
         owned = {v for m in ms for v in m.values} | {v for sg in segs for _p, _n, vs in sg.ellipsis.values() for v in vs}
+        for m in ms:  # "then 3 plate shakes": a count before the step's own words, which no port takes
+            j = m.start - 1 if m.start < 2 or toks[m.start - 1].kind != "word" else m.start - 2
+            if m.count is None and j >= 0 and j not in owned and j not in cue_nums and _is_count(toks, j):
+                m.count = toks[j].text
+                owned.add(j)
         vals = [i for i, t in enumerate(toks) if i not in owned and i not in stops and i not in cue_nums
                 and (t.kind in ("quoted", "tuple", "number")) and not (t.kind == "quoted" and t.text.lower() in self.names)]
         lists = [i for i in vals if toks[i].kind in ("quoted", "tuple")] or _number_list(toks, vals)
@@ -802,12 +834,14 @@ class _Draft:
         until_cond, until_from = None, 0  # "Repeat until C: A, B"
         first = segs[0].text if segs else ""
         each, before_each, is_first = _EACH.match(first), _BEFORE_EACH.match(first), bool(_FIRST.match(first))
-        loop_each = _LOOP_EACH.match(first)
+        if each is None and stops and _FOR_LIST.match(first):
+            each = _FOR_LIST.match(first)  # "for wells B1, B2, B3: ...": at each of them
+        loop_each = _LOOP_EACH.match(first) or (each is not None and stops is None and self._in_last_loop(each.group(1) or each.group(2)))
         if loop_each:
             each = None  # "each lap, if C ...": inside the loop just built, not once per stop of a list
         for si, sg in enumerate(segs):
             t = sg.text
-            cue = _RETRY.search(t) or _REPEAT.search(t)
+            cue = _RETRY.search(t) or next(self._repeats(t), None)
             retry = bool(_RETRY.search(t))
             n = (next((g for g in cue.groups() if g), None) or ("2" if "twice" in t.lower() else "3")) if cue else None
             if not br["main"] and mode == "main" and si + 1 < len(segs) and not sg.mentions and cue and not _EACH.match(t):
@@ -850,6 +884,8 @@ class _Draft:
                 if not c and _IF_SO.match(t) and prev_items and _cond_leaf(prev_items[-1], self.nodes):
                     c = [prev_items.pop()]  # "Check "FilmRollEmpty": if so, ...": the check just made
                     start = min(start, len(self.items))
+                    if any(toks[i].text.lower() in _NEGATIONS for i in sg.toks):
+                        c = [_negate(c[0])]  # "checks that the wall is above 6.2 mm and, if it is not, ..."
                 elif not c and _IF_SO.match(t) and each is not None:
                     # at each stop: "check if the vines there are dormant - if they are, ...": each stop's own check
                     # (the stops' groups give it back in _each)
@@ -1039,6 +1075,29 @@ class _Draft:
         if self.step is not None:
             self.steps.setdefault(self.step, []).extend(self.last_sent)
         return bool(made)
+
+    def _repeats(self, text: str):
+        """The repeat cues of the text; "3 cycles" is a value where a palette port is named "cycles"."""
+        ports = {stem(w) for n in self.nodes for p in n.ports for w in [p.name.lower()] + name_words(p.name)[-1:]}
+        for mm in _REPEAT.finditer(text):
+            words = mm.group().split()
+            if len(words) == 2 and stem(words[1]) in ports:
+                continue
+            yield mm
+
+    def _in_last_loop(self, noun: str | None) -> bool:
+        """ "keeps advancing in segments of 500 m until ...; after each segment it checks ...": the noun names a
+        step of the loop that ends the job so far (and no list of stops is open)."""
+        if not noun or not self.items or any(x.stop for x in self.items):
+            return False
+        loop = self.items[-1]
+        if loop.tag not in ("Repeat", "RetryUntilSuccessful"):
+            return False
+        s = stem(noun)
+        if s in _LOOP_STEPS:
+            return True  # "after each step", "after every pass"
+        byname = {n.name: n for n in self.nodes}
+        return any(lf.tag in byname and any(same_word(s, w) for w in byname[lf.tag].words) for lf in _leaves([loop]))
 
     def _else_targets(self) -> list[tuple[list[Node], Node | None]]:
         """The choices an "Otherwise, ..." sentence ends: the last step of each stop of a list made just before,
@@ -1393,8 +1452,12 @@ def _is_count(toks: list[Tok], i: int) -> bool:
     t = toks[i]
     if t.kind != "number" or not _is_int(t.text) or int(t.text) < 2 or i + 1 >= len(toks):
         return False
-    w = toks[i + 1]
-    return w.kind == "word" and w.text.lower().endswith("s") and len(w.text) >= 4 and w.text.lower() not in _UNITS
+    def plural(w: Tok) -> bool:
+        return w.kind == "word" and w.text.lower().endswith("s") and len(w.text) >= 4 and w.text.lower() not in _UNITS \
+            and w.text.lower() not in _STOP
+    # "3 gantry passes": one word of the step's name may stand between
+    return plural(toks[i + 1]) or (i + 2 < len(toks) and toks[i + 1].kind == "word" and toks[i + 1].text.lower() not in _STOP
+                                   and toks[i + 1].text.lower() not in _UNITS and plural(toks[i + 2]))
 
 
 _KEEP = {"keep", "keeps", "keeping", "continue", "continues", "continuing", "repeatedly"}
@@ -1445,6 +1508,26 @@ def _with_value(items: list[Node], toks: list[Tok], i: int, nodes: list[NodeWord
 
 #: a port named so takes a count ("\"HitchCarts\" with 4 carts" → count="4"), not a repeat of the step
 _COUNT_PORTS = {"count", "number", "num", "n", "qty", "quantity", "amount", "total", "items", "pieces"}
+
+
+def _flags(node: NodeWords, toks: list[Tok], idx: list[int]) -> dict:
+    """A bool port switched by the segment's words: "with the brushes on" / "brushes on" → true, "without the
+    brushes" / "no brushes" / "brushes off" → false."""
+    out = {}
+    for p in node.ports:
+        if _port_kind(p) != "bool":
+            continue
+        names = {stem(p.name.lower()), stem(name_words(p.name)[-1])} if name_words(p.name) else {stem(p.name.lower())}
+        for i in idx:
+            if toks[i].kind != "word" or toks[i].stem not in names:
+                continue
+            before = [toks[k].text.lower() for k in range(max(0, i - 2), i)]
+            after = toks[i + 1].text.lower() if i + 1 < len(toks) else ""
+            if after == "off" or any(w in ("without", "no", "not") for w in before):
+                out[p.name] = "false"
+            elif after == "on" or "with" in before:
+                out[p.name] = "true"
+    return out
 
 
 def _opens(toks: list[Tok], sg: Seg) -> bool:
@@ -1584,7 +1667,7 @@ def _negate(n: Node) -> Node:
 
 _BULLET = re.compile(r"(?:^|(?<=[\s;:.]))[-\u2022*]\s+")
 _ID_LIST = re.compile(r'\(\s*"[^"\n]{1,100}"(?:\s*,\s*(?:and\s+)?"[^"\n]{1,100}")+\s*\)')
-_SUMMARY = re.compile(r"^(?:[^,.;:]{0,60},\s*)?(?:the behaviou?r tree represents|the (?:robot|drone|rover|arm|vehicle|agent)(?:'s (?:job|task) is| is tasked| has| must| needs)"
+_SUMMARY = re.compile(r"^(?:[^,.;:]{0,60},\s*)?(?:the behaviou?r tree represents|(?:the|an?|our|this)\s+(?:[\w-]+\s+){0,3}is tasked|the (?:robot|drone|rover|arm|vehicle|agent)(?:'s (?:job|task) is| is tasked| has| must| needs)"
                       r"|the (?:task|goal|job|mission) (?:is|of))\b", re.I)
 _LIST_SENTENCE = re.compile(r"\b(?:available (?:actions|nodes|skills)|actions|nodes|skills|conditions?|use|using|palette)\b", re.I)
 
@@ -1608,15 +1691,16 @@ _LINE_START = re.compile(r"^\s*(?:\(?\d{1,2}[.)]|[-*\u2022]\s|->|=>|//)")
 def _join_lines(text: str) -> str:
     """The description with its spaces collapsed; a line break stays where a new step begins (a step's number,
     a bullet, an arrow, a comment) or after a sentence's end: a hard-wrapped sentence is one line."""
-    out = ""
+    out, prev = "", ""
     for line in text.splitlines():
         line = re.sub(r"\s+", " ", line).strip()
         if not line:
             continue
-        if out and (_LINE_START.match(line) or re.search(r"[.!?:;]$", out)):
-            out += "\n" + line
+        if out and (_LINE_START.match(line) or re.search(r"[.!?:;]$", out) or prev.startswith("//")):
+            out += "\n" + line  # a comment line ends at its line's end
         else:
             out += (" " if out else "") + line
+        prev = line
     return out
 
 
@@ -1642,7 +1726,8 @@ def draft(description: str, palette) -> str | None:
     body = _ID_LIST.sub(lambda mm: "" if all(q.lower() in d.names for q in G.quoted_in(mm.group())) else mm.group(), body)
     body = _MID_EACH.sub("\n", body)
     sents = sentences(body)
-    if len(sents) > 1 and _SUMMARY.match(sents[0]):
+    title = re.match(r"\s*//(?:(?!//)[^\n])*\n", body)  # a first comment on a line of its own: the job's title
+    if len(sents) > 1 and (_SUMMARY.match(sents[0]) or title):
         # "The robot is tasked to inspect the welds ...": a summary; the nodes the next sentences name are
         # their steps, not the summary's, and a noun alone there is the robot ("a mobile manipulator")
         later = {m.node.name for x in sents[1:] for m in mentions(tokens(x), d.nodes)}

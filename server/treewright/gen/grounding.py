@@ -68,7 +68,8 @@ NUMBER_WORDS = {
     "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20,
     "once": 1, "twice": 2, "thrice": 3,
 }
-_NUMBER = re.compile(r"(?<![A-Za-z0-9_.])-?\d+(?:\.\d+)?")
+#: a number; digits after a code's letters and hyphen ("MH-22", "LC-07") belong to the code ("x-1" stays a number)
+_NUMBER = re.compile(r"(?<![A-Za-z0-9_.])(?<![A-Za-z]{2}-)-?\d+(?:\.\d+)?")
 #: a count as a regex group: digits or a number word ("up to (3|three) attempts"), longest words first
 COUNT = r"(\d+|" + "|".join(sorted(NUMBER_WORDS, key=len, reverse=True)) + r")"
 
