@@ -286,6 +286,15 @@ IDIOMS = [
     ('with_on_and_without_switch_a_bool_port', 'LAB',
      'shake the plate with fast on, then shake the plate without fast',
      'Sequence[ShakePlate(fast=true) ShakePlate(fast=false) ] '),
+    ('a_choice_inside_a_loop_until_stays_in_the_loop_and_out_of_negates_the_check_just_made', 'LAB',
+     'loop until the carriage is at the end: advance 5 mm, and check that the tip is seated at 0.4 N; if it is out of place, record a fault labelled "slip", otherwise just continue',
+     'RetryUntilSuccessful(num_attempts=-1)[Sequence[AdvanceCarriage(length_mm=5) IfThenElse[Inverter[TipIsSeated(min_force=0.4) ] RecordFault(label=slip) AlwaysSuccess ] CarriageAtEnd ] ] '),
+    ('an_if_clause_naming_no_other_check_is_about_the_check_just_made_and_otherwise_keeps_its_count', 'ORCHARD',
+     'Visit trees 3 and 6. At each tree, check "LeavesAreWet": if someone sprayed them, ring the bell; otherwise do 2 rounds of picking fruit.',
+     'Sequence[MoveToTree(tree=3) IfThenElse[LeavesAreWet RingBell Repeat(num_cycles=2)[PickFruit ] ] MoveToTree(tree=6) IfThenElse[LeavesAreWet RingBell Repeat(num_cycles=2)[PickFruit ] ] ] '),
+    ('goes_is_go', 'ORCHARD',
+     'it goes to tree 4 and picks fruit',
+     'Sequence[MoveToTree(tree=4) PickFruit ] '),
 ]
 
 

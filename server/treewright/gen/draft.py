@@ -69,6 +69,8 @@ _PARTICLES = {"up", "down"}
 def stem(w: str) -> str:
     """A crude stem that maps a verb's and a noun's forms to one string (passes/pass, mowed/mow, placing/place)."""
     w = w.lower()
+    if w in ("goes", "does"):
+        return w[:2]
     if len(w) > 4 and w.endswith("ies"):
         w = w[:-3] + "y"
     elif len(w) > 4 and re.search(r"(ss|x|z|ch|sh)es$", w):
@@ -153,6 +155,7 @@ _TOKEN = re.compile(
 
 def tokens(text: str) -> list[Tok]:
     out = []
+    text = re.sub(r"(?:\+/-|\+-|\u00b1)\s*(?=\d)", "", text)  # "+/-3 mm", "±3 mm": a tolerance of 3
     for m in _TOKEN.finditer(text):
         q = m.group("q1") or m.group("q2") or m.group("q3")
         if q is not None:
@@ -522,13 +525,18 @@ def assign(node: NodeWords, toks: list[Tok], idx: list[int]) -> list[dict]:
     return [_scalars(node, toks, scalars)]
 
 
+def _counts(p, toks: list[Tok], i: int) -> float:
+    """1 where value i counts things ("4 bolts") and the port is a count ("count", "number", ...)."""
+    return 1.0 if _port_kind(p) == "int" and set(name_words(p.name)) & _COUNT_PORTS and _is_count(toks, i) else 0.0
+
+
 def _best_port(node: NodeWords, toks: list[Tok], i: int):
     ctx = _context(toks, i)
     best, bs = None, -1.0
     for p in node.ports:
         if not _fits(p, toks[i]):
             continue
-        s = _affinity(p, ctx) * 2
+        s = _affinity(p, ctx) * 2 + _counts(p, toks, i) * 2
         k = _port_kind(p)
         if toks[i].kind == "number" and k in ("int", "real"):
             s += 1
@@ -548,7 +556,7 @@ def _scalars(node: NodeWords, toks: list[Tok], idx: list[int], exclude: set[str]
             if p.name in exclude or not _fits(p, toks[i]):
                 continue
             k = _port_kind(p)
-            s = _affinity(p, ctx) * 2 + (1 if (toks[i].kind == "number") == (k in ("int", "real")) else 0)
+            s = _affinity(p, ctx) * 2 + _counts(p, toks, i) * 2 + (1 if (toks[i].kind == "number") == (k in ("int", "real")) else 0)
             pairs.append((-s, idx.index(i), order, p, i))
     pairs.sort(key=lambda t: t[:3])
     out: dict[str, str] = {}
@@ -634,6 +642,9 @@ _LOOP_EACH = re.compile(r"^(?:then\s+)?(?:(?:at|in|on|during|for|after|with)\s+)
 #: same at ...", "same for ...")
 _REDO = re.compile(G.STEP_REF.pattern + r"|\b(?:do(?:es)?|doing|repeat(?:s)?|the)\s+(?:the\s+)?same(?:\s+(?:thing|steps?))?"
                    r"(?:\s+(?:again|too|also))?\s+(?=at|for|in|on|with)|^(?:and\s+|then\s+)?same\s+(?=at|for|in|on|with)", re.I)
+#: an if-clause about the check just made that says it did not hold
+_NEG_CLAUSE = re.compile(r"\b(?:not|isn'?t|aren'?t|doesn'?t|don'?t|didn'?t|hasn'?t|no|never|fails?|failed|out of|outside"
+                         r"|wrong|missing|too (?:low|high|much|little))\b", re.I)
 _WAIT = re.compile(r"\b(?:wait|waits|waiting|hold|holds|pause|pauses|stand by|stay|stays)\b", re.I)
 _REDO_WORDS = re.compile(r"\b(?:redo|re-do|repeat|retry|re-?try|again|once more)\b", re.I)
 #: nouns for one turn of a loop ("after each step it checks ...")
@@ -770,7 +781,8 @@ class _Draft:
             if i in stops:
                 continue
             if t.kind == "number" and _is_count(toks, i) and any(
-                    m.start == i + 1 or (m.start == i + 2 and toks[i + 1].kind == "word") for m in ms if not _takes(m.node, t)):
+                    m.start == i + 1 or (m.start == i + 2 and any(same_word(toks[i + 1].stem, w) for w in m.node.words))
+                    for m in ms if not _takes(m.node, t)):
                 continue  # "then 3 plate shakes": the count of the step it stands before
             owner = next((m for m in ms if m.start <= i <= m.end and _takes(m.node, t)), None) or _owner(toks, i, seg.mentions)
             if owner is None and not _CONDITIONAL.match(seg.text):
@@ -806,6 +818,8 @@ class _Draft:
         owned = {v for m in ms for v in m.values} | {v for sg in segs for _p, _n, vs in sg.ellipsis.values() for v in vs}
         for m in ms:  # "then 3 plate shakes": a count before the step's own words, which no port takes
             j = m.start - 1 if m.start < 2 or toks[m.start - 1].kind != "word" else m.start - 2
+            if j == m.start - 2 and not any(same_word(toks[m.start - 1].stem, w) for w in m.node.words):
+                continue  # "after all 3 tables go to the dish pit": the count is of something else
             if m.count is None and j >= 0 and j not in owned and j not in cue_nums and _is_count(toks, j):
                 m.count = toks[j].text
                 owned.add(j)
@@ -875,16 +889,22 @@ class _Draft:
                 if mode == "else":
                     else_seen = True
                     last["else"] = len(br["else"])
-                    br["else"].extend(self._seg_leaves(toks, sg))
+                    got = self._seg_leaves(toks, sg)
+                    br["else"].extend([self._wrap(got, retry, n)] if (cue and got) else got)  # "otherwise do 2 rounds of A"
                     continue
             if _IF.match(t):
+                about_check = False
                 cms = [m for m in sg.mentions if m.node.category == "Condition"]
                 c = self.leaves(toks, cms[:1]) if cms else self._value_condition(toks, sg)
                 prev_items = br[mode] or (self.items if mode == "main" and not self.items[start:] else [])
-                if not c and _IF_SO.match(t) and prev_items and _cond_leaf(prev_items[-1], self.nodes):
-                    c = [prev_items.pop()]  # "Check "FilmRollEmpty": if so, ...": the check just made
+                if not c and prev_items and _cond_leaf(prev_items[-1], self.nodes) and (
+                        _IF_SO.match(t) or not any(m.node.category == "Condition" for m in sg.mentions)):
+                    # "Check "FilmRollEmpty": if so, ...", "check "HallwayOccupied": if someone is there, ...": the
+                    # check just made (a clause that names no other palette condition is about it)
+                    c = [prev_items.pop()]
                     start = min(start, len(self.items))
-                    if any(toks[i].text.lower() in _NEGATIONS for i in sg.toks):
+                    about_check = True
+                    if _NEG_CLAUSE.search(t):
                         c = [_negate(c[0])]  # "checks that the wall is above 6.2 mm and, if it is not, ..."
                 elif not c and _IF_SO.match(t) and each is not None:
                     # at each stop: "check if the vines there are dormant - if they are, ...": each stop's own check
@@ -901,7 +921,9 @@ class _Draft:
                 if c:
                     cond, mode = c[0], "then"
                     last["then"] = len(br["then"])
-                    br["then"].extend(self._seg_leaves(toks, sg, [m for m in sg.mentions if m not in cms[:1]]))
+                    ends = sg.toks[-1] + 1 < len(toks) and toks[sg.toks[-1] + 1].text in (",", ":", "->")
+                    if not (about_check and ends and not _IF_SO.match(t)):  # "if someone sprayed them, ring ...": words about the check
+                        br["then"].extend(self._seg_leaves(toks, sg, [m for m in sg.mentions if m not in cms[:1]]))
                     continue
             ms = [m for m in sg.mentions if not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[2]]
             new = self._seg_leaves(toks, sg, ms)
@@ -1002,9 +1024,6 @@ class _Draft:
         sent = self._per_stop(br["main"])
         if guard is not None:
             sent.append(Node("Fallback", {}, [guard, seq(br["else"])]) if br["else"] else guard)
-        if until_cond is not None:
-            body = sent[until_from:]
-            sent = sent[:until_from] + [Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [seq(body + [until_cond])])]
         if cond is not None:
             for c0, t0 in reversed(chain + [(cond, br["then"])]):
                 if br["else"] or else_seen:
@@ -1016,6 +1035,9 @@ class _Draft:
                     node = c0
                 br["else"], else_seen = [node], True
             sent.append(br["else"][0])
+        if until_cond is not None:  # "loop until C: A, B, and check D; if not D, E": the choice is in the loop too
+            body = sent[until_from:]
+            sent = sent[:until_from] + [Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [seq(body + [until_cond])])]
         if lead is not None and sent:
             sent = [self._wrap(sent, lead[0], lead[1])]
         if before_each is not None and sent:
@@ -1541,7 +1563,16 @@ def _port_taken(m: Mention, toks: list[Tok], i: int) -> bool:
     if toks[i].kind == "tuple":
         return any(toks[v].kind == "tuple" for v in m.values)
     bp = _best_port(m.node, toks, i)
-    return bp is None or any(toks[v].kind != "tuple" and _best_port(m.node, toks, v) is bp for v in m.values)
+    if bp is None:
+        return True
+    held = {_best_port(m.node, toks, v).name for v in m.values if toks[v].kind != "tuple" and _best_port(m.node, toks, v)}
+    if bp.name not in held:
+        return False
+    # "(nominal 1435 mm, +/-3 mm)": another port of its kind is free and the words fit it as well ("room 3, then
+    # room 5": the taken port is the one the words name, so 5 is a new step)
+    ctx = _context(toks, i)
+    return not any(p.name not in held and _fits(p, toks[i]) and _same_kind(p, toks[i])
+                   and (_affinity(p, ctx) or not _affinity(bp, ctx)) for p in m.node.ports)
 
 
 def _number_list(toks: list[Tok], vals: list[int]) -> list[int]:
