@@ -282,7 +282,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
         if tj.kind == "word" and j not in used:
             for k, w in enumerate(node.words):
                 if k not in got and ((same_word(tj.stem, w) and not (k == 0 and node.verb is not None and agent_noun(tj.stem, w)))
-                                     or (k == 0 and node.verb is not None and tj.stem in _synonyms(node.verb))):
+                                     or (k == 0 and node.verb is not None and tj.stem in _synonyms(node.verb)
+                                         and tj.stem in _PARTICLES)):
                     got[k] = j  # "blade down" → LowerBlade: a verb's particle after its noun
                     break
         j += 1
@@ -329,12 +330,14 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
         out.append(mm)
         used.update(range(mm.start, mm.end + 1))
     out += _port_nouns(toks, nodes, used, out)
+    out += _valued_nouns(toks, nodes, out, own)
     out.sort(key=lambda m: m.start)
     # "take 4 photos": a robot verb standing for a node by itself is a light verb when another node's mention
     # follows it closely (its object)
     # follows it closely (its object: "checks that the wall thickness is above ...")
     out = [m for k, m in enumerate(out) if not (
-        m.weak and k + 1 < len(out) and out[k + 1].start - m.end <= 3 and out[k + 1].node is not m.node)]
+        m.weak and k + 1 < len(out) and out[k + 1].start - m.end <= 3 and out[k + 1].node is not m.node
+        and not any(toks[j].text.lower() in ("and", "then", ",", ";") for j in range(m.end + 1, out[k + 1].start)))]
     # "it checks that the wall thickness is above 6.2 mm": a verb alone before "that"/"whether" asks for the check
     # the next mention is (not the palette's other node with that verb: check_battery)
     out = [m for k, m in enumerate(out) if not (
@@ -401,6 +404,26 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
     return merged
 
 
+def _valued_nouns(toks: list[Tok], nodes: list[NodeWords], found: list[Mention], own: dict) -> list[Mention]:
+    """ "It first preheats the oven to 230 °C": a step that names no node and comes before any, with a value, is
+    the one action that takes the value and has a word of the step (a word another node shares will do)."""
+    out = []
+    first = min((m.start for m in found), default=len(toks))
+    for sg in _segments(toks):
+        if sg[-1] >= first or any(m.start in sg for m in found):
+            continue
+        vals = [i for i in sg if toks[i].kind in ("quoted", "number", "tuple")]
+        words = [i for i in sg if toks[i].kind == "word" and len(toks[i].stem) >= 4 and toks[i].text.lower() not in _STOP]
+        if not vals or not words:
+            continue
+        hits = {n.name: (n, i) for n in nodes if n.category == "Action" and all(_takes(n, toks[v]) for v in vals)
+                for i in words if any(same_word(toks[i].stem, w) for w in n.words)}
+        if len(hits) == 1:
+            n, i = next(iter(hits.values()))
+            out.append(Mention(n, i, i, 0.4, nouns_only=True))
+    return out
+
+
 def _port_nouns(toks: list[Tok], nodes: list[NodeWords], used: set[int], found: list[Mention]) -> list[Mention]:
     """ "glide through marks "A", "B" and "C"": a port's name before a list of values it takes mentions the one action
     with that port, where no mention of that action stands just before (its verb took it: "roll to mark "A"")."""
@@ -423,6 +446,15 @@ def _port_nouns(toks: list[Tok], nodes: list[NodeWords], used: set[int], found: 
         if not _takes(node, toks[i + 1]) or any(m.node is node and i - 6 <= m.end < i for m in found + out):
             continue
         out.append(Mention(node, i, i, 0.5, nouns_only=True))
+    # "put 3 turns around it": a number before a port's name mentions the one action with that port
+    for i, t in enumerate(toks[:-1]):
+        nxt = toks[i + 1]
+        hit = owners.get(nxt.stem) if t.kind == "number" and nxt.kind == "word" and i + 1 not in used else None
+        if not hit or len(hit) != 1 or any(m.node is hit[0] or m.start <= i + 1 <= m.end for m in found + out):
+            continue
+        if any(p.name in {q.name for q in hit[0].ports} for m in found if abs(m.start - i) <= 4 for p in m.node.ports):
+            continue  # a step mentioned next to it has that port itself
+        out.append(Mention(hit[0], i + 1, i + 1, 0.5, nouns_only=True))
     return out
 
 
@@ -614,12 +646,13 @@ _FAILURE = re.compile(r"^(?:and\s+|but\s+)?(?:in case of (?:a |any )?(?:failure|
                       r"|should (?:anything|it|that|this) fail|if (?:anything|something) goes wrong|if any step fails"
                       r"|upon failure|if it does not work|should (?:the |a |an |any )?[a-z][\w -]{0,40}? fail"
                       r"|if (?:the |a |an |any )?[a-z][\w -]{0,40}? (?:fails|goes wrong)|[a-z][\w -]{0,40}? fails$)", re.I)
-_IF = re.compile(r"^(?:and\s+|then\s+)?(?:if|when|whenever|in case)\b", re.I)
+_IF = re.compile(r"^(?:and\s+|then\s+)?(?:if|when(?!\s+(?:it\s+is\s+|all\s+is\s+|everything\s+is\s+|all\s+)?(?:done|finished|complete|completed|over)\b)"
+                 r"|whenever|in case)\b", re.I)  # "when done, ...": a time, no condition
 _ELSE = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else|if not|if it (?:is|does) not|when not)\b", re.I)
 _IF_SO = re.compile(r"^(?:and\s+|then\s+)?if\s+(?:so|yes|it does|it is|true|that holds|positive|it's|its|they|they're|theyre"
                     r"|they are|she|he|all|everything|that|this|these|those)\b", re.I)
 _ELSE_IF = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else)\s*,?\s*(?:if|when)\b", re.I)
-_EACH = re.compile(r"^(?:then\s+)?(?:at|for|in|on|after)\s+(?:each|every)\s+(?:one\b|of\s+(?:them|these|those|(?:the\s+)?([A-Za-z]+))"
+_EACH = re.compile(r"^(?:then\s+)?(?:(?:at|for|in|on|after)\s+(?:each|every)|per)\s+(?:one\b|of\s+(?:them|these|those|(?:the\s+)?([A-Za-z]+))"
                    r"|([A-Za-z]+))", re.I)
 #: "..., dropping salt at each stop": the step is done at every stop of the list it follows
 #: a sentence after an "at each" sentence that goes on about each stop: a choice, or words pointing at the stop
@@ -645,6 +678,8 @@ _REDO = re.compile(G.STEP_REF.pattern + r"|\b(?:do(?:es)?|doing|repeat(?:s)?|the
 #: an if-clause about the check just made that says it did not hold
 _NEG_CLAUSE = re.compile(r"\b(?:not|isn'?t|aren'?t|doesn'?t|don'?t|didn'?t|hasn'?t|no|never|fails?|failed|out of|outside"
                          r"|wrong|missing|too (?:low|high|much|little))\b", re.I)
+#: a failure that ends only the stop it happens at: "... and moves on to the next pen", "carries on with the next tray"
+_NEXT_ONE = re.compile(r"\b(?:the next|carr(?:y|ies) on|moves? on|goes on|go on|continues?(?: with)?|skips? to)\b", re.I)
 _WAIT = re.compile(r"\b(?:wait|waits|waiting|hold|holds|pause|pauses|stand by|stay|stays)\b", re.I)
 _REDO_WORDS = re.compile(r"\b(?:redo|re-do|repeat|retry|re-?try|again|once more)\b", re.I)
 #: nouns for one turn of a loop ("after each step it checks ...")
@@ -769,6 +804,19 @@ class _Draft:
                     n = next((g for g in mm.groups() if g), None) or ""
                     cue_nums.update(i for i in sg.toks if toks[i].kind == "number" and
                                     (toks[i].text == G.count_value(n) or toks[i].stem == n.lower()))
+        # ""bow spring" goes on bollard "B3", "stern line" goes on bollard "B7"": a list of records, one per stop
+        recs = _records(toks, ms, self.names, cue_nums) if not stops else []
+        if recs:
+            taken = {i for r in recs for i in r}
+            for m in [m for m in ms if any(m.start <= i <= m.end or abs(m.start - i) <= 3 for i in taken)
+                      and (m.weak or m.nouns_only or toks[m.start].kind != "quoted") and m.start > recs[0][0] - 2
+                      and m.end < recs[-1][-1] + 2]:
+                ms.remove(m)
+                for sg in segs:
+                    if m in sg.mentions:
+                        sg.mentions.remove(m)
+            self.pending_values.append((toks, [r[0] for r in recs], {r[0]: r[1:] for r in recs}))
+            cue_nums |= taken
         # values belong to the mention around them, else the nearest before that can take them, else the next
         for i, t in enumerate(toks):
             if t.kind not in ("quoted", "number", "tuple") or i in cue_nums:
@@ -842,6 +890,7 @@ class _Draft:
         chain: list = []  # the choices an "else if" continues: (condition, then-branch)
         else_seen = False
         rec_scope, again = None, None
+        failing: set[str] = set()  # the steps a failure clause names ("if dispensing fails ...")
         lead = None  # "Repeat 20 times: ...": the rest of the sentence is repeated
         branch_lead: dict[str, tuple] = {}  # the same inside a branch or after a step: its items from there on
         redo = None  # "if the panel isnt clean, redo the pass + check, at most 3 tries": the retry's count
@@ -870,6 +919,7 @@ class _Draft:
                 mode = "recovery"
                 after = fail.end() if fail else len(t)
                 br["recovery"].extend(self.leaves(toks, [m for m in sg.mentions if _char_at(sg, toks, m.start) >= after]))
+                failing |= {m.node.name for m in sg.mentions if _char_at(sg, toks, m.start) < after}
                 continue
             if _ELSE_IF.match(t) and cond is not None:
                 cms = [m for m in sg.mentions if m.node.category == "Condition"]
@@ -925,10 +975,15 @@ class _Draft:
                     if not (about_check and ends and not _IF_SO.match(t)):  # "if someone sprayed them, ring ...": words about the check
                         br["then"].extend(self._seg_leaves(toks, sg, [m for m in sg.mentions if m not in cms[:1]]))
                     continue
-            ms = [m for m in sg.mentions if not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[2]]
+            ms = [m for m in sg.mentions if (not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[2])
+                  and not (m.weak and _UNTIL.match(t))]  # "until the gauge reads 0.3 N": no reading step
             new = self._seg_leaves(toks, sg, ms)
             if _UNTIL.match(t):
                 cms = [x for x in new if _cond_leaf(x, self.nodes)]
+                if not cms and not any(m.node.category == "Condition" for m in sg.mentions):
+                    # "waits until the oven reports that it has reached 230 °C": the one condition taking the value
+                    cms = self._value_condition(toks, sg)
+                    new = new + cms
                 if cms and si and not segs[si - 1].mentions and _WAIT.search(segs[si - 1].text):
                     # "wait until the bin is full, then ...": the check alone, until it holds
                     cur = br[mode]
@@ -977,6 +1032,8 @@ class _Draft:
                     if hit is not None:
                         cur[hit] = self._wrap([cur[hit]], True, n)
                         continue
+                    if not cur and mode == "main" and self._wrap_named(self.items, named, n):
+                        continue  # "tensioning can slip so give it up to 3 tries": that step, at every stop
                 if new and not refs:
                     at = _cue_token(toks, sg, cue)
                     before = [m for m in sg.mentions if m.start < at]
@@ -991,10 +1048,20 @@ class _Draft:
                     last[mode] = len(cur)
                     cur.append(self._wrap(new, retry, n))
                     continue
+                if retry and new and refs and all(not x.children for x in new):
+                    # "tensioning can slip so give it up to 3 tries": the step it names, wherever the job has it
+                    tags = {x.tag for x in new}
+                    if self._wrap_tags(cur if _tags(cur) & tags else self.items, tags, n):
+                        continue
                 # the cue is about what came before: the last segment's items, or (its own sentence) the job so far
                 if cur:
                     frm = last[mode] if retry else (open_from if mode == "main" else last[mode])
                     grp = cur[frm:] or cur[-1:]
+                    if retry and mode == "main" and not self.items[start:] and all(
+                            not x.children and not x.attrs and x.tag in _tags(self.items) for x in grp) \
+                            and self._wrap_tags(self.items, {x.tag for x in grp}, n):
+                        del cur[len(cur) - len(grp):]  # "swapping can jam, so give it up to 2 tries": the steps made
+                        continue
                     del cur[len(cur) - len(grp):]
                 elif mode == "main" and self.items:
                     frm = self.first_done if not retry else len(self.items) - 1
@@ -1057,6 +1124,10 @@ class _Draft:
             sent = self._each(each.group(1) or each.group(2), sent, stops)
             self.each_open = any(x.stop for x in sent + self.items)
         rec = br["recovery"]
+        whole = " ".join(sg.text for sg in segs)
+        if rec and rec_scope == "job" and _NEXT_ONE.search(whole) and (
+                self._recover_each(self.items, failing, rec) | self._recover_each(sent, failing, rec)):
+            rec = []  # "if dispensing fails at a pen, sound the alarm and move on to the next pen": per stop
         if rec:
             if rec_scope == "sentence" and sent:
                 sent = [self._recover(sent, rec, again)]
@@ -1184,7 +1255,7 @@ class _Draft:
 
     def _value_condition(self, toks, sg: Seg) -> list[Node]:
         """ "If it is "red", ...": the one palette condition that takes the clause's value, with it."""
-        vals = [i for i in sg.toks if toks[i].kind in ("quoted", "number")]
+        vals = [i for i in sg.toks if toks[i].kind in ("quoted", "number") and toks[i].text.lower() not in self.names]
         if not vals:
             return []
         fits = [n for n in self.nodes if n.category == "Condition" and n.name not in self.used
@@ -1268,7 +1339,10 @@ class _Draft:
                 self._drop_named_again(body)
         if stops is None:
             return body
-        ptoks, vals = stops
+        ptoks, vals = stops[0], stops[1]
+        extras = stops[2] if len(stops) > 2 else {}
+        if extras:
+            return [self._record_stop(body, ptoks, [v] + extras.get(v, []), k, len(vals)) for k, v in enumerate(vals)]
         tok = ptoks[vals[0]]
         s = stem(noun) if noun else ""
         byname = {n.name: n for n in self.nodes}
@@ -1300,6 +1374,75 @@ class _Draft:
             self._fit_stop(b, given, k, len(vals))
             out.append(_stop_group(b))
         return out
+
+    def _recover_each(self, items: list[Node], tags: set[str], rec: list[Node]) -> bool:
+        """The recovery after each failing step the clause names (else after each stop of the list), with that
+        step's values where the recovery's steps have such ports ("puts that tray back")."""
+        def fit(x: Node) -> Node:
+            r = _copy(rec)
+            given = dict(_leaves([x])[0].attrs) if _leaves([x]) else {}
+            self._fit_stop(r, given, 0, 1)
+            return Node("Fallback", {}, [x, seq(r)])
+        hit = False
+        if not tags:
+            for k, it in enumerate(items):
+                if it.stop:
+                    items[k] = fit(it)
+                    hit = True
+            return hit
+        for k, it in enumerate(items):
+            if it.children and it.tag != "Fallback":
+                hit = self._recover_each(it.children, tags, rec) or hit
+            elif not it.children and it.tag in tags:
+                items[k] = fit(it)
+                hit = True
+        return hit
+
+    def _wrap_tags(self, items: list[Node], tags: set[str], n: str) -> bool:
+        hit = False
+        for k, it in enumerate(items):
+            if it.children:
+                if it.tag != "RetryUntilSuccessful":
+                    hit = self._wrap_tags(it.children, tags, n) or hit
+            elif it.tag in tags:
+                items[k] = self._wrap([it], True, n)
+                hit = True
+        return hit
+
+    def _wrap_named(self, items: list[Node], named: list[str], n: str) -> bool:
+        """Every leaf of the job so far whose ID has one of the named words, each in a RetryUntilSuccessful(n)."""
+        hit = False
+        for k, it in enumerate(items):
+            if it.children:
+                if it.tag != "RetryUntilSuccessful":
+                    hit = self._wrap_named(it.children, named, n) or hit
+            elif any(same_word(x, stem(w)) for x in named for w in name_words(it.tag) if len(w) >= 4):
+                items[k] = self._wrap([it], True, n)
+                hit = True
+        return hit
+
+    def _record_stop(self, body: list[Node], toks: list[Tok], rec: list[int], k: int, n: int) -> Node:
+        """One stop of a list of records ("P1" gets 120 kg): each value to the free port of a step of the body that
+        its words name best (then the step order); values no step takes start the stop with the list's node."""
+        b = _copy(body)
+        byname = {nd.name: nd for nd in self.nodes}
+        given: dict = {}
+        order = sorted(rec, key=lambda i: -max((_affinity(p, _context(toks, i)) for lf in _leaves(b)
+                                               for p in (byname[lf.tag].ports if lf.tag in byname else [])), default=0))
+        for i in order:
+            best = None
+            for o, lf in enumerate(_leaves(b)):
+                nd = byname.get(lf.tag)
+                for p in nd.ports if nd else []:
+                    if p.name in lf.attrs or p.name in given or not _fits(p, toks[i]):
+                        continue
+                    key = (-_affinity(p, _context(toks, i)), -_same_kind(p, toks[i]), o)
+                    if best is None or key < best[0]:
+                        best = (key, p.name)
+            if best is not None:
+                given[best[1]] = toks[i].text
+        self._fit_stop(b, given, k, n)
+        return _stop_group(b)
 
     def _fit_stop(self, items: list[Node], given: dict, k: int, n: int) -> None:
         """One stop's steps: its value also goes to the other steps with a port of that name ("at each printer,
@@ -1573,6 +1716,38 @@ def _port_taken(m: Mention, toks: list[Tok], i: int) -> bool:
     ctx = _context(toks, i)
     return not any(p.name not in held and _fits(p, toks[i]) and _same_kind(p, toks[i])
                    and (_affinity(p, ctx) or not _affinity(bp, ctx)) for p in m.node.ports)
+
+
+def _records(toks: list[Tok], ms: list[Mention], names: set[str], skip: set[int]) -> list[list[int]]:
+    """The sentence's records: a run of 2 or more comma-separated parts that each hold 2 or more values of the
+    same kinds in the same order ("P1" gets 120 kg, "P2" gets 95 kg; rack "R2" slot 14 -> drive 1, ...), and no
+    mention of a step but a light verb ("goes on")."""
+    strong = {i for m in ms if not (m.weak or m.nouns_only) for i in range(m.start, m.end + 1)}
+    parts, cur = [], []
+    for i, t in enumerate(toks):
+        if t.kind == "punct" and t.text in (",", ";", ".", ":") or (t.kind == "word" and t.text.lower() == "and"):
+            parts.append(cur)
+            cur = []
+        else:
+            cur.append(i)
+    parts.append(cur)
+    best: list[list[int]] = []
+    run: list[list[int]] = []
+    sig = None
+    for part in parts:
+        vals = [i for i in part if toks[i].kind in ("quoted", "number", "tuple") and i not in skip
+                and toks[i].text.lower() not in names]
+        s = tuple(toks[i].kind for i in vals)
+        ok = len(vals) >= 2 and not any(i in strong for i in part)
+        if ok and s == sig:
+            run.append(vals)
+        else:
+            if len(run) > len(best):
+                best = run
+            run, sig = ([vals], s) if ok else ([], None)
+    if len(run) > len(best):
+        best = run
+    return best if len(best) >= 2 else []
 
 
 def _number_list(toks: list[Tok], vals: list[int]) -> list[int]:
