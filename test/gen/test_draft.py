@@ -313,6 +313,15 @@ IDIOMS = [
     ('a_number_before_a_ports_name_mentions_its_node', 'LAB',
      'aspirate 5 uL from "A1", then run 4 cycles in well "A1".',
      'Sequence[Aspirate(volume_ul=5,well=A1) MixWell(cycles=4,well=A1) ] '),
+    ('a_run_of_numbers_after_a_step_written_again_is_one_step_per_number', 'ORCHARD',
+     'Drive to tree 4, then trees 7, 8 and 9. At each tree, spray 5 ml.',
+     'Sequence[MoveToTree(tree=4) SprayTree(ml=5) MoveToTree(tree=7) SprayTree(ml=5) MoveToTree(tree=8) SprayTree(ml=5) MoveToTree(tree=9) SprayTree(ml=5) ] '),
+    ('a_count_sentence_without_steps_repeats_what_came_before', 'ORCHARD',
+     'Spray 10 ml, then do 3 runs total, one after another.',
+     'Repeat(num_cycles=3)[SprayTree(ml=10) ] '),
+    ('a_step_written_again_for_each_value_of_a_list_keeps_its_other_values', 'LAB',
+     'aspirate 5 uL from wells "A1", "A2" and "A3", then eject the tip.',
+     'Sequence[Aspirate(volume_ul=5,well=A1) Aspirate(volume_ul=5,well=A2) Aspirate(volume_ul=5,well=A3) EjectTip ] '),
 ]
 
 

@@ -267,6 +267,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     if first is None and node.verb is not None and t.stem in _synonyms(node.verb) and t.stem not in _PARTICLES \
             and not (i > 0 and toks[i - 1].text.lower() in ("the", "a", "an", "this", "that", "next", "each", "every",
                                                            "another", "last", "first")):
+        if i + 1 < len(toks) and toks[i + 1].kind in ("quoted", "number", "tuple") and not _takes(node, toks[i + 1]):
+            return None  # "drives to dock "D4"": a noun naming the value after it, which this node cannot take
         first = 0  # a robot verb standing for the ID's verb (not a noun: "do the following")
     if first is None:
         return None
@@ -377,7 +379,7 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
     # "picks up the order at the kitchen": a noun alone after a place's preposition is the place, not a step
     def _place(m: Mention) -> bool:
         return m.nouns_only and m.start == m.end and m.start >= 2 and toks[m.start - 1].text.lower() in ("the", "a", "an") \
-            and toks[m.start - 2].text.lower() in ("at", "from", "near", "inside", "outside", "beside")
+            and toks[m.start - 2].text.lower() in ("at", "from", "near", "inside", "outside", "beside", "into", "onto")
     # "don't cut anything", "skip the plowing": an action said not to be done is no step
     def _not_done(m: Mention) -> bool:
         if m.node.category != "Action" or toks[m.start].kind != "word":
@@ -542,14 +544,17 @@ def assign(node: NodeWords, toks: list[Tok], idx: list[int]) -> list[dict]:
             return out or [base]
     # a list: several values that all fit one port best, and no other port wants them
     per_port: dict[str, list[int]] = {}
+    run = _number_list(toks, scalars)  # "sweeps lanes 1, 2 and 3": the run's port is its first value's
+    head = _best_port(node, toks, run[0]) if run else None
     for i in scalars:
-        best = _best_port(node, toks, i)
+        best = head if (head is not None and i in run) else _best_port(node, toks, i, exclude=head)
         if best is not None:
             per_port.setdefault(best.name, []).append(i)
     lists = {k: v for k, v in per_port.items() if len(v) >= 2}
     if len(lists) == 1 and all(toks[i].kind == toks[next(iter(lists.values()))[0]].kind for i in next(iter(lists.values()))) \
-            and sum(1 for p in node.ports if _fits(p, toks[next(iter(lists.values()))[0]])
-                    and _same_kind(p, toks[next(iter(lists.values()))[0]])) <= 1:
+            and (sum(1 for p in node.ports if _fits(p, toks[next(iter(lists.values()))[0]])
+                     and _same_kind(p, toks[next(iter(lists.values()))[0]])) <= 1
+                 or (run and set(next(iter(lists.values()))) <= set(run))):
         (pname, items), = lists.items()
         rest = [i for i in scalars if i not in items]
         base = _scalars(node, toks, rest, exclude={pname})
@@ -562,11 +567,11 @@ def _counts(p, toks: list[Tok], i: int) -> float:
     return 1.0 if _port_kind(p) == "int" and set(name_words(p.name)) & _COUNT_PORTS and _is_count(toks, i) else 0.0
 
 
-def _best_port(node: NodeWords, toks: list[Tok], i: int):
+def _best_port(node: NodeWords, toks: list[Tok], i: int, exclude=None):
     ctx = _context(toks, i)
     best, bs = None, -1.0
     for p in node.ports:
-        if not _fits(p, toks[i]):
+        if not _fits(p, toks[i]) or p is exclude:
             continue
         s = _affinity(p, ctx) * 2 + _counts(p, toks, i) * 2
         k = _port_kind(p)
@@ -697,6 +702,7 @@ class Seg:
     toks: list  # token indices of the sentence
     mentions: list = field(default_factory=list)
     ellipsis: dict = field(default_factory=dict)  # node name -> (position, node, value tokens): written again, new values
+    bases: dict = field(default_factory=dict)  # node name -> the mention it was written as first (its other values)
 
 
 def _segments(toks: list[Tok]) -> list[list[int]]:
@@ -735,6 +741,7 @@ class _Draft:
         self.step: str | None = None  # the number of the procedure's step being read
         self.steps: dict[str, list[Node]] = {}  # its steps' trees by number ("repeat (1)-(2) for row 4")
         self.last_sent: list[Node] = []  # the trees the sentence before made ("do the same at ...")
+        self.port_nouns = {stem(p.name.lower()) for n in self.nodes for p in n.ports}
 
     def leaves(self, toks, ms: list[Mention]) -> list[Node]:
         out = []
@@ -817,6 +824,15 @@ class _Draft:
                         sg.mentions.remove(m)
             self.pending_values.append((toks, [r[0] for r in recs], {r[0]: r[1:] for r in recs}))
             cue_nums |= taken
+        run_head: dict[int, int] = {}
+        free_runs: set[int] = set()
+        nums = [i for i, t in enumerate(toks) if t.kind == "number" and i not in cue_nums]
+        while nums:
+            run = _number_list(toks, nums)
+            if not run:
+                break
+            run_head.update({i: run[0] for i in run})
+            nums = [i for i in nums if i > run[-1]]
         # values belong to the mention around them, else the nearest before that can take them, else the next
         for i, t in enumerate(toks):
             if t.kind not in ("quoted", "number", "tuple") or i in cue_nums:
@@ -832,10 +848,28 @@ class _Draft:
                     m.start == i + 1 or (m.start == i + 2 and any(same_word(toks[i + 1].stem, w) for w in m.node.words))
                     for m in ms if not _takes(m.node, t)):
                 continue  # "then 3 plate shakes": the count of the step it stands before
+            head = run_head.get(i)
+            if head is not None and head in free_runs:
+                continue
+            if head is not None and head != i:
+                # "sweeps lanes 1, 2 and 3": the run's values go where its first went
+                hm = next((m for m in ms if head in m.values), None)
+                if hm is not None:
+                    hm.values.append(i)
+                    continue
+                el = next((vs for sg2 in segs for _p, _n, vs in sg2.ellipsis.values() if head in vs), None)
+                if el is not None:
+                    el.append(i)  # "then trees 7, 8 and 9": the step written again, once per value
+                    continue
             owner = next((m for m in ms if m.start <= i <= m.end and _takes(m.node, t)), None) or _owner(toks, i, seg.mentions)
             if owner is None and not _CONDITIONAL.match(seg.text):
                 before = [m for m in ms if m.end < seg.toks[0]]
                 prev = next((m for m in reversed(before) if _takes(m.node, t)), None)
+                if head == i and prev is not None and i > 0 and toks[i - 1].kind == "word" and \
+                        toks[i - 1].stem in self.port_nouns and toks[i - 1].stem not in {stem(p.name.lower()) for p in prev.node.ports}:
+                    # "takeOff to 4.5 m, then rows 2, 5 and 9": a list of another step's port (row), the stops
+                    free_runs.add(i)
+                    continue
                 nxt = None if (prev is not None or t.kind == "number") else next(
                     (m for m in ms if m.start > i and _takes(m.node, t)), None)
                 if nxt is not None:
@@ -846,6 +880,7 @@ class _Draft:
                     # the step written again with this value: "visit "T1", "T2" and "T3"", "then to (2, 6) for row 2"
                     pos = (before.index(prev), i)
                     seg.ellipsis.setdefault(prev.node.name, (pos, prev.node, []))[2].append(i)
+                    seg.bases.setdefault(prev.node.name, prev)
                 elif t.kind == "tuple":
                     # "plow to (0, 0), then (25, 0)": a point goes to the palette's node that takes points
                     movers = [n for n in self.nodes if n.category == "Action" and _takes(n, t)]
@@ -907,7 +942,8 @@ class _Draft:
             cue = _RETRY.search(t) or next(self._repeats(t), None)
             retry = bool(_RETRY.search(t))
             n = (next((g for g in cue.groups() if g), None) or ("2" if "twice" in t.lower() else "3")) if cue else None
-            if not br["main"] and mode == "main" and si + 1 < len(segs) and not sg.mentions and cue and not _EACH.match(t):
+            if not br["main"] and mode == "main" and si + 1 < len(segs) and not sg.mentions and cue and not _EACH.match(t) \
+                    and any(s2.mentions or s2.ellipsis for s2 in segs[si + 1:]):
                 lead = (retry, n)
                 continue
             if cue and si + 1 < len(segs) and not sg.mentions and not sg.ellipsis and _opens(toks, sg):
@@ -1227,8 +1263,15 @@ class _Draft:
         """The segment's leaves in the order of the words: its mentions, and the steps it writes again with
         new values (in the order those steps came first)."""
         parts = [((1, m.start), self.leaves(toks, [m])) for m in (sg.mentions if ms is None else ms)] + \
-            [((0,) + pos, [Node(nd.name, a) for a in assign(nd, toks, vs)]) for pos, nd, vs in sg.ellipsis.values()]
+            [((0,) + pos, [Node(nd.name, {**self._base(sg, nd.name, toks), **a}) for a in assign(nd, toks, vs)])
+             for pos, nd, vs in sg.ellipsis.values()]
         return [x for _, xs in sorted(parts, key=lambda p: p[0]) for x in xs]
+
+    @staticmethod
+    def _base(sg: Seg, name: str, toks: list[Tok]) -> dict:
+        """ "aspirate 5 uL from wells "A1", "A2" and "A3"": a step written again keeps the values it had."""
+        m = sg.bases.get(name)
+        return dict(assign(m.node, toks, m.values)[0]) if m is not None and m.values else {}
 
     def _per_stop(self, sent: list[Node]) -> list[Node]:
         """ "plow to (0, 0), then (25, 0), dropping salt at each stop": the step after every stop of the list."""
