@@ -195,6 +195,15 @@ LAB = """<root BTCPP_format="4"><TreeNodesModel>
   <Action ID="ShakePlate"><input_port name="fast" type="bool"/></Action>
 </TreeNodesModel></root>"""
 
+YARD = """<root BTCPP_format="4"><TreeNodesModel>
+  <Condition ID="GateIsOpen"><input_port name="gate" type="std::string"/></Condition>
+  <Action ID="DriveTo"><input_port name="gate" type="std::string"/></Action>
+  <Action ID="DropCrate"><input_port name="gate" type="std::string"/></Action>
+  <Action ID="CarryCrate"><input_port name="gate" type="std::string"/></Action>
+  <Action ID="SoundHorn"/>
+  <Action ID="LiftCrate"><input_port name="crate" type="std::string"/></Action>
+</TreeNodesModel></root>"""
+
 IDIOMS = [
     ('a_sequence_with_values_on_the_ports_their_words_name', 'KITCHEN',
      'Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"',
@@ -322,6 +331,21 @@ IDIOMS = [
     ('a_step_written_again_for_each_value_of_a_list_keeps_its_other_values', 'LAB',
      'aspirate 5 uL from wells "A1", "A2" and "A3", then eject the tip.',
      'Sequence[Aspirate(volume_ul=5,well=A1) Aspirate(volume_ul=5,well=A2) Aspirate(volume_ul=5,well=A3) EjectTip ] '),
+    ('the_conditions_value_goes_to_there_in_its_branch_and_in_both_cases_is_after_the_choice', 'YARD',
+     'Lift crate "K9". If gate "G2" is open, drive there and drop the crate, otherwise take it to gate "G3" with "CarryCrate"; in both cases sound the horn.',
+     'Sequence[LiftCrate(crate=K9) IfThenElse[GateIsOpen(gate=G2) Sequence[DriveTo(gate=G2) DropCrate(gate=G2) ] Sequence[CarryCrate(gate=G3) ] ] SoundHorn ] '),
+    ('a_robot_verb_in_the_otherwise_branch_is_the_step_whose_port_its_words_name', 'YARD',
+     'Lift crate "K9". If gate "G2" is open, carry the crate there, otherwise take it to gate "G3"; either way sound the horn.',
+     'Sequence[LiftCrate(crate=K9) IfThenElse[GateIsOpen(gate=G2) CarryCrate(gate=G2) CarryCrate(gate=G3) ] SoundHorn ] '),
+    ('should_x_fail_recovers_from_x_on', 'ORCHARD',
+     'Pick fruit, then swap the bin. Should the swap fail, ring the bell.',
+     'Sequence[PickFruit Fallback[SwapBin RingBell ] ] '),
+    ('for_a_list_keep_until_with_a_cap_and_moving_on_is_a_capped_loop_that_cannot_fail_at_each_stop', 'ORCHARD',
+     'for trees 1 and 2, keep picking fruit until the bin is full, giving up after at most 4 picks and moving on to the next one.',
+     'Sequence[MoveToTree(tree=1) ForceSuccess[RetryUntilSuccessful(num_attempts=4)[Sequence[PickFruit BinIsFull ] ] ] MoveToTree(tree=2) ForceSuccess[RetryUntilSuccessful(num_attempts=4)[Sequence[PickFruit BinIsFull ] ] ] ] '),
+    ('keep_doing_both_until_loops_the_last_two_and_still_not_after_is_a_recovery', 'LAB',
+     'eject the tip, then aspirate 5 uL from "A1" and check whether the tip is seated; keep doing both until it is, at most 3 checks. if it still is not seated after that, record a fault labelled "stuck".',
+     'Fallback[Sequence[EjectTip RetryUntilSuccessful(num_attempts=3)[Sequence[Aspirate(volume_ul=5,well=A1) TipIsSeated ] ] ] RecordFault(label=stuck) ] '),
 ]
 
 

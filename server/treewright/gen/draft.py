@@ -298,9 +298,12 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
         (n >= 2 and n >= len(node.words) - 1)
         or (n == 1 and len(node.words) <= 2 and unique is not None and toks[i].stem in unique
             and (len(toks[i].stem) >= 4 or (heads is not None and i in heads))))
-    if not full and not nouns_ok and not (verb_ok and (toks[i].stem == node.verb or len(node.words) <= 2 or n >= 2)):
+    # "check if she confirmed": a condition by its one word no other node has, right after a word asking a check
+    asked = node.category == "Condition" and n == 1 and unique is not None and toks[i].stem in unique \
+        and len(toks[i].stem) >= 5 and any(toks[k].text.lower() in _ASKS for k in range(max(0, i - 3), i))
+    if not full and not nouns_ok and not asked and not (verb_ok and (toks[i].stem == node.verb or len(node.words) <= 2 or n >= 2)):
         return None
-    if node.category == "Condition" and not full:
+    if node.category == "Condition" and not full and not asked:
         return None
     end = max(got.values())
     leads = verb_ok and got[0] == i
@@ -650,7 +653,9 @@ _FAILURE = re.compile(r"^(?:and\s+|but\s+)?(?:in case of (?:a |any )?(?:failure|
                       r"|on (?:any )?(?:failure|error)|if (?:that|this|it) (?:still )?fails|if (?:all|every) (?:attempts?|tries) fail"
                       r"|should (?:anything|it|that|this) fail|if (?:anything|something) goes wrong|if any step fails"
                       r"|upon failure|if it does not work|should (?:the |a |an |any )?[a-z][\w -]{0,40}? fail"
-                      r"|if (?:the |a |an |any )?[a-z][\w -]{0,40}? (?:fails|goes wrong)|[a-z][\w -]{0,40}? fails$)", re.I)
+                      r"|if (?:the |a |an |any )?[a-z][\w -]{0,40}? (?:fails|goes wrong)|[a-z][\w -]{0,40}? fails$"
+                      r"|if (?:it |they |she |he |that |the [a-z]+ )?still (?:is |are |has |have )?(?:not|never|isn'?t|hasn'?t|hasnt|isnt)"
+                      r"\b[^,;]{0,60})", re.I)  # "if she still hasn't confirmed after that, ..."
 _IF = re.compile(r"^(?:and\s+|then\s+)?(?:if|when(?!\s+(?:it\s+is\s+|all\s+is\s+|everything\s+is\s+|all\s+)?(?:done|finished|complete|completed|over)\b)"
                  r"|whenever|in case)\b", re.I)  # "when done, ...": a time, no condition
 _ELSE = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else|if not|if it (?:is|does) not|when not)\b", re.I)
@@ -685,6 +690,13 @@ _NEG_CLAUSE = re.compile(r"\b(?:not|isn'?t|aren'?t|doesn'?t|don'?t|didn'?t|hasn'
                          r"|wrong|missing|too (?:low|high|much|little))\b", re.I)
 #: a failure that ends only the stop it happens at: "... and moves on to the next pen", "carries on with the next tray"
 _NEXT_ONE = re.compile(r"\b(?:the next|carr(?:y|ies) on|moves? on|goes on|go on|continues?(?: with)?|skips? to)\b", re.I)
+#: after a choice, for both branches
+_EITHER = re.compile(r"^(?:and\s+|then\s+)?(?:in both cases|in either case|either way|regardless|in any case|whatever happens)\b", re.I)
+#: a cap on the loop before: "at most 5 pulls", "max 6 checks", "no more than 4 tries"
+_CAP = re.compile(r"\b(?:at most|up to|no more than|a maximum of|max\.?|maximum)\s+" + G.COUNT + r"\s+[a-z]+", re.I)
+_GIVE_UP = re.compile(r"\b(?:giv(?:e|es|ing) up|mov(?:e|es|ing) on|skip(?:s|ping)?|carr(?:y|ies|ying) on|go(?:es)? on)\b", re.I)
+#: "keep doing the wait-and-check", "repeat that": the steps just written are the loop's body
+_KEEP_REF = re.compile(r"\b(?:keep|keeps|repeat|repeats|redo|continue)\b.*\b(?:doing|this|that|these|those|the|it|them|both)\b", re.I)
 _WAIT = re.compile(r"\b(?:wait|waits|waiting|hold|holds|pause|pauses|stand by|stay|stays)\b", re.I)
 _REDO_WORDS = re.compile(r"\b(?:redo|re-do|repeat|retry|re-?try|again|once more)\b", re.I)
 #: nouns for one turn of a loop ("after each step it checks ...")
@@ -792,6 +804,10 @@ class _Draft:
                 for sg in _segments(toks)]
         # "At each of the beds "bed A", "bed B" and "bed C", ...": the stops are the values before the first mention
         stops: list[int] = []
+        if segs and _FOR_LIST.match(segs[0].text) and segs[0].mentions and all(m.nouns_only for m in segs[0].mentions):
+            for m in list(segs[0].mentions):  # "for trees 1 and 2, ...": the list's noun, no step
+                segs[0].mentions.remove(m)
+                ms.remove(m)
         if segs and (_EACH.match(segs[0].text) or (_FOR_LIST.match(segs[0].text) and not segs[0].mentions)):
             first = ms[0].start if ms else len(toks)
             stops = [i for i in range(first) if toks[i].kind in ("quoted", "tuple", "number")
@@ -887,6 +903,19 @@ class _Draft:
                     movers.sort(key=lambda n: n.verb not in _SYN.get("go", ()))
                     if movers:
                         seg.ellipsis.setdefault(movers[0].name, ((-1, i), movers[0], []))[2].append(i)
+            if owner is not None and owner.weak and t.kind != "tuple":
+                ctx = _context(toks, i)
+                alt = None if any(_affinity(p, ctx) for p in owner.node.ports) else next(
+                    (m for m in ms if m.node is not owner.node and not m.weak and m.node.category == "Action"
+                     and any(_affinity(p, ctx) and _fits(p, t) for p in m.node.ports)), None)
+                if alt is not None:
+                    # "otherwise take it to bay "B14"": a robot verb standing for another node, whose port the
+                    # words name (bay), is that node written again
+                    seg.ellipsis.setdefault(alt.node.name, ((ms.index(owner), i), alt.node, []))[2].append(i)
+                    if owner in seg.mentions:
+                        seg.mentions.remove(owner)
+                    ms.remove(owner)
+                    continue
             if owner is not None:
                 owner.values.append(i)
         for m in ms:  # "takes 10 exposures of 30.0 s": a count of the step, unless a port counts that noun
@@ -917,7 +946,7 @@ class _Draft:
 
     def _build(self, toks, segs: list[Seg], stops=None) -> None:
         start = len(self.items)
-        br: dict[str, list[Node]] = {"main": [], "then": [], "else": [], "recovery": []}
+        br: dict[str, list[Node]] = {"main": [], "then": [], "else": [], "recovery": [], "after": []}
         last: dict[str, int] = {k: 0 for k in br}  # where each branch's last segment's items begin
         mode = "main"
         open_from = 0  # main: items after the last loop built in this sentence
@@ -957,6 +986,8 @@ class _Draft:
                 br["recovery"].extend(self.leaves(toks, [m for m in sg.mentions if _char_at(sg, toks, m.start) >= after]))
                 failing |= {m.node.name for m in sg.mentions if _char_at(sg, toks, m.start) < after}
                 continue
+            if cond is not None and _EITHER.match(t):
+                mode = "after"  # "in both cases ...", "either way ...": no branch's
             if _ELSE_IF.match(t) and cond is not None:
                 cms = [m for m in sg.mentions if m.node.category == "Condition"]
                 c = self.leaves(toks, cms[:1]) if cms else self._value_condition(toks, sg)
@@ -1027,6 +1058,24 @@ class _Draft:
                     if mode == "main":
                         open_from = len(cur)
                     continue
+                cur = br[mode]
+                body = cur[open_from if mode == "main" else 0:]
+                if not cms and si and _KEEP_REF.search(segs[si - 1].text) and len(body) >= 2 \
+                        and all(m.node.name in _tags(body) for m in segs[si - 1].mentions) \
+                        and any(_cond_leaf(x, self.nodes) for x in body):
+                    # "wait 20 s then check C; keep doing the wait-and-check until it is loaded": those steps (the
+                    # first one it names on; "both": the last two)
+                    refs = {m.node.name for m in segs[si - 1].mentions}
+                    at = next((k for k, x in enumerate(body) if x.tag in refs), None) if refs else None
+                    if at is not None:
+                        body = body[at:]
+                    elif re.search(r"\bboth\b", segs[si - 1].text, re.I):
+                        body = body[-2:]
+                    del cur[len(cur) - len(body):]
+                    cur.append(Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [seq(body)]))
+                    if mode == "main":
+                        open_from = len(cur)
+                    continue
                 if not cms and br[mode] and _cond_leaf(br[mode][-1], self.nodes):
                     # "keep checking "PizzaIsBaked" until it says yes": wait on the check itself
                     br[mode][-1] = Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [br[mode][-1]])
@@ -1050,6 +1099,15 @@ class _Draft:
                         open_from = len(cur)
                     continue
             cur = br[mode]
+            cap = _CAP.search(t)
+            loop = cur[-1] if cur else (self.items[-1] if mode == "main" and self.items else None)
+            if cap and loop is not None and loop.tag == "RetryUntilSuccessful" and loop.attrs.get("num_attempts") == "-1":
+                # "... until the shelf is fronted, giving up after at most 5 pulls and moving on": the loop's cap
+                loop.attrs["num_attempts"] = G.count_value(cap.group(1))
+                if _GIVE_UP.search(t):
+                    host = cur if cur else self.items
+                    host[-1] = Node("ForceSuccess", {}, [loop])
+                continue
             if mode == "then" and (_REDO_WORDS.search(t) or (si and _REDO_WORDS.search(segs[si - 1].text))) and cue and retry:
                 redo = n
             if cue:
@@ -1112,6 +1170,8 @@ class _Draft:
                     if mode == "main":
                         open_from = len(cur)
                 continue
+            if new and _KEEP_REF.search(t) and all(not x.children and not x.attrs and x.tag in _tags(cur) for x in new):
+                continue  # "keep doing the wait-and-check": the steps just written, no new ones
             if new:
                 if mode == "main" and _PER_STOP.search(t) and not _EACH.match(t):
                     for x in new:
@@ -1128,7 +1188,10 @@ class _Draft:
         if guard is not None:
             sent.append(Node("Fallback", {}, [guard, seq(br["else"])]) if br["else"] else guard)
         if cond is not None:
+            _there(br["else"], self.nodes)
             for c0, t0 in reversed(chain + [(cond, br["then"])]):
+                self._then_takes(c0, t0)
+                _there(t0, self.nodes)
                 if br["else"] or else_seen:
                     node = Node("IfThenElse", {}, [c0, seq(t0) if t0 else Node("AlwaysSuccess"),
                                                    seq(br["else"]) if br["else"] else Node("AlwaysSuccess")])
@@ -1138,6 +1201,7 @@ class _Draft:
                     node = c0
                 br["else"], else_seen = [node], True
             sent.append(br["else"][0])
+        sent += br["after"]  # "in both cases set it down": after the choice
         if until_cond is not None:  # "loop until C: A, B, and check D; if not D, E": the choice is in the loop too
             body = sent[until_from:]
             sent = sent[:until_from] + [Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [seq(body + [until_cond])])]
@@ -1168,9 +1232,12 @@ class _Draft:
             if rec_scope == "sentence" and sent:
                 sent = [self._recover(sent, rec, again)]
             else:
-                job = self.items[start:] if False else self.items + sent
+                job = self.items + sent
+                # "Should the scan fail, ...": the recovery covers the failing step and what follows it
+                k = next((k for k, x in enumerate(job) if _tags([x]) & failing), 0) if failing else 0
+                keep, job = job[:k], job[k:]
                 self.items, start, self.first_done = [], 0, 0
-                sent = [self._recover(job, rec, again)] if job else rec
+                sent = keep + ([self._recover(job, rec, again)] if job else rec)
         self.items[start:] = self.items[start:] + sent
         if is_first:
             self.first_done = len(self.items)
@@ -1241,11 +1308,36 @@ class _Draft:
             return [(self.items, None)]
         return []
 
+    def _then_takes(self, c0: Node, then: list[Node]) -> None:
+        """ "if slot "R12-B" is free, drive there": the condition's value goes to the branch's steps that have a
+        port of that name, and to a bare move (its place)."""
+        inner = c0.children[0] if c0.tag == "Inverter" and c0.children else c0
+        if not inner.attrs:
+            return
+        byname = {nd.name: nd for nd in self.nodes}
+        moves = {nd.name for nd in self.nodes if nd.verb in _SYN.get("go", ())}
+        for lf in _top_leaves(then):
+            nd = byname.get(lf.tag)
+            if nd is None:
+                continue
+            for pn, pv in inner.attrs.items():
+                if pn not in lf.attrs and any(p.name == pn for p in nd.ports):
+                    lf.attrs[pn] = pv
+            if not lf.attrs and lf.tag in moves:
+                tok = Tok("number" if re.fullmatch(r"-?\d+(?:\.\d+)?", next(iter(inner.attrs.values()))) else "quoted",
+                          next(iter(inner.attrs.values())))
+                p = next((p for p in nd.ports if _fits(p, tok) and _same_kind(p, tok)), None)
+                if p is not None:
+                    lf.attrs[p.name] = tok.text
+
     def _redo_until_check(self, cond: Node, br: dict, n: str, start: int) -> bool:
         """ "A, then B followed by check C; if not C, redo B + check, at most 3 tries": RetryUntilSuccessful(3)
         over the steps from the first one the branch names (B) through the check, in place; no choice."""
-        name = (cond.children[0] if cond.tag == "Inverter" and cond.children else cond).tag
+        inner = cond.children[0] if cond.tag == "Inverter" and cond.children else cond
+        name = inner.tag
         named = {lf.tag for lf in _leaves(br["then"])}
+        if not any(x.tag == name for x in br["main"] + self.items):
+            (br["main"] if br["main"] else self.items).append(inner)  # the check the "if" took from the job
         for host in (br["main"], self.items):
             ci = next((k for k in range(len(host) - 1, -1, -1) if host[k].tag == name and not host[k].children), None)
             if ci is None:
@@ -1565,6 +1657,20 @@ def _stop_wins(node: NodeWords, attrs: dict, given: dict) -> dict:
     return out
 
 
+def _there(items: list[Node], nodes: list[NodeWords]) -> None:
+    """ "drive to the overflow zone "OF-1" and set it down there": in one branch, a bare step with a port of the
+    name an earlier step of the branch has a value for takes that value."""
+    byname = {nd.name: nd for nd in nodes}
+    seen: dict = {}
+    for lf in _top_leaves(items):
+        nd = byname.get(lf.tag)
+        if nd is not None and not lf.attrs:
+            for p in nd.ports:
+                if p.name in seen:
+                    lf.attrs[p.name] = seen[p.name]
+        seen.update(lf.attrs)
+
+
 def _kth_of_runs(items: list[Node], k: int, n: int) -> None:
     """In one of n stops: a run of exactly n leaves of one step that differ in their values keeps its k-th."""
     j = 0
@@ -1828,7 +1934,7 @@ def _top_leaves(items: list[Node]) -> list[Node]:
     for it in items:
         if not it.children:
             out.append(it)
-        elif it.tag in ("Sequence", "RetryUntilSuccessful", "Repeat", "Timeout", "Delay"):
+        elif it.tag in ("Sequence", "RetryUntilSuccessful", "Repeat", "Timeout", "Delay", "ForceSuccess", "ForceFailure"):
             out += _top_leaves(it.children)
     return out
 
