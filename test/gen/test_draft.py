@@ -346,6 +346,9 @@ IDIOMS = [
     ('keep_doing_both_until_loops_the_last_two_and_still_not_after_is_a_recovery', 'LAB',
      'eject the tip, then aspirate 5 uL from "A1" and check whether the tip is seated; keep doing both until it is, at most 3 checks. if it still is not seated after that, record a fault labelled "stuck".',
      'Fallback[Sequence[EjectTip RetryUntilSuccessful(num_attempts=3)[Sequence[Aspirate(volume_ul=5,well=A1) TipIsSeated ] ] ] RecordFault(label=stuck) ] '),
+    ('a_table_under_for_each_below_gives_each_stop_its_row_and_the_steps_until_finally', 'ORCHARD',
+     'for each tree below:\ntree | ml\n4 | 20\n9 | 35\n- drive to the tree\n- spray it\nfinally ring the bell',
+     'Sequence[MoveToTree(tree=4) SprayTree(ml=20) MoveToTree(tree=9) SprayTree(ml=35) RingBell ] '),
 ]
 
 

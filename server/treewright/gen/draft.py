@@ -692,6 +692,9 @@ _NEG_CLAUSE = re.compile(r"\b(?:not|isn'?t|aren'?t|doesn'?t|don'?t|didn'?t|hasn'
 _NEXT_ONE = re.compile(r"\b(?:the next|carr(?:y|ies) on|moves? on|goes on|go on|continues?(?: with)?|skips? to)\b", re.I)
 #: after a choice, for both branches
 _EITHER = re.compile(r"^(?:and\s+|then\s+)?(?:in both cases|in either case|either way|regardless|in any case|whatever happens)\b", re.I)
+#: what ends the steps of a "for each X below:" block
+_BLOCK_END = re.compile(r"^(?:after|once|when)\b.*\b(?:done|finished|complete|completed|over|all)\b|^(?:finally|lastly|at the end"
+                        r"|in the end|after (?:all|the last)|when all)\b", re.I)
 #: a cap on the loop before: "at most 5 pulls", "max 6 checks", "no more than 4 tries"
 _CAP = re.compile(r"\b(?:at most|up to|no more than|a maximum of|max\.?|maximum)\s+" + G.COUNT + r"\s+[a-z]+", re.I)
 _GIVE_UP = re.compile(r"\b(?:giv(?:e|es|ing) up|mov(?:e|es|ing) on|skip(?:s|ping)?|carr(?:y|ies|ying) on|go(?:es)? on)\b", re.I)
@@ -754,6 +757,7 @@ class _Draft:
         self.steps: dict[str, list[Node]] = {}  # its steps' trees by number ("repeat (1)-(2) for row 4")
         self.last_sent: list[Node] = []  # the trees the sentence before made ("do the same at ...")
         self.port_nouns = {stem(p.name.lower()) for n in self.nodes for p in n.ports}
+        self.block: tuple | None = None  # an open "for each X below:" (noun, where its steps begin, pending lists)
 
     def leaves(self, toks, ms: list[Mention]) -> list[Node]:
         out = []
@@ -766,7 +770,20 @@ class _Draft:
             self.used.add(m.node.name)
         return out
 
+    def close_block(self) -> None:
+        """The steps written after a "for each X below:" sentence, once per stop of the list that came with it."""
+        noun, at, npend = self.block
+        self.block = None
+        body = self.items[at:]
+        if not body:
+            return
+        stops = self.pending_values.pop() if len(self.pending_values) > npend else None
+        del self.items[at:]
+        self.items += self._each(noun, body, stops) if stops else body
+
     def sentence(self, text: str) -> None:
+        if self.block is not None and _BLOCK_END.match(text):
+            self.close_block()
         if _ELSE.match(text) and not _ELSE_IF.match(text) and self._else_targets():
             # "If the print is finished, ... . Otherwise, it flags the printer ...": the choice of the sentence
             # before (at each stop: every stop's) gets this sentence as its otherwise branch
@@ -1101,7 +1118,9 @@ class _Draft:
             cur = br[mode]
             cap = _CAP.search(t)
             loop = cur[-1] if cur else (self.items[-1] if mode == "main" and self.items else None)
-            if cap and loop is not None and loop.tag == "RetryUntilSuccessful" and loop.attrs.get("num_attempts") == "-1":
+            if cap and loop is not None and loop.tag == "RetryUntilSuccessful" and loop.attrs.get("num_attempts") == "-1" \
+                    and all(m.node.name in _tags([loop]) or toks[m.start].text.lower() == cap.group().split()[-1].lower()
+                            for m in sg.mentions):  # "at most 3 checks": the cap's noun is no step
                 # "... until the shelf is fronted, giving up after at most 5 pulls and moving on": the loop's cap
                 loop.attrs["num_attempts"] = G.count_value(cap.group(1))
                 if _GIVE_UP.search(t):
@@ -1220,7 +1239,11 @@ class _Draft:
                     kids = kids + sent
                 loop.children = [seq(kids)]
                 sent = []
-        if each is not None:
+        if each is not None and not sent and not stops and self.block is None and (
+                re.search(r"\b(?:below|following)\b", first) or (toks and toks[-1].text == ":")):
+            # "for each trellis below, in this order:" and the steps in the sentences after it
+            self.block = (each.group(1) or each.group(2), len(self.items), len(self.pending_values))
+        elif each is not None:
             sent = self._each(each.group(1) or each.group(2), sent, stops)
             self.each_open = any(x.stop for x in sent + self.items)
         rec = br["recovery"]
@@ -1457,6 +1480,8 @@ class _Draft:
                 if len(run) >= 2:
                     leaves = [self.items[j] for j in run]
                     del self.items[run[0]:run[-1] + 1]
+                    recs = self.pending_values.pop() if (self.pending_values and len(self.pending_values[-1]) > 2
+                                                         and len(self.pending_values[-1][1]) == len(leaves)) else None
                     self._drop_named_again(body, keep=leaves)
                     out = []
                     for k, st in enumerate(leaves):
@@ -1466,6 +1491,8 @@ class _Draft:
                             same.attrs = {**same.attrs, **st.attrs}
                         else:
                             b = [st] + b
+                        if recs is not None:  # "... : 12 sets on 4B, 8 sets on 5A and 15 sets on 6C"
+                            self._fill_record(b, recs[0], [recs[1][k]] + recs[2].get(recs[1][k], []))
                         self._fit_stop(b, st.attrs, k, len(leaves))
                         out.append(_stop_group(b))
                     return out
@@ -1558,8 +1585,13 @@ class _Draft:
 
     def _record_stop(self, body: list[Node], toks: list[Tok], rec: list[int], k: int, n: int) -> Node:
         """One stop of a list of records ("P1" gets 120 kg): each value to the free port of a step of the body that
-        its words name best (then the step order); values no step takes start the stop with the list's node."""
+        its words name best (then the step order)."""
         b = _copy(body)
+        given = self._fill_record(b, toks, rec)
+        self._fit_stop(b, given, k, n)
+        return _stop_group(b)
+
+    def _fill_record(self, b: list[Node], toks: list[Tok], rec: list[int]) -> dict:
         byname = {nd.name: nd for nd in self.nodes}
         given: dict = {}
         order = sorted(rec, key=lambda i: -max((_affinity(p, _context(toks, i)) for lf in _leaves(b)
@@ -1576,8 +1608,11 @@ class _Draft:
                         best = (key, p.name)
             if best is not None:
                 given[best[1]] = toks[i].text
-        self._fit_stop(b, given, k, n)
-        return _stop_group(b)
+                for lf in _leaves(b):
+                    if lf.tag in byname and best[1] not in lf.attrs and any(p.name == best[1] for p in byname[lf.tag].ports):
+                        lf.attrs[best[1]] = toks[i].text
+                        break
+        return given
 
     def _fit_stop(self, items: list[Node], given: dict, k: int, n: int) -> None:
         """One stop's steps: its value also goes to the other steps with a port of that name ("at each printer,
@@ -1618,6 +1653,8 @@ class _Draft:
         return acts[0] if (acts and tok is not None) else None  # the one action that takes such values
 
     def tree(self) -> Node | None:
+        if self.block is not None:
+            self.close_block()
         with_values = {lf.tag for lf in _leaves(self.items) if lf.attrs}
         self.items = _prune(self.items, {n.name: n for n in self.nodes}, with_values)
         if not self.items:
@@ -1758,7 +1795,8 @@ def _prune(items: list[Node], byname: dict, with_values: set[str]) -> list[Node]
 #: plural words after a number that are units, not things counted ("30 seconds", "2 meters")
 _UNITS = {"seconds", "secs", "minutes", "mins", "hours", "hrs", "meters", "metres", "millimeters", "centimeters", "degrees",
           "liters", "litres", "milliliters", "grams", "kilograms", "kilos", "percent", "volts", "amps", "watts", "pixels",
-          "inches", "feet", "miles", "kilometers", "bars", "newtons", "ms", "rpm", "steps", "cm", "mm", "kg", "km"}
+          "inches", "feet", "miles", "kilometers", "bars", "newtons", "ms", "rpm", "steps", "cm", "mm", "kg", "km",
+          "m", "s", "h", "g", "l", "ml", "min", "sec", "hz", "kn", "nm", "kw", "w", "v", "a", "deg", "mph", "kmh"}
 
 
 def _is_count(toks: list[Tok], i: int) -> bool:
@@ -1767,8 +1805,9 @@ def _is_count(toks: list[Tok], i: int) -> bool:
     if t.kind != "number" or not _is_int(t.text) or int(t.text) < 2 or i + 1 >= len(toks):
         return False
     def plural(w: Tok) -> bool:
-        return w.kind == "word" and w.text.lower().endswith("s") and len(w.text) >= 4 and w.text.lower() not in _UNITS \
-            and w.text.lower() not in _STOP
+        t = w.text.lower()
+        return w.kind == "word" and t.endswith("s") and not t.endswith(("us", "ss", "is")) and len(t) >= 4 \
+            and t not in _UNITS and t not in _STOP
     # "3 gantry passes": one word of the step's name may stand between
     return plural(toks[i + 1]) or (i + 2 < len(toks) and toks[i + 1].kind == "word" and toks[i + 1].text.lower() not in _STOP
                                    and toks[i + 1].text.lower() not in _UNITS and plural(toks[i + 2]))
@@ -2040,7 +2079,34 @@ def _is_list_sentence(s: str, names: set[str]) -> bool:
     return bool(_LIST_SENTENCE.search(rest)) and len(words) <= 8 and bool(listed)
 
 
-_LINE_START = re.compile(r"^\s*(?:\(?\d{1,2}[.)]|[-*\u2022]\s|->|=>|//)")
+_LINE_START = re.compile(r"^\s*(?:\(?\d{1,2}[.)]|[-*\u2022]\s|->|=>|//|(?:after|finally|once|when|then)\b)", re.I)
+
+
+def _tables(text: str) -> str:
+    """A table written with "|" ("trellis | min_ripeness" over "T4 | 0.80" rows) as one line of records that
+    name their columns ("trellis "T4" min_ripeness 0.80, trellis "T8" ..."), for the list reading."""
+    lines = text.splitlines()
+    out: list[str] = []
+    k = 0
+    while k < len(lines):
+        j = k
+        while j < len(lines) and lines[j].count("|") >= 1:
+            j += 1
+        if j - k >= 2:
+            rows = [[c.strip() for c in ln.strip().strip("|").split("|")] for ln in lines[k:j]]
+            rows = [r for r in rows if not all(re.fullmatch(r":?-{2,}:?", c) for c in r)]
+            head, body = rows[0], rows[1:]
+            if body and all(len(r) == len(head) for r in body) and all(re.fullmatch(r"[A-Za-z_][\w ]*", h) for h in head):
+                recs = []
+                for r in body:
+                    cells = [c if re.fullmatch(r"-?\d+(?:\.\d+)?", c) else '"' + c.replace('"', "") + '"' for c in r]
+                    recs.append(" ".join(f"{h.replace(' ', '_')} {c}" for h, c in zip(head, cells)))
+                out.append(", ".join(recs) + ".")
+                k = j
+                continue
+        out.append(lines[k])
+        k += 1
+    return "\n".join(out)
 
 
 def _join_lines(text: str) -> str:
@@ -2070,7 +2136,7 @@ def draft(description: str, palette) -> str | None:
     if palette is None or not description or len(description) > MAX_CHARS or len(palette.user) > MAX_NODES:
         return None
     d = _Draft(palette)
-    text = _join_lines(description)
+    text = _join_lines(_tables(description))
     # "The available actions are: ..." names the palette, not the job (the paper's tasks put it last)
     m = re.search(r"\bthe available actions are\b", text, re.I)
     body = text[: m.start()] if m else text
