@@ -349,6 +349,12 @@ IDIOMS = [
     ('a_table_under_for_each_below_gives_each_stop_its_row_and_the_steps_until_finally', 'ORCHARD',
      'for each tree below:\ntree | ml\n4 | 20\n9 | 35\n- drive to the tree\n- spray it\nfinally ring the bell',
      'Sequence[MoveToTree(tree=4) SprayTree(ml=20) MoveToTree(tree=9) SprayTree(ml=35) RingBell ] '),
+    ('a_bare_step_of_a_related_node_takes_the_value_of_the_step_before_it', 'YARD',
+     'Lift crate "K9" and carry it to gate "G1". Later drop the crate, then lift crate "K2".',
+     'Sequence[LiftCrate(crate=K9) CarryCrate(gate=G1) DropCrate(gate=G1) LiftCrate(crate=K2) ] '),
+    ('a_failure_of_a_step_done_at_every_stop_recovers_the_whole_job', 'ORCHARD',
+     'Visit trees 1 and 2. At each tree, pick fruit and spray 5 ml. If the picking fails at any tree, stop the motor.',
+     'Fallback[Sequence[MoveToTree(tree=1) PickFruit SprayTree(ml=5) MoveToTree(tree=2) PickFruit SprayTree(ml=5) ] StopMotor ] '),
 ]
 
 

@@ -1257,7 +1257,8 @@ class _Draft:
             else:
                 job = self.items + sent
                 # "Should the scan fail, ...": the recovery covers the failing step and what follows it
-                k = next((k for k, x in enumerate(job) if _tags([x]) & failing), 0) if failing else 0
+                hits = [k for k, x in enumerate(job) if _tags([x]) & failing] if failing else []
+                k = hits[0] if len(hits) == 1 else 0  # a step done at every stop: the whole job
                 keep, job = job[:k], job[k:]
                 self.items, start, self.first_done = [], 0, 0
                 sent = keep + ([self._recover(job, rec, again)] if job else rec)
@@ -1671,10 +1672,17 @@ class _Draft:
                 if p is not None:
                     target = (lf.tag, p.name)
                     break
+            if target is None and toks[i].kind == "quoted":
+                # "all of it "silage_mix"": a name no words place goes to the one step with a free name port
+                free = {(lf.tag, p.name) for lf in _leaves(self.items) for p in (byname[lf.tag].ports if lf.tag in byname else [])
+                        if p.name not in lf.attrs and _port_kind(p) == "string"}
+                if len(free) == 1:
+                    target = next(iter(free))
             for lf in _leaves(self.items) if target else []:
                 if lf.tag == target[0] and target[1] not in lf.attrs:
                     lf.attrs[target[1]] = toks[i].text  # every copy of the step (one per stop)
         _drop_checked_again(self.items)
+        _same_thing(self.items, byname)
         _wire_outputs(self.items, byname)
         return seq(self.items) if len(self.items) > 1 else self.items[0]
 
@@ -1692,6 +1700,22 @@ def _stop_wins(node: NodeWords, attrs: dict, given: dict) -> dict:
             if free is not None:
                 out[free.name] = old
     return out
+
+
+def _same_thing(items: list[Node], byname: dict) -> None:
+    """ "docks with cart "LC-07" ... releases the cart with "UndockCart"": a bare step of a node that shares a word
+    with an earlier step's node takes that step's value for a port of the same name."""
+    seen: list[Node] = []
+    for lf in _leaves(items):
+        nd = byname.get(lf.tag)
+        if nd is not None and not lf.attrs:
+            for p in nd.ports:
+                src = next((x for x in reversed(seen) if p.name in x.attrs and x.tag in byname
+                            and set(byname[x.tag].words) & set(nd.words)), None)
+                if src is not None:
+                    lf.attrs[p.name] = src.attrs[p.name]
+        if lf.attrs:
+            seen.append(lf)
 
 
 def _there(items: list[Node], nodes: list[NodeWords]) -> None:
