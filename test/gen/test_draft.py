@@ -355,6 +355,18 @@ IDIOMS = [
     ('a_failure_of_a_step_done_at_every_stop_recovers_the_whole_job', 'ORCHARD',
      'Visit trees 1 and 2. At each tree, pick fruit and spray 5 ml. If the picking fails at any tree, stop the motor.',
      'Fallback[Sequence[MoveToTree(tree=1) PickFruit SprayTree(ml=5) MoveToTree(tree=2) PickFruit SprayTree(ml=5) ] StopMotor ] '),
+    ('n_full_rounds_in_the_summary_repeats_the_whole_job', 'ORCHARD',
+     'The robot is tasked to tend the orchard for 2 full rounds. In each round it drives to tree 3 and sprays 4 ml.',
+     'Repeat(num_cycles=2)[Sequence[MoveToTree(tree=3) SprayTree(ml=4) ] ] '),
+    ('a_value_said_before_the_first_step_goes_to_every_step_with_its_port', 'LAB',
+     'for well "C4" the handler has to aspirate 5 uL, then dispense 5 uL, then mix it 3 cycles.',
+     'Sequence[Aspirate(well=C4,volume_ul=5) Dispense(volume_ul=5,well=C4) MixWell(cycles=3,well=C4) ] '),
+    ('a_procedure_one_step_a_line_keeps_its_lines', 'LAB',
+     '// plate run\npick up a tip from rack "T2"\nrepeat 3 times: aspirate 5 uL from "A1" -> dispense 5 uL into "B1"\nthen eject the tip',
+     'Sequence[PickUpTip(rack=T2) Repeat(num_cycles=3)[Sequence[Aspirate(volume_ul=5,well=A1) Dispense(volume_ul=5,well=B1) ] ] EjectTip ] '),
+    ('keep_doing_this_until_loops_the_job_so_far', 'ORCHARD',
+     '- pick fruit\n- if the leaves are wet, ring the bell\n- keep doing this until the bin is full',
+     'RetryUntilSuccessful(num_attempts=-1)[Sequence[PickFruit Fallback[Inverter[LeavesAreWet ] RingBell ] BinIsFull ] ] '),
 ]
 
 

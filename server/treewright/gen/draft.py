@@ -274,7 +274,7 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
         return None
     got = {first: i}
     j = i + 1
-    span = 2 * len(node.words) + 2
+    span = 2 * len(node.words) + 3
     while j < len(toks) and j - i <= span:
         tj = toks[j]
         if tj.kind == "punct" and tj.text in _BOUNDARY | {".", "!", "?"}:
@@ -297,7 +297,7 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     nouns_ok = node.verb is not None and not verb_ok and not pointed and (
         (n >= 2 and n >= len(node.words) - 1)
         or (n == 1 and len(node.words) <= 2 and unique is not None and toks[i].stem in unique
-            and (len(toks[i].stem) >= 4 or (heads is not None and i in heads))))
+            and (len(toks[i].stem) >= 4 or len(toks[i].text) >= 5 or (heads is not None and i in heads))))
     # "check if she confirmed": a condition by its one word no other node has, right after a word asking a check
     asked = node.category == "Condition" and n == 1 and unique is not None and toks[i].stem in unique \
         and len(toks[i].stem) >= 5 and any(toks[k].text.lower() in _ASKS for k in range(max(0, i - 3), i))
@@ -393,7 +393,21 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
             if toks[j].text.lower() in _NOT_DONE:
                 return True
         return False
-    out = [m for m in out if not _label(m) and not _robot(m) and not _place(m) and not _not_done(m)]
+    # ""CrawlTo" the seam start at (12.5, -3.2)", "records the gallery with "LogStatus"": a noun alone next to a
+    # quoted ID, with no boundary between, is that step's object
+    def _object(k: int, m: Mention) -> bool:
+        if not m.nouns_only or m.start != m.end:
+            return False
+        for q in out[max(0, k - 1):k] + out[k + 1:k + 2]:
+            if q.node is m.node or toks[q.start].kind != "quoted" or q.node.category != "Action":
+                continue
+            lo, hi = (q.end, m.start) if q.start < m.start else (m.end, q.start)
+            if hi - lo <= 6 and not any(toks[j].kind == "punct" and toks[j].text in _BOUNDARY | {".", "!", "?"}
+                                        or toks[j].text.lower() in ("then", "and") for j in range(lo + 1, hi)):
+                return True
+        return False
+    out = [m for k, m in enumerate(out) if not _label(m) and not _robot(m) and not _place(m) and not _not_done(m)
+           and not _object(k, m)]
     merged: list[Mention] = []
     for m in out:
         prev = merged[-1] if merged else None
@@ -648,7 +662,8 @@ _RETRY = re.compile(r"\b(?:up to|at most|a maximum of|maximum|max\.?|no more tha
                     + _N + r"\s+times\b", re.I)
 #: what may follow a count and refer back to the step: "up to 3 attempts per grab"
 _CUE_TAIL = re.compile(r"\s*(?:per|each|for each|for every|every|a)\s+[A-Za-z]+", re.I)
-_REPEAT = re.compile(r"\b" + _N + r"\s+(?:times|rounds|laps|cycles|runs)\b|\btwice\b|\bthrice\b", re.I)
+_REPEAT = re.compile(r"\b" + _N + r"\s+(?:(?:full|complete|whole|separate|consecutive|more)\s+)?(?:times|rounds|laps|cycles|runs)\b"
+                     r"|\btwice\b|\bthrice\b", re.I)
 _FAILURE = re.compile(r"^(?:and\s+|but\s+)?(?:in case of (?:a |any )?(?:failure|error|problem)|if anything (?:else )?fails"
                       r"|on (?:any )?(?:failure|error)|if (?:that|this|it) (?:still )?fails|if (?:all|every) (?:attempts?|tries) fail"
                       r"|should (?:anything|it|that|this) fail|if (?:anything|something) goes wrong|if any step fails"
@@ -750,6 +765,9 @@ class _Draft:
         self.first_done = 0  # items before this index are a "first" step a later "repeat" leaves out
         self.pending_values: list[tuple[list[Tok], list[int]]] = []
         self.orphans: list[tuple[list[Tok], int]] = []  # values of sentences that mention no node
+        self.globals: list[tuple[list[Tok], int]] = []  # values said before the first step: the whole job's
+        self.n_sent = 0
+        self.job_repeat: tuple | None = None  # "patrol the museum for 3 full rounds" in the summary
         self.summary: set[str] | None = None  # the first sentence is a summary: the nodes the others name
         self.each_open = False  # the sentence before made one group of steps per stop
         self.used: set[str] = set()
@@ -814,6 +832,7 @@ class _Draft:
         ms = mentions(toks, self.nodes)
         if not ms and self._redo(text):
             return
+        summary = self.summary is not None
         if self.summary is not None:
             ms = [m for m in ms if m.node.name not in self.summary and not m.nouns_only and not m.weak]
             self.summary = None
@@ -959,6 +978,15 @@ class _Draft:
             self.pending_values.append((toks, lists))  # "Prune rows "A3", "A4" and "B1"": the stops of an "at each"
             vals = [i for i in vals if i not in lists]
         self.orphans += [(toks, i) for i in vals if not _is_count(toks, i)]  # "once all 3 rows are done"
+        if self.n_sent == 0 or summary:
+            # "for hive 4 the arm has to ...", "milk the cow in stall 6": a value said before any step is the job's,
+            # for every step with a port its words name
+            first = ms[0].start if ms else len(toks)
+            early = [i for i in range(first) if toks[i].kind in ("quoted", "number", "tuple") and i not in cue_nums
+                     and toks[i].text.lower() not in self.names]
+            self.globals += [(toks, i) for i in sorted(set(early) | (set(vals) if summary else set()))
+                             if not _is_count(toks, i)]
+        self.n_sent += 1
         self._build(toks, segs, (toks, stops) if len(stops) >= 2 else None)
 
     def _build(self, toks, segs: list[Seg], stops=None) -> None:
@@ -1097,6 +1125,16 @@ class _Draft:
                     # "keep checking "PizzaIsBaked" until it says yes": wait on the check itself
                     br[mode][-1] = Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [br[mode][-1]])
                     continue
+                if cms and si and mode == "main" and not br["main"] and _KEEP_REF.search(segs[si - 1].text) \
+                        and self.items[self.first_done:]:
+                    # "- ... - keep doing this until the basket is empty": the job so far is the loop's body
+                    grp = self.items[self.first_done:]
+                    del self.items[self.first_done:]
+                    start = len(self.items)
+                    others = [x for x in new if x is not cms[0]]
+                    br["main"].append(Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [seq(grp + others + cms[:1])]))
+                    open_from = len(br["main"])
+                    continue
                 if cms:
                     others = [x for x in new if x is not cms[0]]
                     if not br["main"][open_from:] and si + 1 < len(segs) and mode == "main":
@@ -1183,6 +1221,9 @@ class _Draft:
                     start = len(self.items)
                 else:
                     grp = []
+                    if mode == "main" and not retry and not self.items and si == len(segs) - 1 or (
+                            mode == "main" and not retry and not self.items and not any(x.mentions for x in segs)):
+                        self.job_repeat = (False, n)  # "patrol the museum for 3 full rounds. In each round ...": all of it
                 if grp:
                     last[mode] = len(cur)
                     cur.append(self._wrap(grp, retry, n))
@@ -1681,6 +1722,15 @@ class _Draft:
             for lf in _leaves(self.items) if target else []:
                 if lf.tag == target[0] and target[1] not in lf.attrs:
                     lf.attrs[target[1]] = toks[i].text  # every copy of the step (one per stop)
+        for toks, i in self.globals:
+            ctx = _context(toks, i)
+            for lf in _leaves(self.items):
+                nd = byname.get(lf.tag)
+                p = next((p for p in (nd.ports if nd else []) if _fits(p, toks[i]) and _affinity(p, ctx)), None)
+                if p is not None and p.name not in lf.attrs:
+                    lf.attrs[p.name] = toks[i].text
+        if self.job_repeat is not None:
+            self.items = [self._wrap(self.items, *self.job_repeat)]
         _drop_checked_again(self.items)
         _same_thing(self.items, byname)
         _wire_outputs(self.items, byname)
@@ -2137,11 +2187,12 @@ def _join_lines(text: str) -> str:
     """The description with its spaces collapsed; a line break stays where a new step begins (a step's number,
     a bullet, an arrow, a comment) or after a sentence's end: a hard-wrapped sentence is one line."""
     out, prev = "", ""
-    for line in text.splitlines():
+    lines = [ln for ln in text.splitlines() if ln.strip()]
+    # a written procedure, one step a line ("takeOff to 12 m" / "repeat 5 times: A -> B"): every break stays
+    stepwise = len(lines) >= 3 and sum(bool(_LINE_START.match(ln) or "->" in ln) for ln in lines) * 2 >= len(lines)
+    for line in lines:
         line = re.sub(r"\s+", " ", line).strip()
-        if not line:
-            continue
-        if out and (_LINE_START.match(line) or re.search(r"[.!?:;]$", out) or prev.startswith("//")):
+        if out and (stepwise or _LINE_START.match(line) or re.search(r"[.!?:;]$", out) or prev.startswith("//")):
             out += "\n" + line  # a comment line ends at its line's end
         else:
             out += (" " if out else "") + line
