@@ -226,6 +226,7 @@ class Mention:
     count: str | None = None  # "takes 10 exposures": the step is done that many times
     weak: bool = False  # one word only, a robot verb standing for the ID's verb ("take" for Grab)
     flags: dict = field(default_factory=dict)  # bool ports the words switch ("with the brushes on" → brushes=true)
+    syn: bool = False  # its verb is a robot verb standing for the ID's ("inspect the racks" for ReadRackLabel)
 
 
 _BOUNDARY = {",", ";", ":", "->", "=>"}
@@ -312,7 +313,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     neg = any(toks[k].kind == "word" and toks[k].text.lower() in _NEGATIONS
               for k in range(max(0, i - 1), end + 1))
     return Mention(node, i, end, score, neg and node.category == "Condition", nouns_only=not full and nouns_ok,
-                   weak=n == 1 and verb_ok and toks[got[0]].stem != node.verb)
+                   weak=n == 1 and verb_ok and toks[got[0]].stem != node.verb,
+                   syn=verb_ok and toks[got[0]].stem != node.verb)
 
 
 def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
@@ -715,6 +717,7 @@ _CAP = re.compile(r"\b(?:at most|up to|no more than|a maximum of|max\.?|maximum)
 _GIVE_UP = re.compile(r"\b(?:giv(?:e|es|ing) up|mov(?:e|es|ing) on|skip(?:s|ping)?|carr(?:y|ies|ying) on|go(?:es)? on)\b", re.I)
 #: "keep doing the wait-and-check", "repeat that": the steps just written are the loop's body
 _KEEP_REF = re.compile(r"\b(?:keep|keeps|repeat|repeats|redo|continue)\b.*\b(?:doing|this|that|these|those|the|it|them|both)\b", re.I)
+_RETRIED = re.compile(r"\b(?:retried|re-?tried|repeated|tried again|attempted again|redone)\b", re.I)
 _WAIT = re.compile(r"\b(?:wait|waits|waiting|hold|holds|pause|pauses|stand by|stay|stays)\b", re.I)
 _REDO_WORDS = re.compile(r"\b(?:redo|re-do|repeat|retry|re-?try|again|once more)\b", re.I)
 #: nouns for one turn of a loop ("after each step it checks ...")
@@ -834,7 +837,7 @@ class _Draft:
             return
         summary = self.summary is not None
         if self.summary is not None:
-            ms = [m for m in ms if m.node.name not in self.summary and not m.nouns_only and not m.weak]
+            ms = [m for m in ms if m.node.name not in self.summary and not m.nouns_only and not m.weak and not m.syn]
             self.summary = None
         segs = [Seg(" ".join(toks[i].text for i in sg), sg, [m for m in ms if sg[0] <= m.start <= sg[-1]])
                 for sg in _segments(toks)]
@@ -1000,6 +1003,8 @@ class _Draft:
         else_seen = False
         rec_scope, again = None, None
         failing: set[str] = set()  # the steps a failure clause names ("if dispensing fails ...")
+        rec_retry = None
+        fail_words: list[str] = []  # "should the scan fail": the words naming the failing step
         lead = None  # "Repeat 20 times: ...": the rest of the sentence is repeated
         branch_lead: dict[str, tuple] = {}  # the same inside a branch or after a step: its items from there on
         redo = None  # "if the panel isnt clean, redo the pass + check, at most 3 tries": the retry's count
@@ -1030,6 +1035,8 @@ class _Draft:
                 after = fail.end() if fail else len(t)
                 br["recovery"].extend(self.leaves(toks, [m for m in sg.mentions if _char_at(sg, toks, m.start) >= after]))
                 failing |= {m.node.name for m in sg.mentions if _char_at(sg, toks, m.start) < after}
+                fail_words += [toks[i].stem for i in sg.toks if toks[i].kind == "word" and len(toks[i].stem) >= 3
+                               and toks[i].text.lower() not in _STOP and _char_at(sg, toks, i) < after]
                 continue
             if cond is not None and _EITHER.match(t):
                 mode = "after"  # "in both cases ...", "either way ...": no branch's
@@ -1084,8 +1091,10 @@ class _Draft:
                     cond, mode = c[0], "then"
                     last["then"] = len(br["then"])
                     ends = sg.toks[-1] + 1 < len(toks) and toks[sg.toks[-1] + 1].text in (",", ":", "->")
-                    if not (about_check and ends and not _IF_SO.match(t)):  # "if someone sprayed them, ring ...": words about the check
-                        br["then"].extend(self._seg_leaves(toks, sg, [m for m in sg.mentions if m not in cms[:1]]))
+                    keep = [m for m in sg.mentions if m not in cms[:1] and (
+                        not (about_check and ends and not _IF_SO.match(t))
+                        or any(toks[j].kind == "quoted" for j in range(m.start, m.end + 1)))]
+                    br["then"].extend(self._seg_leaves(toks, sg, keep))  # "if someone sprayed them, ring ...": words about the check
                     continue
             ms = [m for m in sg.mentions if (not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[2])
                   and not (m.weak and _UNTIL.match(t))]  # "until the gauge reads 0.3 N": no reading step
@@ -1168,6 +1177,10 @@ class _Draft:
             if mode == "then" and (_REDO_WORDS.search(t) or (si and _REDO_WORDS.search(segs[si - 1].text))) and cue and retry:
                 redo = n
             if cue:
+                if mode == "recovery" and not new and retry and not br["recovery"] and (failing or fail_words) and _RETRIED.search(
+                        " ".join(x.text for x in segs[max(0, si - 1):si + 1])):
+                    rec_retry = n  # "should the scan fail, it is retried, with at most 3 attempts": no recovery, a retry
+                    continue
                 if mode == "recovery" and not new and (_AGAIN.search(t) or (si and _AGAIN.search(segs[si - 1].text))):
                     again = n  # "..., then try again, at most 4 attempts"
                     continue
@@ -1288,6 +1301,11 @@ class _Draft:
             sent = self._each(each.group(1) or each.group(2), sent, stops)
             self.each_open = any(x.stop for x in sent + self.items)
         rec = br["recovery"]
+        if rec_retry is not None and not rec:
+            for host in (self.items, sent):
+                if (failing and self._wrap_tags(host, failing, rec_retry)) or \
+                        (not failing and self._wrap_named(host, fail_words, rec_retry)):
+                    break
         whole = " ".join(sg.text for sg in segs)
         if rec and rec_scope == "job" and _NEXT_ONE.search(whole) and (
                 self._recover_each(self.items, failing, rec) | self._recover_each(sent, failing, rec)):
