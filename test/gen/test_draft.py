@@ -367,6 +367,18 @@ IDIOMS = [
     ('keep_doing_this_until_loops_the_job_so_far', 'ORCHARD',
      '- pick fruit\n- if the leaves are wet, ring the bell\n- keep doing this until the bin is full',
      'RetryUntilSuccessful(num_attempts=-1)[Sequence[PickFruit Fallback[Inverter[LeavesAreWet ] RingBell ] BinIsFull ] ] '),
+    ('if_anything_goes_wrong_on_the_way_to_a_value_recovers_that_step', 'YARD',
+     'lift crate "K1", drive to gate "G1", then carry the crate to gate "G2". if anything goes wrong on the way to "G2" it should sound the horn.',
+     'Sequence[LiftCrate(crate=K1) DriveTo(gate=G1) Fallback[CarryCrate(gate=G2) SoundHorn ] ] '),
+    ('a_per_stop_recovery_covers_the_failing_step_and_the_rest_of_its_stop', 'YARD',
+     'for gates "G1" and "G2": drive there, lift crate "K5" (up to 2 tries), then drop the crate. if lifting still fails, sound the horn and move on to the next one.',
+     'Sequence[DriveTo(gate=G1) Fallback[Sequence[RetryUntilSuccessful(num_attempts=2)[LiftCrate(crate=K5) ] DropCrate(gate=G1) ] SoundHorn ] DriveTo(gate=G2) Fallback[Sequence[RetryUntilSuccessful(num_attempts=2)[LiftCrate(crate=K5) ] DropCrate(gate=G2) ] SoundHorn ] ] '),
+    ('repeats_the_following_until_loops_the_steps_after_the_colon', 'ORCHARD',
+     'Drive to tree 2, then repeats the following until the bin is full: pick fruit, then swap the bin.',
+     'Sequence[MoveToTree(tree=2) RetryUntilSuccessful(num_attempts=-1)[Sequence[PickFruit SwapBin BinIsFull ] ] ] '),
+    ('should_x_fail_it_is_retried_is_a_retry_of_x', 'ORCHARD',
+     'pick fruit; should the picking fail, it is retried, with at most 4 attempts.',
+     'RetryUntilSuccessful(num_attempts=4)[PickFruit ] '),
 ]
 
 

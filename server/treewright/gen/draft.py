@@ -270,6 +270,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
                                                            "another", "last", "first")):
         if i + 1 < len(toks) and toks[i + 1].kind in ("quoted", "number", "tuple") and not _takes(node, toks[i + 1]):
             return None  # "drives to dock "D4"": a noun naming the value after it, which this node cannot take
+        if t.text.lower().endswith("ing") and i > 0 and toks[i - 1].text.lower() in ("of", "with", "for", "some", "no"):
+            return None  # "0.5 liters of cleaning solution": a gerund naming a thing
         first = 0  # a robot verb standing for the ID's verb (not a noun: "do the following")
     if first is None:
         return None
@@ -323,6 +325,10 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
     own = {n.name: {w for w in n.words if not any(w in o.words for o in nodes if o is not n)} for n in nodes}
     heads = {sg[0] for sg in _segments(toks) if sg}  # a step's first word is its verb ("dry for 45 seconds")
     found = [m for i in range(len(toks)) for n in nodes if (m := _match(n, toks, i, set(), own[n.name], heads))]
+    for m in found:  # "until it has reached the ground floor": after "until"/"if", a check before a move
+        if m.node.category == "Condition" and any(toks[j].text.lower() in ("until", "if", "unless", "while", "whether", "when")
+                                                 for j in range(max(0, m.start - 6), m.start)):
+            m.score += 1.0
     found.sort(key=lambda m: (-m.score, m.start))
     used: set[int] = set()
     out = []
@@ -717,6 +723,7 @@ _CAP = re.compile(r"\b(?:at most|up to|no more than|a maximum of|max\.?|maximum)
 _GIVE_UP = re.compile(r"\b(?:giv(?:e|es|ing) up|mov(?:e|es|ing) on|skip(?:s|ping)?|carr(?:y|ies|ying) on|go(?:es)? on)\b", re.I)
 #: "keep doing the wait-and-check", "repeat that": the steps just written are the loop's body
 _KEEP_REF = re.compile(r"\b(?:keep|keeps|repeat|repeats|redo|continue)\b.*\b(?:doing|this|that|these|those|the|it|them|both)\b", re.I)
+_FOLLOWING = re.compile(r"\b(?:repeat(?:s|ing)?|do(?:es|ing)?|perform(?:s|ing)?|keep(?:s)? doing)\s+the following\b", re.I)
 _RETRIED = re.compile(r"\b(?:retried|re-?tried|repeated|tried again|attempted again|redone)\b", re.I)
 _WAIT = re.compile(r"\b(?:wait|waits|waiting|hold|holds|pause|pauses|stand by|stay|stays)\b", re.I)
 _REDO_WORDS = re.compile(r"\b(?:redo|re-do|repeat|retry|re-?try|again|once more)\b", re.I)
@@ -1005,6 +1012,7 @@ class _Draft:
         failing: set[str] = set()  # the steps a failure clause names ("if dispensing fails ...")
         rec_retry = None
         fail_words: list[str] = []  # "should the scan fail": the words naming the failing step
+        fail_vals: list[str] = []  # "if anything goes wrong on the drive to C3": the failing step's value
         lead = None  # "Repeat 20 times: ...": the rest of the sentence is repeated
         branch_lead: dict[str, tuple] = {}  # the same inside a branch or after a step: its items from there on
         redo = None  # "if the panel isnt clean, redo the pass + check, at most 3 tries": the retry's count
@@ -1033,10 +1041,16 @@ class _Draft:
                 rec_scope = "sentence" if br["main"] else "job"
                 mode = "recovery"
                 after = fail.end() if fail else len(t)
+                if fail and re.match(r"\s+(?:on|during|in|while|at|with)\b", t[after:], re.I):
+                    # "if anything goes wrong on the drive to C3 it should ...": the failing step's words too
+                    more = re.search(r"\b(?:it|they|the robot|then|just|please|do|does)\b|\"", t[after:], re.I)
+                    after += min(more.start() if more else len(t) - after, 40)
                 br["recovery"].extend(self.leaves(toks, [m for m in sg.mentions if _char_at(sg, toks, m.start) >= after]))
                 failing |= {m.node.name for m in sg.mentions if _char_at(sg, toks, m.start) < after}
                 fail_words += [toks[i].stem for i in sg.toks if toks[i].kind == "word" and len(toks[i].stem) >= 3
                                and toks[i].text.lower() not in _STOP and _char_at(sg, toks, i) < after]
+                fail_vals += [toks[i].text for i in sg.toks if toks[i].kind in ("quoted", "number")
+                              and toks[i].text.lower() not in self.names and _char_at(sg, toks, i) < after]
                 continue
             if cond is not None and _EITHER.match(t):
                 mode = "after"  # "in both cases ...", "either way ...": no branch's
@@ -1146,7 +1160,8 @@ class _Draft:
                     continue
                 if cms:
                     others = [x for x in new if x is not cms[0]]
-                    if not br["main"][open_from:] and si + 1 < len(segs) and mode == "main":
+                    lead_following = si and _FOLLOWING.search(segs[si - 1].text) and not segs[si - 1].mentions
+                    if (not br["main"][open_from:] or lead_following) and si + 1 < len(segs) and mode == "main":
                         until_cond, until_from = cms[0], len(br["main"])
                         br["main"].extend(others)
                         continue
@@ -1316,7 +1331,10 @@ class _Draft:
             else:
                 job = self.items + sent
                 # "Should the scan fail, ...": the recovery covers the failing step and what follows it
-                hits = [k for k, x in enumerate(job) if _tags([x]) & failing] if failing else []
+                hits = [k for k, x in enumerate(job) if any(v in lf.attrs.values() for lf in _leaves([x]) for v in fail_vals)] \
+                    if fail_vals else []
+                if len(hits) != 1:
+                    hits = [k for k, x in enumerate(job) if _tags([x]) & failing] if failing else []
                 k = hits[0] if len(hits) == 1 else 0  # a step done at every stop: the whole job
                 keep, job = job[:k], job[k:]
                 self.items, start, self.first_done = [], 0, 0
@@ -1613,7 +1631,13 @@ class _Draft:
                     hit = True
             return hit
         for k, it in enumerate(items):
-            if it.children and it.tag != "Fallback":
+            at = next((j for j, c in enumerate(it.children) if _tags([c]) & tags), None) if it.stop else None
+            if at is not None:
+                # "plug in (up to 3 tries), then charge ...; if plugging still fails, notify the owner and move on":
+                # the failing step and the rest of its stop, then the recovery
+                it.children[at:] = [fit(seq(it.children[at:]))]
+                hit = True
+            elif it.children and it.tag != "Fallback":
                 hit = self._recover_each(it.children, tags, rec) or hit
             elif not it.children and it.tag in tags:
                 items[k] = fit(it)
