@@ -379,6 +379,9 @@ IDIOMS = [
     ('should_x_fail_it_is_retried_is_a_retry_of_x', 'ORCHARD',
      'pick fruit; should the picking fail, it is retried, with at most 4 attempts.',
      'RetryUntilSuccessful(num_attempts=4)[PickFruit ] '),
+    ('records_after_the_stops_give_each_stop_more_values_and_after_verbing_each_adds_a_check_that_aborts', 'LAB',
+     'for wells "A1" and "B1": aspirate 5 uL from the well, then mix the well. "A1" is mixed 3 cycles, "B1" is mixed 5 cycles. after mixing each well, check that the tip is seated at 0.2 N; if it is not, abort the whole task as failed.',
+     'Sequence[Aspirate(volume_ul=5,well=A1) MixWell(well=A1,cycles=3) Fallback[TipIsSeated(min_force=0.2) AlwaysFailure ] Aspirate(volume_ul=5,well=B1) MixWell(well=B1,cycles=5) Fallback[TipIsSeated(min_force=0.2) AlwaysFailure ] ] '),
 ]
 
 

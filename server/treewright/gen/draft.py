@@ -685,7 +685,7 @@ _ELSE = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else|if not|if it (?:is|do
 _IF_SO = re.compile(r"^(?:and\s+|then\s+)?if\s+(?:so|yes|it does|it is|true|that holds|positive|it's|its|they|they're|theyre"
                     r"|they are|she|he|all|everything|that|this|these|those)\b", re.I)
 _ELSE_IF = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else)\s*,?\s*(?:if|when)\b", re.I)
-_EACH = re.compile(r"^(?:then\s+)?(?:(?:at|for|in|on|after)\s+(?:each|every)|per)\s+(?:one\b|of\s+(?:them|these|those|(?:the\s+)?([A-Za-z]+))"
+_EACH = re.compile(r"^(?:then\s+)?(?:(?:at|for|in|on|after)\s+(?:each|every)|after\s+[a-z]+ing\s+(?:each|every)|per)\s+(?:one\b|of\s+(?:them|these|those|(?:the\s+)?([A-Za-z]+))"
                    r"|([A-Za-z]+))", re.I)
 #: "..., dropping salt at each stop": the step is done at every stop of the list it follows
 #: a sentence after an "at each" sentence that goes on about each stop: a choice, or words pointing at the stop
@@ -724,6 +724,8 @@ _GIVE_UP = re.compile(r"\b(?:giv(?:e|es|ing) up|mov(?:e|es|ing) on|skip(?:s|ping
 #: "keep doing the wait-and-check", "repeat that": the steps just written are the loop's body
 _KEEP_REF = re.compile(r"\b(?:keep|keeps|repeat|repeats|redo|continue)\b.*\b(?:doing|this|that|these|those|the|it|them|both)\b", re.I)
 _FOLLOWING = re.compile(r"\b(?:repeat(?:s|ing)?|do(?:es|ing)?|perform(?:s|ing)?|keep(?:s)? doing)\s+the following\b", re.I)
+_ABORT = re.compile(r"\b(?:abort|fail|end|stop)s?\s+(?:the\s+)?(?:whole\s+|entire\s+)?(?:task|job|mission|run|tree)(?:\s+as\s+failed)?\b"
+                    r"|\bas failed\b", re.I)
 _RETRIED = re.compile(r"\b(?:retried|re-?tried|repeated|tried again|attempted again|redone)\b", re.I)
 _WAIT = re.compile(r"\b(?:wait|waits|waiting|hold|holds|pause|pauses|stand by|stay|stays)\b", re.I)
 _REDO_WORDS = re.compile(r"\b(?:redo|re-do|repeat|retry|re-?try|again|once more)\b", re.I)
@@ -875,6 +877,18 @@ class _Draft:
                                     (toks[i].text == G.count_value(n) or toks[i].stem == n.lower()))
         # ""bow spring" goes on bollard "B3", "stern line" goes on bollard "B7"": a list of records, one per stop
         recs = _records(toks, ms, self.names, cue_nums) if not stops else []
+        groups = [x for x in self.items if x.stop]
+        more = _records(toks, ms, self.names, cue_nums, steps=True) if (groups and not stops) else []
+        if more and len(groups) == len(more) and all(
+                toks[r[0]].text in {v for lf in _leaves([g]) for v in lf.attrs.values()} for r, g in zip(more, groups)):
+            recs = more
+        if recs and len(groups) == len(recs) and all(
+                toks[r[0]].text in {v for lf in _leaves([g]) for v in lf.attrs.values()} for r, g in zip(recs, groups)):
+            # "V-101 is turned 6 turns in direction "close", V-204 4 turns ...": more values for the stops made
+            for r, g in zip(recs, groups):
+                self._fill_record(g.children, toks, r[1:])
+            self.n_sent += 1
+            return
         if recs:
             taken = {i for r in recs for i in r}
             for m in [m for m in ms if any(m.start <= i <= m.end or abs(m.start - i) <= 3 for i in taken)
@@ -1113,6 +1127,8 @@ class _Draft:
             ms = [m for m in sg.mentions if (not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[2])
                   and not (m.weak and _UNTIL.match(t))]  # "until the gauge reads 0.3 N": no reading step
             new = self._seg_leaves(toks, sg, ms)
+            if _ABORT.search(t):
+                new = new + [Node("AlwaysFailure")]  # "sound the alarm and abort the whole task as failed"
             if _UNTIL.match(t):
                 cms = [x for x in new if _cond_leaf(x, self.nodes)]
                 if not cms and not any(m.node.category == "Condition" for m in sg.mentions):
@@ -1774,6 +1790,7 @@ class _Draft:
         if self.job_repeat is not None:
             self.items = [self._wrap(self.items, *self.job_repeat)]
         _drop_checked_again(self.items)
+        _recover_then_same(self.items)
         _same_thing(self.items, byname)
         _wire_outputs(self.items, byname)
         return seq(self.items) if len(self.items) > 1 else self.items[0]
@@ -1792,6 +1809,19 @@ def _stop_wins(node: NodeWords, attrs: dict, given: dict) -> dict:
             if free is not None:
                 out[free.name] = old
     return out
+
+
+def _recover_then_same(items: list[Node]) -> None:
+    """ "if any round fails, abort the remaining rounds but still do the return ... return -> land": a recovery that
+    the next step does anyway is ForceSuccess of the failing part (the step runs once)."""
+    for k in range(len(items) - 1):
+        a, b = items[k], items[k + 1]
+        if a.tag == "Fallback" and len(a.children) == 2 and not b.children and a.children[1].tag == b.tag \
+                and a.children[1].attrs == b.attrs and not a.children[1].children:
+            items[k] = Node("ForceSuccess", {}, [a.children[0]])
+    for it in items:
+        if it.children:
+            _recover_then_same(it.children)
 
 
 def _same_thing(items: list[Node], byname: dict) -> None:
@@ -2022,11 +2052,11 @@ def _port_taken(m: Mention, toks: list[Tok], i: int) -> bool:
                    and (_affinity(p, ctx) or not _affinity(bp, ctx)) for p in m.node.ports)
 
 
-def _records(toks: list[Tok], ms: list[Mention], names: set[str], skip: set[int]) -> list[list[int]]:
+def _records(toks: list[Tok], ms: list[Mention], names: set[str], skip: set[int], steps: bool = False) -> list[list[int]]:
     """The sentence's records: a run of 2 or more comma-separated parts that each hold 2 or more values of the
     same kinds in the same order ("P1" gets 120 kg, "P2" gets 95 kg; rack "R2" slot 14 -> drive 1, ...), and no
     mention of a step but a light verb ("goes on")."""
-    strong = {i for m in ms if not (m.weak or m.nouns_only) for i in range(m.start, m.end + 1)}
+    strong = {i: m for m in ms if not (m.weak or m.nouns_only) for i in range(m.start, m.end + 1)}
     parts, cur = [], []
     for i, t in enumerate(toks):
         if t.kind == "punct" and t.text in (",", ";", ".", ":") or (t.kind == "word" and t.text.lower() == "and"):
@@ -2039,10 +2069,16 @@ def _records(toks: list[Tok], ms: list[Mention], names: set[str], skip: set[int]
     run: list[list[int]] = []
     sig = None
     for part in parts:
+        if not part:
+            continue  # ", and ...": no part between the comma and the "and"
         vals = [i for i in part if toks[i].kind in ("quoted", "number", "tuple") and i not in skip
                 and toks[i].text.lower() not in names]
         s = tuple(toks[i].kind for i in vals)
-        ok = len(vals) >= 2 and not any(i in strong for i in part)
+        # "V-101 is turned 6 turns in direction "close"": the step the record gives values for may be named in it
+        names_ = [toks[v].text for v in vals if toks[v].kind == "quoted"]
+        # "then to (2, 6) for nest row 2": a step written again, no record; "zone "front" ... zone "front"": one thing
+        ok = len(vals) >= 2 and len(set(names_)) == len(names_) and toks[part[0]].text.lower() != "then" and not any(
+            i in strong and not (steps and all(_takes(strong[i].node, toks[v]) for v in vals)) for i in part)
         if ok and s == sig:
             run.append(vals)
         else:
