@@ -388,3 +388,11 @@ IDIOMS = [
 @pytest.mark.parametrize("pal,description,expected", [c[1:] for c in IDIOMS], ids=[c[0] for c in IDIOMS])
 def test_each_idiom_gives_its_tree(tmp_path, pal, description, expected):
     assert _drafted(description, _pal(tmp_path, globals()[pal])) == expected
+
+
+def test_put_back_is_replace_and_by_one_is_a_number():
+    toks = tokens("put the lid back on, then descend by one floor")
+    assert toks[0].stem == stem("replace") and stem("put") != stem("replace")
+    one = [t for t in toks if t.stem == "one"]
+    assert one and one[0].kind == "number" and one[0].text == "1"
+    assert all(t.kind == "word" for t in tokens("pick one item") if t.text == "one")

@@ -175,6 +175,11 @@ def tokens(text: str) -> list[Tok]:
                 out.append(Tok("word", w, stem(w)))
         else:
             out.append(Tok("punct", m.group("punct")))
+    for k, t in enumerate(out):
+        if t.kind == "word" and t.stem == "put" and any(x.text.lower() == "back" for x in out[k + 1:k + 5]):
+            t.stem = stem("replace")  # "put the lid back on": replace it
+        if t.kind == "word" and t.text.lower() == "one" and k and out[k - 1].text.lower() == "by":
+            out[k] = Tok("number", "1", stem="one")  # "descend by one floor"
     return out
 
 
