@@ -396,3 +396,22 @@ def test_put_back_is_replace_and_by_one_is_a_number():
     one = [t for t in toks if t.stem == "one"]
     assert one and one[0].kind == "number" and one[0].text == "1"
     assert all(t.kind == "word" for t in tokens("pick one item") if t.text == "one")
+
+
+def test_the_draft_never_raises_on_cut_mixed_or_shuffled_descriptions(tmp_path):
+    """Every idiom's description cut at many points, with its punctuation swapped and its sentences shuffled,
+    on its own palette and on another's: a draft or None, never an error."""
+    import random
+    rng = random.Random(7)
+    pals = {name: _pal(tmp_path, globals()[name], name + ".xml") for name in {c[1] for c in IDIOMS}}
+    for _name, pal_name, description, _expected in IDIOMS:
+        texts = [description[:k] for k in range(1, len(description), 7)]
+        texts += [description.replace(",", sep) for sep in (";", " ->", "\n", " and", ":")]
+        parts = description.split(". ")
+        for _ in range(3):
+            rng.shuffle(parts)
+            texts.append(". ".join(parts))
+        for text in texts:
+            for pal in (pals[pal_name], pals[rng.choice(sorted(pals))]):
+                out = draft(text, pal)
+                assert out is None or out.startswith("<root")

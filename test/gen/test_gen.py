@@ -277,6 +277,21 @@ def test_the_search_ranks_the_rule_based_draft_and_says_when_it_won(tiny_model_d
     assert len(one.attempts) == 1 and not one.attempts[0].draft
 
 
+def test_a_draft_that_raises_leaves_the_search_to_the_decoded_trees(tiny_model_dir, tmp_path, monkeypatch, caplog):
+    """The draft is one optional candidate: an error in it is logged and the decoded trees are ranked alone."""
+    import treewright.gen.api as api
+
+    def broken(description, palette):
+        raise IndexError("a bug in the draft")
+    monkeypatch.setattr(api, "draft_tree", broken)
+    f = tmp_path / "rover.xml"
+    f.write_text(DRAFT_PALETTE)
+    res = generate(GenerationRequest(description=DRAFT_DESCRIPTION, palette=Palette.from_files([f]), model=str(tiny_model_dir),
+                                     grammar=SMALL, max_new_tokens=60, repair=0, seed=3, samples=2))
+    assert res.text and len(res.attempts) == 2 and not any(a.draft for a in res.attempts)
+    assert "rule-based draft failed" in caplog.text
+
+
 def test_on_a_task_the_draft_is_simulated_like_the_decoded_trees(tiny_model_dir):
     """t1's description is a list of points: the draft visits them in order, the simulator passes it, and it
     is returned; the random model's trees fail."""

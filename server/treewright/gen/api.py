@@ -19,6 +19,7 @@ it raises treewright.cancel.Cancelled. ``time_budget_s`` bounds the whole call
 """
 from __future__ import annotations
 
+import logging
 import re
 import threading
 import time
@@ -44,6 +45,8 @@ from .grounding import ground
 from .rank import coverage, named_nodes
 
 Progress = Callable[[str, "float | None"], None]
+
+_log = logging.getLogger(__name__)
 
 
 #: candidates decoded as one batch by default (row 0 greedy): with bf16 decoding a batch of 8 costs about
@@ -485,7 +488,11 @@ def _draft_candidate(index: int, description: str, palette: Palette, seen: dict)
     """The rule-based draft as one more candidate (None: the words name no palette node, or a model row
     wrote the same tree)."""
     t0 = time.time()
-    text = draft_tree(description, palette)
+    try:
+        text = draft_tree(description, palette)
+    except Exception:  # noqa: BLE001 - the draft is one optional candidate: its failure must not end the search
+        _log.exception("the rule-based draft failed on this description; the search goes on without it")
+        return None
     if not text:
         return None
     cand = _candidate(index, text, "draft", description, palette)

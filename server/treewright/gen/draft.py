@@ -1129,7 +1129,7 @@ class _Draft:
                         or any(toks[j].kind == "quoted" for j in range(m.start, m.end + 1)))]
                     br["then"].extend(self._seg_leaves(toks, sg, keep))  # "if someone sprayed them, ring ...": words about the check
                     continue
-            ms = [m for m in sg.mentions if (not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[2])
+            ms = [m for m in sg.mentions if (not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[min(2, len(sg.toks) - 1)])
                   and not (m.weak and _UNTIL.match(t))]  # "until the gauge reads 0.3 N": no reading step
             new = self._seg_leaves(toks, sg, ms)
             if _ABORT.search(t):
