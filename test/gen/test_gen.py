@@ -2,7 +2,6 @@
 adapters and training, all on a tiny model built offline (no hub)."""
 import json
 import threading
-from pathlib import Path
 
 import pytest
 
