@@ -415,3 +415,23 @@ def test_the_draft_never_raises_on_cut_mixed_or_shuffled_descriptions(tmp_path):
             for pal in (pals[pal_name], pals[rng.choice(sorted(pals))]):
                 out = draft(text, pal)
                 assert out is None or out.startswith("<root")
+
+
+LIFT = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="ApproachStation"><input_port name="station" type="std::string"/></Action>
+  <Action ID="PressElevatorButton"/>
+  <Condition ID="ContainerFull"/>
+  <Action ID="PickNextItem"/>
+</TreeNodesModel></root>"""
+
+
+def test_a_listed_node_is_mentioned_by_one_word_of_its_own(tmp_path):
+    """ "The available actions are: ..." says which nodes the job uses: one word of a listed node's own is then
+    enough ("call the elevator" for PressElevatorButton, "the bin is full" for ContainerFull); unlisted, not."""
+    pal = _pal(tmp_path, LIFT, "lift.xml")
+    text = 'Approach "lab 4" and call the elevator'
+    assert _drafted(text + '. The available actions are: "ApproachStation", "PressElevatorButton".', pal) == \
+        "Sequence[ApproachStation(station=lab 4) PressElevatorButton ] "
+    assert _drafted(text + ".", pal) == "ApproachStation(station=lab 4) "
+    assert _drafted('Keep going until the bin is full: pick the next item. Use "PickNextItem" and "ContainerFull".', pal) == \
+        "RetryUntilSuccessful(num_attempts=-1)[Sequence[PickNextItem ContainerFull ] ] "

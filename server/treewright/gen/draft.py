@@ -40,7 +40,7 @@ _VERB_GROUPS = [
     {"go", "goto", "move", "drive", "travel", "navigate", "head", "visit", "approach", "reach", "fly", "walk",
      "proceed", "patrol", "roll", "sail", "swim", "transit", "enter", "follow", "cross", "park"},
     {"adjust", "change", "tune", "configure"},
-    {"lower", "down", "descend", "sink"},
+    {"lower", "down", "descend", "sink", "land"},
     {"raise", "up", "lift", "hoist", "ascend", "climb"},
     {"pick", "grasp", "grab", "take", "collect", "fetch", "lift", "get", "retrieve", "gather", "harvest"},
     {"place", "put", "drop", "deposit", "release", "set", "leave", "stow"},
@@ -200,6 +200,7 @@ class NodeWords:
     verb: str | None  # the first word of an action (its verb)
     ports: list = field(default_factory=list)
     outputs: list = field(default_factory=list)  # output port names
+    listed: bool = False  # the description lists it ("The available actions are: ..."): it is to be used
 
 
 def _node_words(palette) -> list[NodeWords]:
@@ -309,9 +310,16 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     # "check if she confirmed": a condition by its one word no other node has, right after a word asking a check
     asked = node.category == "Condition" and n == 1 and unique is not None and toks[i].stem in unique \
         and len(toks[i].stem) >= 5 and any(toks[k].text.lower() in _ASKS for k in range(max(0, i - 3), i))
-    if not full and not nouns_ok and not asked and not (verb_ok and (toks[i].stem == node.verb or len(node.words) <= 2 or n >= 2)):
+    # a node the description lists by its ID is to be used: one word of its own is enough ("call the elevator"
+    # for a listed PressElevatorButton, "the bin is full" for a listed ContainerFull)
+    listed = node.listed and n >= 1 and unique is not None and all(
+        node.words[k] in unique and len(toks[j].text) >= 4 for k, j in got.items()) and (
+        node.category == "Action" or any(toks[k].text.lower() in _ASKS | {"is", "are"} for k in range(max(0, i - 3), i))) \
+        and not (i + 1 < len(toks) and toks[i + 1].kind in ("quoted", "number", "tuple"))  # "to guest "Bo"": a label
+    if not full and not nouns_ok and not asked and not listed and not (
+            verb_ok and (toks[i].stem == node.verb or len(node.words) <= 2 or n >= 2)):
         return None
-    if node.category == "Condition" and not full and not asked:
+    if node.category == "Condition" and not full and not asked and not listed:
         return None
     end = max(got.values())
     leads = verb_ok and got[0] == i
@@ -2298,6 +2306,13 @@ def draft(description: str, palette) -> str | None:
     # "The available actions are: ..." names the palette, not the job (the paper's tasks put it last)
     m = re.search(r"\bthe available actions are\b", text, re.I)
     body = text[: m.start()] if m else text
+    listed = {q.lower() for q in G.quoted_in(text[m.start():])} if m else set()
+    for sent in sentences(text):
+        for part in re.split(r"\s*;\s*", sent):
+            if _is_list_sentence(part, d.names):
+                listed |= {q.lower() for q in G.quoted_in(part)}
+    for nd in d.nodes:
+        nd.listed = nd.name.lower() in listed
     # a written procedure: "1) rinse; 2) foam ..." / "- travel ...; - at each one ...": a step a sentence
     body = G.STEP_MARKER.sub(lambda mm: "\n\x00" + re.sub(r"\D", "", mm.group()) + "\x00", body)
     body = _BULLET.sub("\n", body)
