@@ -382,6 +382,12 @@ IDIOMS = [
     ('records_after_the_stops_give_each_stop_more_values_and_after_verbing_each_adds_a_check_that_aborts', 'LAB',
      'for wells "A1" and "B1": aspirate 5 uL from the well, then mix the well. "A1" is mixed 3 cycles, "B1" is mixed 5 cycles. after mixing each well, check that the tip is seated at 0.2 N; if it is not, abort the whole task as failed.',
      'Sequence[Aspirate(volume_ul=5,well=A1) MixWell(well=A1,cycles=3) Fallback[TipIsSeated(min_force=0.2) AlwaysFailure ] Aspirate(volume_ul=5,well=B1) MixWell(well=B1,cycles=5) Fallback[TipIsSeated(min_force=0.2) AlwaysFailure ] ] '),
+    ('a_failure_that_carries_on_with_the_next_step_recovers_the_failing_step_alone', 'YARD',
+     'for gates "G1" and "G2": drive there, drop the crate and lift crate "K1". Should the drop fail at a gate, sound the horn and carry on with the lifting.',
+     'Sequence[DriveTo(gate=G1) Fallback[DropCrate(gate=G1) SoundHorn ] LiftCrate(crate=K1) DriveTo(gate=G2) Fallback[DropCrate(gate=G2) SoundHorn ] LiftCrate(crate=K1) ] '),
+    ('a_comment_for_list_opens_a_block_until_after_both', 'LAB',
+     '// for wells "A1" then "B1":\n//   aspirate 5 uL -> dispense 5 uL (up to 2 tries)\n// after both wells: eject the tip',
+     'Sequence[Aspirate(volume_ul=5,well=A1) RetryUntilSuccessful(num_attempts=2)[Dispense(volume_ul=5,well=A1) ] Aspirate(volume_ul=5,well=B1) RetryUntilSuccessful(num_attempts=2)[Dispense(volume_ul=5,well=B1) ] EjectTip ] '),
 ]
 
 

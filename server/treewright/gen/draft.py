@@ -169,7 +169,7 @@ def tokens(text: str) -> list[Tok]:
             out.append(Tok("number", m.group("num")))
         elif m.group("word"):
             w = m.group("word")
-            if w.lower() in G.NUMBER_WORDS and w.lower() not in ("one", "once"):
+            if w.lower() in G.NUMBER_WORDS and w.lower() not in ("one", "once", "twice", "thrice"):  # counts, no values
                 out.append(Tok("number", str(G.NUMBER_WORDS[w.lower()]), stem=w.lower()))
             else:
                 out.append(Tok("word", w, stem(w)))
@@ -288,6 +288,9 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
         tj = toks[j]
         if tj.kind == "punct" and tj.text in _BOUNDARY | {".", "!", "?"}:
             break
+        if tj.kind == "quoted" and tj.text != node.name and re.fullmatch(r"[A-Za-z]\w*(?:[A-Z_]\w*)+", tj.text) \
+                and re.search(r"[a-z][A-Z]|_", tj.text):
+            break  # "... close call "ReportJam" with that locker": another step's ID ends this one's words
         if tj.kind == "word" and tj.text.lower() in _BOUND_WORDS:
             break
         if tj.kind == "word" and j not in used:
@@ -690,9 +693,10 @@ _FAILURE = re.compile(r"^(?:and\s+|but\s+)?(?:in case of (?:a |any )?(?:failure|
                       r"|should (?:anything|it|that|this) fail|if (?:anything|something) goes wrong|if any step fails"
                       r"|upon failure|if it does not work|should (?:the |a |an |any )?[a-z][\w -]{0,40}? fail"
                       r"|if (?:the |a |an |any )?[a-z][\w -]{0,40}? (?:fails|goes wrong)|[a-z][\w -]{0,40}? fails$"
-                      r"|if (?:it |they |she |he |that |the [a-z]+ )?still (?:is |are |has |have )?(?:not|never|isn'?t|hasn'?t|hasnt|isnt)"
-                      r"\b[^,;]{0,60})", re.I)  # "if she still hasn't confirmed after that, ..."
-_IF = re.compile(r"^(?:and\s+|then\s+)?(?:if|when(?!\s+(?:it\s+is\s+|all\s+is\s+|everything\s+is\s+|all\s+)?(?:done|finished|complete|completed|over)\b)"
+                      r"|if (?:it |they |she |he |that |the [a-z]+ )?still (?:is |are |has |have |does |do )?(?:not|never|isn'?t|hasn'?t|hasnt|isnt"
+                      r"|won'?t|wont|doesn'?t|doesnt|can'?t|cant|didn'?t|didnt)"
+                      r"\b(?:\s+(?!call\b|do\b|then\b)[a-z0-9]+){0,4})", re.I)  # "if she still hasn't confirmed after that, ..."
+_IF = re.compile(r"^(?:and\s+|then\s+)?(?:if|when(?![^,.;]{0,25}\b(?:done|finished|complete|completed|over)\b)"
                  r"|whenever|in case)\b", re.I)  # "when done, ...": a time, no condition
 _ELSE = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else|if not|if it (?:is|does) not|when not)\b", re.I)
 _IF_SO = re.compile(r"^(?:and\s+|then\s+)?if\s+(?:so|yes|it does|it is|true|that holds|positive|it's|its|they|they're|theyre"
@@ -727,10 +731,11 @@ _NEG_CLAUSE = re.compile(r"\b(?:not|isn'?t|aren'?t|doesn'?t|don'?t|didn'?t|hasn'
 #: a failure that ends only the stop it happens at: "... and moves on to the next pen", "carries on with the next tray"
 _NEXT_ONE = re.compile(r"\b(?:the next|carr(?:y|ies) on|moves? on|goes on|go on|continues?(?: with)?|skips? to)\b", re.I)
 #: after a choice, for both branches
+_CARRY_ON = re.compile(r"\b(?:carr(?:y|ies|ying) on|continues?|goes on|go on) with\b", re.I)
 _EITHER = re.compile(r"^(?:and\s+|then\s+)?(?:in both cases|in either case|either way|regardless|in any case|whatever happens)\b", re.I)
 #: what ends the steps of a "for each X below:" block
-_BLOCK_END = re.compile(r"^(?:after|once|when)\b.*\b(?:done|finished|complete|completed|over|all)\b|^(?:finally|lastly|at the end"
-                        r"|in the end|after (?:all|the last)|when all)\b", re.I)
+_BLOCK_END = re.compile(r"^(?:after|once|when)\b.*\b(?:done|finished|complete|completed|over|all|both|last|each)\b"
+                        r"|^(?:finally|lastly|at the end|in the end|after (?:all|the last|both)|when all)\b", re.I)
 #: a cap on the loop before: "at most 5 pulls", "max 6 checks", "no more than 4 tries"
 _CAP = re.compile(r"\b(?:at most|up to|no more than|a maximum of|max\.?|maximum)\s+" + G.COUNT + r"\s+[a-z]+", re.I)
 _GIVE_UP = re.compile(r"\b(?:giv(?:e|es|ing) up|mov(?:e|es|ing) on|skip(?:s|ping)?|carr(?:y|ies|ying) on|go(?:es)? on)\b", re.I)
@@ -827,6 +832,11 @@ class _Draft:
     def sentence(self, text: str) -> None:
         if self.block is not None and _BLOCK_END.match(text):
             self.close_block()
+            lead = re.match(r"^[^:\"]{0,60}:\s*", text)
+            if lead:  # "after both wells: eject the tip": the time clause names no step
+                text = text[lead.end():]
+                if not text:
+                    return
         if _ELSE.match(text) and not _ELSE_IF.match(text) and self._else_targets():
             # "If the print is finished, ... . Otherwise, it flags the printer ...": the choice of the sentence
             # before (at each stop: every stop's) gets this sentence as its otherwise branch
@@ -1021,8 +1031,10 @@ class _Draft:
             first = ms[0].start if ms else len(toks)
             early = [i for i in range(first) if toks[i].kind in ("quoted", "number", "tuple") and i not in cue_nums
                      and toks[i].text.lower() not in self.names]
+            listed = set(run_head) | {i for i in vals if toks[i].kind in ("quoted", "tuple")} if len(
+                [i for i in vals if toks[i].kind in ("quoted", "tuple")]) >= 2 else set(run_head)
             self.globals += [(toks, i) for i in sorted(set(early) | (set(vals) if summary else set()))
-                             if not _is_count(toks, i)]
+                             if not _is_count(toks, i) and i not in listed]  # a list is stops, not the job's value
         self.n_sent += 1
         self._build(toks, segs, (toks, stops) if len(stops) >= 2 else None)
 
@@ -1337,10 +1349,14 @@ class _Draft:
                     kids = kids + sent
                 loop.children = [seq(kids)]
                 sent = []
-        if each is not None and not sent and not stops and self.block is None and (
+        if each is not None and not sent and self.block is None and (
                 re.search(r"\b(?:below|following)\b", first) or (toks and toks[-1].text == ":")):
-            # "for each trellis below, in this order:" and the steps in the sentences after it
-            self.block = (each.group(1) or each.group(2), len(self.items), len(self.pending_values))
+            # "for each trellis below, in this order:" / "// for shelves "QA-76" then "QA-78":" and the steps in the
+            # sentences after it
+            npend = len(self.pending_values)
+            if stops:
+                self.pending_values.append(stops)
+            self.block = (each.group(1) or each.group(2), len(self.items), npend)
         elif each is not None:
             sent = self._each(each.group(1) or each.group(2), sent, stops)
             self.each_open = any(x.stop for x in sent + self.items)
@@ -1351,8 +1367,12 @@ class _Draft:
                         (not failing and self._wrap_named(host, fail_words, rec_retry)):
                     break
         whole = " ".join(sg.text for sg in segs)
+        rest = not _CARRY_ON.search(whole) or bool(re.search(r"\bthe next\b", whole, re.I))
+        if rec and not rest:
+            # "... and carries on with the seat wiping": the steps it carries on with are no part of the recovery
+            rec = [x for x in rec if x.tag not in _tags(self.items + sent) or x.tag in failing] or rec
         if rec and rec_scope == "job" and _NEXT_ONE.search(whole) and (
-                self._recover_each(self.items, failing, rec) | self._recover_each(sent, failing, rec)):
+                self._recover_each(self.items, failing, rec, rest) | self._recover_each(sent, failing, rec, rest)):
             rec = []  # "if dispensing fails at a pen, sound the alarm and move on to the next pen": per stop
         if rec:
             if rec_scope == "sentence" and sent:
@@ -1644,12 +1664,16 @@ class _Draft:
             out.append(_stop_group(b))
         return out
 
-    def _recover_each(self, items: list[Node], tags: set[str], rec: list[Node]) -> bool:
+    def _recover_each(self, items: list[Node], tags: set[str], rec: list[Node], rest: bool = True) -> bool:
         """The recovery after each failing step the clause names (else after each stop of the list), with that
-        step's values where the recovery's steps have such ports ("puts that tray back")."""
-        def fit(x: Node) -> Node:
+        step's values (and its stop's) where the recovery's steps have such ports ("puts that tray back").
+        ``rest``: the failing step and the rest of its stop ("... and move on to the next one"), else the failing
+        step alone ("... and carries on with the seat wiping")."""
+        def fit(x: Node, stop: Node | None = None) -> Node:
             r = _copy(rec)
             given = dict(_leaves([x])[0].attrs) if _leaves([x]) else {}
+            if stop is not None and _leaves([stop]):
+                given = {**_leaves([stop])[0].attrs, **given}
             self._fit_stop(r, given, 0, 1)
             return Node("Fallback", {}, [x, seq(r)])
         hit = False
@@ -1664,10 +1688,11 @@ class _Draft:
             if at is not None:
                 # "plug in (up to 3 tries), then charge ...; if plugging still fails, notify the owner and move on":
                 # the failing step and the rest of its stop, then the recovery
-                it.children[at:] = [fit(seq(it.children[at:]))]
+                end = len(it.children) if rest else at + 1
+                it.children[at:end] = [fit(seq(it.children[at:end]), it)]
                 hit = True
             elif it.children and it.tag != "Fallback":
-                hit = self._recover_each(it.children, tags, rec) or hit
+                hit = self._recover_each(it.children, tags, rec, rest) or hit
             elif not it.children and it.tag in tags:
                 items[k] = fit(it)
                 hit = True
