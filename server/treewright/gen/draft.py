@@ -14,8 +14,13 @@ would and builds the idioms' trees from the palette:
   written once per value;
 - **structure**: "up to N attempts" → RetryUntilSuccessful; "repeat N times" / "N times" → Repeat;
   "if C, A; otherwise B" → IfThenElse; "if C, A" → Fallback(Inverter(C), A); "A until C" → a
-  RetryUntilSuccessful(-1) over A then C; "in case of failure / if anything fails, R" → Fallback(the
-  job, R); "at each X, ..." → the steps once per stop of the list before it.
+  RetryUntilSuccessful(-1) over A then C; "in case of failure / should X fail, R" → Fallback(X or the
+  job, R); "at each X, ..." → the steps once per stop of the list before it;
+- **lists**: bare lists ("beds 3, 6 and 11"), records ("P1" gets 120 kg, ...), ``|`` tables and values per
+  stop give each stop its values; "do the same at ..." and "repeat (1)-(2) for row 4" write steps again;
+- **what is no step**: the robot's name, a summary or title, a place, an action said not to be done.
+
+The README (Generation, item 2) lists the idioms one by one; ``test/gen/test_draft.py`` has one case each.
 
 ``draft(description, palette)`` gives the tree's XML, or None when the words name no palette node.
 The draft is never the only candidate: the search ranks it with the model's trees (validator,
