@@ -1,30 +1,22 @@
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
   <BehaviorTree ID="MainTree">
     <Sequence>
-      <MoveTo location="Cell 1"/>
-      <Pick from="station" item="Gear"/>
-      <Drop to="tray"/>
+      <Drop to="Home"/>
+      <Drop to="Cell 1"/>
+      <Pick from="Gear" item="Press"/>
+      <EmptyTray/>
       <MoveTo location="Cell 2"/>
-      <Pick from="station" item="Housing"/>
-      <Drop to="tray"/>
+      <Pick from="Housing" item="Press"/>
+      <EmptyTray/>
       <MoveTo location="Bench"/>
-      <Pick from="station" item="Gear"/>
-      <Drop to="tray"/>
-      <MoveTo location="Home"/>
-      <Pick from="station" item="Gear"/>
-      <Drop to="tray"/>
-      <MoveTo location="Press"/>
+      <MoveTo location="Gear"/>
+      <MoveTo location="Housing"/>
       <ActivateProcess/>
-      <MoveTo location="Bench"/>
-      <Pick from="station" item="Gear"/>
-      <Drop to="tray"/>
-      <MoveTo location="Home"/>
-      <Pick from="station" item="Housing"/>
-      <Drop to="tray"/>
-    <Sequence>
+      <Pick from="Bench" item="Press"/>
+      <Drop to="Home"/>
+      <EmptyTray/>
       <MoveTo location="Home"/>
       <EmptyTray/>
     </Sequence>
-  </Sequence>
-</BehaviorTree>
+  </BehaviorTree>
 </root>
