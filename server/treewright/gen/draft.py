@@ -735,8 +735,9 @@ _NEG_CLAUSE = re.compile(r"\b(?:not|isn'?t|aren'?t|doesn'?t|don'?t|didn'?t|hasn'
                          r"|wrong|missing|too (?:low|high|much|little))\b", re.I)
 #: a failure that ends only the stop it happens at: "... and moves on to the next pen", "carries on with the next tray"
 _NEXT_ONE = re.compile(r"\b(?:the next|carr(?:y|ies) on|moves? on|goes on|go on|continues?(?: with)?|skips? to)\b", re.I)
-#: after a choice, for both branches
+#: a failure after which the job carries on with its next step: the recovery covers the failing step alone
 _CARRY_ON = re.compile(r"\b(?:carr(?:y|ies|ying) on|continues?|goes on|go on) with\b", re.I)
+#: after a choice, for both branches
 _EITHER = re.compile(r"^(?:and\s+|then\s+)?(?:in both cases|in either case|either way|regardless|in any case|whatever happens)\b", re.I)
 #: what ends the steps of a "for each X below:" block
 _BLOCK_END = re.compile(r"^(?:after|once|when)\b.*\b(?:done|finished|complete|completed|over|all|both|last|each)\b"
@@ -809,7 +810,11 @@ class _Draft:
         self.step: str | None = None  # the number of the procedure's step being read
         self.steps: dict[str, list[Node]] = {}  # its steps' trees by number ("repeat (1)-(2) for row 4")
         self.last_sent: list[Node] = []  # the trees the sentence before made ("do the same at ...")
+        self.byname = {n.name: n for n in self.nodes}
+        self.moves = {n.name for n in self.nodes if n.verb in _SYN.get("go", ())}  # the palette's moving actions
         self.port_nouns = {stem(p.name.lower()) for n in self.nodes for p in n.ports}
+        #: a port's name or its last word: "3 cycles" is a value where a port is named "cycles", no repeat
+        self.repeat_ports = {stem(w) for n in self.nodes for p in n.ports for w in [p.name.lower()] + name_words(p.name)[-1:]}
         self.block: tuple | None = None  # an open "for each X below:" (noun, where its steps begin, pending lists)
 
     def leaves(self, toks, ms: list[Mention]) -> list[Node]:
@@ -1213,7 +1218,7 @@ class _Draft:
                         continue
                     cur = br[mode]
                     body = cur[max(last[mode], open_from if mode == "main" else 0):] or cur[-1:]
-                    moves = {nd.name for nd in self.nodes if nd.verb in _SYN.get("go", ())}
+                    moves = self.moves
                     while len(body) > 1 and body[0].tag in moves and not body[0].children:
                         body = body[1:]  # "drive to "X" and drop bikes until ...": the robot goes there once
                     loop = Node("RetryUntilSuccessful", {"num_attempts": G.count_value(n) if (cue and retry) else "-1"},
@@ -1322,10 +1327,10 @@ class _Draft:
         if guard is not None:
             sent.append(Node("Fallback", {}, [guard, seq(br["else"])]) if br["else"] else guard)
         if cond is not None:
-            _there(br["else"], self.nodes)
+            _there(br["else"], self.byname)
             for c0, t0 in reversed(chain + [(cond, br["then"])]):
                 self._then_takes(c0, t0)
-                _there(t0, self.nodes)
+                _there(t0, self.byname)
                 if br["else"] or else_seen:
                     node = Node("IfThenElse", {}, [c0, seq(t0) if t0 else Node("AlwaysSuccess"),
                                                    seq(br["else"]) if br["else"] else Node("AlwaysSuccess")])
@@ -1418,7 +1423,7 @@ class _Draft:
             return False
         toks = tokens(text[m.end():])
         vals = [i for i, t in enumerate(toks) if t.kind in ("quoted", "number", "tuple") and t.text.lower() not in self.names]
-        made = [_copy(src)] if not vals else [_with_value(_copy(src), toks, i, self.nodes) for i in vals]
+        made = [_copy(src)] if not vals else [_with_value(_copy(src), toks, i, self.byname) for i in vals]
         made = [x for x in made if x is not None]
         for items in made:
             self.items.extend(items)
@@ -1429,10 +1434,9 @@ class _Draft:
 
     def _repeats(self, text: str):
         """The repeat cues of the text; "3 cycles" is a value where a palette port is named "cycles"."""
-        ports = {stem(w) for n in self.nodes for p in n.ports for w in [p.name.lower()] + name_words(p.name)[-1:]}
         for mm in _REPEAT.finditer(text):
             words = mm.group().split()
-            if len(words) == 2 and stem(words[1]) in ports:
+            if len(words) == 2 and stem(words[1]) in self.repeat_ports:
                 continue
             yield mm
 
@@ -1447,7 +1451,7 @@ class _Draft:
         s = stem(noun)
         if s in _LOOP_STEPS:
             return True  # "after each step", "after every pass"
-        byname = {n.name: n for n in self.nodes}
+        byname = self.byname
         return any(lf.tag in byname and any(same_word(s, w) for w in byname[lf.tag].words) for lf in _leaves([loop]))
 
     def _else_targets(self) -> list[tuple[list[Node], Node | None]]:
@@ -1469,8 +1473,8 @@ class _Draft:
         inner = c0.children[0] if c0.tag == "Inverter" and c0.children else c0
         if not inner.attrs:
             return
-        byname = {nd.name: nd for nd in self.nodes}
-        moves = {nd.name for nd in self.nodes if nd.verb in _SYN.get("go", ())}
+        byname = self.byname
+        moves = self.moves
         for lf in _top_leaves(then):
             nd = byname.get(lf.tag)
             if nd is None:
@@ -1639,7 +1643,7 @@ class _Draft:
             return [self._record_stop(body, ptoks, [v] + extras.get(v, []), k, len(vals)) for k, v in enumerate(vals)]
         tok = ptoks[vals[0]]
         s = stem(noun) if noun else ""
-        byname = {n.name: n for n in self.nodes}
+        byname = self.byname
         inside = [lf for lf in _top_leaves(body) if lf.tag in byname and _takes(byname[lf.tag], tok)]
         inside.sort(key=lambda lf: (not any(same_word(s, w) for w in byname[lf.tag].words),
                                     byname[lf.tag].verb not in _SYN.get("go", ()), bool(lf.attrs)))
@@ -1735,7 +1739,7 @@ class _Draft:
         return _stop_group(b)
 
     def _fill_record(self, b: list[Node], toks: list[Tok], rec: list[int]) -> dict:
-        byname = {nd.name: nd for nd in self.nodes}
+        byname = self.byname
         given: dict = {}
         order = sorted(rec, key=lambda i: -max((_affinity(p, _context(toks, i)) for lf in _leaves(b)
                                                for p in (byname[lf.tag].ports if lf.tag in byname else [])), default=0))
@@ -1761,7 +1765,7 @@ class _Draft:
         """One stop's steps: its value also goes to the other steps with a port of that name ("at each printer,
         move there, check "printFinished"" → printer on both), and a step written once per stop ("12 sets on
         4B, 8 sets on 5A and 15 sets on 6C") keeps the k-th of its n values."""
-        byname = {nd.name: nd for nd in self.nodes}
+        byname = self.byname
         for x in _leaves(items):
             nd = byname.get(x.tag)
             for pn, pv in given.items():
@@ -1799,11 +1803,11 @@ class _Draft:
         if self.block is not None:
             self.close_block()
         with_values = {lf.tag for lf in _leaves(self.items) if lf.attrs}
-        self.items = _prune(self.items, {n.name: n for n in self.nodes}, with_values)
+        self.items = _prune(self.items, self.byname, with_values)
         if not self.items:
             return None
         # a value of a sentence that named no node goes to a port its words name ("patient "P-0457"" → patient_id)
-        byname = {n.name: n for n in self.nodes}
+        byname = self.byname
         for toks, i in self.orphans:
             ctx = _context(toks, i)
             target = None
@@ -1883,10 +1887,9 @@ def _same_thing(items: list[Node], byname: dict) -> None:
             seen.append(lf)
 
 
-def _there(items: list[Node], nodes: list[NodeWords]) -> None:
+def _there(items: list[Node], byname: dict) -> None:
     """ "drive to the overflow zone "OF-1" and set it down there": in one branch, a bare step with a port of the
     name an earlier step of the branch has a value for takes that value."""
-    byname = {nd.name: nd for nd in nodes}
     seen: dict = {}
     for lf in _top_leaves(items):
         nd = byname.get(lf.tag)
@@ -2016,10 +2019,9 @@ def _before_keep(toks: list[Tok], sg: Seg, ms: list[Mention], new: list[Node]) -
     return min(k, len(new))
 
 
-def _with_value(items: list[Node], toks: list[Tok], i: int, nodes: list[NodeWords]) -> list[Node] | None:
+def _with_value(items: list[Node], toks: list[Tok], i: int, byname: dict) -> list[Node] | None:
     """The steps with value i in place of the one of its kind they had: the leaf port that fits it best (a port
     its words name: "for row 4" → ``row``), and every leaf with that port and that old value."""
-    byname = {n.name: n for n in nodes}
     t = toks[i]
     ctx = _context(toks, i)
     best = None
