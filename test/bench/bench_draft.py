@@ -15,6 +15,7 @@ import argparse
 import json
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -60,6 +61,22 @@ def main() -> int:
     print(f"{out['cases']} descriptions: draft median {out['draft_ms']['median']} ms (max {out['draft_ms']['max']}), "
           f"coverage of it median {out['coverage_ms']['median']} ms (max {out['coverage_ms']['max']}); "
           f"draft / coverage median {out['draft_over_coverage']['median']}x")
+    # the largest input the draft takes (draft.MAX_CHARS characters on a MAX_NODES-node palette): its worst case
+    from treewright.gen.draft import MAX_CHARS, MAX_NODES
+    nodes = "".join(f'<Action ID="DoTask{i}Step"><input_port name="p{i}" type="std::string"/></Action>'
+                    for i in range(MAX_NODES - 4))
+    with tempfile.TemporaryDirectory() as tmp:
+        f = Path(tmp) / "big.xml"
+        f.write_text('<root BTCPP_format="4"><TreeNodesModel>' + nodes + '<Action ID="MoveToTree"><input_port '
+                     'name="tree" type="int"/></Action><Action ID="SprayTree"><input_port name="ml" type="double"/>'
+                     '</Action><Condition ID="BinIsFull"/><Action ID="PickFruit"/></TreeNodesModel></root>')
+        big = Palette("4").with_models(list(BP.resolve([str(f)])[0].user.values()))
+    text = ('Visit trees 4, 9 and 12. At each tree, drive there, pick fruit until the bin is full, and spray 5 ml; '
+            'if the bin is full, do task 7 step with "x". ' * 60)[:MAX_CHARS]
+    t0 = time.perf_counter()
+    draft(text, big)
+    out["largest_s"] = round(time.perf_counter() - t0, 2)
+    print(f"the largest input ({len(text)} characters, {len(big.user)} nodes): {out['largest_s']} s")
     if a.json:
         Path(a.json).write_text(json.dumps(out, indent=1))
     return 0
