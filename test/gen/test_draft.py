@@ -204,6 +204,19 @@ YARD = """<root BTCPP_format="4"><TreeNodesModel>
   <Action ID="LiftCrate"><input_port name="crate" type="std::string"/></Action>
 </TreeNodesModel></root>"""
 
+WARD = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="DriveToRoom"><input_port name="room" type="std::string"/></Action>
+  <Condition ID="RoomIsEmpty"><input_port name="room" type="std::string"/></Condition>
+  <Action ID="WaitSeconds"><input_port name="seconds" type="double"/></Action>
+  <Action ID="MistSurface"><input_port name="room" type="std::string"/><input_port name="seconds" type="double"/></Action>
+  <Action ID="WipeSurface"><input_port name="room" type="std::string"/></Action>
+  <Action ID="LogIssue"><input_port name="room" type="std::string"/><input_port name="note" type="std::string"/></Action>
+  <Action ID="HandOverTray"><input_port name="window" type="std::string"/></Action>
+  <Action ID="PickTray"/>
+  <Condition ID="TrayOnShelf"/>
+  <Action ID="BeepTwice"/>
+</TreeNodesModel></root>"""
+
 IDIOMS = [
     ('a_sequence_with_values_on_the_ports_their_words_name', 'KITCHEN',
      'Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"',
@@ -388,6 +401,21 @@ IDIOMS = [
     ('a_comment_for_list_opens_a_block_until_after_both', 'LAB',
      '// for wells "A1" then "B1":\n//   aspirate 5 uL -> dispense 5 uL (up to 2 tries)\n// after both wells: eject the tip',
      'Sequence[Aspirate(volume_ul=5,well=A1) RetryUntilSuccessful(num_attempts=2)[Dispense(volume_ul=5,well=A1) ] Aspirate(volume_ul=5,well=B1) RetryUntilSuccessful(num_attempts=2)[Dispense(volume_ul=5,well=B1) ] EjectTip ] '),
+    ('a_wait_and_check_again_until_it_holds_is_a_loop_on_the_check_with_the_wait_between', 'WARD',
+     "go to room \"R4\" first. then check if the room is empty, and if its not wait 15 s and check again, keep doing that until it is empty.",
+     'Sequence[DriveToRoom(room=R4) RetryUntilSuccessful(num_attempts=-1)[Fallback[RoomIsEmpty(room=R4) ForceFailure[WaitSeconds(seconds=15) ] ] ] ] '),
+    ('n_rounds_of_gerunds_repeats_them_all_and_a_failure_in_the_x_part_recovers_those_steps', 'WARD',
+     "drive to room \"R4\". do 3 rounds of misting the surface for 5 s and then wiping the surface. if anything goes wrong in the mist/wipe part just log an issue saying \"surface not done\"",
+     'Sequence[DriveToRoom(room=R4) Fallback[Repeat(num_cycles=3)[Sequence[MistSurface(seconds=5,room=R4) WipeSurface(room=R4) ] ] LogIssue(note=surface not done,room=R4) ] ] '),
+    ('if_not_does_the_step_skip_it_lets_the_part_fail_and_last_is_an_adverb', 'WARD',
+     "first check theres a tray on the shelf, if not pick a tray. then mist the surface for 4 s and wipe the surface, if anything goes wrong in the surface part just skip it. last hand the tray out at window \"W2\"",
+     'Sequence[Fallback[TrayOnShelf PickTray ] ForceSuccess[Sequence[MistSurface(seconds=4) WipeSurface ] ] HandOverTray(window=W2) ] '),
+    ('rounds_of_a_gerund_end_at_a_step_that_is_no_gerund_and_a_name_carries_forward_only', 'WARD',
+     "do 2 rounds of misting the surface for 3 s, then drive to room \"R9\".",
+     'Sequence[Repeat(num_cycles=2)[MistSurface(seconds=3) ] DriveToRoom(room=R9) ] '),
+    ('a_lowercase_code_is_a_name_and_saying_gives_the_text_port', 'WARD',
+     "drive to room east-4, wipe the surface, then log an issue saying \"done\".",
+     'Sequence[DriveToRoom(room=east-4) WipeSurface(room=east-4) LogIssue(note=done,room=east-4) ] '),
 ]
 
 

@@ -65,6 +65,7 @@ _VERB_GROUPS = [
     {"stop", "halt", "abort", "cancel", "freeze", "cut", "end", "terminate"},
     {"spray", "rinse", "hose", "squirt"},
     {"tamp", "firm", "compact", "press"},
+    {"serve", "hand", "deliver", "give", "present", "offer"},
 ]
 _SYN: dict[str, set[str]] = {}
 #: words that stand for a verb only after its noun ("blade up"), never alone ("picks up a tip")
@@ -152,7 +153,7 @@ class Tok:
 _TOKEN = re.compile(
     r'"(?P<q1>[^"\n]{1,200})"|\u201c(?P<q2>[^\u201d\n]{1,200})\u201d|(?<![A-Za-z0-9])\'(?P<q3>[^\'\n]{1,200})\'(?![A-Za-z0-9])'
     r"|\((?P<tup>\s*-?\d+(?:\.\d+)?(?:\s*,\s*-?\d+(?:\.\d+)?){1,3}\s*)\)"
-    r"|(?P<code>(?<![A-Za-z0-9_])(?:[A-Z]{1,3}-?\d{1,4}[A-Za-z]?|\d{1,3}[A-Z])(?![A-Za-z0-9_-]))"
+    r"|(?P<code>(?<![A-Za-z0-9_])(?:[A-Z]{1,3}-?\d{1,4}[A-Za-z]?|\d{1,3}[A-Z]|[A-Za-z]{1,10}-\d{1,4}[A-Za-z]?)(?![A-Za-z0-9_-]))"
     r"|(?P<num>(?<![A-Za-z0-9_.])-?\d+(?:\.\d+)?(?![A-Za-z]))"
     r"|(?P<word>[A-Za-z][A-Za-z0-9_']*(?:-\d[A-Za-z0-9]*)*)"
     r"|(?P<punct>->|=>|[,;:.!?()])")
@@ -274,11 +275,15 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
         return None  # "the crawler withdraws": a noun made of the verb names the robot
     nxt = " ".join(x.text.lower() for x in toks[i + 1:i + 3])
     if t.kind == "word" and t.stem in _SYN.get("go", ()) | {"carry", "keep"} and (
-            nxt.startswith("on") or nxt in ("straight on", "right on") or nxt.startswith("ahead")):
+            nxt.startswith("on") or nxt in ("straight on", "right on") or nxt.startswith("ahead")
+            or nxt.split(" ")[0] in ("wrong", "well", "badly", "smoothly", "fine", "awry", "missing")):
         return None  # "moves on to the next printer", "go on": the job goes on, the robot makes no move
+    # "the next stop", "to the first drop": a determiner makes the verb a noun ("last hand the cup out": an adverb)
+    det = i > 0 and (toks[i - 1].text.lower() in ("the", "a", "an", "this", "that", "each", "every", "another") or (
+        toks[i - 1].text.lower() in ("next", "last", "first") and i > 1 and toks[i - 2].kind == "word"
+        and toks[i - 2].text.lower() not in _CONNECTORS))
     if first is None and node.verb is not None and t.stem in _synonyms(node.verb) and t.stem not in _PARTICLES \
-            and not (i > 0 and toks[i - 1].text.lower() in ("the", "a", "an", "this", "that", "next", "each", "every",
-                                                           "another", "last", "first")):
+            and not det:
         if i + 1 < len(toks) and toks[i + 1].kind in ("quoted", "number", "tuple") and not _takes(node, toks[i + 1]):
             return None  # "drives to dock "D4"": a noun naming the value after it, which this node cannot take
         if t.text.lower().endswith("ing") and i > 0 and toks[i - 1].text.lower() in ("of", "with", "for", "some", "no"):
@@ -420,7 +425,9 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
             if toks[j].kind == "punct":
                 return False  # "if it is not, records ...": the negation is the clause's before
             if toks[j].text.lower() in _NOT_DONE:
-                return True
+                # "if not, place a cup there", "if its not wait 10 s": the if-clause's negation, the step is done
+                return not (toks[j].text.lower() in ("not", "no") and any(
+                    toks[x].text.lower() in ("if", "when", "otherwise", "else") for x in range(max(0, j - 3), j)))
         return False
     # ""CrawlTo" the seam start at (12.5, -3.2)", "records the gallery with "LogStatus"": a noun alone next to a
     # quoted ID, with no boundary between, is that step's object
@@ -435,13 +442,27 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
                                         or toks[j].text.lower() in ("then", "and") for j in range(lo + 1, hi)):
                 return True
         return False
+    # "send a fault report saying "panel cleaning failed"": a say-verb's gerund before a quoted text, after a step
+    # that takes text, gives that step its text (no step of its own)
+    def _quoting(k: int, m: Mention) -> bool:
+        if not m.syn or m.start != m.end or not toks[m.start].text.lower().endswith("ing") or \
+                m.end + 1 >= len(toks) or toks[m.end + 1].kind != "quoted" or k == 0:
+            return False
+        prev = out[k - 1]
+        return prev.node is not m.node and m.start - prev.end <= 8 and any(
+            _port_kind(p) == "string" for p in prev.node.ports) and not any(
+            toks[j].kind == "punct" and toks[j].text in _BOUNDARY | {".", "!", "?"} for j in range(prev.end + 1, m.start))
     out = [m for k, m in enumerate(out) if not _label(m) and not _robot(m) and not _place(m) and not _not_done(m)
-           and not _object(k, m)]
+           and not _object(k, m) and not _quoting(k, m)]
     merged: list[Mention] = []
     for m in out:
         prev = merged[-1] if merged else None
         if prev is not None and prev.node is m.node and m.nouns_only:
             continue  # ""scanBarcode" (it outputs the barcode, ...)": the same step again
+        if prev is not None and prev.node is m.node and m.start - prev.end <= 2 and not any(
+                toks[k].kind == "punct" or toks[k].text.lower() in ("and", "then", "or") for k in range(prev.end + 1, m.start + 1)):
+            merged[-1] = Mention(m.node, prev.start, m.end, max(prev.score, m.score), prev.negated or m.negated)
+            continue  # "send a fault report": one step, its words split by another's
         if prev is not None and prev.node is m.node and not any(
                 toks[k].kind == "punct" and toks[k].text in (",", ";", ":") for k in range(prev.end, m.start)) \
                 and ((toks[m.start].kind == "quoted") != (toks[prev.start].kind == "quoted")) and m.start - prev.end <= 12:
@@ -550,11 +571,22 @@ def _context(toks: list[Tok], i: int) -> set[str]:
         if 0 <= k < len(toks) and toks[k].kind == "word":
             out.add(toks[k].stem)
             out.add(toks[k].text.lower())
+            if k < i:
+                out.add("<" + toks[k].text.lower())  # a word before the value ("saying "X""), not its unit
     return out
+
+
+#: a port for free text, and the words that give it its value ("saying "X"", "with the note "Y"")
+_TEXT_PORTS = {"message", "msg", "text", "note", "reason", "comment", "description", "info", "details", "remark"}
+_TEXT_WORDS = {"saying", "says", "say", "said", "text", "message", "note", "reason", "reading", "reads", "comment",
+               "words", "remark"}
+_TEXT_BEFORE = {"<" + w for w in _TEXT_WORDS}
 
 
 def _affinity(p, ctx: set[str]) -> float:
     ws = {stem(w) for w in name_words(p.name)} | {w for w in name_words(p.name)}
+    if ws & _TEXT_PORTS and ctx & _TEXT_BEFORE:
+        return 1.0
     return 1.0 if ws & ctx else 0.0
 
 
@@ -748,6 +780,9 @@ _GIVE_UP = re.compile(r"\b(?:giv(?:e|es|ing) up|mov(?:e|es|ing) on|skip(?:s|ping
 #: "keep doing the wait-and-check", "repeat that": the steps just written are the loop's body
 _KEEP_REF = re.compile(r"\b(?:keep|keeps|repeat|repeats|redo|continue)\b.*\b(?:doing|this|that|these|those|the|it|them|both)\b", re.I)
 _FOLLOWING = re.compile(r"\b(?:repeat(?:s|ing)?|do(?:es|ing)?|perform(?:s|ing)?|keep(?:s)? doing)\s+the following\b", re.I)
+#: a recovery that lets the failing steps go: "just skip it", "ignore it and carry on"
+_SKIP = re.compile(r"\b(?:skip|skips|ignore|ignores|carr(?:y|ies) on|move on|moves on|keep going|keeps going|go on|goes on"
+                   r"|continue|continues|never mind|no matter|doesn'?t matter)\b", re.I)
 _ABORT = re.compile(r"\b(?:abort|fail|end|stop)s?\s+(?:the\s+)?(?:whole\s+|entire\s+)?(?:task|job|mission|run|tree)(?:\s+as\s+failed)?\b"
                     r"|\bas failed\b", re.I)
 _RETRIED = re.compile(r"\b(?:retried|re-?tried|repeated|tried again|attempted again|redone)\b", re.I)
@@ -1062,10 +1097,13 @@ class _Draft:
         rec_retry = None
         fail_words: list[str] = []  # "should the scan fail": the words naming the failing step
         fail_vals: list[str] = []  # "if anything goes wrong on the drive to C3": the failing step's value
+        rec_text = ""  # the words of the recovery ("just skip it")
         lead = None  # "Repeat 20 times: ...": the rest of the sentence is repeated
         branch_lead: dict[str, tuple] = {}  # the same inside a branch or after a step: its items from there on
         redo = None  # "if the panel isnt clean, redo the pass + check, at most 3 tries": the retry's count
         until_cond, until_from = None, 0  # "Repeat until C: A, B"
+        wait_loop = None  # "if its not, wait 10 s and check again (until it is)": the check's loop, its cap
+        gerunds = None  # "2 rounds of spraying ... and then wiping": the branch whose rounds take the gerunds after
         first = segs[0].text if segs else ""
         each, before_each, is_first = _EACH.match(first), _BEFORE_EACH.match(first), bool(_FIRST.match(first))
         if each is None and stops and _FOR_LIST.match(first):
@@ -1085,6 +1123,20 @@ class _Draft:
             if cue and si + 1 < len(segs) and not sg.mentions and not sg.ellipsis and _opens(toks, sg):
                 branch_lead[mode] = (retry, n, len(br[mode]))  # "if so, do 5 rounds of: A, then B": A and B repeated
                 continue
+            if cue and not retry and mode not in branch_lead and re.match(r"\s+of\b", t[cue.end():]) and sg.mentions \
+                    and all(m.start >= _cue_token(toks, sg, cue.end()) for m in sg.mentions) \
+                    and any(s2.mentions for s2 in segs[si + 1:]):
+                # "do 2 rounds of spraying the panel for 4 s and then wiping it": the steps after "of" (the gerunds)
+                # are repeated
+                branch_lead[mode] = (retry, n, len(br[mode]))
+                gerunds = mode
+                cue = None
+            elif gerunds is not None and si and mode == gerunds and mode in branch_lead and not re.match(
+                    r"^(?:(?:and|then|,)\s+)*[a-z]+ing\b", t, re.I):
+                r0, n0, at0 = branch_lead.pop(mode)  # "..., then come home": no step of the rounds
+                if br[mode][at0:]:
+                    br[mode][at0:] = [self._wrap(br[mode][at0:], r0, n0)]
+                gerunds = None
             fail = _FAILURE.match(t)
             if fail or (_IF.match(t) and _FAILS.search(t)):
                 rec_scope = "sentence" if br["main"] else "job"
@@ -1100,6 +1152,7 @@ class _Draft:
                                and toks[i].text.lower() not in _STOP and _char_at(sg, toks, i) < after]
                 fail_vals += [toks[i].text for i in sg.toks if toks[i].kind in ("quoted", "number")
                               and toks[i].text.lower() not in self.names and _char_at(sg, toks, i) < after]
+                rec_text += " " + t[after:]
                 continue
             if cond is not None and _EITHER.match(t):
                 mode = "after"  # "in both cases ...", "either way ...": no branch's
@@ -1124,6 +1177,12 @@ class _Draft:
                     got = self._seg_leaves(toks, sg)
                     br["else"].extend([self._wrap(got, retry, n)] if (cue and got) else got)  # "otherwise do 2 rounds of A"
                     continue
+            if wait_loop is not None and mode == "then" and (_KEEP_REF.search(t) or _UNTIL.match(t) or _CAP.search(t)) \
+                    and all(m.node.name == _leaves([cond])[0].tag for m in sg.mentions):
+                cap = _CAP.search(t) or _RETRY.search(t)
+                if cap:  # "..., keep doing that until it is free (at most 6 checks)"
+                    wait_loop = G.count_value(cap.group(1))
+                continue  # the loop the check-again made
             if _IF.match(t):
                 about_check = False
                 cms = [m for m in sg.mentions if m.node.category == "Condition"]
@@ -1158,6 +1217,8 @@ class _Draft:
                         not (about_check and ends and not _IF_SO.match(t))
                         or any(toks[j].kind == "quoted" for j in range(m.start, m.end + 1)))]
                     br["then"].extend(self._seg_leaves(toks, sg, keep))  # "if someone sprayed them, ring ...": words about the check
+                    if _AGAIN.search(t) and br["then"] and _WAIT.search(t):
+                        wait_loop = "-1"  # "if its not, wait 10 s and check again": wait between checks until it holds
                     continue
             ms = [m for m in sg.mentions if (not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[min(2, len(sg.toks) - 1)])
                   and not (m.weak and _UNTIL.match(t))]  # "until the gauge reads 0.3 N": no reading step
@@ -1228,6 +1289,8 @@ class _Draft:
                     if mode == "main":
                         open_from = len(cur)
                     continue
+            if mode == "recovery":
+                rec_text += " " + t
             cur = br[mode]
             cap = _CAP.search(t)
             loop = cur[-1] if cur else (self.items[-1] if mode == "main" and self.items else None)
@@ -1326,6 +1389,11 @@ class _Draft:
         sent = self._per_stop(br["main"])
         if guard is not None:
             sent.append(Node("Fallback", {}, [guard, seq(br["else"])]) if br["else"] else guard)
+        if cond is not None and wait_loop is not None and not br["else"] and not chain and br["then"]:
+            # the check again and again, the wait between: done once it no longer asks for the wait
+            sent.append(Node("RetryUntilSuccessful", {"num_attempts": wait_loop}, [
+                Node("Fallback", {}, [_negate(cond), Node("ForceFailure", {}, [seq(br["then"])])])]))
+            cond = None
         if cond is not None:
             _there(br["else"], self.byname)
             for c0, t0 in reversed(chain + [(cond, br["then"])]):
@@ -1371,6 +1439,17 @@ class _Draft:
             sent = self._each(each.group(1) or each.group(2), sent, stops)
             self.each_open = any(x.stop for x in sent + self.items)
         rec = br["recovery"]
+        if not rec and rec_scope is not None and rec_retry is None and again is None and _SKIP.search(rec_text):
+            # "if anything goes wrong in the milk part just skip it": the failing steps may fail, the job goes on
+            for host in (sent, self.items):
+                hits = [k for k, x in enumerate(host) if (_tags([x]) & failing) or any(
+                    same_word(w, stem(nw)) for lf in _leaves([x]) for nw in name_words(lf.tag) for w in fail_words)]
+                if hits:
+                    host[hits[0]:hits[-1] + 1] = [Node("ForceSuccess", {}, [seq(host[hits[0]:hits[-1] + 1])])]
+                    break
+            else:
+                if rec_scope == "sentence" and sent:
+                    sent = [Node("ForceSuccess", {}, [seq(sent)])]
         if rec_retry is not None and not rec:
             for host in (self.items, sent):
                 if (failing and self._wrap_tags(host, failing, rec_retry)) or \
@@ -1840,7 +1919,30 @@ class _Draft:
         _recover_then_same(self.items)
         _same_thing(self.items, byname)
         _wire_outputs(self.items, byname)
+        _one_name_everywhere(self.items, byname, self.moves)
         return seq(self.items) if len(self.items) > 1 else self.items[0]
+
+
+def _one_name_everywhere(items: list[Node], byname: dict, moves: set[str]) -> None:
+    """A name port given one value in the whole job ("drive to elevator "east-2" ... spray the button panel")
+    has it on every later step that takes that port and was given none (not a move: "then go home" goes elsewhere)."""
+    leaves = _leaves(items)
+    given: dict[str, set[str]] = {}
+    for lf in leaves:
+        for p in (byname[lf.tag].ports if lf.tag in byname else []):
+            if p.name in lf.attrs and _port_kind(p) == "string":
+                given.setdefault(p.name, set()).add(lf.attrs[p.name])
+    seen: set[str] = set()  # the ports given a value before this step (a name carries forward, never back)
+    for lf in leaves:
+        nd = byname.get(lf.tag)
+        if nd is None:
+            continue
+        for p in nd.ports:
+            vals = given.get(p.name, set())
+            if lf.tag not in moves and p.name not in lf.attrs and p.name in seen and p.default is None \
+                    and _port_kind(p) == "string" and len(vals) == 1 and not next(iter(vals)).startswith("{"):
+                lf.attrs[p.name] = next(iter(vals))
+        seen |= set(lf.attrs)
 
 
 def _stop_wins(node: NodeWords, attrs: dict, given: dict) -> dict:
