@@ -217,6 +217,28 @@ WARD = """<root BTCPP_format="4"><TreeNodesModel>
   <Action ID="BeepTwice"/>
 </TreeNodesModel></root>"""
 
+GANTRY = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="MoveToBay"><input_port name="bay" type="std::string"/><input_port name="height" type="double"/></Action>
+  <Action ID="ScanBay"><input_port name="bay" type="std::string"/><input_port name="expected" type="int"/></Action>
+  <Action ID="GoToPoint"><input_port name="x" type="double"/><input_port name="y" type="double"/></Action>
+  <Action ID="ReadTag"><input_port name="tag" type="std::string"/><input_port name="max_temp" type="double"/></Action>
+  <Action ID="Navigate"><input_port name="location" type="std::string"/></Action>
+  <Action ID="ApproachCart"/>
+  <Action ID="HookCart"/>
+  <Condition ID="TrainIsFull"><input_port name="max_carts" type="int"/></Condition>
+  <Action ID="ReleaseCarts"/>
+  <Action ID="SprayCoat"><input_port name="part" type="std::string"/><input_port name="speed" type="double"/></Action>
+  <Condition ID="LayerThickEnough"><input_port name="min_um" type="int"/></Condition>
+  <Action ID="OpenTray"><input_port name="tray" type="int"/></Action>
+  <Action ID="SwapTool"><input_port name="tray" type="int"/><input_port name="torque" type="double"/></Action>
+  <Action ID="Halt"/>
+  <Action ID="Unlock"/>
+  <Condition ID="CrackFound"><input_port name="part" type="std::string"/></Condition>
+  <Action ID="SealCrack"><input_port name="part" type="std::string"/></Action>
+  <Action ID="ReportCrack"><input_port name="part" type="std::string"/></Action>
+  <Action ID="PullDrawer"><input_port name="drawer" type="std::string"/></Action>
+</TreeNodesModel></root>"""
+
 IDIOMS = [
     ('a_sequence_with_values_on_the_ports_their_words_name', 'KITCHEN',
      'Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"',
@@ -416,6 +438,30 @@ IDIOMS = [
     ('a_lowercase_code_is_a_name_and_saying_gives_the_text_port', 'WARD',
      "drive to room east-4, wipe the surface, then log an issue saying \"done\".",
      'Sequence[DriveToRoom(room=east-4) WipeSurface(room=east-4) LogIssue(note=done,room=east-4) ] '),
+    ('records_between_dashes_inside_a_sentence_are_the_stops_and_their_values', 'GANTRY',
+     "then, for each bay in order — \"B-3\" at a height of 1.2 m with 10 expected items, \"B-7\" at 2.5 m with 4 expected items — it moves to the bay at that height and scans the bay with that expected count.",
+     'Sequence[MoveToBay(height=1.2,bay=B-3) ScanBay(expected=10,bay=B-3) MoveToBay(bay=B-7,height=2.5) ScanBay(expected=4,bay=B-7) ] '),
+    ('same_deal_at_with_values_of_several_kinds_is_one_copy_with_them_all_and_go_to_a_point_is_the_point_move', 'GANTRY',
+     "go to (1, 2) and read tag \"T1\" with max 40 C. then same deal at (4.5, 0), tag \"T9\", max 55 C.",
+     'Sequence[GoToPoint(x=1,y=2) ReadTag(tag=T1,max_temp=40) GoToPoint(x=4.5,y=0) ReadTag(tag=T9,max_temp=55) ] '),
+    ('a_place_named_by_a_word_of_an_earlier_quoted_name_and_repeatedly_keeps_the_move_in_the_loop', 'GANTRY',
+     "The robot collects carts at \"Dock North\" and brings them to \"Yard 4\". It first navigates to the dock. Then it repeatedly approaches a cart and hooks it, until the train is full with 5 carts. Finally it navigates to the yard and lets go of the carts with \"ReleaseCarts\".",
+     'Sequence[Navigate(location=Dock North) RetryUntilSuccessful(num_attempts=-1)[Sequence[ApproachCart HookCart TrainIsFull(max_carts=5) ] ] Navigate(location=Yard 4) ReleaseCarts ] '),
+    ('after_the_nth_x_is_a_time_checks_whether_takes_the_condition_with_the_value_and_the_same_speed_is_the_earlier_one', 'GANTRY',
+     "spray a coat on part \"lid\" at 0.3 m/s. after the second coat it checks whether the layer is at least 80 um thick; if it is not, it sprays one more coat on the part at the same speed.",
+     'Sequence[SprayCoat(part=lid,speed=0.3) Fallback[LayerThickEnough(min_um=80) SprayCoat(speed=0.3,part=lid) ] ] '),
+    ('a_for_list_inside_an_arrow_chain_ends_at_the_next_arrow', 'GANTRY',
+     "\"Halt\" -> for trays 2, 5 and 8: \"OpenTray\" at that tray, then \"SwapTool\" at that tray to 30 Nm -> \"Unlock\"",
+     'Sequence[Halt OpenTray(tray=2) SwapTool(tray=2,torque=30) OpenTray(tray=5) SwapTool(tray=5,torque=30) OpenTray(tray=8) SwapTool(tray=8,torque=30) Unlock ] '),
+    ('a_presence_check_a_failure_inside_the_branch_recovers_there_and_if_not_just_go_on_adds_nothing', 'GANTRY',
+     "for parts \"P1\" and \"P2\": look for a crack on the part. if theres a crack, seal it, up to 2 tries, and if the seal still doesnt hold report the crack for that part. if theres no crack just go on to the next part.",
+     'Sequence[Fallback[Inverter[CrackFound(part=P1) ] Fallback[RetryUntilSuccessful(num_attempts=2)[SealCrack(part=P1) ] ReportCrack(part=P1) ] ] Fallback[Inverter[CrackFound(part=P2) ] Fallback[RetryUntilSuccessful(num_attempts=2)[SealCrack(part=P2) ] ReportCrack(part=P2) ] ] ] '),
+    ('a_plain_word_before_a_port_name_is_its_value', 'GANTRY',
+     "pull the top drawer, then spray a coat at 0.2 m/s.",
+     'Sequence[PullDrawer(drawer=top) SprayCoat(speed=0.2) ] '),
+    ('a_casual_summary_gives_its_value_to_every_step_with_that_port', 'GANTRY',
+     "ok so the bot has to paint part \"door\". spray a coat at 0.5 m/s, then, for trays 1 and 4 open the tray.",
+     'Sequence[SprayCoat(speed=0.5,part=door) OpenTray(tray=1) OpenTray(tray=4) ] '),
 ]
 
 

@@ -132,6 +132,8 @@ def agent_noun(text_stem: str, word: str) -> bool:
 _SUFFIXES = {"ment", "ion", "ation", "ance", "ence", "ure", "age"}
 
 #: a condition's word that says how things are, not what: "IsBatteryOk" is mentioned by "the battery is above 20 %"
+_PRESENCE = {stem(w) for w in ("detected", "found", "present", "visible", "seen", "exists", "spotted", "detect", "found")}
+_ASKS_PRESENCE = {"theres", "there's", "there", "any", "no", "for", "if", "whether", "a", "an"}
 _STATE_WORDS = {"ok", "okay", "good", "fine", "ready", "valid", "enough", "sufficient", "true", "state", "status"}
 
 
@@ -239,6 +241,7 @@ class Mention:
     weak: bool = False  # one word only, a robot verb standing for the ID's verb ("take" for Grab)
     flags: dict = field(default_factory=dict)  # bool ports the words switch ("with the brushes on" → brushes=true)
     syn: bool = False  # its verb is a robot verb standing for the ID's ("inspect the racks" for ReadRackLabel)
+    same: set = field(default_factory=set)  # "at the same speed": ports whose value is the one the step had before
 
 
 _BOUNDARY = {",", ";", ":", "->", "=>"}
@@ -278,6 +281,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
             nxt.startswith("on") or nxt in ("straight on", "right on") or nxt.startswith("ahead")
             or nxt.split(" ")[0] in ("wrong", "well", "badly", "smoothly", "fine", "awry", "missing")):
         return None  # "moves on to the next printer", "go on": the job goes on, the robot makes no move
+    if t.kind == "word" and t.stem in _SYN.get("go", ()) and i > 0 and toks[i - 1].text.lower() in ("let", "lets", "letting"):
+        return None  # "lets go of the trolleys": a release, no move
     # "the next stop", "to the first drop": a determiner makes the verb a noun ("last hand the cup out": an adverb)
     det = i > 0 and (toks[i - 1].text.lower() in ("the", "a", "an", "this", "that", "each", "every", "another") or (
         toks[i - 1].text.lower() in ("next", "last", "first") and i > 1 and toks[i - 2].kind == "word"
@@ -286,6 +291,9 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
             and not det:
         if i + 1 < len(toks) and toks[i + 1].kind in ("quoted", "number", "tuple") and not _takes(node, toks[i + 1]):
             return None  # "drives to dock "D4"": a noun naming the value after it, which this node cannot take
+        if i + 2 < len(toks) and toks[i + 1].text.lower() in ("to", "towards", "toward") and toks[i + 2].kind == "tuple" \
+                and not _takes(node, toks[i + 2]):
+            return None  # "go to (1, 2)": the move to a point is the node that takes points
         if t.text.lower().endswith("ing") and i > 0 and toks[i - 1].text.lower() in ("of", "with", "for", "some", "no"):
             return None  # "0.5 liters of cleaning solution": a gerund naming a thing
         first = 0  # a robot verb standing for the ID's verb (not a noun: "do the following")
@@ -312,10 +320,16 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
                     break
         j += 1
     n = len(got)
+    missing = [node.words[k] for k in range(len(node.words)) if k not in got]
     full = n == len(node.words) or (node.category == "Condition" and n == len(node.words) - 1 and n >= 1
-                                    and all(node.words[k] in _STATE_WORDS for k in range(len(node.words)) if k not in got))
+                                    and all(w in _STATE_WORDS for w in missing)) or (
+        # "if theres a hole" → HoleDetected: the presence word left out, after words that ask about presence
+        node.category == "Condition" and n == len(node.words) - 1 and n >= 1 and all(w in _PRESENCE for w in missing)
+        and any(toks[k].text.lower() in _ASKS_PRESENCE for k in range(max(0, i - 4), i)))
     verb_ok = node.verb is not None and 0 in got
-    pointed = i > 0 and toks[i - 1].text.lower() in ("that", "this", "these", "those", "same", "each", "every")
+    pointed = i > 0 and toks[i - 1].text.lower() in ("that", "this", "these", "those", "same", "each", "every") and not (
+        # "swim along that segment of the net" → InspectNetSegment: a pass over the thing is its step
+        n >= 2 and i > 1 and toks[i - 2].text.lower() in ("along", "over", "across", "through", "around", "past"))
     nouns_ok = node.verb is not None and not verb_ok and not pointed and (
         (n >= 2 and n >= len(node.words) - 1)
         or (n == 1 and len(node.words) <= 2 and unique is not None and toks[i].stem in unique
@@ -338,6 +352,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     leads = verb_ok and got[0] == i
     score = n / len(node.words) + (0.1 * n) + ((0.5 if toks[i].stem == node.verb else 0.25) if leads else
                                               (-0.3 if verb_ok else 0))
+    # "patch still doesnt hold log the hole": words spread over others' are a weaker mention than words together
+    score -= 0.02 * max(0, end - i + 1 - n)
     neg = any(toks[k].kind == "word" and toks[k].text.lower() in _NEGATIONS
               for k in range(max(0, i - 1), end + 1))
     return Mention(node, i, end, score, neg and node.category == "Condition", nouns_only=not full and nouns_ok,
@@ -414,9 +430,23 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
             t.text.lower() in _ROBOT_NOUNS and all(x.kind == "word" for x in after[:k + 1]) for k, t in enumerate(after))
 
     # "picks up the order at the kitchen": a noun alone after a place's preposition is the place, not a step
+    # "flags a discrepancy for the rack": a noun naming a port's thing after "for the" is that thing, not a step
+    port_words = {stem(w) for n in nodes for p in n.ports for w in name_words(p.name)}
+
     def _place(m: Mention) -> bool:
-        return m.nouns_only and m.start == m.end and m.start >= 2 and toks[m.start - 1].text.lower() in ("the", "a", "an") \
-            and toks[m.start - 2].text.lower() in ("at", "from", "near", "inside", "outside", "beside", "into", "onto")
+        if m.nouns_only and m.start == m.end and any(
+                toks[j].text.lower() in ("after", "before", "during", "once") and all(
+                    toks[x].text.lower() in _ORDINALS for x in range(j + 1, m.start))
+                for j in range(max(0, m.start - 3), m.start)):
+            return True  # "after the third coat it checks ...": a time, no step
+        if not (m.nouns_only and m.start == m.end and m.start >= 2
+                and toks[m.start - 1].text.lower() in ("the", "a", "an", "that", "this", "each", "next")):
+            return False
+        prep = toks[m.start - 2].text.lower()
+        if toks[m.start - 1].text.lower() == "next" and prep == "the":
+            return True  # "it continues with the next panel": the job goes on, no step
+        return prep in ("at", "from", "near", "inside", "outside", "beside", "into", "onto") or (
+            prep in ("for", "of", "on", "in", "about", "per") and toks[m.start].stem in port_words)
     # "don't cut anything", "skip the plowing": an action said not to be done is no step
     def _not_done(m: Mention) -> bool:
         if m.node.category != "Action" or toks[m.start].kind != "word":
@@ -425,6 +455,9 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
             if toks[j].kind == "punct":
                 return False  # "if it is not, records ...": the negation is the clause's before
             if toks[j].text.lower() in _NOT_DONE:
+                if j < m.start - 1 and toks[j + 1].kind == "word" and toks[j + 1].text.lower() not in (
+                        "the", "a", "an", "to", "ever", "even", "any", "just", "yet", "be", "it", "them"):
+                    return False  # "if the patch still doesnt hold, log the hole": the negation is another verb's
                 # "if not, place a cup there", "if its not wait 10 s": the if-clause's negation, the step is done
                 return not (toks[j].text.lower() in ("not", "no") and any(
                     toks[x].text.lower() in ("if", "when", "otherwise", "else") for x in range(max(0, j - 3), j)))
@@ -749,7 +782,9 @@ _ENDS_STOPS = re.compile(r"^(?:finally|at the end|after (?:all|that|the last)|wh
                          r"|in case|if anything|should|on (?:any )?(?:failure|error))\b", re.I)
 _PER_STOP = re.compile(r"\b(?:at|after|for|on)\s+(?:each|every)\s+(?:one|of them|[A-Za-z]+)\b", re.I)
 #: "Rooms "312", "314": at each one, ..." / "..., and at each one ...": the list and its steps are two sentences
-_MID_EACH = re.compile(r"(?:\s*[,;:]\s*(?:and\s+)?|\s+and\s+)(?=(?:at|for|on)\s+(?:each|every)\b)|\s*;\s*(?=after\s+(?:each|every)\b)", re.I)
+_MID_EACH = re.compile(r"(?:\s*[,;:]\s*(?:and\s+)?|\s+and\s+)(?=(?:at|for|on)\s+(?:each|every)\b)|\s*;\s*(?=after\s+(?:each|every)\b)"
+                       r"|\s*[,;]\s*(?:and\s+)?(?=then\s+for\s+(?:the\s+)?[A-Za-z]+\s+(?:\d|\"|[A-Z]{1,3}-?\d))", re.I)  # ", then for segments 1, 3 and 6 ..."
+
 _FAILS = re.compile(r"\b(?:fails?|failed|cannot|can't|can not|could not|couldn't|unable|does not work|doesn't work"
                     r"|does not succeed|is not successful)\b", re.I)
 _CONDITIONAL = re.compile(r"^(?:and\s+|then\s+)?(?:if|when|whenever|unless|until|in case|while)\b", re.I)
@@ -760,8 +795,8 @@ _LOOP_EACH = re.compile(r"^(?:then\s+)?(?:(?:at|in|on|during|for|after|with)\s+)
                         r"(?:lap|round|cycle|pass|time|iteration|loop|run|repetition|go)\b", re.I)
 #: steps done again: by their numbers ("repeat (1)-(2)", "redo steps 2 to 4"), or the sentence before ("do the
 #: same at ...", "same for ...")
-_REDO = re.compile(G.STEP_REF.pattern + r"|\b(?:do(?:es)?|doing|repeat(?:s)?|the)\s+(?:the\s+)?same(?:\s+(?:thing|steps?))?"
-                   r"(?:\s+(?:again|too|also))?\s+(?=at|for|in|on|with)|^(?:and\s+|then\s+)?same\s+(?=at|for|in|on|with)", re.I)
+_REDO = re.compile(G.STEP_REF.pattern + r"|\b(?:do(?:es)?|doing|repeat(?:s)?|the)\s+(?:the\s+)?same(?:\s+(?:thing|steps?|deal|procedure|routine|drill|sequence|again))?"
+                   r"(?:\s+(?:again|too|also))?\s+(?=at|for|in|on|with)|^(?:and\s+|then\s+)?same(?:\s+(?:thing|deal|procedure|routine|drill|again))?\s+(?=at|for|in|on|with)", re.I)
 #: an if-clause about the check just made that says it did not hold
 _NEG_CLAUSE = re.compile(r"\b(?:not|isn'?t|aren'?t|doesn'?t|don'?t|didn'?t|hasn'?t|no|never|fails?|failed|out of|outside"
                          r"|wrong|missing|too (?:low|high|much|little))\b", re.I)
@@ -780,6 +815,13 @@ _GIVE_UP = re.compile(r"\b(?:giv(?:e|es|ing) up|mov(?:e|es|ing) on|skip(?:s|ping
 #: "keep doing the wait-and-check", "repeat that": the steps just written are the loop's body
 _KEEP_REF = re.compile(r"\b(?:keep|keeps|repeat|repeats|redo|continue)\b.*\b(?:doing|this|that|these|those|the|it|them|both)\b", re.I)
 _FOLLOWING = re.compile(r"\b(?:repeat(?:s|ing)?|do(?:es|ing)?|perform(?:s|ing)?|keep(?:s)? doing)\s+the following\b", re.I)
+#: the words between "after" and a noun that make it a time ("after the third coat")
+_ORDINALS = {"the", "a", "an", "each", "every", "first", "second", "third", "fourth", "fifth", "last", "final", "next",
+             "previous", "2nd", "3rd", "4th", "5th"}
+#: words before a port's name that say which one without being its value ("the next rack", "the same side")
+_NOT_VALUES = {"next", "last", "first", "same", "other", "whole", "entire", "new", "old", "current", "given", "previous",
+               "following", "each", "every", "any", "that", "this", "its", "their", "our", "your", "my", "his", "her",
+               "one", "only", "empty", "full", "correct", "wrong", "assigned", "target", "free", "specified", "named"}
 #: a recovery that lets the failing steps go: "just skip it", "ignore it and carry on"
 _SKIP = re.compile(r"\b(?:skip|skips|ignore|ignores|carr(?:y|ies) on|move on|moves on|keep going|keeps going|go on|goes on"
                    r"|continue|continues|never mind|no matter|doesn'?t matter)\b", re.I)
@@ -794,6 +836,8 @@ _LOOP_STEPS = {stem(w) for w in ("step", "pass", "stroke", "iteration", "cycle",
 _FOR_LIST = re.compile(r"^(?:then\s+)?for\s+(?:the\s+|all\s+)?([A-Za-z]+)()", re.I)
 _BEFORE_EACH = re.compile(r"^(?:and\s+)?before\s+(?:each|every|any)\s+([A-Za-z]+)", re.I)
 _REF = re.compile(r"\b(?:this|these|that|those|the whole|everything|all of (?:it|this)|the (?:above|same))\b", re.I)
+_CHECK_WHETHER = re.compile(r"\b(?:checks?|checking|verif(?:y|ies)|confirms?|makes? sure|ensures?|tests?|measures?)\s+"
+                            r"(?:whether|that|if)\b", re.I)
 _FIRST = re.compile(r"^(?:first(?:ly)?|start by|begin by|to begin|initially)\b", re.I)
 
 
@@ -851,13 +895,15 @@ class _Draft:
         #: a port's name or its last word: "3 cycles" is a value where a port is named "cycles", no repeat
         self.repeat_ports = {stem(w) for n in self.nodes for p in n.ports for w in [p.name.lower()] + name_words(p.name)[-1:]}
         self.block: tuple | None = None  # an open "for each X below:" (noun, where its steps begin, pending lists)
+        self.each_noun = ""  # the noun of the last "for each X" ("panel")
+        self.quoted_names: list[str] = []  # the names the description has quoted so far ("Gate B12")
 
     def leaves(self, toks, ms: list[Mention]) -> list[Node]:
         out = []
         for m in ms:
             made = []
             for attrs in assign(m.node, toks, m.values):
-                leaf = Node(m.node.name, {**m.flags, **attrs})
+                leaf = Node(m.node.name, {**m.flags, **{pn: _SAME for pn in m.same}, **attrs})
                 made.append(Node("Inverter", {}, [leaf]) if m.negated else leaf)
             out += [self._wrap(made, False, m.count)] if (m.count and made) else made
             self.used.add(m.node.name)
@@ -903,7 +949,10 @@ class _Draft:
                     else:
                         last.children[2] = seq(b)
             return
-        if self.each_open and _CONTINUES.match(text) and not _ENDS_STOPS.match(text):
+        about_stop = bool(self.each_noun) and any(
+            t.stem == self.each_noun and k and tt[k - 1].text.lower() in ("that", "this", "same", "each", "its")
+            for tt in [tokens(text)] for k, t in enumerate(tt))  # "... the coating on that panel ...": the stop's
+        if self.each_open and (_CONTINUES.match(text) or about_stop) and not _ENDS_STOPS.match(text):
             # "At each point it drives there and ... . If "WeedDetected" reports weeds, it sprays ...": still at
             # each stop (a choice or a step that points back at the stop), until "Finally ..."
             text = "After each stop, " + text
@@ -943,6 +992,14 @@ class _Draft:
                     n = next((g for g in mm.groups() if g), None) or ""
                     cue_nums.update(i for i in sg.toks if toks[i].kind == "number" and
                                     (toks[i].text == G.count_value(n) or toks[i].stem == n.lower()))
+        stop_recs = None
+        if len(stops) >= 2:
+            # "for each rack in order — "R-12" at a height of 1.8 m with 40 expected items, "R-15" at 3.2 m ...": the
+            # stops are records, the first value of each is the stop, the rest its values
+            first = ms[0].start if ms else len(toks)
+            rs = _records(toks[:first], [m for m in ms if m.end < first], self.names, cue_nums)
+            if len(rs) >= 2 and all(i in stops for r in rs for i in r) and len({toks[r[0]].kind for r in rs}) == 1:
+                stop_recs = (toks, [r[0] for r in rs], {r[0]: r[1:] for r in rs})
         # ""bow spring" goes on bollard "B3", "stern line" goes on bollard "B7"": a list of records, one per stop
         recs = _records(toks, ms, self.names, cue_nums) if not stops else []
         groups = [x for x in self.items if x.stop]
@@ -970,6 +1027,10 @@ class _Draft:
             cue_nums |= taken
         run_head: dict[int, int] = {}
         free_runs: set[int] = set()
+        # "once all 3 are done", "after both 2 ...": a count of the stops, no value
+        cue_nums |= {i for i, t in enumerate(toks) if t.kind == "number" and 0 < i < len(toks) - 1
+                     and toks[i - 1].text.lower() in ("all", "these", "those") and toks[i + 1].kind == "word"
+                     and toks[i + 1].text.lower() in ("are", "is", "have", "has", "done", "finished", "complete", "completed", "of")}
         nums = [i for i, t in enumerate(toks) if t.kind == "number" and i not in cue_nums]
         while nums:
             run = _number_list(toks, nums)
@@ -1080,8 +1141,17 @@ class _Draft:
                 [i for i in vals if toks[i].kind in ("quoted", "tuple")]) >= 2 else set(run_head)
             self.globals += [(toks, i) for i in sorted(set(early) | (set(vals) if summary else set()))
                              if not _is_count(toks, i) and i not in listed]  # a list is stops, not the job's value
+        self._named_before(toks, segs)
+        for sg in segs:  # "sprays one extra coat on the panel at the same speed"
+            for k in sg.toks:
+                if k and toks[k - 1].text.lower() == "same" and toks[k].kind == "word":
+                    m = next((m for m in reversed(sg.mentions) if m.start < k), None)
+                    p = next((p for p in (m.node.ports if m else []) if any(same_word(toks[k].stem, stem(w)) for w in name_words(p.name))), None)
+                    if p is not None:
+                        m.same.add(p.name)
+        self._plain_values(toks, segs)
         self.n_sent += 1
-        self._build(toks, segs, (toks, stops) if len(stops) >= 2 else None)
+        self._build(toks, segs, stop_recs or ((toks, stops) if len(stops) >= 2 else None))
 
     def _build(self, toks, segs: list[Seg], stops=None) -> None:
         start = len(self.items)
@@ -1098,6 +1168,7 @@ class _Draft:
         fail_words: list[str] = []  # "should the scan fail": the words naming the failing step
         fail_vals: list[str] = []  # "if anything goes wrong on the drive to C3": the failing step's value
         rec_text = ""  # the words of the recovery ("just skip it")
+        rec_branch = None  # the branch of the choice the failure clause is about
         lead = None  # "Repeat 20 times: ...": the rest of the sentence is repeated
         branch_lead: dict[str, tuple] = {}  # the same inside a branch or after a step: its items from there on
         redo = None  # "if the panel isnt clean, redo the pass + check, at most 3 tries": the retry's count
@@ -1139,9 +1210,20 @@ class _Draft:
                 gerunds = None
             fail = _FAILURE.match(t)
             if fail or (_IF.match(t) and _FAILS.search(t)):
+                if mode in ("then", "else") and br[mode]:
+                    rec_branch = mode  # "if theres a hole try patching it, and if the patch still doesnt hold, log it"
                 rec_scope = "sentence" if br["main"] else "job"
                 mode = "recovery"
                 after = fail.end() if fail else len(t)
+                neg = re.search(r"\b(?:not|never|isn'?t|hasn'?t|hasnt|isnt|won'?t|wont|doesn'?t|doesnt|can'?t|cant|didn'?t"
+                                r"|didnt)\b", t[:after], re.I) if fail else None
+                if neg is not None:
+                    # "if the patch still doesnt hold log the hole ...": the words after the negation end at a step
+                    # (the clause's own verb, right after the negation, is the failing step: "still wont close")
+                    acts = [_char_at(sg, toks, m.start) for m in sg.mentions if m.node.category == "Action"
+                            and neg.end() <= _char_at(sg, toks, m.start) < after
+                            and len(t[neg.end():_char_at(sg, toks, m.start)].split()) >= 1]
+                    after = min(acts + [after])
                 if fail and re.match(r"\s+(?:on|during|in|while|at|with)\b", t[after:], re.I):
                     # "if anything goes wrong on the drive to C3 it should ...": the failing step's words too
                     more = re.search(r"\b(?:it|they|the robot|then|just|please|do|does)\b|\"", t[after:], re.I)
@@ -1221,8 +1303,16 @@ class _Draft:
                         wait_loop = "-1"  # "if its not, wait 10 s and check again": wait between checks until it holds
                     continue
             ms = [m for m in sg.mentions if (not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[min(2, len(sg.toks) - 1)])
-                  and not (m.weak and _UNTIL.match(t))]  # "until the gauge reads 0.3 N": no reading step
+                  and not (m.weak and _UNTIL.match(t))  # "until the gauge reads 0.3 N": no reading step
+                  and not (m.nouns_only and _CHECK_WHETHER.search(t))]  # "checks whether the coating is ...": its subject
             new = self._seg_leaves(toks, sg, ms)
+            if not _UNTIL.match(t) and not any(m.node.category == "Condition" for m in sg.mentions) \
+                    and _CHECK_WHETHER.search(t):
+                # "it checks whether the coating on that panel is at least 120 µm thick": the one condition that
+                # takes the value
+                taken = {v for m in ms for v in m.values}
+                vc = self._value_condition(toks, Seg(sg.text, [i for i in sg.toks if i not in taken]))
+                new = new + vc
             if _ABORT.search(t):
                 new = new + [Node("AlwaysFailure")]  # "sound the alarm and abort the whole task as failed"
             if _UNTIL.match(t):
@@ -1280,6 +1370,11 @@ class _Draft:
                     cur = br[mode]
                     body = cur[max(last[mode], open_from if mode == "main" else 0):] or cur[-1:]
                     moves = self.moves
+                    # "repeatedly approaches the nearest trolley and latches it until ...": the move said to be
+                    # repeated stays in the loop
+                    said = next((m.start for s2 in segs for m in s2.mentions if body and m.node.name == body[0].tag), None)
+                    if said is not None and any(toks[j].text.lower() in ("repeatedly", "keeps", "keep") for j in range(max(0, said - 3), said)):
+                        moves = set()
                     while len(body) > 1 and body[0].tag in moves and not body[0].children:
                         body = body[1:]  # "drive to "X" and drop bikes until ...": the robot goes there once
                     loop = Node("RetryUntilSuccessful", {"num_attempts": G.count_value(n) if (cue and retry) else "-1"},
@@ -1380,6 +1475,13 @@ class _Draft:
                         x.per_stop = x.tag not in {nd.name for _p, nd, _v in sg.ellipsis.values()}
                 last[mode] = len(cur) + _before_keep(toks, sg, ms, new)
                 cur.extend(new)
+        if rec_branch is not None and br["recovery"]:
+            host = br[rec_branch]
+            hits = [k for k, x in enumerate(host) if (_tags([x]) & failing) or any(
+                same_word(w, stem(nw)) for lf in _leaves([x]) for nw in name_words(lf.tag) for w in fail_words)]
+            if hits:  # the failing steps of that branch, and what follows them there
+                host[hits[0]:] = [self._recover(host[hits[0]:], br["recovery"], again)]
+                br["recovery"] = []
         if cond is not None and redo is not None and not br["else"] and not chain:
             if self._redo_until_check(cond, br, redo, start):
                 cond = None
@@ -1404,10 +1506,13 @@ class _Draft:
                                                    seq(br["else"]) if br["else"] else Node("AlwaysSuccess")])
                 elif t0:
                     node = Node("Fallback", {}, [_negate(c0), seq(t0)])
+                elif _SKIP.search(" ".join(sg.text for sg in segs)) and c0 is cond and not chain:
+                    node = None  # "if theres no hole just go on to the next segment": nothing to do
                 else:
                     node = c0
-                br["else"], else_seen = [node], True
-            sent.append(br["else"][0])
+                br["else"], else_seen = ([node] if node is not None else []), True
+            if br["else"]:
+                sent.append(br["else"][0])
         sent += br["after"]  # "in both cases set it down": after the choice
         if until_cond is not None:  # "loop until C: A, B, and check D; if not D, E": the choice is in the loop too
             body = sent[until_from:]
@@ -1438,6 +1543,7 @@ class _Draft:
         elif each is not None:
             sent = self._each(each.group(1) or each.group(2), sent, stops)
             self.each_open = any(x.stop for x in sent + self.items)
+            self.each_noun = stem(each.group(1) or each.group(2) or "")
         rec = br["recovery"]
         if not rec and rec_scope is not None and rec_retry is None and again is None and _SKIP.search(rec_text):
             # "if anything goes wrong in the milk part just skip it": the failing steps may fail, the job goes on
@@ -1484,6 +1590,51 @@ class _Draft:
         if self.step is not None:
             self.steps.setdefault(self.step, []).extend(sent)
 
+    def _named_before(self, toks: list[Tok], segs: list[Seg]) -> None:
+        """A place named by a word of a name quoted before ("gather trolleys at "Gate B12" ... drives to the gate
+        with "navigate_to""): that name, on the step of that segment that takes a name and was given none."""
+        for i, t in enumerate(toks):
+            if t.kind == "quoted" and t.text.lower() not in self.names and " " in t.text.strip():
+                self.quoted_names.append(t.text)
+        for sg in segs:
+            free = [m for m in sg.mentions if not m.values and m.node.category == "Action"
+                    and any(_port_kind(p) == "string" for p in m.node.ports)]
+            if not free:
+                continue
+            for k in sg.toks:
+                if not (k >= 2 and toks[k].kind == "word" and toks[k - 1].text.lower() == "the"
+                        and toks[k - 2].text.lower() in ("to", "at", "from", "into", "toward", "towards", "near", "by")):
+                    continue
+                hits = {q for q in self.quoted_names if any(stem(w) == toks[k].stem for w in re.findall(r"[A-Za-z]{3,}", q))}
+                if len(hits) != 1:
+                    continue
+                toks.append(Tok("quoted", next(iter(hits))))
+                m = min(free, key=lambda m: abs(m.start - k))
+                m.values.append(len(toks) - 1)
+                free.remove(m)
+                if not free:
+                    break
+
+    def _plain_values(self, toks: list[Tok], segs: list[Seg]) -> None:
+        """A value written as a plain word before its port's name ("pull out the lower rack" → rack="lower", "the
+        left side" → side="left"), on a step of that segment whose name port was given no value."""
+        for sg in segs:
+            for m in sg.mentions:
+                if m.values or m.node.category != "Action":
+                    continue
+                ports = {stem(name_words(p.name)[-1]): p for p in m.node.ports if _port_kind(p) == "string" and name_words(p.name)}
+                for k in sg.toks:
+                    p = ports.get(toks[k].stem) if toks[k].kind == "word" else None
+                    if p is None or k < 2 or toks[k - 1].kind != "word" or toks[k - 2].text.lower() not in ("the", "a", "an"):
+                        continue
+                    w = toks[k - 1].text.lower()
+                    if w in _STOP or w in _NOT_VALUES or w.endswith("est") or len(w) < 2 or any(
+                            same_word(toks[k - 1].stem, x) for n in self.nodes for x in n.words):
+                        continue
+                    toks.append(Tok("quoted", w))
+                    m.values.append(len(toks) - 1)
+                    break
+
     def _redo(self, text: str) -> bool:
         """ "do the same at "Union Square"", "repeat (1)-(2) for row 4 and then for row 5": the steps named (by
         their numbers, else the sentence before) again, once per value given, the value in place of the one
@@ -1502,7 +1653,15 @@ class _Draft:
             return False
         toks = tokens(text[m.end():])
         vals = [i for i, t in enumerate(toks) if t.kind in ("quoted", "number", "tuple") and t.text.lower() not in self.names]
-        made = [_copy(src)] if not vals else [_with_value(_copy(src), toks, i, self.byname) for i in vals]
+        if len({toks[i].kind for i in vals}) > 1:
+            # "then same deal at the switchgear at (20.0, 3.5), target "SG-A", max 60 C": values of several kinds
+            # are one stop's values, one copy with them all
+            one: list[Node] | None = _copy(src)
+            for i in vals:
+                one = _with_value(one, toks, i, self.byname) or one
+            made = [one]
+        else:
+            made = [_copy(src)] if not vals else [_with_value(_copy(src), toks, i, self.byname) for i in vals]
         made = [x for x in made if x is not None]
         for items in made:
             self.items.extend(items)
@@ -1850,7 +2009,7 @@ class _Draft:
             for pn, pv in given.items():
                 if nd is None or not any(p.name == pn for p in nd.ports):
                     continue
-                if pn not in x.attrs:
+                if pn not in x.attrs or x.attrs[pn] == _SAME:
                     x.attrs[pn] = pv
                 elif x.attrs[pn] != pv:
                     # "log the bay as "charged"": the stop is the bay, "charged" goes to the port left (status)
@@ -1885,6 +2044,7 @@ class _Draft:
         self.items = _prune(self.items, self.byname, with_values)
         if not self.items:
             return None
+        _same_as_before(self.items)
         # a value of a sentence that named no node goes to a port its words name ("patient "P-0457"" → patient_id)
         byname = self.byname
         for toks, i in self.orphans:
@@ -1921,6 +2081,25 @@ class _Draft:
         _wire_outputs(self.items, byname)
         _one_name_everywhere(self.items, byname, self.moves)
         return seq(self.items) if len(self.items) > 1 else self.items[0]
+
+
+#: a port's value "the same" as the step had before, filled once the job is built
+_SAME = "\x00same"
+
+
+def _same_as_before(items: list[Node]) -> None:
+    """ "otherwise it sprays one extra coat at the same speed": the value the port had on the last step before
+    with that port (the same node first); none found: the port is left unset."""
+    seen: list[Node] = []
+    for lf in _leaves(items):
+        for pn in [k for k, v in lf.attrs.items() if v == _SAME]:
+            src = next((x for x in reversed(seen) if x.tag == lf.tag and x.attrs.get(pn, _SAME) != _SAME), None) or next(
+                (x for x in reversed(seen) if x.attrs.get(pn, _SAME) != _SAME), None)
+            if src is not None:
+                lf.attrs[pn] = src.attrs[pn]
+            else:
+                del lf.attrs[pn]
+        seen.append(lf)
 
 
 def _one_name_everywhere(items: list[Node], byname: dict, moves: set[str]) -> None:
@@ -2360,7 +2539,7 @@ def _negate(n: Node) -> Node:
 
 _BULLET = re.compile(r"(?:^|(?<=[\s;:.]))[-\u2022*]\s+")
 _ID_LIST = re.compile(r'\(\s*"[^"\n]{1,100}"(?:\s*,\s*(?:and\s+)?"[^"\n]{1,100}")+\s*\)')
-_SUMMARY = re.compile(r"^(?:[^,.;:]{0,60},\s*)?(?:the behaviou?r tree represents|(?:the|an?|our|this)\s+(?:[\w-]+\s+){0,3}is tasked|the (?:robot|drone|rover|arm|vehicle|agent)(?:'s (?:job|task) is| is tasked| has| must| needs)"
+_SUMMARY = re.compile(r"^(?:(?:ok|okay|so|hey|hi|right|alright|well|basically|now)\b\s*,?\s*)*(?:[^,.;:]{0,60},\s*)?(?:the behaviou?r tree represents|(?:the|an?|our|this)\s+(?:[\w-]+\s+){0,3}is tasked|the (?:robot|drone|rover|arm|vehicle|agent|rov|auv|uav|bot|crawler|amr|agv|ugv|usv|quadruped|manipulator|mower|tug|cobot)(?:'s (?:job|task) is| is tasked| has| must| needs)"
                       r"|the (?:task|goal|job|mission) (?:is|of))\b", re.I)
 _LIST_SENTENCE = re.compile(r"\b(?:available (?:actions|nodes|skills)|actions|nodes|skills|conditions?|use|using|palette)\b", re.I)
 
@@ -2430,6 +2609,28 @@ MAX_CHARS = 6000
 MAX_NODES = 400
 
 
+_ARROW = re.compile(r"\s*(?:->|=>)\s*")
+_ARROW_FOR = re.compile(r"\s*(?:->|=>)\s*(?=for\s+[^:\n>]{1,80}:)", re.I)
+
+
+def _mid_for(body: str) -> str:
+    """ "A -> B -> for cutter positions 14, 27 and 33: C at that position, then D -> E": the for-list and its steps
+    (up to the next arrow) are a sentence of their own, between the chain's steps before and after it."""
+    out, pos = [], 0
+    for m in _ARROW_FOR.finditer(body):
+        if m.start() < pos or not body[body.rfind("\n", 0, m.start()) + 1:m.start()].strip():
+            continue  # "-> for wells B1, B2: A -> B" on a line of its own: the line is the list's steps
+        colon = body.index(":", m.end())
+        nl = body.find("\n", colon)
+        end = nl if nl != -1 else len(body)
+        nxt = _ARROW.search(body, colon, end)
+        if nxt is not None and not re.search(r",|;|\bthen\b|\band\b", body[colon:nxt.start()]):
+            continue  # "-> for wells B1, B2: A -> B -> C": the list's steps are the arrows after it
+        out += [body[pos:m.start()], "\n", body[m.end():nxt.start() if nxt else end], "\n"]
+        pos = nxt.end() if nxt else end
+    return "".join(out) + body[pos:]
+
+
 def draft(description: str, palette) -> str | None:
     """The draft tree's XML for the description on the palette, or None (no palette node is mentioned, or the
     description or palette is beyond MAX_CHARS / MAX_NODES)."""
@@ -2453,6 +2654,7 @@ def draft(description: str, palette) -> str | None:
     # ("A", "B", "C"): a list of the palette's IDs in brackets names the palette, not a step
     body = _ID_LIST.sub(lambda mm: "" if all(q.lower() in d.names for q in G.quoted_in(mm.group())) else mm.group(), body)
     body = _MID_EACH.sub("\n", body)
+    body = _mid_for(body)
     sents = sentences(body)
     title = re.match(r"\s*//(?:(?!//)[^\n])*\n", body)  # a first comment on a line of its own: the job's title
     if len(sents) > 1 and (_SUMMARY.match(sents[0]) or title):
