@@ -2076,6 +2076,7 @@ class _Draft:
         if self.job_repeat is not None:
             self.items = [self._wrap(self.items, *self.job_repeat)]
         _drop_checked_again(self.items)
+        _check_first(self.items, self.nodes)
         _recover_then_same(self.items)
         _same_thing(self.items, byname)
         _wire_outputs(self.items, byname)
@@ -2211,6 +2212,18 @@ def _wire_outputs(items: list[Node], byname: dict) -> None:
                 lf.attrs[out] = "{" + out + "}"
                 for x in later:
                     x.attrs[out] = "{" + out + "}"
+
+
+def _check_first(items: list[Node], nodes: list[NodeWords]) -> None:
+    """ "keep picking a dish until the sink is empty": the loop's check is asked once before the first round as
+    well, so a job already done does nothing (a pick from an empty sink would fail, and the loop retry it for
+    ever): Fallback(C, RetryUntilSuccessful(Sequence(..., C)))."""
+    for k, x in enumerate(items):
+        _check_first(x.children, nodes)
+        if x.tag == "RetryUntilSuccessful" and x.attrs.get("num_attempts") == "-1" and len(x.children) == 1 \
+                and x.children[0].tag == "Sequence" and len(x.children[0].children) >= 2 \
+                and _cond_leaf(x.children[0].children[-1], nodes):
+            items[k] = Node("Fallback", {}, [_copy([x.children[0].children[-1]])[0], x])
 
 
 def _drop_checked_again(items: list[Node]) -> None:
