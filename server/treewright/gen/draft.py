@@ -48,7 +48,7 @@ _VERB_GROUPS = [
     {"lower", "down", "descend", "sink", "land"},
     {"raise", "up", "lift", "hoist", "ascend", "climb"},
     {"pick", "grasp", "grab", "take", "collect", "fetch", "lift", "get", "retrieve", "gather", "harvest"},
-    {"place", "put", "drop", "deposit", "release", "set", "leave", "stow"},
+    {"place", "put", "drop", "deposit", "release", "set", "leave", "stow", "store", "insert"},
     {"scan", "inspect", "examine", "survey", "check", "look", "read"},
     {"report", "notify", "alert", "tell", "send", "announce", "inform", "signal", "warn", "call", "message"},
     {"photograph", "photo", "capture", "snap", "shoot", "image", "picture"},
@@ -56,7 +56,7 @@ _VERB_GROUPS = [
     {"say", "speak", "greet", "announce", "narrate", "tell", "recite", "broadcast"},
     {"wait", "pause", "sleep", "hold"},
     {"return", "home"},
-    {"retract", "pull", "withdraw", "retreat"},
+    {"retract", "pull", "withdraw", "retreat", "extract"},
     {"drill", "bore"},
     {"clean", "scrub", "brush", "wash", "wipe"},
     {"load", "fill"},
@@ -156,6 +156,7 @@ _TOKEN = re.compile(
     r'"(?P<q1>[^"\n]{1,200})"|\u201c(?P<q2>[^\u201d\n]{1,200})\u201d|(?<![A-Za-z0-9])\'(?P<q3>[^\'\n]{1,200})\'(?![A-Za-z0-9])'
     r"|\((?P<tup>\s*-?\d+(?:\.\d+)?(?:\s*,\s*-?\d+(?:\.\d+)?){1,3}\s*)\)"
     r"|(?P<code>(?<![A-Za-z0-9_])(?:[A-Z]{1,3}-?\d{1,4}[A-Za-z]?|\d{1,3}[A-Z]|[A-Za-z]{1,10}-\d{1,4}[A-Za-z]?)(?![A-Za-z0-9_-]))"
+    r"|(?P<ident>(?<![A-Za-z0-9_])[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)+(?:\.[A-Za-z0-9]{1,6})?(?![A-Za-z0-9_]))"
     r"|(?P<num>(?<![A-Za-z0-9_.])-?\d+(?:\.\d+)?(?![A-Za-z]))"
     r"|(?P<word>[A-Za-z][A-Za-z0-9_']*(?:-\d[A-Za-z0-9]*)*)"
     r"|(?P<punct>->|=>|[,;:.!?()])")
@@ -171,6 +172,8 @@ def tokens(text: str) -> list[Tok]:
         elif m.group("tup"):
             parts = tuple(p.strip() for p in m.group("tup").split(","))
             out.append(Tok("tuple", "(" + ", ".join(parts) + ")", parts=parts))
+        elif m.group("ident"):
+            out.append(Tok("quoted", m.group("ident")))  # "from stacker STACK_A", "to ward_4B_station": a name written bare
         elif m.group("code"):
             out.append(Tok("quoted", m.group("code")))  # "wells B1, B2", "manhole MH-22": a name written bare
         elif m.group("num"):
@@ -276,6 +279,9 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     if first == 0 and node.verb is not None and t.stem != node.verb and i > 0 \
             and toks[i - 1].text.lower() in ("the", "a", "an", "its", "this"):
         return None  # "the crawler withdraws": a noun made of the verb names the robot
+    if first == 0 and node.verb is not None and t.text.lower().endswith("ed") and i > 0 \
+            and toks[i - 1].text.lower() in ("the", "a", "an", "its", "this", "that", "each"):
+        return None  # "the scanned plate ID is used ...": a participle names a thing, no step
     nxt = " ".join(x.text.lower() for x in toks[i + 1:i + 3])
     if t.kind == "word" and t.stem in _SYN.get("go", ()) | {"carry", "keep"} and (
             nxt.startswith("on") or nxt in ("straight on", "right on") or nxt.startswith("ahead")
@@ -678,11 +684,17 @@ def _counts(p, toks: list[Tok], i: int) -> float:
     return 1.0 if _port_kind(p) == "int" and set(name_words(p.name)) & _COUNT_PORTS and _is_count(toks, i) else 0.0
 
 
+def _measured(toks: list[Tok], i: int) -> bool:
+    """ "30 s", "2.8 Nm": a number with a unit after it is a quantity, never a name."""
+    return toks[i].kind == "number" and i + 1 < len(toks) and toks[i + 1].kind == "word" and (
+        toks[i + 1].text.lower() in _UNITS or toks[i + 1].text.lower() in ("sec", "nm", "kpa", "pa", "c", "f", "mps", "ul"))
+
+
 def _best_port(node: NodeWords, toks: list[Tok], i: int, exclude=None):
     ctx = _context(toks, i)
     best, bs = None, -1.0
     for p in node.ports:
-        if not _fits(p, toks[i]) or p is exclude:
+        if not _fits(p, toks[i]) or p is exclude or (_port_kind(p) == "string" and _measured(toks, i)):
             continue
         s = _affinity(p, ctx) * 2 + _counts(p, toks, i) * 2
         k = _port_kind(p)
@@ -701,7 +713,7 @@ def _scalars(node: NodeWords, toks: list[Tok], idx: list[int], exclude: set[str]
     for i in idx:
         ctx = _context(toks, i)
         for order, p in enumerate(node.ports):
-            if p.name in exclude or not _fits(p, toks[i]):
+            if p.name in exclude or not _fits(p, toks[i]) or (_port_kind(p) == "string" and _measured(toks, i)):
                 continue
             k = _port_kind(p)
             s = _affinity(p, ctx) * 2 + _counts(p, toks, i) * 2 + (1 if (toks[i].kind == "number") == (k in ("int", "real")) else 0)
@@ -815,6 +827,17 @@ _GIVE_UP = re.compile(r"\b(?:giv(?:e|es|ing) up|mov(?:e|es|ing) on|skip(?:s|ping
 #: "keep doing the wait-and-check", "repeat that": the steps just written are the loop's body
 _KEEP_REF = re.compile(r"\b(?:keep|keeps|repeat|repeats|redo|continue)\b.*\b(?:doing|this|that|these|those|the|it|them|both)\b", re.I)
 _FOLLOWING = re.compile(r"\b(?:repeat(?:s|ing)?|do(?:es|ing)?|perform(?:s|ing)?|keep(?:s)? doing)\s+the following\b", re.I)
+_PLACE_NOUNS = {stem(w) for w in ("station", "gate", "bay", "port", "zone", "dock", "bin", "slot", "area", "room", "site",
+                                   "pad", "tray", "conveyor", "chamber", "reader", "stacker", "printer", "rack", "shelf",
+                                   "aisle", "lane", "cell", "door", "locker", "bed", "row", "table", "counter", "point")}
+#: a time limit: "give up after 5 minutes", "a hard limit of 20 minutes", "time out after 30 s"
+_TIMEOUT = re.compile(r"\b(?:give up after|gives up after|giving up after|times? ?out (?:of|after)|time ?limit of|hard limit of"
+                      r"|timeout of|no longer than|for no more than)\s+(\d+(?:\.\d+)?)\s*(ms|msec|milliseconds?|s|sec|secs|seconds?"
+                      r"|min|mins|minutes?|h|hrs?|hours?)\b", re.I)
+#: a cap on polls: "for at most 40 polls", "max 15 checks"
+_POLL_CAP = re.compile(r"\b(?:at most|up to|no more than|a maximum of|max\.?|maximum)\s+(\d+)\s+(?:polls?|checks?|queries|looks|tries|attempts)\b", re.I)
+#: a polling period: "every 60 seconds", "every 500 ms"
+_EVERY = re.compile(r"\bevery\s+(\d+(?:\.\d+)?)\s*(ms|msec|milliseconds?|s|sec|secs|seconds?|min|mins|minutes?)\b", re.I)
 #: the words between "after" and a noun that make it a time ("after the third coat")
 _ORDINALS = {"the", "a", "an", "each", "every", "first", "second", "third", "fourth", "fifth", "last", "final", "next",
              "previous", "2nd", "3rd", "4th", "5th"}
@@ -875,7 +898,9 @@ def _segments(toks: list[Tok]) -> list[list[int]]:
 class _Draft:
     def __init__(self, palette):
         self.nodes = _node_words(palette)
-        self.names = {n.name.lower() for n in self.nodes}
+        # the palette's IDs, and its ports' names ("gap_count" written bare names a port, it is no value)
+        self.names = {n.name.lower() for n in self.nodes} | {p.name.lower() for n in self.nodes for p in n.ports} | {
+            o.lower() for n in self.nodes for o in n.outputs}
         self.items: list[Node] = []  # the job so far
         self.first_done = 0  # items before this index are a "first" step a later "repeat" leaves out
         self.pending_values: list[tuple[list[Tok], list[int]]] = []
@@ -957,7 +982,7 @@ class _Draft:
             # each stop (a choice or a step that points back at the stop), until "Finally ..."
             text = "After each stop, " + text
         self.each_open = False
-        toks = tokens(text)
+        toks = self._caps_values(tokens(text))
         ms = mentions(toks, self.nodes)
         if not ms and self._redo(text):
             return
@@ -992,6 +1017,14 @@ class _Draft:
                     n = next((g for g in mm.groups() if g), None) or ""
                     cue_nums.update(i for i in sg.toks if toks[i].kind == "number" and
                                     (toks[i].text == G.count_value(n) or toks[i].stem == n.lower()))
+            for rx in (_TIMEOUT, _POLL_CAP):  # "give up after 5 minutes", "at most 40 polls": the loop's, no port's
+                for mm in rx.finditer(sg.text):
+                    a = _cue_token(toks, sg, mm.start())
+                    cue_nums.update(i for i in sg.toks if i >= a and toks[i].kind == "number" and toks[i].text == mm.group(1))
+            ev = _EVERY.search(sg.text)
+            if ev and any(n.category == "Action" and (n.verb in _SYN.get("wait", ()) or "wait" in n.words) for n in self.nodes):
+                a = _cue_token(toks, sg, ev.start())  # "every 1000 ms": the poll's period, on the wait step it makes
+                cue_nums.update(i for i in sg.toks if i >= a and toks[i].kind == "number" and toks[i].text == ev.group(1))
         stop_recs = None
         if len(stops) >= 2:
             # "for each rack in order — "R-12" at a height of 1.8 m with 40 expected items, "R-15" at 3.2 m ...": the
@@ -1208,6 +1241,10 @@ class _Draft:
                 if br[mode][at0:]:
                     br[mode][at0:] = [self._wrap(br[mode][at0:], r0, n0)]
                 gerunds = None
+            if si == 0 and len(segs) > 1 and sg.mentions and re.match(r"^(?:once|after|when|as soon as)\b", t, re.I) \
+                    and all(m.node.name in _tags(self.items) for m in sg.mentions) and not any(
+                    m.node.category == "Condition" and m.node.name not in _tags(self.items) for m in sg.mentions):
+                continue  # "Once attached, it starts the brushes": a time after a step made, no step again
             fail = _FAILURE.match(t)
             if fail or (_IF.match(t) and _FAILS.search(t)):
                 if mode in ("then", "else") and br[mode]:
@@ -1439,7 +1476,8 @@ class _Draft:
                 if retry and new and refs and all(not x.children for x in new):
                     # "tensioning can slip so give it up to 3 tries": the step it names, wherever the job has it
                     tags = {x.tag for x in new}
-                    if self._wrap_tags(cur if _tags(cur) & tags else self.items, tags, n):
+                    both = bool(re.search(r"(?:\band\b|\+|&)\s*(?:re-?)?(?:confirm|check|verify|test|inspect)", t, re.I))
+                    if self._wrap_tags(cur if _tags(cur) & tags else self.items, tags, n, both):
                         continue
                 # the cue is about what came before: the last segment's items, or (its own sentence) the job so far
                 if cur:
@@ -1519,6 +1557,8 @@ class _Draft:
             sent = sent[:until_from] + [Node("RetryUntilSuccessful", {"num_attempts": "-1"}, [seq(body + [until_cond])])]
         if lead is not None and sent:
             sent = [self._wrap(sent, lead[0], lead[1])]
+        sent = self._poll(sent, " ".join(sg.text for sg in segs))
+        sent = self._timeout(sent, segs, toks)
         if before_each is not None and sent:
             if self._insert_before(before_each.group(1), sent):
                 sent = []
@@ -1589,6 +1629,91 @@ class _Draft:
         self.last_sent = list(sent)
         if self.step is not None:
             self.steps.setdefault(self.step, []).extend(sent)
+
+    def _poll(self, sent: list[Node], text: str) -> list[Node]:
+        """ "waits for the incubation to finish, checking every 60 seconds whether that plate is done", "poll
+        "is_drone_landed" every 1000 ms", "wait until its job is done (check every 30 s)": the check again and again,
+        the palette's wait between (the period on its port), until the check holds; "at most 40 polls" caps it."""
+        ev = _EVERY.search(text)
+        waits = [n for n in self.nodes if n.category == "Action" and (n.verb in _SYN.get("wait", ()) or any(
+            w in ("wait", "sleep", "delay", "pause") for w in n.words)) and any(_port_kind(p) in ("int", "real") for p in n.ports)]
+        if ev is None or not waits:
+            return sent
+        wait = waits[0]
+        at, cond = None, None
+        for k, x in enumerate(sent):
+            if _cond_leaf(x, self.nodes) and not x.children:
+                at, cond = k, x
+            elif x.tag == "RetryUntilSuccessful" and _leaves([x]) and _cond_leaf(_leaves([x])[-1], self.nodes) and all(
+                    lf.tag in (wait.name, _leaves([x])[-1].tag) for lf in _leaves([x])):
+                at, cond = k, _leaves([x])[-1]  # "wait until C" made a loop of the check alone: the poll is that loop
+            if cond is not None:
+                break
+        if cond is None:
+            return sent
+        port = next(p for p in wait.ports if _port_kind(p) in ("int", "real"))
+        v, unit = float(ev.group(1)), ev.group(2).lower()
+        secs = v / 1000 if unit.startswith("m") and unit not in ("min", "mins", "minute", "minutes") else v * (60 if unit.startswith("min") else 1)
+        ms_port = bool(re.search(r"ms|msec|milli", port.name, re.I))
+        val = secs * 1000 if ms_port else secs
+        val_s = str(int(val)) if float(val).is_integer() and (_port_kind(port) == "int" or "." not in ev.group(1)) else str(val)
+        cap = _POLL_CAP.search(text)
+        loop = Node("RetryUntilSuccessful", {"num_attempts": G.count_value(cap.group(1)) if cap else "-1"}, [
+            Node("Fallback", {}, [cond, Node("ForceFailure", {}, [Node(wait.name, {port.name: val_s})])])])
+        self.used.add(wait.name)
+        rest = [x for k, x in enumerate(sent) if k != at and not (x.tag == wait.name and not x.children)]
+        return rest[:at] + [loop] + rest[at:] if at <= len(rest) else rest + [loop]
+
+    def _timeout(self, sent: list[Node], segs: list[Seg], toks: list[Tok]) -> list[Node]:
+        """ "give up after 5 minutes overall (hard timeout)", "the whole lane pass has a hard limit of 20 minutes":
+        Timeout(msec) around the sentence's wait loop, else its steps; a clause of no step of its own limits the
+        steps before that its nouns name ("lane" → the CrawlLane steps), else the sentence before's. "whether it
+        completes or the time runs out, ...": the limit ends that part without failing the job."""
+        text = " ".join(sg.text for sg in segs)
+        tm = _TIMEOUT.search(text)
+        if tm is None:
+            return sent
+        sg = next((x for x in segs if _TIMEOUT.search(x.text)), None)
+        if sg is not None and not sg.mentions:
+            nouns = {toks[i].stem for i in sg.toks if toks[i].kind == "word" and toks[i].text.lower() not in _STOP
+                     and len(toks[i].stem) >= 3}
+            hits = [k for k, x in enumerate(self.items) if any(
+                same_word(w, stem(nw)) for lf in _leaves([x]) for nw in name_words(lf.tag) for w in nouns)]
+            v, unit = float(tm.group(1)), tm.group(2).lower()
+            ms = v * (3600000 if unit.startswith("h") else 60000 if unit.startswith("min") else 1 if unit in ("ms", "msec")
+                      or unit.startswith("milli") else 1000)
+            lim = None
+            if hits:
+                lim = Node("Timeout", {"msec": str(int(ms))}, [seq(self.items[hits[0]:hits[-1] + 1])])
+                if re.search(r"\bwhether\b.*\bor\b|\beither way\b|\bin both cases\b|\bregardless\b|\bruns? out\b", text, re.I):
+                    lim = Node("ForceSuccess", {}, [lim])
+                self.items[hits[0]:hits[-1] + 1] = [lim]
+                return sent
+        v, unit = float(tm.group(1)), tm.group(2).lower()
+        ms = v * (3600000 if unit.startswith("h") else 60000 if unit.startswith("min") else 1 if unit in ("ms", "msec")
+                  or unit.startswith("milli") else 1000)
+        attrs = {"msec": str(int(ms))}
+        loop = next((k for k, x in enumerate(sent) if x.tag == "RetryUntilSuccessful"), None)
+        if loop is not None and _WAIT.search(text):
+            sent[loop] = Node("Timeout", attrs, [sent[loop]])  # "wait for a drone to land, ... give up after 5 minutes"
+            return sent
+        if sent:
+            return [Node("Timeout", attrs, [seq(sent)])]
+        last = self.last_sent
+        if last and self.items[-len(last):] == last:
+            del self.items[-len(last):]
+            self.items.append(Node("Timeout", attrs, [seq(last)]))
+        return sent
+
+    def _caps_values(self, toks: list[Tok]) -> list[Tok]:
+        """A name in capitals after the noun of a port or a place ("the barcode station BCR", "gate EXIT") is a
+        value; elsewhere capitals are words ("RTL, then land", "a UT reading", "the next ELISA plate")."""
+        nouns = self.port_nouns | {stem(w) for n in self.nodes for p in n.ports for w in name_words(p.name)} | _PLACE_NOUNS
+        for k, t in enumerate(toks):
+            if t.kind == "word" and len(t.text) >= 2 and t.text.isupper() and t.text.isalpha() and \
+                    k and toks[k - 1].kind == "word" and toks[k - 1].stem in nouns:
+                toks[k] = Tok("quoted", t.text)
+        return toks
 
     def _named_before(self, toks: list[Tok], segs: list[Seg]) -> None:
         """A place named by a word of a name quoted before ("gather trolleys at "Gate B12" ... drives to the gate
@@ -1945,14 +2070,19 @@ class _Draft:
                 hit = True
         return hit
 
-    def _wrap_tags(self, items: list[Node], tags: set[str], n: str) -> bool:
+    def _wrap_tags(self, items: list[Node], tags: set[str], n: str, and_check: bool = False) -> bool:
+        """Each leaf of those tags in a RetryUntilSuccessful(n); ``and_check`` ("the attach-and-confirm step"): with
+        the check right after it."""
         hit = False
         for k, it in enumerate(items):
             if it.children:
                 if it.tag != "RetryUntilSuccessful":
-                    hit = self._wrap_tags(it.children, tags, n) or hit
+                    hit = self._wrap_tags(it.children, tags, n, and_check) or hit
             elif it.tag in tags:
-                items[k] = self._wrap([it], True, n)
+                if and_check and k + 1 < len(items) and _cond_leaf(items[k + 1], self.nodes):
+                    items[k:k + 2] = [self._wrap(items[k:k + 2], True, n)]
+                else:
+                    items[k] = self._wrap([it], True, n)
                 hit = True
         return hit
 
