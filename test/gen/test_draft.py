@@ -239,6 +239,23 @@ GANTRY = """<root BTCPP_format="4"><TreeNodesModel>
   <Action ID="PullDrawer"><input_port name="drawer" type="std::string"/></Action>
 </TreeNodesModel></root>"""
 
+PLANT = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="move_tote"><input_port name="from_station" type="std::string"/><input_port name="to_station" type="std::string"/></Action>
+  <Action ID="scan_label"><output_port name="tote_id" type="std::string"/></Action>
+  <Action ID="pause_ms"><input_port name="ms" type="int"/></Action>
+  <Condition ID="is_oven_ready"><input_port name="oven" type="std::string"/></Condition>
+  <Action ID="load_oven"><input_port name="oven" type="std::string"/><input_port name="tote_id" type="std::string"/></Action>
+  <Action ID="fan_on"/>
+  <Action ID="fan_off"/>
+  <Condition ID="check_air_quality"><input_port name="max_ppm" type="double"/></Condition>
+  <Condition ID="IsBatteryLow"><input_port name="percent" type="double"/></Condition>
+  <Action ID="sweep_lane"><input_port name="lane" type="int"/></Action>
+  <Action ID="go_home"/>
+  <Action ID="grip_part"/>
+  <Condition ID="part_gripped"/>
+  <Action ID="sound_alarm"><input_port name="tone" type="std::string"/></Action>
+</TreeNodesModel></root>"""
+
 IDIOMS = [
     ('a_sequence_with_values_on_the_ports_their_words_name', 'KITCHEN',
      'Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"',
@@ -462,6 +479,24 @@ IDIOMS = [
     ('a_casual_summary_gives_its_value_to_every_step_with_that_port', 'GANTRY',
      "ok so the bot has to paint part \"door\". spray a coat at 0.5 m/s, then, for trays 1 and 4 open the tray.",
      'Sequence[SprayCoat(speed=0.5,part=door) OpenTray(tray=1) OpenTray(tray=4) ] '),
+    ('bare_identifiers_are_names_check_every_n_s_whether_polls_with_the_wait_between_and_at_most_n_checks_caps_it', 'PLANT',
+     "move the tote from station IN_1 to station OVEN_B and scan the label. then wait for the oven: check every 2 s whether oven OVEN_B is ready, at most 30 checks. then load the oven with the scanned tote.",
+     'Sequence[move_tote(from_station=IN_1,to_station=OVEN_B) scan_label(tote_id={tote_id}) RetryUntilSuccessful(num_attempts=30)[Fallback[is_oven_ready(oven=OVEN_B) ForceFailure[pause_ms(ms=2000) ] ] ] load_oven(oven=OVEN_B,tote_id={tote_id}) ] '),
+    ('poll_every_n_ms_with_give_up_after_n_minutes_is_a_timeout_around_the_poll', 'PLANT',
+     "poll \"is_oven_ready\" for oven \"O2\" every 500 ms, but give up after 3 minutes. then switch the fan on.",
+     'Sequence[Timeout(msec=180000)[RetryUntilSuccessful(num_attempts=-1)[Fallback[is_oven_ready(oven=O2) ForceFailure[pause_ms(ms=500) ] ] ] ] fan_on ] '),
+    ('a_time_limit_clause_naming_earlier_steps_limits_them_and_whether_it_completes_or_not_the_job_goes_on', 'PLANT',
+     "sweep lanes 1, 2 and 3. The whole lane sweep has a hard limit of 10 minutes: whether it completes or the time runs out, the fan is switched off and the robot goes home.",
+     'Sequence[ForceSuccess[Timeout(msec=600000)[Sequence[sweep_lane(lane=1) sweep_lane(lane=2) sweep_lane(lane=3) ] ] ] fan_off go_home ] '),
+    ('the_x_and_check_step_attempted_n_times_retries_the_step_with_its_check_and_once_x_is_a_time', 'PLANT',
+     "grip the part, checking that the part is gripped each time; the grip-and-check step may be attempted up to 3 times. Once gripped, switch the fan on.",
+     'Sequence[RetryUntilSuccessful(num_attempts=3)[Sequence[grip_part part_gripped ] ] fan_on ] '),
+    ('a_condition_monitored_the_whole_time_guards_the_job_reactively_and_its_if_clause_is_the_recovery', 'PLANT',
+     "switch the fan on, then sweep lanes 4 and 5 and go home. The air quality must be monitored the whole time; if it exceeds 40 ppm, the robot switches the fan off and sounds the alarm with tone \"long\".",
+     'Fallback[ReactiveSequence[check_air_quality(max_ppm=40) Sequence[fan_on sweep_lane(lane=4) sweep_lane(lane=5) go_home ] ] Sequence[fan_off sound_alarm(tone=long) ] ] '),
+    ('a_guard_during_step_n_covers_that_step_and_go_straight_to_step_m_lets_the_job_go_on', 'PLANT',
+     "1. sweep lane 1.\n2. sweep lane 2, then lane 3.\n3. go home.\nDuring step 2 the battery must stay above 20 %. If it drops below that, abandon the remaining lanes and go straight to step 3.",
+     'Sequence[sweep_lane(lane=1) ForceSuccess[ReactiveSequence[Inverter[IsBatteryLow(percent=20) ] Sequence[sweep_lane(lane=2) sweep_lane(lane=3) ] ] ] go_home ] '),
 ]
 
 

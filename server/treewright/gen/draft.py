@@ -134,6 +134,8 @@ _SUFFIXES = {"ment", "ion", "ation", "ance", "ence", "ure", "age"}
 #: a condition's word that says how things are, not what: "IsBatteryOk" is mentioned by "the battery is above 20 %"
 _PRESENCE = {stem(w) for w in ("detected", "found", "present", "visible", "seen", "exists", "spotted", "detect", "found")}
 _ASKS_PRESENCE = {"theres", "there's", "there", "any", "no", "for", "if", "whether", "a", "an"}
+_PARTICLE_WORDS = {"on", "off", "up", "down", "in", "out", "over"}
+_CHECK_VERBS = {stem(w) for w in ("check", "verify", "test", "query", "get", "read", "monitor", "measure")}
 _STATE_WORDS = {"ok", "okay", "good", "fine", "ready", "valid", "enough", "sufficient", "true", "state", "status"}
 
 
@@ -216,10 +218,20 @@ class NodeWords:
 
 def _node_words(palette) -> list[NodeWords]:
     out = []
+    plain = {}
+    for m in palette.user.values():
+        if m.category in ("Action", "Condition"):
+            k = tuple(stem(w) for w in name_words(m.name) if w not in _STOP and not w.isdigit())
+            plain[k] = plain.get(k, 0) + 1
     for m in palette.user.values():
         if m.category not in ("Action", "Condition"):
             continue
         ws = [stem(w) for w in name_words(m.name) if w not in _STOP and not w.isdigit()]
+        if plain.get(tuple(ws), 0) > 1:
+            # "brush_on" / "brush_off": the particle is what tells them apart, it stays a word of each
+            ws = [stem(w) for w in name_words(m.name) if (w not in _STOP or w in _PARTICLE_WORDS) and not w.isdigit()]
+        if m.category == "Condition" and len(ws) >= 3 and ws[0] in _CHECK_VERBS:
+            ws = ws[1:]  # "check_wind_speed": the wind speed is what the words name, "check" asks for it
         if not ws:
             continue
         verb = ws[0] if m.category == "Action" else None
@@ -836,6 +848,22 @@ _TIMEOUT = re.compile(r"\b(?:give up after|gives up after|giving up after|times?
                       r"|min|mins|minutes?|h|hrs?|hours?)\b", re.I)
 #: a cap on polls: "for at most 40 polls", "max 15 checks"
 _POLL_CAP = re.compile(r"\b(?:at most|up to|no more than|a maximum of|max\.?|maximum)\s+(\d+)\s+(?:polls?|checks?|queries|looks|tries|attempts)\b", re.I)
+#: a condition that must hold while the job runs
+_GUARD = re.compile(r"\b(?:must|has to|have to|should|needs? to|is to|shall)\s+(?:always\s+)?(?:stay|remain|be kept|keep|be)\s+"
+                    r"(?:under|below|above|over|within|less than|more than|at least|at most|greater than|lower than|higher than)\b"
+                    r"|\b(?:must|has to|should|needs? to|shall)\s+be\s+(?:monitored|watched|checked|supervised)\s+"
+                    r"(?:the whole time|at all times|continuously|throughout|all the time|constantly|during)", re.I)
+#: the clause after it that says what to do when it stops holding
+_GUARD_BREAK = re.compile(r"[,;.]?\s*(?:and\s+)?(?:if|when|should|once)\s+(?:it|this|that|they|the [a-z]+(?: [a-z]+)?)\s+(?:ever\s+)?"
+                          r"(?:goes|go|drops?|falls?|gets?|rises?|exceeds?|is|becomes?|dips?|climbs?|fails?|stops?)\b"
+                          r"(?:\s+(?:over|under|above|below|beyond|out|that|it|the limit|too \w+|low|high|\d+(?:\.\d+)?\s*[%\w/]*))*\s*(?:,|->|:|then)?", re.I)
+_GUARD_BREAKS = re.compile(r"^" + _GUARD_BREAK.pattern[len(r"[,;.]?\s*"):], re.I)
+#: "abandon the remaining corners and go straight to step 3": the guarded part ends, the job goes on
+_SKIP_TO = re.compile(r"\b(?:go|goes|skip|skips|jump|jumps|continue|continues|proceed|proceeds|move|moves)\s+(?:straight\s+|directly\s+|right\s+)?"
+                      r"(?:on\s+)?(?:to|with)\s+(?:step|stage|part)\s+\d+", re.I)
+#: a condition named for the bad state ("IsBatteryLow"): the guard needs it to fail
+_BAD_STATE = {"low", "high", "over", "exceed", "exceeded", "exceeds", "too", "fault", "error", "alarm", "critical", "unsafe",
+              "danger", "overheat", "overheated", "obstacle", "collision", "stuck", "jam", "jammed", "blocked", "lost"}
 #: a polling period: "every 60 seconds", "every 500 ms"
 _EVERY = re.compile(r"\bevery\s+(\d+(?:\.\d+)?)\s*(ms|msec|milliseconds?|s|sec|secs|seconds?|min|mins|minutes?)\b", re.I)
 #: the words between "after" and a noun that make it a time ("after the third coat")
@@ -859,8 +887,8 @@ _LOOP_STEPS = {stem(w) for w in ("step", "pass", "stroke", "iteration", "cycle",
 _FOR_LIST = re.compile(r"^(?:then\s+)?for\s+(?:the\s+|all\s+)?([A-Za-z]+)()", re.I)
 _BEFORE_EACH = re.compile(r"^(?:and\s+)?before\s+(?:each|every|any)\s+([A-Za-z]+)", re.I)
 _REF = re.compile(r"\b(?:this|these|that|those|the whole|everything|all of (?:it|this)|the (?:above|same))\b", re.I)
-_CHECK_WHETHER = re.compile(r"\b(?:checks?|checking|verif(?:y|ies)|confirms?|makes? sure|ensures?|tests?|measures?)\s+"
-                            r"(?:whether|that|if)\b", re.I)
+_CHECK_WHETHER = re.compile(r"\b(?:checks?|checking|verif(?:y|ies)|confirms?|makes? sure|ensures?|tests?|measures?)"
+                            r"(?:\s+(?:once\s+)?every\s+\d+(?:\.\d+)?\s*[a-z]+)?\s+(?:whether|that|if)\b", re.I)
 _FIRST = re.compile(r"^(?:first(?:ly)?|start by|begin by|to begin|initially)\b", re.I)
 
 
@@ -921,6 +949,7 @@ class _Draft:
         self.repeat_ports = {stem(w) for n in self.nodes for p in n.ports for w in [p.name.lower()] + name_words(p.name)[-1:]}
         self.block: tuple | None = None  # an open "for each X below:" (noun, where its steps begin, pending lists)
         self.each_noun = ""  # the noun of the last "for each X" ("panel")
+        self.guard: tuple | None = None  # (condition, recovery or None, step) that must hold while the job runs
         self.quoted_names: list[str] = []  # the names the description has quoted so far ("Gate B12")
 
     def leaves(self, toks, ms: list[Mention]) -> list[Node]:
@@ -945,7 +974,91 @@ class _Draft:
         del self.items[at:]
         self.items += self._each(noun, body, stops) if stops else body
 
+    def _apply_guard(self) -> None:
+        cond, rec, step = self.guard
+        scope = self.items
+        lo, hi = 0, len(self.items)
+        if step is not None and self.steps.get(step):
+            ids = {id(x) for x in self.steps[step]}
+            hits = [k for k, x in enumerate(self.items) if id(x) in ids]
+            if hits:
+                lo, hi = hits[0], hits[-1] + 1
+        scope = self.items[lo:hi]
+        if not scope:
+            return
+        node = Node("ReactiveSequence", {}, [cond, seq(scope)])
+        if rec:
+            node = Node("Fallback", {}, [node, seq(rec)])
+        elif rec is not None and step is not None:
+            node = Node("ForceSuccess", {}, [node])  # "abandon the remaining corners and go straight to step 3"
+        self.items[lo:hi] = [node]
+
+    def _sub(self, text: str) -> list[Node]:
+        """The trees of a text read on its own (a branch written as a clause), the job left as it was."""
+        saved, opened, last, n = self.items, self.each_open, self.last_sent, self.n_sent
+        self.items, self.each_open = [], False
+        try:
+            self.sentence(text)
+            return self.items
+        finally:
+            self.items, self.each_open, self.last_sent, self.n_sent = saved, opened, last, n
+
+    def _guard_sentence(self, text: str) -> bool:
+        """ "tether tension has to stay under 450 N the whole time, if it goes over -> stop and reel in", "During
+        step 2 the battery must stay above 25 %. If it drops below that, abandon ...": a condition that must hold
+        while the job (or that step) runs, and what to do when it stops holding. Kept for the tree: a
+        ReactiveSequence(C, job) and the recovery in a Fallback after it."""
+        if self.guard is not None and self.guard[1] is None and _GUARD_BREAKS.match(text):
+            rest = _GUARD_BREAKS.sub("", text, count=1).lstrip(" ,:;->")
+            self.guard = (self.guard[0], self._sub(rest) if rest and not _SKIP_TO.search(rest) else [], self.guard[2])
+            return True
+        gm = _GUARD.search(text)
+        if gm is None or self.guard is not None:
+            return False
+        brk = _GUARD_BREAK.search(text, gm.start())
+        head = text[:brk.start()] if brk else text
+        toks = tokens(head)
+        ms = [m for m in mentions(toks, self.nodes) if m.node.category == "Condition"]
+        if ms:
+            m = ms[0]  # its value: the first after "must stay" ("During step 2 the battery must stay above 25 %")
+            vt = tokens(head[gm.start():])
+            vals = [i for i, t in enumerate(vt) if t.kind in ("number", "quoted") and _takes(m.node, t)][:1]
+            cond = Node(m.node.name, assign(m.node, vt, vals)[0])
+            cond = _negate(cond) if m.negated else cond
+            self.used.add(m.node.name)
+        else:
+            cond = (self._value_condition(toks, Seg(head, list(range(len(toks))))) or [None])[0]
+        if cond is None:
+            # "the battery must stay above 20 %" with IsBatteryLow: the one condition a word of the clause names
+            words = {t.stem for t in toks if t.kind == "word" and t.text.lower() not in _STOP and len(t.stem) >= 3}
+            named = [n for n in self.nodes if n.category == "Condition" and set(n.words) & words]
+            if len(named) == 1:
+                vt = tokens(head[gm.start():])
+                vals = [i for i, t in enumerate(vt) if t.kind in ("number", "quoted") and _takes(named[0], t)][:1]
+                cond = Node(named[0].name, assign(named[0], vt, vals)[0])
+                self.used.add(named[0].name)
+        if cond is None:
+            return False
+        if brk is not None and not cond.children and not cond.attrs:
+            # "Wind speed must be monitored the whole time; if it exceeds 12 m/s ...": the limit is in the if-clause
+            nd = self.byname.get(cond.tag)
+            bt = tokens(brk.group())
+            vals = [i for i, t in enumerate(bt) if t.kind == "number" and nd is not None and _takes(nd, t)][:1]
+            if vals:
+                cond.attrs = assign(nd, bt, vals)[0]
+        if set(cond.tag.lower().replace("_", " ").split()) & _BAD_STATE or any(w in _BAD_STATE for w in name_words(cond.tag)):
+            cond = _negate(cond)  # "the battery must stay above 25 %" with IsBatteryLow: the check must fail
+        step = re.search(r"\b(?:during|in|for)\s+step\s+(\d+)", head, re.I)
+        rec = None
+        if brk is not None:
+            rest = text[brk.end():].lstrip(" ,:;->")
+            rec = self._sub(rest) if rest and not _SKIP_TO.search(rest) else []
+        self.guard = (cond, rec, step.group(1) if step else None)
+        return True
+
     def sentence(self, text: str) -> None:
+        if self._guard_sentence(text):
+            return
         if self.block is not None and _BLOCK_END.match(text):
             self.close_block()
             lead = re.match(r"^[^:\"]{0,60}:\s*", text)
@@ -1019,8 +1132,11 @@ class _Draft:
                                     (toks[i].text == G.count_value(n) or toks[i].stem == n.lower()))
             for rx in (_TIMEOUT, _POLL_CAP):  # "give up after 5 minutes", "at most 40 polls": the loop's, no port's
                 for mm in rx.finditer(sg.text):
-                    a = _cue_token(toks, sg, mm.start())
+                    a, b = _cue_token(toks, sg, mm.start()), _cue_token(toks, sg, mm.end())
                     cue_nums.update(i for i in sg.toks if i >= a and toks[i].kind == "number" and toks[i].text == mm.group(1))
+                    for m in [m for m in sg.mentions if a <= m.start < b and toks[m.start].kind == "word"]:
+                        sg.mentions.remove(m)  # "at most 30 checks": the checks are the poll's, no step
+                        ms.remove(m)
             ev = _EVERY.search(sg.text)
             if ev and any(n.category == "Action" and (n.verb in _SYN.get("wait", ()) or "wait" in n.words) for n in self.nodes):
                 a = _cue_token(toks, sg, ev.start())  # "every 1000 ms": the poll's period, on the wait step it makes
@@ -1341,7 +1457,9 @@ class _Draft:
                     continue
             ms = [m for m in sg.mentions if (not (_EACH.match(t) or _BEFORE_EACH.match(t)) or m.start > sg.toks[min(2, len(sg.toks) - 1)])
                   and not (m.weak and _UNTIL.match(t))  # "until the gauge reads 0.3 N": no reading step
-                  and not (m.nouns_only and _CHECK_WHETHER.search(t))]  # "checks whether the coating is ...": its subject
+                  and not (m.nouns_only and _CHECK_WHETHER.search(t))  # "checks whether the coating is ...": its subject
+                  and not (m.syn and m.node.category == "Action" and _CHECK_WHETHER.search(t)
+                           and _CHECK_WHETHER.search(t).start() <= _char_at(sg, toks, m.start) < _CHECK_WHETHER.search(t).end())]
             new = self._seg_leaves(toks, sg, ms)
             if not _UNTIL.match(t) and not any(m.node.category == "Condition" for m in sg.mentions) \
                     and _CHECK_WHETHER.search(t):
@@ -1445,6 +1563,9 @@ class _Draft:
                 if mode == "recovery" and not new and (_AGAIN.search(t) or (si and _AGAIN.search(segs[si - 1].text))):
                     again = n  # "..., then try again, at most 4 attempts"
                     continue
+                if retry and new and re.search(r"(?:\band\b|\+|&)\s*(?:re-?)?(?:confirm|check|verify|test|inspect)", t, re.I):
+                    # "the grip-and-check step may be attempted up to 3 times": "check" is the check made, no step
+                    new = [x for x in new if x.tag in _tags(cur + self.items)] or new
                 refs = bool(new) and ((not retry and bool(_REF.search(t))) or all(x.tag in _tags(cur + self.items) and not x.attrs for x in new))
                 # "allowing at most 2 tries per measurement": the step the tail names is the one retried
                 tail = _CUE_TAIL.match(t, cue.end())
@@ -1641,8 +1762,10 @@ class _Draft:
             return sent
         wait = waits[0]
         at, cond = None, None
+        conds = [x for x in sent if _cond_leaf(x, self.nodes) and not x.children]
         for k, x in enumerate(sent):
-            if _cond_leaf(x, self.nodes) and not x.children:
+            if _cond_leaf(x, self.nodes) and not x.children and (x.attrs or not any(
+                    c.attrs and c.tag == x.tag for c in conds)):  # "wait for the oven: check whether oven "B" is ready"
                 at, cond = k, x
             elif x.tag == "RetryUntilSuccessful" and _leaves([x]) and _cond_leaf(_leaves([x])[-1], self.nodes) and all(
                     lf.tag in (wait.name, _leaves([x])[-1].tag) for lf in _leaves([x])):
@@ -1661,7 +1784,8 @@ class _Draft:
         loop = Node("RetryUntilSuccessful", {"num_attempts": G.count_value(cap.group(1)) if cap else "-1"}, [
             Node("Fallback", {}, [cond, Node("ForceFailure", {}, [Node(wait.name, {port.name: val_s})])])])
         self.used.add(wait.name)
-        rest = [x for k, x in enumerate(sent) if k != at and not (x.tag == wait.name and not x.children)]
+        rest = [x for k, x in enumerate(sent) if k != at and not (x.tag == wait.name and not x.children)
+                and not (x.tag == cond.tag and not x.children and k < at)]  # the same check said before: one poll
         return rest[:at] + [loop] + rest[at:] if at <= len(rest) else rest + [loop]
 
     def _timeout(self, sent: list[Node], segs: list[Seg], toks: list[Tok]) -> list[Node]:
@@ -1674,7 +1798,8 @@ class _Draft:
         if tm is None:
             return sent
         sg = next((x for x in segs if _TIMEOUT.search(x.text)), None)
-        if sg is not None and not sg.mentions:
+        if sg is not None and all(m.node.name in _tags(self.items) for m in sg.mentions) and self.items:
+            # "The whole lane sweep has a hard limit of 10 minutes": a clause naming steps made before
             nouns = {toks[i].stem for i in sg.toks if toks[i].kind == "word" and toks[i].text.lower() not in _STOP
                      and len(toks[i].stem) >= 3}
             hits = [k for k, x in enumerate(self.items) if any(
@@ -2205,6 +2330,8 @@ class _Draft:
                     lf.attrs[p.name] = toks[i].text
         if self.job_repeat is not None:
             self.items = [self._wrap(self.items, *self.job_repeat)]
+        if self.guard is not None:
+            self._apply_guard()
         _drop_checked_again(self.items)
         _check_first(self.items, self.nodes)
         _recover_then_same(self.items)
