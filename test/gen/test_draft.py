@@ -256,6 +256,19 @@ PLANT = """<root BTCPP_format="4"><TreeNodesModel>
   <Action ID="sound_alarm"><input_port name="tone" type="std::string"/></Action>
 </TreeNodesModel></root>"""
 
+CELL = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="BaseDriveTo"><input_port name="spot" type="std::string"/></Action>
+  <Action ID="BaseReturnToDock"/>
+  <Action ID="CamFindPart"><input_port name="min_score" type="double"/><output_port name="part_pose" type="std::string"/></Action>
+  <Action ID="ArmPickAt"><input_port name="pose" type="std::string"/><input_port name="force_n" type="double"/></Action>
+  <Action ID="ArmPlaceInBin"><input_port name="bin" type="std::string"/></Action>
+  <Action ID="ArmGoHome"/>
+  <Action ID="ElevCall"><input_port name="floor" type="int"/></Action>
+  <Action ID="ElevEnter"/>
+  <Action ID="ElevExit"/>
+  <Condition ID="IsBinFull"><input_port name="bin" type="std::string"/></Condition>
+</TreeNodesModel></root>"""
+
 IDIOMS = [
     ('a_sequence_with_values_on_the_ports_their_words_name', 'KITCHEN',
      'Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"',
@@ -497,6 +510,12 @@ IDIOMS = [
     ('a_guard_during_step_n_covers_that_step_and_go_straight_to_step_m_lets_the_job_go_on', 'PLANT',
      "1. sweep lane 1.\n2. sweep lane 2, then lane 3.\n3. go home.\nDuring step 2 the battery must stay above 20 %. If it drops below that, abandon the remaining lanes and go straight to step 3.",
      'Sequence[sweep_lane(lane=1) ForceSuccess[ReactiveSequence[Inverter[IsBatteryLow(percent=20) ] Sequence[sweep_lane(lane=2) sweep_lane(lane=3) ] ] ] go_home ] '),
+    ('a_namespace_first_word_is_no_verb_the_pick_itself_is_no_step_then_it_goes_on_at_each_stop_and_an_output_feeds_an_input_named_by_its_last_word', 'CELL',
+     "drive the base to spot \"S1\", then spot \"S2\". at each spot look for a part with min score 0.9 and pick it at 4 N — the pick itself can slip so give it up to 2 tries. then drop it in bin B_7. after the last spot bring the arm home and send the base back to the dock.",
+     'Sequence[BaseDriveTo(spot=S1) CamFindPart(min_score=0.9,part_pose={part_pose}) RetryUntilSuccessful(num_attempts=2)[ArmPickAt(force_n=4,pose={part_pose}) ] ArmPlaceInBin(bin=B_7) BaseDriveTo(spot=S2) CamFindPart(min_score=0.9,part_pose={part_pose}) RetryUntilSuccessful(num_attempts=2)[ArmPickAt(force_n=4,pose={part_pose}) ] ArmPlaceInBin(bin=B_7) ArmGoHome BaseReturnToDock ] '),
+    ('namespaced_ids_are_mentioned_by_their_verb_and_noun', 'CELL',
+     "call the elevator to floor 3, enter it and exit at the top.",
+     'Sequence[ElevCall(floor=3) ElevEnter ElevExit ] '),
 ]
 
 

@@ -49,7 +49,7 @@ _VERB_GROUPS = [
     {"raise", "up", "lift", "hoist", "ascend", "climb"},
     {"pick", "grasp", "grab", "take", "collect", "fetch", "lift", "get", "retrieve", "gather", "harvest"},
     {"place", "put", "drop", "deposit", "release", "set", "leave", "stow", "store", "insert"},
-    {"scan", "inspect", "examine", "survey", "check", "look", "read"},
+    {"scan", "inspect", "examine", "survey", "check", "look", "read", "detect", "search", "locate", "find"},
     {"report", "notify", "alert", "tell", "send", "announce", "inform", "signal", "warn", "call", "message"},
     {"photograph", "photo", "capture", "snap", "shoot", "image", "picture"},
     {"charge", "recharge", "dock"},
@@ -134,6 +134,9 @@ _SUFFIXES = {"ment", "ion", "ation", "ance", "ence", "ure", "age"}
 #: a condition's word that says how things are, not what: "IsBatteryOk" is mentioned by "the battery is above 20 %"
 _PRESENCE = {stem(w) for w in ("detected", "found", "present", "visible", "seen", "exists", "spotted", "detect", "found")}
 _ASKS_PRESENCE = {"theres", "there's", "there", "any", "no", "for", "if", "whether", "a", "an"}
+#: first words of IDs that name a part of the robot ("CameraDetectRipeBerry", "ArmPickAt")
+_DEVICE_NOUNS = {stem(w) for w in ("camera", "cam", "arm", "base", "gripper", "lidar", "nav", "uav", "drone", "robot", "bot",
+                                   "vision", "gantry", "crane", "hoist", "conveyor", "belt", "bay", "cell", "fryer")}
 _PARTICLE_WORDS = {"on", "off", "up", "down", "in", "out", "over"}
 _CHECK_VERBS = {stem(w) for w in ("check", "verify", "test", "query", "get", "read", "monitor", "measure")}
 _STATE_WORDS = {"ok", "okay", "good", "fine", "ready", "valid", "enough", "sufficient", "true", "state", "status"}
@@ -214,6 +217,7 @@ class NodeWords:
     ports: list = field(default_factory=list)
     outputs: list = field(default_factory=list)  # output port names
     listed: bool = False  # the description lists it ("The available actions are: ..."): it is to be used
+    prefix: str | None = None  # a first word several IDs share ("Fryer" of FryerLowerBasket): a namespace, no verb
 
 
 def _node_words(palette) -> list[NodeWords]:
@@ -238,6 +242,20 @@ def _node_words(palette) -> list[NodeWords]:
         ports = [p for p in m.ports.values() if p.direction in ("input", "inout")]
         outs = [p.name for p in m.ports.values() if p.direction in ("output", "inout")]
         out.append(NodeWords(m.name, m.category, ws, verb, ports, outs))
+    # "FryerLowerBasket", "ElevatorCall", "bay_open_hatch": a first word three or more IDs share, that is no robot
+    # verb, is a namespace; the verb is the word after it, and a mention may leave the namespace out
+    firsts: dict[str, int] = {}
+    for n in out:
+        if len(n.words) >= 2:
+            firsts[n.words[0]] = firsts.get(n.words[0], 0) + 1
+    for n in out:
+        w = n.words[0]
+        if len(n.words) >= 2 and w not in _SYN and (firsts.get(w, 0) >= 3 or (
+                n.category == "Action" and n.words[1] in _SYN and firsts.get(w, 0) >= 2) or (
+                n.category == "Action" and n.words[1] in _SYN and w in _DEVICE_NOUNS)):
+            n.prefix = w
+            if n.category == "Action":
+                n.verb = n.words[1]
     return out
 
 
@@ -276,7 +294,7 @@ _BOUND_WORDS = {"then", "until", "otherwise", "else", "before", "after", "if", "
 
 
 def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set[str] | None = None,
-           heads: set[int] | None = None) -> Mention | None:
+           heads: set[int] | None = None, nouns: frozenset = frozenset()) -> Mention | None:
     """The mention of ``node`` whose first word is token i, or None. ``unique``: the words of this node that no
     other palette node has (a noun alone may mention it: "bore a hole" → DrillHole)."""
     t = toks[i]
@@ -286,12 +304,13 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
         return Mention(node, i, i, 3.0)  # the ID itself, quoted: "... with "DriveToBed""
     if t.kind != "word":
         return None
+    vk = node.words.index(node.verb) if node.verb in node.words else 0  # where the verb is (after a namespace)
     first = next((k for k, w in enumerate(node.words) if same_word(t.stem, w)
-                  and not (k == 0 and node.verb is not None and agent_noun(t.stem, w))), None)
-    if first == 0 and node.verb is not None and t.stem != node.verb and i > 0 \
+                  and not (k == vk and node.verb is not None and agent_noun(t.stem, w))), None)
+    if first == vk and node.verb is not None and t.stem != node.verb and i > 0 \
             and toks[i - 1].text.lower() in ("the", "a", "an", "its", "this"):
         return None  # "the crawler withdraws": a noun made of the verb names the robot
-    if first == 0 and node.verb is not None and t.text.lower().endswith("ed") and i > 0 \
+    if first is not None and node.words[first] == node.verb and t.text.lower().endswith("ed") and i > 0 \
             and toks[i - 1].text.lower() in ("the", "a", "an", "its", "this", "that", "each"):
         return None  # "the scanned plate ID is used ...": a participle names a thing, no step
     nxt = " ".join(x.text.lower() for x in toks[i + 1:i + 3])
@@ -305,8 +324,16 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     det = i > 0 and (toks[i - 1].text.lower() in ("the", "a", "an", "this", "that", "each", "every", "another") or (
         toks[i - 1].text.lower() in ("next", "last", "first") and i > 1 and toks[i - 2].kind == "word"
         and toks[i - 2].text.lower() not in _CONNECTORS))
+    # "bring the arm home": a robot verb's word right after a noun of the palette ends that phrase, it is no verb
+    after_noun = i > 0 and toks[i - 1].kind == "word" and toks[i - 1].stem in nouns and (
+        i + 1 >= len(toks) or toks[i + 1].kind == "punct" or toks[i + 1].text.lower() in ("and", "then", "or"))
+    if first is not None and node.words[first] == node.verb and t.stem == node.verb and node.verb in _SYN and i > 0 \
+            and len(node.words) >= 2 \
+            and toks[i - 1].text.lower() in ("the", "this", "that") and i + 1 < len(toks) \
+            and toks[i + 1].text.lower() in ("itself", "is", "was", "step", "fails", "failed", "can", "may", "might", "sometimes", "often"):
+        return None  # "the pick itself is flaky": the step named as a noun, no step again
     if first is None and node.verb is not None and t.stem in _synonyms(node.verb) and t.stem not in _PARTICLES \
-            and not det:
+            and not det and not after_noun:
         if i + 1 < len(toks) and toks[i + 1].kind in ("quoted", "number", "tuple") and not _takes(node, toks[i + 1]):
             return None  # "drives to dock "D4"": a noun naming the value after it, which this node cannot take
         if i + 2 < len(toks) and toks[i + 1].text.lower() in ("to", "towards", "toward") and toks[i + 2].kind == "tuple" \
@@ -314,7 +341,9 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
             return None  # "go to (1, 2)": the move to a point is the node that takes points
         if t.text.lower().endswith("ing") and i > 0 and toks[i - 1].text.lower() in ("of", "with", "for", "some", "no"):
             return None  # "0.5 liters of cleaning solution": a gerund naming a thing
-        first = 0  # a robot verb standing for the ID's verb (not a noun: "do the following")
+        if t.text.lower().endswith("ings"):
+            return None  # "sends its findings": a thing, no step
+        first = vk  # a robot verb standing for the ID's verb (not a noun: "do the following")
     if first is None:
         return None
     got = {first: i}
@@ -331,20 +360,21 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
             break
         if tj.kind == "word" and j not in used:
             for k, w in enumerate(node.words):
-                if k not in got and ((same_word(tj.stem, w) and not (k == 0 and node.verb is not None and agent_noun(tj.stem, w)))
-                                     or (k == 0 and node.verb is not None and tj.stem in _synonyms(node.verb)
+                if k not in got and ((same_word(tj.stem, w) and not (k == vk and node.verb is not None and agent_noun(tj.stem, w)))
+                                     or (k == vk and node.verb is not None and tj.stem in _synonyms(node.verb)
                                          and tj.stem in _PARTICLES)):
                     got[k] = j  # "blade down" → LowerBlade: a verb's particle after its noun
                     break
         j += 1
     n = len(got)
     missing = [node.words[k] for k in range(len(node.words)) if k not in got]
-    full = n == len(node.words) or (node.category == "Condition" and n == len(node.words) - 1 and n >= 1
-                                    and all(w in _STATE_WORDS for w in missing)) or (
+    full = n == len(node.words) or (n == len(node.words) - 1 and n >= 1 and missing == [node.prefix]) or (
+        node.category == "Condition" and n == len(node.words) - 1 and n >= 1
+        and all(w in _STATE_WORDS for w in missing)) or (
         # "if theres a hole" → HoleDetected: the presence word left out, after words that ask about presence
         node.category == "Condition" and n == len(node.words) - 1 and n >= 1 and all(w in _PRESENCE for w in missing)
         and any(toks[k].text.lower() in _ASKS_PRESENCE for k in range(max(0, i - 4), i)))
-    verb_ok = node.verb is not None and 0 in got
+    verb_ok = node.verb is not None and vk in got
     pointed = i > 0 and toks[i - 1].text.lower() in ("that", "this", "these", "those", "same", "each", "every") and not (
         # "swim along that segment of the net" → InspectNetSegment: a pass over the thing is its step
         n >= 2 and i > 1 and toks[i - 2].text.lower() in ("along", "over", "across", "through", "around", "past"))
@@ -367,7 +397,7 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     if node.category == "Condition" and not full and not asked and not listed:
         return None
     end = max(got.values())
-    leads = verb_ok and got[0] == i
+    leads = verb_ok and got[vk] == i
     score = n / len(node.words) + (0.1 * n) + ((0.5 if toks[i].stem == node.verb else 0.25) if leads else
                                               (-0.3 if verb_ok else 0))
     # "patch still doesnt hold log the hole": words spread over others' are a weaker mention than words together
@@ -375,8 +405,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     neg = any(toks[k].kind == "word" and toks[k].text.lower() in _NEGATIONS
               for k in range(max(0, i - 1), end + 1))
     return Mention(node, i, end, score, neg and node.category == "Condition", nouns_only=not full and nouns_ok,
-                   weak=n == 1 and verb_ok and toks[got[0]].stem != node.verb,
-                   syn=verb_ok and toks[got[0]].stem != node.verb)
+                   weak=n == 1 and verb_ok and toks[got[vk]].stem != node.verb,
+                   syn=verb_ok and toks[got[vk]].stem != node.verb)
 
 
 def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
@@ -384,7 +414,8 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
     match first: an ID's every word before a verb alone)."""
     own = {n.name: {w for w in n.words if not any(w in o.words for o in nodes if o is not n)} for n in nodes}
     heads = {sg[0] for sg in _segments(toks) if sg}  # a step's first word is its verb ("dry for 45 seconds")
-    found = [m for i in range(len(toks)) for n in nodes if (m := _match(n, toks, i, set(), own[n.name], heads))]
+    nouns = frozenset(w for n in nodes for w in n.words if w != n.verb and w not in _SYN)  # the palette's nouns
+    found = [m for i in range(len(toks)) for n in nodes if (m := _match(n, toks, i, set(), own[n.name], heads, nouns))]
     for m in found:  # "until it has reached the ground floor": after "until"/"if", a check before a move
         if m.node.category == "Condition" and any(toks[j].text.lower() in ("until", "if", "unless", "while", "whether", "when")
                                                  for j in range(max(0, m.start - 6), m.start)):
@@ -397,7 +428,7 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
         if words & used:
             continue
         # re-match around the words taken: a node whose words another node took is no mention
-        mm = _match(m.node, toks, m.start, used, own[m.node.name], heads)
+        mm = _match(m.node, toks, m.start, used, own[m.node.name], heads, nouns)
         if mm is None:
             continue
         out.append(mm)
@@ -849,7 +880,7 @@ _TIMEOUT = re.compile(r"\b(?:give up after|gives up after|giving up after|times?
 #: a cap on polls: "for at most 40 polls", "max 15 checks"
 _POLL_CAP = re.compile(r"\b(?:at most|up to|no more than|a maximum of|max\.?|maximum)\s+(\d+)\s+(?:polls?|checks?|queries|looks|tries|attempts)\b", re.I)
 #: a condition that must hold while the job runs
-_GUARD = re.compile(r"\b(?:must|has to|have to|should|needs? to|is to|shall)\s+(?:always\s+)?(?:stay|remain|be kept|keep|be)\s+"
+_GUARD = re.compile(r"\b(?:must|has to|have to|should|needs? to|is to|shall)\s+(?:always\s+)?(?:stay|remain|be kept|keep)\s+"
                     r"(?:under|below|above|over|within|less than|more than|at least|at most|greater than|lower than|higher than)\b"
                     r"|\b(?:must|has to|should|needs? to|shall)\s+be\s+(?:monitored|watched|checked|supervised)\s+"
                     r"(?:the whole time|at all times|continuously|throughout|all the time|constantly|during)", re.I)
@@ -864,6 +895,7 @@ _SKIP_TO = re.compile(r"\b(?:go|goes|skip|skips|jump|jumps|continue|continues|pr
 #: a condition named for the bad state ("IsBatteryLow"): the guard needs it to fail
 _BAD_STATE = {"low", "high", "over", "exceed", "exceeded", "exceeds", "too", "fault", "error", "alarm", "critical", "unsafe",
               "danger", "overheat", "overheated", "obstacle", "collision", "stuck", "jam", "jammed", "blocked", "lost"}
+_TIME_UNITS = {"s", "sec", "secs", "second", "seconds", "ms", "msec", "min", "mins", "minute", "minutes", "h", "hours", "hrs"}
 #: a polling period: "every 60 seconds", "every 500 ms"
 _EVERY = re.compile(r"\bevery\s+(\d+(?:\.\d+)?)\s*(ms|msec|milliseconds?|s|sec|secs|seconds?|min|mins|minutes?)\b", re.I)
 #: the words between "after" and a noun that make it a time ("after the third coat")
@@ -1090,7 +1122,9 @@ class _Draft:
         about_stop = bool(self.each_noun) and any(
             t.stem == self.each_noun and k and tt[k - 1].text.lower() in ("that", "this", "same", "each", "its")
             for tt in [tokens(text)] for k, t in enumerate(tt))  # "... the coating on that panel ...": the stop's
-        if self.each_open and (_CONTINUES.match(text) or about_stop) and not _ENDS_STOPS.match(text):
+        # "at each row ... pick it ... . then drop it in tray TRAY_L": a next step on the thing of each stop
+        on_it = bool(re.match(r"^(?:and\s+)?then\b[^.]*\b(?:it|them)\b", text, re.I))
+        if self.each_open and (_CONTINUES.match(text) or about_stop or on_it) and not _ENDS_STOPS.match(text):
             # "At each point it drives there and ... . If "WeedDetected" reports weeds, it sprays ...": still at
             # each stop (a choice or a step that points back at the stop), until "Finally ..."
             text = "After each stop, " + text
@@ -2040,8 +2074,11 @@ class _Draft:
         vals = [i for i in sg.toks if toks[i].kind in ("quoted", "number") and toks[i].text.lower() not in self.names]
         if not vals:
             return []
+        def timed(n, i):  # "if not wait 2 sec": a duration goes to no condition but one whose port is a time
+            return i + 1 < len(toks) and toks[i + 1].text.lower() in _TIME_UNITS and not any(
+                re.search(r"sec|time|dur|ms|min|wait|delay|age", p.name, re.I) for p in n.ports)
         fits = [n for n in self.nodes if n.category == "Condition" and n.name not in self.used
-                and any(_takes(n, toks[i]) for i in vals)]
+                and any(_takes(n, toks[i]) and not timed(n, i) for i in vals)]
         if len(fits) != 1:
             return []
         self.used.add(fits[0].name)
@@ -2458,7 +2495,8 @@ def _kth_of_runs(items: list[Node], k: int, n: int) -> None:
 
 def _wire_outputs(items: list[Node], byname: dict) -> None:
     """ ""scanBarcode" ..., then if "isReserved" for that barcode": a step's output port and a later step's input
-    port of the same name, with no value given, share the blackboard entry of that name."""
+    port of the same name, with no value given, share the blackboard entry of that name; an input named by the
+    output's last words takes it too ("target_pose" → "pose", "result_file" → "file"), from the nearest step before."""
     leaves = _leaves(items)
     for k, lf in enumerate(leaves):
         nd = byname.get(lf.tag)
@@ -2469,6 +2507,22 @@ def _wire_outputs(items: list[Node], byname: dict) -> None:
                 lf.attrs[out] = "{" + out + "}"
                 for x in later:
                     x.attrs[out] = "{" + out + "}"
+
+    def tail(a: str, b: str) -> bool:
+        wa, wb = name_words(a), name_words(b)
+        return bool(wa) and bool(wb) and a != b and (wa[-len(wb):] == wb or wb[-len(wa):] == wa)
+    for k, x in enumerate(leaves):
+        nd = byname.get(x.tag)
+        for p in nd.ports if nd else []:
+            if p.name in x.attrs:
+                continue
+            src = next(((lf, o) for lf in reversed(leaves[:k]) if lf is not x and byname.get(lf.tag) is not None
+                        for o in byname[lf.tag].outputs if tail(o, p.name)), None)
+            if src is not None:
+                lf, o = src
+                lf.attrs.setdefault(o, "{" + o + "}")
+                if lf.attrs[o].startswith("{"):
+                    x.attrs[p.name] = lf.attrs[o]
 
 
 def _check_first(items: list[Node], nodes: list[NodeWords]) -> None:
