@@ -269,6 +269,17 @@ CELL = """<root BTCPP_format="4"><TreeNodesModel>
   <Condition ID="IsBinFull"><input_port name="bin" type="std::string"/></Condition>
 </TreeNodesModel></root>"""
 
+OVEN = """<root BTCPP_format="4"><TreeNodesModel>
+  <Condition ID="OvenCheckTemp"><input_port name="min_c" type="double"/></Condition>
+  <Action ID="OvenHeat"><input_port name="target_c" type="double"/></Action>
+  <Action ID="OvenWait"><input_port name="seconds" type="int"/></Action>
+  <Action ID="TrayInsert"><input_port name="tray" type="int"/></Action>
+  <Action ID="TrayShake"><input_port name="tray" type="int"/></Action>
+  <Action ID="TrayRemove"><input_port name="tray" type="int"/></Action>
+  <Action ID="ShowReady"><input_port name="order_id" type="std::string"/></Action>
+  <Action ID="CleanOven"/>
+</TreeNodesModel></root>"""
+
 IDIOMS = [
     ('a_sequence_with_values_on_the_ports_their_words_name', 'KITCHEN',
      'Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"',
@@ -516,6 +527,9 @@ IDIOMS = [
     ('namespaced_ids_are_mentioned_by_their_verb_and_noun', 'CELL',
      "call the elevator to floor 3, enter it and exit at the top.",
      'Sequence[ElevCall(floor=3) ElevEnter ElevExit ] '),
+    ('a_title_gives_the_job_its_values_nx_repeats_a_bare_duration_is_a_wait_an_arrow_ends_the_if_branch_needs_to_be_at_least_is_the_check_and_again_is_a_step', 'OVEN',
+     "order B9, tray 3: oven needs to be at least 200C, if its not heat it to 220 first -> insert tray 3 -> 60 s -> remove it, shake 2x, insert again -> another 30 s -> remove -> show B9 ready",
+     'Sequence[Fallback[OvenCheckTemp(min_c=200) OvenHeat(target_c=220) ] TrayInsert(tray=3) OvenWait(seconds=60) TrayRemove(tray=3) Repeat(num_cycles=2)[TrayShake(tray=3) ] TrayInsert(tray=3) OvenWait(seconds=30) TrayRemove(tray=3) ShowReady(order_id=B9) ] '),
 ]
 
 

@@ -170,6 +170,8 @@ _TOKEN = re.compile(
 def tokens(text: str) -> list[Tok]:
     out = []
     text = re.sub(r"(?:\+/-|\+-|\u00b1)\s*(?=\d)", "", text)  # "+/-3 mm", "±3 mm": a tolerance of 3
+    text = re.sub(r"\b(\d{1,3})\s*[x\u00d7](?![A-Za-z0-9])", r"\1 times", text)  # "shake 3x": 3 times
+    text = re.sub(r"\b(\d{2,3}(?:\.\d+)?)\s?\u00b0?([CF])\b", r"\1 \2", text)  # "at least 175C": 175 degrees
     for m in _TOKEN.finditer(text):
         q = m.group("q1") or m.group("q2") or m.group("q3")
         if q is not None:
@@ -781,6 +783,7 @@ class Node:
     children: list = field(default_factory=list)
     stop: bool = False  # a Sequence of one stop of a list (its move, then its steps): a later "at each" adds to it
     per_stop: bool = False  # a step "at each stop" of the list in its sentence
+    again: bool = False  # written as done again ("lower again"): a step of its own, though bare
 
 
 def seq(items: list[Node], tag: str = "Sequence") -> Node:
@@ -896,6 +899,9 @@ _SKIP_TO = re.compile(r"\b(?:go|goes|skip|skips|jump|jumps|continue|continues|pr
 _BAD_STATE = {"low", "high", "over", "exceed", "exceeded", "exceeds", "too", "fault", "error", "alarm", "critical", "unsafe",
               "danger", "overheat", "overheated", "obstacle", "collision", "stuck", "jam", "jammed", "blocked", "lost"}
 _TIME_UNITS = {"s", "sec", "secs", "second", "seconds", "ms", "msec", "min", "mins", "minute", "minutes", "h", "hours", "hrs"}
+#: a duration written as a step of its own: "-> 90 s ->", "another 90 s", "wait 5 min"
+_BARE_WAIT = re.compile(r"(?:(?:then|and|another|wait|waits|pause|hold|for|a|further)\s+)*(\d+(?:\.\d+)?)\s*"
+                        r"(ms|msec|s|sec|secs|seconds?|min|mins|minutes?)", re.I)
 #: a polling period: "every 60 seconds", "every 500 ms"
 _EVERY = re.compile(r"\bevery\s+(\d+(?:\.\d+)?)\s*(ms|msec|milliseconds?|s|sec|secs|seconds?|min|mins|minutes?)\b", re.I)
 #: the words between "after" and a noun that make it a time ("after the third coat")
@@ -920,7 +926,9 @@ _FOR_LIST = re.compile(r"^(?:then\s+)?for\s+(?:the\s+|all\s+)?([A-Za-z]+)()", re
 _BEFORE_EACH = re.compile(r"^(?:and\s+)?before\s+(?:each|every|any)\s+([A-Za-z]+)", re.I)
 _REF = re.compile(r"\b(?:this|these|that|those|the whole|everything|all of (?:it|this)|the (?:above|same))\b", re.I)
 _CHECK_WHETHER = re.compile(r"\b(?:checks?|checking|verif(?:y|ies)|confirms?|makes? sure|ensures?|tests?|measures?)"
-                            r"(?:\s+(?:once\s+)?every\s+\d+(?:\.\d+)?\s*[a-z]+)?\s+(?:whether|that|if)\b", re.I)
+                            r"(?:\s+(?:once\s+)?every\s+\d+(?:\.\d+)?\s*[a-z]+)?\s+(?:whether|that|if)\b"
+                            r"|\b(?:needs?|has|have|must|should|ought) to be (?:at least|at most|above|below|over|under|more than"
+                            r"|less than|no more than|no less than|within)\b", re.I)  # "oil needs to be at least 175C"
 _FIRST = re.compile(r"^(?:first(?:ly)?|start by|begin by|to begin|initially)\b", re.I)
 
 
@@ -1171,6 +1179,9 @@ class _Draft:
                     for m in [m for m in sg.mentions if a <= m.start < b and toks[m.start].kind == "word"]:
                         sg.mentions.remove(m)  # "at most 30 checks": the checks are the poll's, no step
                         ms.remove(m)
+            bw = _BARE_WAIT.fullmatch(sg.text)
+            if bw and not sg.mentions:  # "-> 90 s ->": a wait, its own step (no value of the step before)
+                cue_nums.update(i for i in sg.toks if toks[i].kind == "number")
             ev = _EVERY.search(sg.text)
             if ev and any(n.category == "Action" and (n.verb in _SYN.get("wait", ()) or "wait" in n.words) for n in self.nodes):
                 a = _cue_token(toks, sg, ev.start())  # "every 1000 ms": the poll's period, on the wait step it makes
@@ -1358,6 +1369,7 @@ class _Draft:
         until_cond, until_from = None, 0  # "Repeat until C: A, B"
         wait_loop = None  # "if its not, wait 10 s and check again (until it is)": the check's loop, its cap
         gerunds = None  # "2 rounds of spraying ... and then wiping": the branch whose rounds take the gerunds after
+        branch_in_if = False  # the if-segment itself held the branch's step ("if its not heat it to 180 first")
         first = segs[0].text if segs else ""
         each, before_each, is_first = _EACH.match(first), _BEFORE_EACH.match(first), bool(_FIRST.match(first))
         if each is None and stops and _FOR_LIST.match(first):
@@ -1446,6 +1458,9 @@ class _Draft:
                     got = self._seg_leaves(toks, sg)
                     br["else"].extend([self._wrap(got, retry, n)] if (cue and got) else got)  # "otherwise do 2 rounds of A"
                     continue
+            if mode in ("then", "else") and br[mode] and branch_in_if and sg.toks[0] > 0 \
+                    and toks[sg.toks[0] - 1].text in ("->", "=>") and not (_ELSE.match(t) or _IF.match(t)):
+                mode = "after"  # "if its not heat it to 180 first -> lower basket 2 -> ...": the arrow goes on after the choice
             if wait_loop is not None and mode == "then" and (_KEEP_REF.search(t) or _UNTIL.match(t) or _CAP.search(t)) \
                     and all(m.node.name == _leaves([cond])[0].tag for m in sg.mentions):
                 cap = _CAP.search(t) or _RETRY.search(t)
@@ -1486,6 +1501,7 @@ class _Draft:
                         not (about_check and ends and not _IF_SO.match(t))
                         or any(toks[j].kind == "quoted" for j in range(m.start, m.end + 1)))]
                     br["then"].extend(self._seg_leaves(toks, sg, keep))  # "if someone sprayed them, ring ...": words about the check
+                    branch_in_if = bool(br["then"])
                     if _AGAIN.search(t) and br["then"] and _WAIT.search(t):
                         wait_loop = "-1"  # "if its not, wait 10 s and check again": wait between checks until it holds
                     continue
@@ -1495,6 +1511,8 @@ class _Draft:
                   and not (m.syn and m.node.category == "Action" and _CHECK_WHETHER.search(t)
                            and _CHECK_WHETHER.search(t).start() <= _char_at(sg, toks, m.start) < _CHECK_WHETHER.search(t).end())]
             new = self._seg_leaves(toks, sg, ms)
+            if not new and not sg.mentions and _BARE_WAIT.fullmatch(t):
+                new = self._wait_leaf(_BARE_WAIT.fullmatch(t))
             if not _UNTIL.match(t) and not any(m.node.category == "Condition" for m in sg.mentions) \
                     and _CHECK_WHETHER.search(t):
                 # "it checks whether the coating on that panel is at least 120 µm thick": the one condition that
@@ -1822,6 +1840,19 @@ class _Draft:
                 and not (x.tag == cond.tag and not x.children and k < at)]  # the same check said before: one poll
         return rest[:at] + [loop] + rest[at:] if at <= len(rest) else rest + [loop]
 
+    def _wait_leaf(self, m) -> list[Node]:
+        """The palette's wait step for a duration written alone ("-> 90 s ->", "another 90 s")."""
+        waits = [n for n in self.nodes if n.category == "Action" and (n.verb in _SYN.get("wait", ()) or any(
+            w in ("wait", "sleep", "delay", "pause") for w in n.words)) and any(_port_kind(p) in ("int", "real") for p in n.ports)]
+        if not waits:
+            return []
+        port = next(p for p in waits[0].ports if _port_kind(p) in ("int", "real"))
+        v, unit = float(m.group(1)), m.group(2).lower()
+        secs = v / 1000 if unit in ("ms", "msec") else v * (60 if unit.startswith("min") else 1)
+        val = secs * 1000 if re.search(r"ms|msec|milli", port.name, re.I) else secs
+        self.used.add(waits[0].name)
+        return [Node(waits[0].name, {port.name: str(int(val)) if float(val).is_integer() else str(val)})]
+
     def _timeout(self, sent: list[Node], segs: list[Seg], toks: list[Tok]) -> list[Node]:
         """ "give up after 5 minutes overall (hard timeout)", "the whole lane pass has a hard limit of 20 minutes":
         Timeout(msec) around the sentence's wait loop, else its steps; a clause of no step of its own limits the
@@ -2038,7 +2069,11 @@ class _Draft:
         parts = [((1, m.start), self.leaves(toks, [m])) for m in (sg.mentions if ms is None else ms)] + \
             [((0,) + pos, [Node(nd.name, {**self._base(sg, nd.name, toks), **a}) for a in assign(nd, toks, vs)])
              for pos, nd, vs in sg.ellipsis.values()]
-        return [x for _, xs in sorted(parts, key=lambda p: p[0]) for x in xs]
+        out = [x for _, xs in sorted(parts, key=lambda p: p[0]) for x in xs]
+        if re.search(r"\b(?:again|once more)\b", sg.text, re.I) and not re.search(r"\b(?:check|look|test|ask)\w*\s+again\b", sg.text, re.I):
+            for x in out:
+                x.again = True
+        return out
 
     @staticmethod
     def _base(sg: Seg, name: str, toks: list[Tok]) -> dict:
@@ -2583,7 +2618,7 @@ def _prune(items: list[Node], byname: dict, with_values: set[str]) -> list[Node]
             coords = {p for pair in _coord_sets(nd) for p in pair}
             if coords and coords == {p.name for p in nd.ports} and not it.attrs:
                 continue
-            if not it.attrs and nd.ports and it.tag in with_values:
+            if not it.attrs and nd.ports and it.tag in with_values and not it.again:
                 continue
         out.append(it)
     return out
@@ -2818,7 +2853,7 @@ def _owner(toks: list[Tok], i: int, ms: list[Mention]) -> Mention | None:
 
 
 def _copy(items: list[Node]) -> list[Node]:
-    return [Node(n.tag, dict(n.attrs), _copy(n.children)) for n in items]
+    return [Node(n.tag, dict(n.attrs), _copy(n.children), again=n.again) for n in items]
 
 
 def _tags(items: list[Node]) -> set[str]:
@@ -2981,6 +3016,13 @@ def draft(description: str, palette) -> str | None:
     body = _mid_for(body)
     sents = sentences(body)
     title = re.match(r"\s*//(?:(?!//)[^\n])*\n", body)  # a first comment on a line of its own: the job's title
+    head = re.match(r"^\s*([^:\n.!?\"\x00]{1,60}):\s+(?=\S)", body)
+    if title is None and head and not re.search(r"\b(?:for|each|every|steps?|then|after|before|if|until|when|once)\b", head.group(1), re.I) \
+            and stem(head.group(1).split()[0]) not in _SYN and len(head.group(1).split()) <= 8:
+        # "order A17, fries in basket 2: oil needs ...", "Roof survey, warehouse 7:": a title, its values the job's
+        body = head.group(1) + ".\n" + body[head.end():]
+        title = head
+    sents = sentences(body)
     if len(sents) > 1 and (_SUMMARY.match(sents[0]) or title):
         # "The robot is tasked to inspect the welds ...": a summary; the nodes the next sentences name are
         # their steps, not the summary's, and a noun alone there is the robot ("a mobile manipulator")
