@@ -280,6 +280,22 @@ OVEN = """<root BTCPP_format="4"><TreeNodesModel>
   <Action ID="CleanOven"/>
 </TreeNodesModel></root>"""
 
+LIFT2 = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="NavigateTo"><input_port name="location" type="std::string"/></Action>
+  <Action ID="LiftCall"><input_port name="floor" type="int"/></Action>
+  <Action ID="LiftSelectFloor"><input_port name="floor" type="int"/></Action>
+  <Action ID="LiftEnter"/>
+  <Condition ID="IsLiftDoorOpen"/>
+  <Action ID="WaitSec"><input_port name="sec" type="int"/></Action>
+  <Action ID="PlayAnnouncement"><input_port name="text" type="std::string"/></Action>
+  <Action ID="GoToBay"><input_port name="bay" type="int"/></Action>
+  <Action ID="LatchCart"/>
+  <Action ID="DropAtDock"><input_port name="dock" type="std::string"/></Action>
+  <Action ID="DropAtBay"/>
+  <Condition ID="DockFree"><input_port name="dock" type="std::string"/></Condition>
+  <Action ID="WaitMs"><input_port name="ms" type="int"/></Action>
+</TreeNodesModel></root>"""
+
 IDIOMS = [
     ('a_sequence_with_values_on_the_ports_their_words_name', 'KITCHEN',
      'Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"',
@@ -530,6 +546,12 @@ IDIOMS = [
     ('a_title_gives_the_job_its_values_nx_repeats_a_bare_duration_is_a_wait_an_arrow_ends_the_if_branch_needs_to_be_at_least_is_the_check_and_again_is_a_step', 'OVEN',
      "order B9, tray 3: oven needs to be at least 200C, if its not heat it to 220 first -> insert tray 3 -> 60 s -> remove it, shake 2x, insert again -> another 30 s -> remove -> show B9 ready",
      'Sequence[Fallback[OvenCheckTemp(min_c=200) OvenHeat(target_c=220) ] TrayInsert(tray=3) OvenWait(seconds=60) TrayRemove(tray=3) Repeat(num_cycles=2)[TrayShake(tray=3) ] TrayInsert(tray=3) OvenWait(seconds=30) TrayRemove(tray=3) ShowReady(order_id=B9) ] '),
+    ('if_not_wait_and_check_again_max_n_checks_is_a_capped_poll_never_opens_recovers_it_and_dont_go_further_fails', 'LIFT2',
+     "go to lobby L_2 and call the lift to floor 1. wait for the doors: check if theyre open, if not wait 3 sec and check again, max 10 checks. if the doors never open, announce \"lift down\" and dont go any further. then select floor 5.",
+     'Sequence[NavigateTo(location=L_2) LiftCall(floor=1) Fallback[RetryUntilSuccessful(num_attempts=10)[Fallback[IsLiftDoorOpen ForceFailure[WaitSec(sec=3) ] ] ] Sequence[PlayAnnouncement(text=lift down) AlwaysFailure ] ] LiftSelectFloor(floor=5) ] '),
+    ('shall_is_a_summary_before_doing_x_puts_x_after_the_poll_the_wait_in_the_periods_unit_and_not_in_time_aborts', 'LIFT2',
+     "The transfer robot shall carry the carts in bays 1, 2 and 3 to dock \"D4\". For each cart: go to the bay with the bay number and latch the cart. Before dropping it at D4, wait until \"DockFree\" reports D4 free, polling every 200 ms for at most 20 polls. If the dock is not free in time, the whole sequence is aborted.",
+     'Fallback[Sequence[GoToBay(bay=1) LatchCart RetryUntilSuccessful(num_attempts=20)[Fallback[DockFree(dock=D4) ForceFailure[WaitMs(ms=200) ] ] ] DropAtDock(dock=D4) GoToBay(bay=2) LatchCart RetryUntilSuccessful(num_attempts=20)[Fallback[DockFree(dock=D4) ForceFailure[WaitMs(ms=200) ] ] ] DropAtDock(dock=D4) GoToBay(bay=3) LatchCart RetryUntilSuccessful(num_attempts=20)[Fallback[DockFree(dock=D4) ForceFailure[WaitMs(ms=200) ] ] ] DropAtDock(dock=D4) ] AlwaysFailure ] '),
 ]
 
 

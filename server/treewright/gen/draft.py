@@ -115,6 +115,9 @@ def same_word(text_stem: str, word: str) -> bool:
     ("charger" for Charge, "scanner" for Scan)."""
     if text_stem == word:
         return True
+    if len(text_stem) >= 5 and word.startswith(text_stem) and (word[len(text_stem):] in _SUFFIXES
+                                                               or word[len(text_stem) + 1:] in _SUFFIXES):
+        return True  # "announce" for PlayAnnouncement, "inspect" for RunInspection: the act's noun in the ID
     if len(word) < 4 or not text_stem.startswith(word):
         return False
     rest = text_stem[len(word):]
@@ -250,9 +253,17 @@ def _node_words(palette) -> list[NodeWords]:
     for n in out:
         if len(n.words) >= 2:
             firsts[n.words[0]] = firsts.get(n.words[0], 0) + 1
+    verbs_after: dict[str, int] = {}  # "LiftCall", "LiftEnter", "LiftSelectFloor": verbs after a shared first word
+    for n in out:
+        if len(n.words) >= 2 and n.words[1] in _SYN:
+            verbs_after[n.words[0]] = verbs_after.get(n.words[0], 0) + 1
     for n in out:
         w = n.words[0]
-        if len(n.words) >= 2 and w not in _SYN and (firsts.get(w, 0) >= 3 or (
+        if len(n.words) >= 2 and firsts.get(w, 0) >= 3 and verbs_after.get(w, 0) >= 2:
+            n.prefix = w
+            if n.category == "Action":
+                n.verb = n.words[1]
+        elif len(n.words) >= 2 and w not in _SYN and (firsts.get(w, 0) >= 3 or (
                 n.category == "Action" and n.words[1] in _SYN and firsts.get(w, 0) >= 2) or (
                 n.category == "Action" and n.words[1] in _SYN and w in _DEVICE_NOUNS)):
             n.prefix = w
@@ -382,11 +393,12 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
         n >= 2 and i > 1 and toks[i - 2].text.lower() in ("along", "over", "across", "through", "around", "past"))
     nouns_ok = node.verb is not None and not verb_ok and not pointed and (
         (n >= 2 and n >= len(node.words) - 1)
-        or (n == 1 and len(node.words) <= 2 and unique is not None and toks[i].stem in unique
+        or (n == 1 and len(node.words) <= 2 and unique is not None and node.words[first] in unique
             and (len(toks[i].stem) >= 4 or len(toks[i].text) >= 5 or (heads is not None and i in heads))))
     # "check if she confirmed": a condition by its one word no other node has, right after a word asking a check
-    asked = node.category == "Condition" and n == 1 and unique is not None and toks[i].stem in unique \
-        and len(toks[i].stem) >= 5 and any(toks[k].text.lower() in _ASKS for k in range(max(0, i - 3), i))
+    asked = node.category == "Condition" and n == 1 and unique is not None and node.words[first] in unique and (
+        (len(toks[i].stem) >= 5 and any(toks[k].text.lower() in _ASKS for k in range(max(0, i - 3), i)))
+        or (len(toks[i].stem) >= 4 and any(toks[k].text.lower() in _ASKS for k in range(max(0, i - 2), i))))
     # a node the description lists by its ID is to be used: one word of its own is enough ("call the elevator"
     # for a listed PressElevatorButton, "the bin is full" for a listed ContainerFull)
     listed = node.listed and n >= 1 and unique is not None and all(
@@ -422,7 +434,14 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
         if m.node.category == "Condition" and any(toks[j].text.lower() in ("until", "if", "unless", "while", "whether", "when")
                                                  for j in range(max(0, m.start - 6), m.start)):
             m.score += 1.0
-    found.sort(key=lambda m: (-m.score, m.start))
+    def fits_next(m: Mention) -> bool:  # "placing it into PM2": the node that takes the value after its words
+        for j in range(m.end + 1, min(len(toks), m.end + 5)):
+            if toks[j].kind == "punct" and toks[j].text in _BOUNDARY | {".", "!", "?"}:
+                return False
+            if toks[j].kind in ("quoted", "number", "tuple"):
+                return _takes(m.node, toks[j])
+        return False
+    found.sort(key=lambda m: (-m.score, not fits_next(m), m.start))
     used: set[int] = set()
     out = []
     for m in found:
@@ -821,6 +840,7 @@ _FAILURE = re.compile(r"^(?:and\s+|but\s+)?(?:in case of (?:a |any )?(?:failure|
                       r"|should (?:anything|it|that|this) fail|if (?:anything|something) goes wrong|if any step fails"
                       r"|upon failure|if it does not work|should (?:the |a |an |any )?[a-z][\w -]{0,40}? fail"
                       r"|if (?:the |a |an |any )?[a-z][\w -]{0,40}? (?:fails|goes wrong)|[a-z][\w -]{0,40}? fails$"
+                      r"|if\b[^,]{0,50}?\bnot\b[^,]{0,25}?\bin time\b|if\b[^,]{0,40}?\bnever\s+[a-z]+"  # "if the chamber is not ready in time"
                       r"|if (?:it |they |she |he |that |the [a-z]+ )?still (?:is |are |has |have |does |do )?(?:not|never|isn'?t|hasn'?t|hasnt|isnt"
                       r"|won'?t|wont|doesn'?t|doesnt|can'?t|cant|didn'?t|didnt)"
                       r"\b(?:\s+(?!call\b|do\b|then\b)[a-z0-9]+){0,4})", re.I)  # "if she still hasn't confirmed after that, ..."
@@ -915,7 +935,10 @@ _NOT_VALUES = {"next", "last", "first", "same", "other", "whole", "entire", "new
 _SKIP = re.compile(r"\b(?:skip|skips|ignore|ignores|carr(?:y|ies) on|move on|moves on|keep going|keeps going|go on|goes on"
                    r"|continue|continues|never mind|no matter|doesn'?t matter)\b", re.I)
 _ABORT = re.compile(r"\b(?:abort|fail|end|stop)s?\s+(?:the\s+)?(?:whole\s+|entire\s+)?(?:task|job|mission|run|tree)(?:\s+as\s+failed)?\b"
-                    r"|\bas failed\b", re.I)
+                    r"|\bas failed\b|\b(?:task|job|mission|run|tree|sequence|procedure|routine|operation|program)\s+is\s+"
+                    r"(?:aborted|failed|cancell?ed|stopped)\b"  # "the whole sequence is aborted"
+                    r"|\b(?:don'?t|do not|dont)\s+(?:go|continue|proceed)\s+(?:any\s+)?further\b|\bgo no further\b"
+                    r"|\bstop there\b|\band stop\s*$", re.I)  # "announce it and dont go any further"
 _RETRIED = re.compile(r"\b(?:retried|re-?tried|repeated|tried again|attempted again|redone)\b", re.I)
 _WAIT = re.compile(r"\b(?:wait|waits|waiting|hold|holds|pause|pauses|stand by|stay|stays)\b", re.I)
 _REDO_WORDS = re.compile(r"\b(?:redo|re-do|repeat|retry|re-?try|again|once more)\b", re.I)
@@ -1131,7 +1154,7 @@ class _Draft:
             t.stem == self.each_noun and k and tt[k - 1].text.lower() in ("that", "this", "same", "each", "its")
             for tt in [tokens(text)] for k, t in enumerate(tt))  # "... the coating on that panel ...": the stop's
         # "at each row ... pick it ... . then drop it in tray TRAY_L": a next step on the thing of each stop
-        on_it = bool(re.match(r"^(?:and\s+)?then\b[^.]*\b(?:it|them)\b", text, re.I))
+        on_it = bool(re.match(r"^(?:and\s+)?(?:then|before|after)\b[^.]*\b(?:it|them)\b", text, re.I)) and not _BLOCK_END.match(text)
         if self.each_open and (_CONTINUES.match(text) or about_stop or on_it) and not _ENDS_STOPS.match(text):
             # "At each point it drives there and ... . If "WeedDetected" reports weeds, it sprays ...": still at
             # each stop (a choice or a step that points back at the stop), until "Finally ..."
@@ -1320,7 +1343,8 @@ class _Draft:
                 owned.add(j)
         vals = [i for i, t in enumerate(toks) if i not in owned and i not in stops and i not in cue_nums
                 and (t.kind in ("quoted", "tuple", "number")) and not (t.kind == "quoted" and t.text.lower() in self.names)]
-        lists = [i for i in vals if toks[i].kind in ("quoted", "tuple")] or _number_list(toks, vals)
+        lists = [i for i in vals if toks[i].kind in ("quoted", "tuple")]
+        lists = lists if len(lists) >= 2 else _number_list(toks, vals)  # "slots 1, 2 and 3 ... into chamber "PM2""
         if len(lists) >= 2:
             self.pending_values.append((toks, lists))  # "Prune rows "A3", "A4" and "B1"": the stops of an "at each"
             vals = [i for i in vals if i not in lists]
@@ -1377,8 +1401,14 @@ class _Draft:
         loop_each = _LOOP_EACH.match(first) or (each is not None and stops is None and self._in_last_loop(each.group(1) or each.group(2)))
         if loop_each:
             each = None  # "each lap, if C ...": inside the loop just built, not once per stop of a list
+        later_steps: list[Node] = []  # "Before placing it into PM2, wait until ...": the gerund's step comes after
         for si, sg in enumerate(segs):
             t = sg.text
+            if (si == 0 or (si == 1 and _EACH.match(segs[0].text))) and len(segs) > si + 1 and len(sg.mentions) == 1 \
+                    and re.match(r"^(?:and\s+)?before\s+[a-z]+ing\b", t, re.I) \
+                    and toks[sg.mentions[0].start].text.lower().endswith("ing"):
+                later_steps = self._seg_leaves(toks, sg)
+                continue
             cue = _RETRY.search(t) or next(self._repeats(t), None)
             retry = bool(_RETRY.search(t))
             n = (next((g for g in cue.groups() if g), None) or ("2" if "twice" in t.lower() else "3")) if cue else None
@@ -1457,12 +1487,14 @@ class _Draft:
                     last["else"] = len(br["else"])
                     got = self._seg_leaves(toks, sg)
                     br["else"].extend([self._wrap(got, retry, n)] if (cue and got) else got)  # "otherwise do 2 rounds of A"
+                    if guard is not None and cond is None and got and _AGAIN.search(t) and _WAIT.search(t):
+                        wait_loop = "-1"  # "check if theyre open, if not wait 2 sec and check again"
                     continue
             if mode in ("then", "else") and br[mode] and branch_in_if and sg.toks[0] > 0 \
                     and toks[sg.toks[0] - 1].text in ("->", "=>") and not (_ELSE.match(t) or _IF.match(t)):
                 mode = "after"  # "if its not heat it to 180 first -> lower basket 2 -> ...": the arrow goes on after the choice
-            if wait_loop is not None and mode == "then" and (_KEEP_REF.search(t) or _UNTIL.match(t) or _CAP.search(t)) \
-                    and all(m.node.name == _leaves([cond])[0].tag for m in sg.mentions):
+            if wait_loop is not None and mode in ("then", "else") and (_KEEP_REF.search(t) or _UNTIL.match(t) or _CAP.search(t)) \
+                    and all(m.node.name == _leaves([cond if cond is not None else guard])[0].tag for m in sg.mentions):
                 cap = _CAP.search(t) or _RETRY.search(t)
                 if cap:  # "..., keep doing that until it is free (at most 6 checks)"
                     wait_loop = G.count_value(cap.group(1))
@@ -1700,7 +1732,10 @@ class _Draft:
             if br[bname][at:]:
                 br[bname][at:] = [self._wrap(br[bname][at:], r, bn)]
         sent = self._per_stop(br["main"])
-        if guard is not None:
+        if guard is not None and wait_loop is not None and br["else"]:
+            sent.append(Node("RetryUntilSuccessful", {"num_attempts": wait_loop}, [
+                Node("Fallback", {}, [guard, Node("ForceFailure", {}, [seq(br["else"])])])]))
+        elif guard is not None:
             sent.append(Node("Fallback", {}, [guard, seq(br["else"])]) if br["else"] else guard)
         if cond is not None and wait_loop is not None and not br["else"] and not chain and br["then"]:
             # the check again and again, the wait between: done once it no longer asks for the wait
@@ -1732,6 +1767,7 @@ class _Draft:
             sent = [self._wrap(sent, lead[0], lead[1])]
         sent = self._poll(sent, " ".join(sg.text for sg in segs))
         sent = self._timeout(sent, segs, toks)
+        sent += later_steps
         if before_each is not None and sent:
             if self._insert_before(before_each.group(1), sent):
                 sent = []
@@ -1812,6 +1848,10 @@ class _Draft:
             w in ("wait", "sleep", "delay", "pause") for w in n.words)) and any(_port_kind(p) in ("int", "real") for p in n.ports)]
         if ev is None or not waits:
             return sent
+        ms_unit = ev.group(2).lower() in ("ms", "msec") or ev.group(2).lower().startswith("milli")
+        # "every 200 ms" with WaitSec and WaitMs: the wait whose port counts in the period's unit
+        waits.sort(key=lambda n: not any(bool(re.search(r"ms|msec|milli", p.name, re.I)) == ms_unit
+                                         for p in n.ports if _port_kind(p) in ("int", "real")))
         wait = waits[0]
         at, cond = None, None
         conds = [x for x in sent if _cond_leaf(x, self.nodes) and not x.children]
@@ -1820,7 +1860,7 @@ class _Draft:
                     c.attrs and c.tag == x.tag for c in conds)):  # "wait for the oven: check whether oven "B" is ready"
                 at, cond = k, x
             elif x.tag == "RetryUntilSuccessful" and _leaves([x]) and _cond_leaf(_leaves([x])[-1], self.nodes) and all(
-                    lf.tag in (wait.name, _leaves([x])[-1].tag) for lf in _leaves([x])):
+                    lf.tag in {w.name for w in waits} | {_leaves([x])[-1].tag} for lf in _leaves([x])):
                 at, cond = k, _leaves([x])[-1]  # "wait until C" made a loop of the check alone: the poll is that loop
             if cond is not None:
                 break
@@ -1836,7 +1876,7 @@ class _Draft:
         loop = Node("RetryUntilSuccessful", {"num_attempts": G.count_value(cap.group(1)) if cap else "-1"}, [
             Node("Fallback", {}, [cond, Node("ForceFailure", {}, [Node(wait.name, {port.name: val_s})])])])
         self.used.add(wait.name)
-        rest = [x for k, x in enumerate(sent) if k != at and not (x.tag == wait.name and not x.children)
+        rest = [x for k, x in enumerate(sent) if k != at and not (x.tag in {w.name for w in waits} and not x.children)
                 and not (x.tag == cond.tag and not x.children and k < at)]  # the same check said before: one poll
         return rest[:at] + [loop] + rest[at:] if at <= len(rest) else rest + [loop]
 
@@ -2898,7 +2938,9 @@ def _negate(n: Node) -> Node:
 
 _BULLET = re.compile(r"(?:^|(?<=[\s;:.]))[-\u2022*]\s+")
 _ID_LIST = re.compile(r'\(\s*"[^"\n]{1,100}"(?:\s*,\s*(?:and\s+)?"[^"\n]{1,100}")+\s*\)')
-_SUMMARY = re.compile(r"^(?:(?:ok|okay|so|hey|hi|right|alright|well|basically|now)\b\s*,?\s*)*(?:[^,.;:]{0,60},\s*)?(?:the behaviou?r tree represents|(?:the|an?|our|this)\s+(?:[\w-]+\s+){0,3}is tasked|the (?:robot|drone|rover|arm|vehicle|agent|rov|auv|uav|bot|crawler|amr|agv|ugv|usv|quadruped|manipulator|mower|tug|cobot)(?:'s (?:job|task) is| is tasked| has| must| needs)"
+_SUMMARY = re.compile(r"^(?:(?:ok|okay|so|hey|hi|right|alright|well|basically|now)\b\s*,?\s*)*(?:[^,.;:]{0,60},\s*)?(?:"
+                      r"(?:the|a|an|our|this)\s+(?:[\w-]+\s+){0,3}(?:robot|drone|rover|vehicle|rov|auv|uav|bot|crawler|amr|agv|ugv"
+                      r"|usv|quadruped|manipulator|mower|tug|cobot|handler|system)\s+shall\b|the behaviou?r tree represents|(?:the|an?|our|this)\s+(?:[\w-]+\s+){0,3}is tasked|the (?:robot|drone|rover|arm|vehicle|agent|rov|auv|uav|bot|crawler|amr|agv|ugv|usv|quadruped|manipulator|mower|tug|cobot)(?:'s (?:job|task) is| is tasked| has| must| needs)"
                       r"|the (?:task|goal|job|mission) (?:is|of))\b", re.I)
 _LIST_SENTENCE = re.compile(r"\b(?:available (?:actions|nodes|skills)|actions|nodes|skills|conditions?|use|using|palette)\b", re.I)
 
