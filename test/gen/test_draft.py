@@ -552,6 +552,12 @@ IDIOMS = [
     ('shall_is_a_summary_before_doing_x_puts_x_after_the_poll_the_wait_in_the_periods_unit_and_not_in_time_aborts', 'LIFT2',
      "The transfer robot shall carry the carts in bays 1, 2 and 3 to dock \"D4\". For each cart: go to the bay with the bay number and latch the cart. Before dropping it at D4, wait until \"DockFree\" reports D4 free, polling every 200 ms for at most 20 polls. If the dock is not free in time, the whole sequence is aborted.",
      'Fallback[Sequence[GoToBay(bay=1) LatchCart RetryUntilSuccessful(num_attempts=20)[Fallback[DockFree(dock=D4) ForceFailure[WaitMs(ms=200) ] ] ] DropAtDock(dock=D4) GoToBay(bay=2) LatchCart RetryUntilSuccessful(num_attempts=20)[Fallback[DockFree(dock=D4) ForceFailure[WaitMs(ms=200) ] ] ] DropAtDock(dock=D4) GoToBay(bay=3) LatchCart RetryUntilSuccessful(num_attempts=20)[Fallback[DockFree(dock=D4) ForceFailure[WaitMs(ms=200) ] ] ] DropAtDock(dock=D4) ] AlwaysFailure ] '),
+    ('keep_an_eye_on_x_the_whole_time_guards_the_job_and_the_if_clause_after_a_dash_gives_its_limit_and_recovery', 'PLANT',
+     "sweep lanes 1 and 2, then go home. also keep an eye on the air quality the whole time - if it goes over 30 ppm switch the fan on and sound the alarm with tone \"short\".",
+     'Fallback[ReactiveSequence[check_air_quality(max_ppm=30) Sequence[sweep_lane(lane=1) sweep_lane(lane=2) go_home ] ] Sequence[fan_on sound_alarm(tone=short) ] ] '),
+    ('must_remain_at_or_below_throughout_guards_and_should_x_rise_above_is_the_recovery', 'PLANT',
+     "The robot sweeps lane 7 and then goes home. Air quality must remain at or below 25 ppm throughout. Should the air quality rise above that value, the robot switches the fan off and goes home.",
+     'Fallback[ReactiveSequence[check_air_quality(max_ppm=25) Sequence[sweep_lane(lane=7) go_home ] ] Sequence[fan_off go_home ] ] '),
 ]
 
 

@@ -841,6 +841,7 @@ _FAILURE = re.compile(r"^(?:and\s+|but\s+)?(?:in case of (?:a |any )?(?:failure|
                       r"|upon failure|if it does not work|should (?:the |a |an |any )?[a-z][\w -]{0,40}? fail"
                       r"|if (?:the |a |an |any )?[a-z][\w -]{0,40}? (?:fails|goes wrong)|[a-z][\w -]{0,40}? fails$"
                       r"|if\b[^,]{0,50}?\bnot\b[^,]{0,25}?\bin time\b|if\b[^,]{0,40}?\bnever\s+[a-z]+"  # "if the chamber is not ready in time"
+                      r"|if (?:nobody|no one|noone|nothing) (?:does|did|comes?|answers?|confirms?|responds?|shows? up)"
                       r"|if (?:it |they |she |he |that |the [a-z]+ )?still (?:is |are |has |have |does |do )?(?:not|never|isn'?t|hasn'?t|hasnt|isnt"
                       r"|won'?t|wont|doesn'?t|doesnt|can'?t|cant|didn'?t|didnt)"
                       r"\b(?:\s+(?!call\b|do\b|then\b)[a-z0-9]+){0,4})", re.I)  # "if she still hasn't confirmed after that, ..."
@@ -904,12 +905,17 @@ _TIMEOUT = re.compile(r"\b(?:give up after|gives up after|giving up after|times?
 _POLL_CAP = re.compile(r"\b(?:at most|up to|no more than|a maximum of|max\.?|maximum)\s+(\d+)\s+(?:polls?|checks?|queries|looks|tries|attempts)\b", re.I)
 #: a condition that must hold while the job runs
 _GUARD = re.compile(r"\b(?:must|has to|have to|should|needs? to|is to|shall)\s+(?:always\s+)?(?:stay|remain|be kept|keep)\s+"
-                    r"(?:under|below|above|over|within|less than|more than|at least|at most|greater than|lower than|higher than)\b"
+                    r"(?:under|below|above|over|within|less than|more than|at least|at most|greater than|lower than|higher than"
+                    r"|at or above|at or below)\b"
+                    r"|\b(?:keep an eye on|keep watching|keep checking|watch|monitor)\b[^.;]{0,40}?\b(?:the whole time|at all times"
+                    r"|continuously|throughout|all the time|constantly)\b"
                     r"|\b(?:must|has to|should|needs? to|shall)\s+be\s+(?:monitored|watched|checked|supervised)\s+"
                     r"(?:the whole time|at all times|continuously|throughout|all the time|constantly|during)", re.I)
 #: the clause after it that says what to do when it stops holding
-_GUARD_BREAK = re.compile(r"[,;.]?\s*(?:and\s+)?(?:if|when|should|once)\s+(?:it|this|that|they|the [a-z]+(?: [a-z]+)?)\s+(?:ever\s+)?"
+_GUARD_BREAK = re.compile(r"[,;.\-]?\s*(?:and\s+)?(?:if|when|should|once|the moment|as soon as|whenever)\s+"
+                          r"(?:it|this|that|they|(?:the )?[a-z]+(?: [a-z]+)?)\s+(?:ever\s+)?"
                           r"(?:goes|go|drops?|falls?|gets?|rises?|exceeds?|is|becomes?|dips?|climbs?|fails?|stops?)\b"
+                          r"(?:\s+(?:violated|breached|exceeded|not met|lost))?"
                           r"(?:\s+(?:over|under|above|below|beyond|out|that|it|the limit|too \w+|low|high|\d+(?:\.\d+)?\s*[%\w/]*))*\s*(?:,|->|:|then)?", re.I)
 _GUARD_BREAKS = re.compile(r"^" + _GUARD_BREAK.pattern[len(r"[,;.]?\s*"):], re.I)
 #: "abandon the remaining corners and go straight to step 3": the guarded part ends, the job goes on
@@ -933,7 +939,8 @@ _NOT_VALUES = {"next", "last", "first", "same", "other", "whole", "entire", "new
                "one", "only", "empty", "full", "correct", "wrong", "assigned", "target", "free", "specified", "named"}
 #: a recovery that lets the failing steps go: "just skip it", "ignore it and carry on"
 _SKIP = re.compile(r"\b(?:skip|skips|ignore|ignores|carr(?:y|ies) on|move on|moves on|keep going|keeps going|go on|goes on"
-                   r"|continue|continues|never mind|no matter|doesn'?t matter)\b", re.I)
+                   r"|continue|continues|never mind|no matter|doesn'?t matter|(?:is )?not an? (?:error|failure)"
+                   r"|(?:don'?t|do not|dont) treat (?:it|this|that) as an? (?:error|failure))\b", re.I)
 _ABORT = re.compile(r"\b(?:abort|fail|end|stop)s?\s+(?:the\s+)?(?:whole\s+|entire\s+)?(?:task|job|mission|run|tree)(?:\s+as\s+failed)?\b"
                     r"|\bas failed\b|\b(?:task|job|mission|run|tree|sequence|procedure|routine|operation|program)\s+is\s+"
                     r"(?:aborted|failed|cancell?ed|stopped)\b"  # "the whole sequence is aborted"
@@ -1072,6 +1079,14 @@ class _Draft:
         while the job (or that step) runs, and what to do when it stops holding. Kept for the tree: a
         ReactiveSequence(C, job) and the recovery in a Fallback after it."""
         if self.guard is not None and self.guard[1] is None and _GUARD_BREAKS.match(text):
+            cond = self.guard[0]
+            leaf = cond.children[0] if cond.tag == "Inverter" and cond.children else cond
+            nd = self.byname.get(leaf.tag)
+            if nd is not None and not leaf.attrs:  # "... the whole time. If it goes over 30 ppm, ...": its limit
+                bt = tokens(_GUARD_BREAKS.match(text).group())
+                vals = [i for i, t in enumerate(bt) if t.kind == "number" and _takes(nd, t)][:1]
+                if vals:
+                    leaf.attrs = assign(nd, bt, vals)[0]
             rest = _GUARD_BREAKS.sub("", text, count=1).lstrip(" ,:;->")
             self.guard = (self.guard[0], self._sub(rest) if rest and not _SKIP_TO.search(rest) else [], self.guard[2])
             return True
