@@ -558,6 +558,9 @@ IDIOMS = [
     ('must_remain_at_or_below_throughout_guards_and_should_x_rise_above_is_the_recovery', 'PLANT',
      "The robot sweeps lane 7 and then goes home. Air quality must remain at or below 25 ppm throughout. Should the air quality rise above that value, the robot switches the fan off and goes home.",
      'Fallback[ReactiveSequence[check_air_quality(max_ppm=25) Sequence[sweep_lane(lane=7) go_home ] ] Sequence[fan_off go_home ] ] '),
+    ('start_of_every_round_goes_first_in_the_loop_in_a_round_goes_in_it_and_the_wait_after_each_round_stays_last', 'OVEN',
+     "1. Heat the oven to 200.\n2. Do three rounds, waiting 30 s after each round.\n3. Start of every round: insert tray 1.\n4. In a round, shake tray 1 and then remove tray 1.",
+     'Sequence[OvenHeat(target_c=200) Repeat(num_cycles=3)[Sequence[TrayInsert(tray=1) TrayShake(tray=1) TrayRemove(tray=1) OvenWait(seconds=30) ] ] ] '),
 ]
 
 

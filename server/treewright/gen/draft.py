@@ -65,6 +65,8 @@ _VERB_GROUPS = [
     {"stop", "halt", "abort", "cancel", "freeze", "cut", "end", "terminate"},
     {"spray", "rinse", "hose", "squirt"},
     {"tamp", "firm", "compact", "press"},
+    {"close", "shut"},
+    {"push", "shove", "nudge"},
     {"serve", "hand", "deliver", "give", "present", "offer"},
 ]
 _SYN: dict[str, set[str]] = {}
@@ -751,7 +753,7 @@ def _counts(p, toks: list[Tok], i: int) -> float:
 def _measured(toks: list[Tok], i: int) -> bool:
     """ "30 s", "2.8 Nm": a number with a unit after it is a quantity, never a name."""
     return toks[i].kind == "number" and i + 1 < len(toks) and toks[i + 1].kind == "word" and (
-        toks[i + 1].text.lower() in _UNITS or toks[i + 1].text.lower() in ("sec", "nm", "kpa", "pa", "c", "f", "mps", "ul"))
+        toks[i + 1].text.lower() in _UNITS or toks[i + 1].text.lower() in ("sec", "nm", "kpa", "pa", "c", "f", "mps", "ul", "n", "lm", "ppm"))
 
 
 def _best_port(node: NodeWords, toks: list[Tok], i: int, exclude=None):
@@ -870,8 +872,8 @@ _CONDITIONAL = re.compile(r"^(?:and\s+|then\s+)?(?:if|when|whenever|unless|until
 _UNTIL = re.compile(r"^(?:and\s+)?until\b", re.I)
 _AGAIN = re.compile(r"\b(?:again|retry|re-?try|once more)\b", re.I)
 #: "each lap, ...", "in every round ...": more steps of the loop the sentence before made
-_LOOP_EACH = re.compile(r"^(?:then\s+)?(?:(?:at|in|on|during|for|after|with)\s+)?(?:each|every)\s+(?:single\s+)?"
-                        r"(?:lap|round|cycle|pass|time|iteration|loop|run|repetition|go)\b", re.I)
+_LOOP_EACH = re.compile(r"^(?:then\s+)?(?:(?:at|in|on|during|for|after|with)\s+)?(?:the\s+)?(?:(?:start|beginning|end)\s+of\s+)?"
+                        r"(?:each|every|a)\s+(?:single\s+)?(?:lap|round|cycle|pass|time|iteration|loop|run|repetition|go)\b", re.I)
 #: steps done again: by their numbers ("repeat (1)-(2)", "redo steps 2 to 4"), or the sentence before ("do the
 #: same at ...", "same for ...")
 _REDO = re.compile(G.STEP_REF.pattern + r"|\b(?:do(?:es)?|doing|repeat(?:s)?|the)\s+(?:the\s+)?same(?:\s+(?:thing|steps?|deal|procedure|routine|drill|sequence|again))?"
@@ -1790,8 +1792,16 @@ class _Draft:
             loop = next((x for x in reversed(self.items) if x.tag in ("Repeat", "RetryUntilSuccessful")), None)
             if loop is not None:
                 kids = seq(loop.children).children if loop.children[0].tag == "Sequence" else list(loop.children)
-                if loop.attrs.get("num_attempts") == "-1" and kids and _cond_leaf(kids[-1], self.nodes):
+                waits = {n.name for n in self.nodes if n.category == "Action" and (n.verb in _SYN.get("wait", ()) or "wait" in n.words)}
+                if re.match(r"^(?:then\s+)?(?:at\s+)?(?:the\s+)?(?:start|beginning)\s+of\b", first, re.I):
+                    # "Start of every round: is the battery at least 25 %?": before the round's other steps
+                    at = getattr(loop, "front", 0)
+                    kids = kids[:at] + sent + kids[at:]
+                    loop.front = at + len(sent)
+                elif loop.attrs.get("num_attempts") == "-1" and kids and _cond_leaf(kids[-1], self.nodes):
                     kids = kids[:-1] + sent + kids[-1:]  # "keep going until C. each round: ...": C ends each round
+                elif kids and kids[-1].tag in waits and not kids[-1].children:
+                    kids = kids[:-1] + sent + kids[-1:]  # "three rounds, waiting 45 minutes after each": the wait ends it
                 else:
                     kids = kids + sent
                 loop.children = [seq(kids)]
