@@ -296,6 +296,15 @@ LIFT2 = """<root BTCPP_format="4"><TreeNodesModel>
   <Action ID="WaitMs"><input_port name="ms" type="int"/></Action>
 </TreeNodesModel></root>"""
 
+FLY = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="fly_arm"/>
+  <Action ID="fly_takeoff"><input_port name="altitude_m" type="double"/></Action>
+  <Action ID="fly_goto"><input_port name="lat" type="double"/><input_port name="lon" type="double"/></Action>
+  <Action ID="fly_photo"><input_port name="pitch_deg" type="int"/></Action>
+  <Action ID="fly_return_to_launch"/>
+  <Action ID="fly_land"/>
+</TreeNodesModel></root>"""
+
 IDIOMS = [
     ('a_sequence_with_values_on_the_ports_their_words_name', 'KITCHEN',
      'Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"',
@@ -561,6 +570,9 @@ IDIOMS = [
     ('start_of_every_round_goes_first_in_the_loop_in_a_round_goes_in_it_and_the_wait_after_each_round_stays_last', 'OVEN',
      "1. Heat the oven to 200.\n2. Do three rounds, waiting 30 s after each round.\n3. Start of every round: insert tray 1.\n4. In a round, shake tray 1 and then remove tray 1.",
      'Sequence[OvenHeat(target_c=200) Repeat(num_cycles=3)[Sequence[TrayInsert(tray=1) TrayShake(tray=1) TrayRemove(tray=1) OvenWait(seconds=30) ] ] ] '),
+    ('take_off_is_takeoff_the_count_of_a_listed_visit_is_its_size_and_initials_name_a_node', 'FLY',
+     "1. Arm and take off to 20 m.\n2. Visit the two corners in this order: (1.5, 2.5), (3.5, 4.5). At each corner take a photo at -45 deg.\n3. RTL, then land.",
+     'Sequence[fly_arm fly_takeoff(altitude_m=20) fly_goto(lat=1.5,lon=2.5) fly_photo(pitch_deg=-45) fly_goto(lat=3.5,lon=4.5) fly_photo(pitch_deg=-45) fly_return_to_launch fly_land ] '),
 ]
 
 

@@ -319,9 +319,17 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
         return Mention(node, i, i, 3.0)  # the ID itself, quoted: "... with "DriveToBed""
     if t.kind != "word":
         return None
+    if 2 <= len(t.text) <= 4 and t.text.isupper() and t.text.isalpha():
+        ws = [w for w in name_words(node.name) if not (node.prefix and stem(w) == node.prefix)]
+        if len(ws) == len(t.text) and "".join(w[0] for w in ws).upper() == t.text:
+            return Mention(node, i, i, 2.0)  # "RTL, then land": the initials of uav_return_to_launch
     vk = node.words.index(node.verb) if node.verb in node.words else 0  # where the verb is (after a namespace)
     first = next((k for k, w in enumerate(node.words) if same_word(t.stem, w)
                   and not (k == vk and node.verb is not None and agent_noun(t.stem, w))), None)
+    if first is None and i + 1 < len(toks) and toks[i + 1].kind == "word":
+        # "take off" for UavTakeoff, "pick up" for PickupBox: two words written as one in the ID
+        joint = stem(t.text + toks[i + 1].text)
+        first = next((k for k, w in enumerate(node.words) if w == joint and len(w) >= 5), None)
     if first == vk and node.verb is not None and t.stem != node.verb and i > 0 \
             and toks[i - 1].text.lower() in ("the", "a", "an", "its", "this"):
         return None  # "the crawler withdraws": a noun made of the verb names the robot
@@ -901,6 +909,7 @@ _PLACE_NOUNS = {stem(w) for w in ("station", "gate", "bay", "port", "zone", "doc
                                    "aisle", "lane", "cell", "door", "locker", "bed", "row", "table", "counter", "point")}
 #: a time limit: "give up after 5 minutes", "a hard limit of 20 minutes", "time out after 30 s"
 _TIMEOUT = re.compile(r"\b(?:give up after|gives up after|giving up after|times? ?out (?:of|after)|time ?limit of|hard limit of"
+                      r"|(?:is|are) allowed(?: at most)?|may take(?: at most)?|must finish within|must be done within"
                       r"|timeout of|no longer than|for no more than)\s+(\d+(?:\.\d+)?)\s*(ms|msec|milliseconds?|s|sec|secs|seconds?"
                       r"|min|mins|minutes?|h|hrs?|hours?)\b", re.I)
 #: a cap on polls: "for at most 40 polls", "max 15 checks"
@@ -1346,7 +1355,10 @@ class _Draft:
                 if _is_count(toks, v) and not any(_port_kind(p) == "int" and (
                         _affinity(p, {toks[v + 1].stem}) or set(name_words(p.name)) & _COUNT_PORTS) for p in m.node.ports):
                     m.values.remove(v)
-                    m.count = toks[v].text
+                    listed = [x for x in range(m.start, len(toks)) if toks[x].kind == "tuple" or (
+                        toks[x].kind == "quoted" and toks[x].text.lower() not in self.names)]
+                    if str(len(listed)) != toks[v].text:  # "visit the three corners: (a), (b), (c)": the list's size
+                        m.count = toks[v].text
         for sg in segs:
             for m in sg.mentions:
                 m.flags = _flags(m.node, toks, sg.toks)
