@@ -305,6 +305,20 @@ FLY = """<root BTCPP_format="4"><TreeNodesModel>
   <Action ID="fly_land"/>
 </TreeNodesModel></root>"""
 
+GARDEN = """<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="goto_pot"><input_port name="pot" type="std::string"/></Action>
+  <Condition ID="pot_is_dry"><input_port name="pot" type="std::string"/><input_port name="below_pct" type="int"/></Condition>
+  <Action ID="water_pot"><input_port name="pot" type="std::string"/><input_port name="ml" type="int"/></Action>
+  <Action ID="note_pot"><input_port name="pot" type="std::string"/><input_port name="text" type="std::string"/></Action>
+  <Action ID="return_to_dock"/>
+  <Action ID="snapPhoto"><input_port name="lens" type="std::string"/><output_port name="photo_id" type="std::string"/></Action>
+  <Action ID="uploadPhoto"><input_port name="photo_id" type="std::string"/></Action>
+  <Action ID="trashPot"/>
+  <Action ID="pumpWater"><input_port name="seconds" type="int"/></Action>
+  <Condition ID="isFlowOk"><input_port name="min_lpm" type="double"/></Condition>
+  <Action ID="pauseS"><input_port name="seconds" type="int"/></Action>
+</TreeNodesModel></root>"""
+
 IDIOMS = [
     ('a_sequence_with_values_on_the_ports_their_words_name', 'KITCHEN',
      'Go to counter "C2", grasp cup "mug 7", then pour 180 ml of "espresso" and hand it over to guest "Ana". The available actions are: "MoveToCounter", "GraspCup", "PourCoffee", "HandOver"',
@@ -573,6 +587,12 @@ IDIOMS = [
     ('take_off_is_takeoff_the_count_of_a_listed_visit_is_its_size_and_initials_name_a_node', 'FLY',
      "1. Arm and take off to 20 m.\n2. Visit the two corners in this order: (1.5, 2.5), (3.5, 4.5). At each corner take a photo at -45 deg.\n3. RTL, then land.",
      'Sequence[fly_arm fly_takeoff(altitude_m=20) fly_goto(lat=1.5,lon=2.5) fly_photo(pitch_deg=-45) fly_goto(lat=3.5,lon=4.5) fly_photo(pitch_deg=-45) fly_return_to_launch fly_land ] '),
+    ('an_if_it_isnt_line_is_the_else_of_the_choice_before_the_check_just_made_takes_the_clauses_limit_and_back_to_x_returns', 'GARDEN',
+     "Watering round\n- pots P1, P2, in that order\n- at each pot go there and check whether the pot is dry: if it's drier than 25%, water it with 300 ml and note \"watered\"\n- if it isn't dry, note \"fine\" and move on\n- back to dock at the end",
+     'Sequence[goto_pot(pot=P1) IfThenElse[pot_is_dry(below_pct=25,pot=P1) Sequence[water_pot(ml=300,pot=P1) note_pot(text=watered,pot=P1) ] note_pot(text=fine,pot=P1) ] goto_pot(pot=P2) IfThenElse[pot_is_dry(below_pct=25,pot=P2) Sequence[water_pot(ml=300,pot=P2) note_pot(text=watered,pot=P2) ] note_pot(text=fine,pot=P2) ] return_to_dock ] '),
+    ('a_light_verbs_object_is_the_act_a_bare_id_is_a_mention_and_cant_be_done_after_n_attempts_retries_then_recovers', 'GARDEN',
+     "grab a shot with the \"macro\" lens, then uploadPhoto. if the photo can't be uploaded after 2 attempts, trash the pot.",
+     'Sequence[snapPhoto(lens=macro,photo_id={photo_id}) Fallback[RetryUntilSuccessful(num_attempts=2)[uploadPhoto(photo_id={photo_id}) ] trashPot ] ] '),
 ]
 
 

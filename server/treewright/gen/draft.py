@@ -51,7 +51,8 @@ _VERB_GROUPS = [
     {"place", "put", "drop", "deposit", "release", "set", "leave", "stow", "store", "insert"},
     {"scan", "inspect", "examine", "survey", "check", "look", "read", "detect", "search", "locate", "find"},
     {"report", "notify", "alert", "tell", "send", "announce", "inform", "signal", "warn", "call", "message"},
-    {"photograph", "photo", "capture", "snap", "shoot", "image", "picture"},
+    {"photograph", "photo", "capture", "snap", "shoot", "image", "picture", "shot"},
+    {"discard", "throw", "toss", "dispose", "scrap", "trash"},
     {"charge", "recharge", "dock"},
     {"say", "speak", "greet", "announce", "narrate", "tell", "recite", "broadcast"},
     {"wait", "pause", "sleep", "hold"},
@@ -142,6 +143,8 @@ _ASKS_PRESENCE = {"theres", "there's", "there", "any", "no", "for", "if", "wheth
 #: first words of IDs that name a part of the robot ("CameraDetectRipeBerry", "ArmPickAt")
 _DEVICE_NOUNS = {stem(w) for w in ("camera", "cam", "arm", "base", "gripper", "lidar", "nav", "uav", "drone", "robot", "bot",
                                    "vision", "gantry", "crane", "hoist", "conveyor", "belt", "bay", "cell", "fryer")}
+#: verbs whose object names the act: "grab a shot", "take a scan", "do a sweep", "run a pass"
+_LIGHT_VERBS = {stem(w) for w in ("take", "grab", "get", "make", "do", "run", "give", "perform", "carry")}
 _PARTICLE_WORDS = {"on", "off", "up", "down", "in", "out", "over"}
 _CHECK_VERBS = {stem(w) for w in ("check", "verify", "test", "query", "get", "read", "monitor", "measure")}
 _STATE_WORDS = {"ok", "okay", "good", "fine", "ready", "valid", "enough", "sufficient", "true", "state", "status"}
@@ -317,6 +320,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
         return None
     if t.kind == "quoted" and t.text == node.name:
         return Mention(node, i, i, 3.0)  # the ID itself, quoted: "... with "DriveToBed""
+    if t.kind == "word" and t.text == node.name and re.search(r"[a-z][A-Z]|_", t.text):
+        return Mention(node, i, i, 3.0)  # the ID written bare: "2. scanBarcode and keep the sample id"
     if t.kind != "word":
         return None
     if 2 <= len(t.text) <= 4 and t.text.isupper() and t.text.isalpha():
@@ -344,7 +349,8 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
     if t.kind == "word" and t.stem in _SYN.get("go", ()) and i > 0 and toks[i - 1].text.lower() in ("let", "lets", "letting"):
         return None  # "lets go of the trolleys": a release, no move
     # "the next stop", "to the first drop": a determiner makes the verb a noun ("last hand the cup out": an adverb)
-    det = i > 0 and (toks[i - 1].text.lower() in ("the", "a", "an", "this", "that", "each", "every", "another") or (
+    det = i > 0 and not (i > 1 and toks[i - 1].text.lower() in ("a", "an") and stem(toks[i - 2].text) in _LIGHT_VERBS) and (
+        toks[i - 1].text.lower() in ("the", "a", "an", "this", "that", "each", "every", "another") or (
         toks[i - 1].text.lower() in ("next", "last", "first") and i > 1 and toks[i - 2].kind == "word"
         and toks[i - 2].text.lower() not in _CONNECTORS))
     # "bring the arm home": a robot verb's word right after a noun of the palette ends that phrase, it is no verb
@@ -355,8 +361,10 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
             and toks[i - 1].text.lower() in ("the", "this", "that") and i + 1 < len(toks) \
             and toks[i + 1].text.lower() in ("itself", "is", "was", "step", "fails", "failed", "can", "may", "might", "sometimes", "often"):
         return None  # "the pick itself is flaky": the step named as a noun, no step again
-    if first is None and node.verb is not None and t.stem in _synonyms(node.verb) and t.stem not in _PARTICLES \
-            and not det and not after_noun:
+    back = t.text.lower() == "back" and heads is not None and i in heads and i + 1 < len(toks) \
+        and toks[i + 1].text.lower() == "to" and node.verb is not None and "return" in _synonyms(node.verb)
+    if first is None and node.verb is not None and (t.stem in _synonyms(node.verb) or back) and t.stem not in _PARTICLES \
+            and not det and not after_noun:  # "- back to base at the end": a step of its own that returns
         if i + 1 < len(toks) and toks[i + 1].kind in ("quoted", "number", "tuple") and not _takes(node, toks[i + 1]):
             return None  # "drives to dock "D4"": a noun naming the value after it, which this node cannot take
         if i + 2 < len(toks) and toks[i + 1].text.lower() in ("to", "towards", "toward") and toks[i + 2].kind == "tuple" \
@@ -415,7 +423,10 @@ def _match(node: NodeWords, toks: list[Tok], i: int, used: set[int], unique: set
         node.words[k] in unique and len(toks[j].text) >= 4 for k, j in got.items()) and (
         node.category == "Action" or any(toks[k].text.lower() in _ASKS | {"is", "are"} for k in range(max(0, i - 3), i))) \
         and not (i + 1 < len(toks) and toks[i + 1].kind in ("quoted", "number", "tuple"))  # "to guest "Bo"": a label
-    if not full and not nouns_ok and not asked and not listed and not (
+    # "grab a shot": a light verb's object standing for the act is the act, however long the ID
+    light_obj = verb_ok and got.get(vk) == i and i > 1 and toks[i - 1].text.lower() in ("a", "an") \
+        and stem(toks[i - 2].text) in _LIGHT_VERBS
+    if not full and not nouns_ok and not asked and not listed and not light_obj and not (
             verb_ok and (toks[i].stem == node.verb or len(node.words) <= 2 or n >= 2)):
         return None
     if node.category == "Condition" and not full and not asked and not listed:
@@ -565,8 +576,12 @@ def mentions(toks: list[Tok], nodes: list[NodeWords]) -> list[Mention]:
         return prev.node is not m.node and m.start - prev.end <= 8 and any(
             _port_kind(p) == "string" for p in prev.node.ports) and not any(
             toks[j].kind == "punct" and toks[j].text in _BOUNDARY | {".", "!", "?"} for j in range(prev.end + 1, m.start))
+    # "close and check again": with a condition named in the sentence, "check" asks for it, no scanning step
+    has_cond = any(o.node.category == "Condition" for o in out)
+    def _asks(m: Mention) -> bool:
+        return has_cond and m.syn and m.weak and m.node.category == "Action" and toks[m.start].stem in _CHECK_VERBS
     out = [m for k, m in enumerate(out) if not _label(m) and not _robot(m) and not _place(m) and not _not_done(m)
-           and not _object(k, m) and not _quoting(k, m)]
+           and not _object(k, m) and not _quoting(k, m) and not _asks(m)]
     merged: list[Mention] = []
     for m in out:
         prev = merged[-1] if merged else None
@@ -700,6 +715,8 @@ def _affinity(p, ctx: set[str]) -> float:
     ws = {stem(w) for w in name_words(p.name)} | {w for w in name_words(p.name)}
     if ws & _TEXT_PORTS and ctx & _TEXT_BEFORE:
         return 1.0
+    if ws & {"tol", "tolerance", "tolerances"} and ctx & {"<within", "<tolerance", "<+/-", "<plus"}:
+        return 1.0  # "within 3 g of target": the tolerance
     return 1.0 if ws & ctx else 0.0
 
 
@@ -852,12 +869,14 @@ _FAILURE = re.compile(r"^(?:and\s+|but\s+)?(?:in case of (?:a |any )?(?:failure|
                       r"|if (?:the |a |an |any )?[a-z][\w -]{0,40}? (?:fails|goes wrong)|[a-z][\w -]{0,40}? fails$"
                       r"|if\b[^,]{0,50}?\bnot\b[^,]{0,25}?\bin time\b|if\b[^,]{0,40}?\bnever\s+[a-z]+"  # "if the chamber is not ready in time"
                       r"|if (?:nobody|no one|noone|nothing) (?:does|did|comes?|answers?|confirms?|responds?|shows? up)"
+                      r"|if (?:the |a |an |any )?[a-z][\w -]{0,30}? (?:can'?t|cannot|could ?n[o']t|won'?t) be [a-z]+(?: [a-z]+){0,4}"
                       r"|if (?:it |they |she |he |that |the [a-z]+ )?still (?:is |are |has |have |does |do )?(?:not|never|isn'?t|hasn'?t|hasnt|isnt"
                       r"|won'?t|wont|doesn'?t|doesnt|can'?t|cant|didn'?t|didnt)"
                       r"\b(?:\s+(?!call\b|do\b|then\b)[a-z0-9]+){0,4})", re.I)  # "if she still hasn't confirmed after that, ..."
 _IF = re.compile(r"^(?:and\s+|then\s+)?(?:if|when(?![^,.;]{0,25}\b(?:done|finished|complete|completed|over)\b)"
                  r"|whenever|in case)\b", re.I)  # "when done, ...": a time, no condition
-_ELSE = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else|if not|if it (?:is|does) not|when not)\b", re.I)
+_ELSE = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else|if not|if it (?:is|does) not|when not"
+                   r"|if (?:it|they|she|he) (?:isn'?t|isnt|aren'?t|arent|doesn'?t|doesnt|don'?t|dont)\b(?! \w+ (?:and|then)\b))\b", re.I)
 _IF_SO = re.compile(r"^(?:and\s+|then\s+)?if\s+(?:so|yes|it does|it is|true|that holds|positive|it's|its|they|they're|theyre"
                     r"|they are|she|he|all|everything|that|this|these|those)\b", re.I)
 _ELSE_IF = re.compile(r"^(?:and\s+)?(?:otherwise|else|or else)\s*,?\s*(?:if|when)\b", re.I)
@@ -1416,6 +1435,7 @@ class _Draft:
         fail_vals: list[str] = []  # "if anything goes wrong on the drive to C3": the failing step's value
         rec_text = ""  # the words of the recovery ("just skip it")
         rec_branch = None  # the branch of the choice the failure clause is about
+        fail_retry = None  # "can't be uploaded after 2 attempts": the failing step's attempts
         lead = None  # "Repeat 20 times: ...": the rest of the sentence is repeated
         branch_lead: dict[str, tuple] = {}  # the same inside a branch or after a step: its items from there on
         redo = None  # "if the panel isnt clean, redo the pass + check, at most 3 tries": the retry's count
@@ -1442,7 +1462,7 @@ class _Draft:
             retry = bool(_RETRY.search(t))
             n = (next((g for g in cue.groups() if g), None) or ("2" if "twice" in t.lower() else "3")) if cue else None
             if not br["main"] and mode == "main" and si + 1 < len(segs) and not sg.mentions and cue and not _EACH.match(t) \
-                    and any(s2.mentions or s2.ellipsis for s2 in segs[si + 1:]):
+                    and not _FAILURE.match(t) and not _IF.match(t) and any(s2.mentions or s2.ellipsis for s2 in segs[si + 1:]):
                 lead = (retry, n)
                 continue
             if cue and si + 1 < len(segs) and not sg.mentions and not sg.ellipsis and _opens(toks, sg):
@@ -1480,7 +1500,8 @@ class _Draft:
                     # (the clause's own verb, right after the negation, is the failing step: "still wont close")
                     acts = [_char_at(sg, toks, m.start) for m in sg.mentions if m.node.category == "Action"
                             and neg.end() <= _char_at(sg, toks, m.start) < after
-                            and len(t[neg.end():_char_at(sg, toks, m.start)].split()) >= 1]
+                            and any(w.lower() not in ("be", "been", "get", "got", "seem", "seems", "even", "really")
+                                    for w in t[neg.end():_char_at(sg, toks, m.start)].split())]
                     after = min(acts + [after])
                 if fail and re.match(r"\s+(?:on|during|in|while|at|with)\b", t[after:], re.I):
                     # "if anything goes wrong on the drive to C3 it should ...": the failing step's words too
@@ -1493,6 +1514,10 @@ class _Draft:
                 fail_vals += [toks[i].text for i in sg.toks if toks[i].kind in ("quoted", "number")
                               and toks[i].text.lower() not in self.names and _char_at(sg, toks, i) < after]
                 rec_text += " " + t[after:]
+                if _RETRY.search(t[:after + 20]) and not br["recovery"]:
+                    # "if the photo can't be uploaded after 2 attempts, trash the pot": the failing step is tried that often
+                    mm = _RETRY.search(t[:after + 20])
+                    fail_retry = next((g for g in mm.groups() if g), None)
                 continue
             if cond is not None and _EITHER.match(t):
                 mode = "after"  # "in both cases ...", "either way ...": no branch's
@@ -1531,8 +1556,10 @@ class _Draft:
             if _IF.match(t):
                 about_check = False
                 cms = [m for m in sg.mentions if m.node.category == "Condition"]
-                c = self.leaves(toks, cms[:1]) if cms else self._value_condition(toks, sg)
                 prev_items = br[mode] or (self.items if mode == "main" and not self.items[start:] else [])
+                # "check whether the pot is dry: if it's drier than 25%": the check just made takes the clause's value
+                just = prev_items and _cond_leaf(prev_items[-1], self.nodes) and not prev_items[-1].children
+                c = self.leaves(toks, cms[:1]) if cms else ([] if just else self._value_condition(toks, sg))
                 if not c and prev_items and _cond_leaf(prev_items[-1], self.nodes) and (
                         _IF_SO.match(t) or not any(m.node.category == "Condition" for m in sg.mentions)):
                     # "Check "FilmRollEmpty": if so, ...", "check "HallwayOccupied": if someone is there, ...": the
@@ -1540,6 +1567,13 @@ class _Draft:
                     c = [prev_items.pop()]
                     start = min(start, len(self.items))
                     about_check = True
+                    leaf = c[0].children[0] if c[0].tag == "Inverter" and c[0].children else c[0]
+                    nd = self.byname.get(leaf.tag)
+                    if nd is not None:  # "check the soil: if it's drier than 30%, ...": the clause's limit is the check's
+                        free = [i for i in sg.toks if toks[i].kind == "number" and i not in {v for m in sg.mentions for v in m.values}
+                                and any(p.name not in leaf.attrs and _fits(p, toks[i]) for p in nd.ports)]
+                        if free:
+                            leaf.attrs = {**assign(nd, toks, free[:1])[0], **leaf.attrs}
                     if _NEG_CLAUSE.search(t):
                         c = [_negate(c[0])]  # "checks that the wall is above 6.2 mm and, if it is not, ..."
                 elif not c and _IF_SO.match(t) and each is not None:
@@ -1548,6 +1582,8 @@ class _Draft:
                     groups = [x for x in self.items if x.stop]
                     if groups and groups[-1].children and _cond_leaf(groups[-1].children[-1], self.nodes):
                         c = [_copy([groups[-1].children[-1]])[0]]
+                if not c and not about_check and just:
+                    c = self._value_condition(toks, sg)  # no check of its own after all: the one taking the value
                 if c and prev_items and prev_items[-1].tag == "RetryUntilSuccessful" and _leaves([prev_items[-1]])[-1].tag == c[0].tag:
                     c = [prev_items.pop()]  # "ring and check the door, up to 3 tries. if the door opens, ...": the retry's outcome
                     start = min(start, len(self.items))
@@ -1831,6 +1867,11 @@ class _Draft:
             self.each_open = any(x.stop for x in sent + self.items)
             self.each_noun = stem(each.group(1) or each.group(2) or "")
         rec = br["recovery"]
+        if rec and fail_retry is not None and failing and not any(
+                x.tag == "RetryUntilSuccessful" and _tags([x]) & failing for x in _walk(self.items + sent)):
+            for host in (sent, self.items):
+                if self._wrap_tags(host, failing, fail_retry):
+                    break
         if not rec and rec_scope is not None and rec_retry is None and again is None and _SKIP.search(rec_text):
             # "if anything goes wrong in the milk part just skip it": the failing steps may fail, the job goes on
             for host in (sent, self.items):
@@ -1903,6 +1944,8 @@ class _Draft:
                 break
         if cond is None:
             return sent
+        if re.search(r"\b(?:while|as long as)\b", text, re.I) and not re.search(r"\buntil\b", text, re.I):
+            cond = _negate(cond)  # "keep milking while the flow is above 0.2, checking every 10 s": until it is not
         port = next(p for p in wait.ports if _port_kind(p) in ("int", "real"))
         v, unit = float(ev.group(1)), ev.group(2).lower()
         secs = v / 1000 if unit.startswith("m") and unit not in ("min", "mins", "minute", "minutes") else v * (60 if unit.startswith("min") else 1)
@@ -2927,6 +2970,13 @@ def _owner(toks: list[Tok], i: int, ms: list[Mention]) -> Mention | None:
         if bk is None or key < bk:
             best, bk = m, key
     return best
+
+
+def _walk(items: list[Node]):
+    """Every node of the trees, depth first."""
+    for x in items:
+        yield x
+        yield from _walk(x.children)
 
 
 def _copy(items: list[Node]) -> list[Node]:
