@@ -2524,6 +2524,7 @@ class _Draft:
             self.items = [self._wrap(self.items, *self.job_repeat)]
         if self.guard is not None:
             self._apply_guard()
+            _same_as_before(self.items)  # the recovery was read apart: "... at the same speed" there too
         _drop_checked_again(self.items)
         _check_first(self.items, self.nodes)
         _recover_then_same(self.items)

@@ -15,7 +15,6 @@
       <Pick from="Bench" item="Press"/>
       <Drop to="Home"/>
       <EmptyTray/>
-      <MoveTo location="Home"/>
       <EmptyTray/>
     </Sequence>
   </BehaviorTree>
