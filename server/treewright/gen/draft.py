@@ -138,7 +138,7 @@ def agent_noun(text_stem: str, word: str) -> bool:
 _SUFFIXES = {"ment", "ion", "ation", "ance", "ence", "ure", "age"}
 
 #: a condition's word that says how things are, not what: "IsBatteryOk" is mentioned by "the battery is above 20 %"
-_PRESENCE = {stem(w) for w in ("detected", "found", "present", "visible", "seen", "exists", "spotted", "detect", "found")}
+_PRESENCE = {stem(w) for w in ("detected", "found", "present", "visible", "seen", "exists", "spotted", "detect")}
 _ASKS_PRESENCE = {"theres", "there's", "there", "any", "no", "for", "if", "whether", "a", "an"}
 #: first words of IDs that name a part of the robot ("CameraDetectRipeBerry", "ArmPickAt")
 _DEVICE_NOUNS = {stem(w) for w in ("camera", "cam", "arm", "base", "gripper", "lidar", "nav", "uav", "drone", "robot", "bot",
@@ -942,12 +942,13 @@ _GUARD = re.compile(r"\b(?:must|has to|have to|should|needs? to|is to|shall)\s+(
                     r"|\b(?:must|has to|should|needs? to|shall)\s+be\s+(?:monitored|watched|checked|supervised)\s+"
                     r"(?:the whole time|at all times|continuously|throughout|all the time|constantly|during)", re.I)
 #: the clause after it that says what to do when it stops holding
-_GUARD_BREAK = re.compile(r"[,;.\-]?\s*(?:and\s+)?(?:if|when|should|once|the moment|as soon as|whenever)\s+"
+_GUARD_BREAK_BODY = (r"(?:and\s+)?(?:if|when|should|once|the moment|as soon as|whenever)\s+"
                           r"(?:it|this|that|they|(?:the )?[a-z]+(?: [a-z]+)?)\s+(?:ever\s+)?"
                           r"(?:goes|go|drops?|falls?|gets?|rises?|exceeds?|is|becomes?|dips?|climbs?|fails?|stops?)\b"
                           r"(?:\s+(?:violated|breached|exceeded|not met|lost))?"
-                          r"(?:\s+(?:over|under|above|below|beyond|out|that|it|the limit|too \w+|low|high|\d+(?:\.\d+)?\s*[%\w/]*))*\s*(?:,|->|:|then)?", re.I)
-_GUARD_BREAKS = re.compile(r"^" + _GUARD_BREAK.pattern[len(r"[,;.]?\s*"):], re.I)
+                          r"(?:\s+(?:over|under|above|below|beyond|out|that|it|the limit|too \w+|low|high|\d+(?:\.\d+)?\s*[%\w/]*))*\s*(?:,|->|:|then)?")
+_GUARD_BREAK = re.compile(r"[,;.\-]?\s*" + _GUARD_BREAK_BODY, re.I)
+_GUARD_BREAKS = re.compile(r"^" + _GUARD_BREAK_BODY, re.I)  # the same clause opening a sentence of its own
 #: "abandon the remaining corners and go straight to step 3": the guarded part ends, the job goes on
 _SKIP_TO = re.compile(r"\b(?:go|goes|skip|skips|jump|jumps|continue|continues|proceed|proceeds|move|moves)\s+(?:straight\s+|directly\s+|right\s+)?"
                       r"(?:on\s+)?(?:to|with)\s+(?:step|stage|part)\s+\d+", re.I)
