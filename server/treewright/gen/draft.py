@@ -1045,7 +1045,13 @@ class _Draft:
         self.last_sent: list[Node] = []  # the trees the sentence before made ("do the same at ...")
         self.byname = {n.name: n for n in self.nodes}
         self.moves = {n.name for n in self.nodes if n.verb in _SYN.get("go", ())}  # the palette's moving actions
+        #: the palette's waiting actions, and those that take a duration (the polls' and bare durations' wait)
+        self.wait_names = {n.name for n in self.nodes if n.category == "Action" and (n.verb in _SYN.get("wait", ()) or "wait" in n.words)}
+        self.timed_waits = [n for n in self.nodes if n.category == "Action" and (n.verb in _SYN.get("wait", ()) or any(
+            w in ("wait", "sleep", "delay", "pause") for w in n.words)) and any(_port_kind(p) in ("int", "real") for p in n.ports)]
         self.port_nouns = {stem(p.name.lower()) for n in self.nodes for p in n.ports}
+        #: the nouns a name in capitals may follow to be a value ("station BCR")
+        self.value_nouns = self.port_nouns | {stem(w) for n in self.nodes for p in n.ports for w in name_words(p.name)} | _PLACE_NOUNS
         #: a port's name or its last word: "3 cycles" is a value where a port is named "cycles", no repeat
         self.repeat_ports = {stem(w) for n in self.nodes for p in n.ports for w in [p.name.lower()] + name_words(p.name)[-1:]}
         self.block: tuple | None = None  # an open "for each X below:" (noun, where its steps begin, pending lists)
@@ -1114,10 +1120,7 @@ class _Draft:
             leaf = cond.children[0] if cond.tag == "Inverter" and cond.children else cond
             nd = self.byname.get(leaf.tag)
             if nd is not None and not leaf.attrs:  # "... the whole time. If it goes over 30 ppm, ...": its limit
-                bt = tokens(_GUARD_BREAKS.match(text).group())
-                vals = [i for i, t in enumerate(bt) if t.kind == "number" and _takes(nd, t)][:1]
-                if vals:
-                    leaf.attrs = assign(nd, bt, vals)[0]
+                leaf.attrs = _first_value(nd, _GUARD_BREAKS.match(text).group(), ("number",))
             rest = _GUARD_BREAKS.sub("", text, count=1).lstrip(" ,:;->")
             self.guard = (self.guard[0], self._sub(rest) if rest and not _SKIP_TO.search(rest) else [], self.guard[2])
             return True
@@ -1130,9 +1133,7 @@ class _Draft:
         ms = [m for m in mentions(toks, self.nodes) if m.node.category == "Condition"]
         if ms:
             m = ms[0]  # its value: the first after "must stay" ("During step 2 the battery must stay above 25 %")
-            vt = tokens(head[gm.start():])
-            vals = [i for i, t in enumerate(vt) if t.kind in ("number", "quoted") and _takes(m.node, t)][:1]
-            cond = Node(m.node.name, assign(m.node, vt, vals)[0])
+            cond = Node(m.node.name, _first_value(m.node, head[gm.start():]))
             cond = _negate(cond) if m.negated else cond
             self.used.add(m.node.name)
         else:
@@ -1142,20 +1143,16 @@ class _Draft:
             words = {t.stem for t in toks if t.kind == "word" and t.text.lower() not in _STOP and len(t.stem) >= 3}
             named = [n for n in self.nodes if n.category == "Condition" and set(n.words) & words]
             if len(named) == 1:
-                vt = tokens(head[gm.start():])
-                vals = [i for i, t in enumerate(vt) if t.kind in ("number", "quoted") and _takes(named[0], t)][:1]
-                cond = Node(named[0].name, assign(named[0], vt, vals)[0])
+                cond = Node(named[0].name, _first_value(named[0], head[gm.start():]))
                 self.used.add(named[0].name)
         if cond is None:
             return False
         if brk is not None and not cond.children and not cond.attrs:
             # "Wind speed must be monitored the whole time; if it exceeds 12 m/s ...": the limit is in the if-clause
             nd = self.byname.get(cond.tag)
-            bt = tokens(brk.group())
-            vals = [i for i, t in enumerate(bt) if t.kind == "number" and nd is not None and _takes(nd, t)][:1]
-            if vals:
-                cond.attrs = assign(nd, bt, vals)[0]
-        if set(cond.tag.lower().replace("_", " ").split()) & _BAD_STATE or any(w in _BAD_STATE for w in name_words(cond.tag)):
+            if nd is not None:
+                cond.attrs = _first_value(nd, brk.group(), ("number",))
+        if any(w in _BAD_STATE for w in name_words(cond.tag)):
             cond = _negate(cond)  # "the battery must stay above 25 %" with IsBatteryLow: the check must fail
         step = re.search(r"\b(?:during|in|for)\s+step\s+(\d+)", head, re.I)
         rec = None
@@ -1196,7 +1193,7 @@ class _Draft:
                     else:
                         last.children[2] = seq(b)
             return
-        about_stop = bool(self.each_noun) and any(
+        about_stop = self.each_open and bool(self.each_noun) and any(
             t.stem == self.each_noun and k and tt[k - 1].text.lower() in ("that", "this", "same", "each", "its")
             for tt in [tokens(text)] for k, t in enumerate(tt))  # "... the coating on that panel ...": the stop's
         # "at each row ... pick it ... . then drop it in tray TRAY_L": a next step on the thing of each stop
@@ -1252,7 +1249,7 @@ class _Draft:
             if bw and not sg.mentions:  # "-> 90 s ->": a wait, its own step (no value of the step before)
                 cue_nums.update(i for i in sg.toks if toks[i].kind == "number")
             ev = _EVERY.search(sg.text)
-            if ev and any(n.category == "Action" and (n.verb in _SYN.get("wait", ()) or "wait" in n.words) for n in self.nodes):
+            if ev and self.wait_names:
                 a = _cue_token(toks, sg, ev.start())  # "every 1000 ms": the poll's period, on the wait step it makes
                 cue_nums.update(i for i in sg.toks if i >= a and toks[i].kind == "number" and toks[i].text == ev.group(1))
         stop_recs = None
@@ -1786,8 +1783,7 @@ class _Draft:
                 cur.extend(new)
         if rec_branch is not None and br["recovery"]:
             host = br[rec_branch]
-            hits = [k for k, x in enumerate(host) if (_tags([x]) & failing) or any(
-                same_word(w, stem(nw)) for lf in _leaves([x]) for nw in name_words(lf.tag) for w in fail_words)]
+            hits = _naming(host, fail_words, failing)
             if hits:  # the failing steps of that branch, and what follows them there
                 host[hits[0]:] = [self._recover(host[hits[0]:], br["recovery"], again)]
                 br["recovery"] = []
@@ -1841,7 +1837,7 @@ class _Draft:
             loop = next((x for x in reversed(self.items) if x.tag in ("Repeat", "RetryUntilSuccessful")), None)
             if loop is not None:
                 kids = seq(loop.children).children if loop.children[0].tag == "Sequence" else list(loop.children)
-                waits = {n.name for n in self.nodes if n.category == "Action" and (n.verb in _SYN.get("wait", ()) or "wait" in n.words)}
+                waits = self.wait_names
                 if re.match(r"^(?:then\s+)?(?:at\s+)?(?:the\s+)?(?:start|beginning)\s+of\b", first, re.I):
                     # "Start of every round: is the battery at least 25 %?": before the round's other steps
                     at = getattr(loop, "front", 0)
@@ -1876,8 +1872,7 @@ class _Draft:
         if not rec and rec_scope is not None and rec_retry is None and again is None and _SKIP.search(rec_text):
             # "if anything goes wrong in the milk part just skip it": the failing steps may fail, the job goes on
             for host in (sent, self.items):
-                hits = [k for k, x in enumerate(host) if (_tags([x]) & failing) or any(
-                    same_word(w, stem(nw)) for lf in _leaves([x]) for nw in name_words(lf.tag) for w in fail_words)]
+                hits = _naming(host, fail_words, failing)
                 if hits:
                     host[hits[0]:hits[-1] + 1] = [Node("ForceSuccess", {}, [seq(host[hits[0]:hits[-1] + 1])])]
                     break
@@ -1923,15 +1918,13 @@ class _Draft:
         "is_drone_landed" every 1000 ms", "wait until its job is done (check every 30 s)": the check again and again,
         the palette's wait between (the period on its port), until the check holds; "at most 40 polls" caps it."""
         ev = _EVERY.search(text)
-        waits = [n for n in self.nodes if n.category == "Action" and (n.verb in _SYN.get("wait", ()) or any(
-            w in ("wait", "sleep", "delay", "pause") for w in n.words)) and any(_port_kind(p) in ("int", "real") for p in n.ports)]
+        waits = self.timed_waits
         if ev is None or not waits:
             return sent
         ms_unit = ev.group(2).lower() in ("ms", "msec") or ev.group(2).lower().startswith("milli")
         # "every 200 ms" with WaitSec and WaitMs: the wait whose port counts in the period's unit
-        waits.sort(key=lambda n: not any(bool(re.search(r"ms|msec|milli", p.name, re.I)) == ms_unit
-                                         for p in n.ports if _port_kind(p) in ("int", "real")))
-        wait = waits[0]
+        wait = min(waits, key=lambda n: not any(_in_ms(p) == ms_unit for p in n.ports if _port_kind(p) in ("int", "real")))
+        wait_tags = {w.name for w in waits}
         at, cond = None, None
         conds = [x for x in sent if _cond_leaf(x, self.nodes) and not x.children]
         for k, x in enumerate(sent):
@@ -1939,7 +1932,7 @@ class _Draft:
                     c.attrs and c.tag == x.tag for c in conds)):  # "wait for the oven: check whether oven "B" is ready"
                 at, cond = k, x
             elif x.tag == "RetryUntilSuccessful" and _leaves([x]) and _cond_leaf(_leaves([x])[-1], self.nodes) and all(
-                    lf.tag in {w.name for w in waits} | {_leaves([x])[-1].tag} for lf in _leaves([x])):
+                    lf.tag in wait_tags | {_leaves([x])[-1].tag} for lf in _leaves([x])):
                 at, cond = k, _leaves([x])[-1]  # "wait until C" made a loop of the check alone: the poll is that loop
             if cond is not None:
                 break
@@ -1948,29 +1941,23 @@ class _Draft:
         if re.search(r"\b(?:while|as long as)\b", text, re.I) and not re.search(r"\buntil\b", text, re.I):
             cond = _negate(cond)  # "keep milking while the flow is above 0.2, checking every 10 s": until it is not
         port = next(p for p in wait.ports if _port_kind(p) in ("int", "real"))
-        v, unit = float(ev.group(1)), ev.group(2).lower()
-        secs = v / 1000 if unit.startswith("m") and unit not in ("min", "mins", "minute", "minutes") else v * (60 if unit.startswith("min") else 1)
-        ms_port = bool(re.search(r"ms|msec|milli", port.name, re.I))
-        val = secs * 1000 if ms_port else secs
+        val = _seconds(float(ev.group(1)), ev.group(2)) * (1000 if _in_ms(port) else 1)
         val_s = str(int(val)) if float(val).is_integer() and (_port_kind(port) == "int" or "." not in ev.group(1)) else str(val)
         cap = _POLL_CAP.search(text)
         loop = Node("RetryUntilSuccessful", {"num_attempts": G.count_value(cap.group(1)) if cap else "-1"}, [
             Node("Fallback", {}, [cond, Node("ForceFailure", {}, [Node(wait.name, {port.name: val_s})])])])
         self.used.add(wait.name)
-        rest = [x for k, x in enumerate(sent) if k != at and not (x.tag in {w.name for w in waits} and not x.children)
+        rest = [x for k, x in enumerate(sent) if k != at and not (x.tag in wait_tags and not x.children)
                 and not (x.tag == cond.tag and not x.children and k < at)]  # the same check said before: one poll
         return rest[:at] + [loop] + rest[at:] if at <= len(rest) else rest + [loop]
 
     def _wait_leaf(self, m) -> list[Node]:
         """The palette's wait step for a duration written alone ("-> 90 s ->", "another 90 s")."""
-        waits = [n for n in self.nodes if n.category == "Action" and (n.verb in _SYN.get("wait", ()) or any(
-            w in ("wait", "sleep", "delay", "pause") for w in n.words)) and any(_port_kind(p) in ("int", "real") for p in n.ports)]
+        waits = self.timed_waits
         if not waits:
             return []
         port = next(p for p in waits[0].ports if _port_kind(p) in ("int", "real"))
-        v, unit = float(m.group(1)), m.group(2).lower()
-        secs = v / 1000 if unit in ("ms", "msec") else v * (60 if unit.startswith("min") else 1)
-        val = secs * 1000 if re.search(r"ms|msec|milli", port.name, re.I) else secs
+        val = _seconds(float(m.group(1)), m.group(2)) * (1000 if _in_ms(port) else 1)
         self.used.add(waits[0].name)
         return [Node(waits[0].name, {port.name: str(int(val)) if float(val).is_integer() else str(val)})]
 
@@ -1983,27 +1970,19 @@ class _Draft:
         tm = _TIMEOUT.search(text)
         if tm is None:
             return sent
+        attrs = {"msec": str(int(_seconds(float(tm.group(1)), tm.group(2)) * 1000))}
         sg = next((x for x in segs if _TIMEOUT.search(x.text)), None)
         if sg is not None and all(m.node.name in _tags(self.items) for m in sg.mentions) and self.items:
             # "The whole lane sweep has a hard limit of 10 minutes": a clause naming steps made before
             nouns = {toks[i].stem for i in sg.toks if toks[i].kind == "word" and toks[i].text.lower() not in _STOP
                      and len(toks[i].stem) >= 3}
-            hits = [k for k, x in enumerate(self.items) if any(
-                same_word(w, stem(nw)) for lf in _leaves([x]) for nw in name_words(lf.tag) for w in nouns)]
-            v, unit = float(tm.group(1)), tm.group(2).lower()
-            ms = v * (3600000 if unit.startswith("h") else 60000 if unit.startswith("min") else 1 if unit in ("ms", "msec")
-                      or unit.startswith("milli") else 1000)
-            lim = None
+            hits = _naming(self.items, nouns)
             if hits:
-                lim = Node("Timeout", {"msec": str(int(ms))}, [seq(self.items[hits[0]:hits[-1] + 1])])
+                lim = Node("Timeout", attrs, [seq(self.items[hits[0]:hits[-1] + 1])])
                 if re.search(r"\bwhether\b.*\bor\b|\beither way\b|\bin both cases\b|\bregardless\b|\bruns? out\b", text, re.I):
                     lim = Node("ForceSuccess", {}, [lim])
                 self.items[hits[0]:hits[-1] + 1] = [lim]
                 return sent
-        v, unit = float(tm.group(1)), tm.group(2).lower()
-        ms = v * (3600000 if unit.startswith("h") else 60000 if unit.startswith("min") else 1 if unit in ("ms", "msec")
-                  or unit.startswith("milli") else 1000)
-        attrs = {"msec": str(int(ms))}
         loop = next((k for k, x in enumerate(sent) if x.tag == "RetryUntilSuccessful"), None)
         if loop is not None and _WAIT.search(text):
             sent[loop] = Node("Timeout", attrs, [sent[loop]])  # "wait for a drone to land, ... give up after 5 minutes"
@@ -2019,10 +1998,9 @@ class _Draft:
     def _caps_values(self, toks: list[Tok]) -> list[Tok]:
         """A name in capitals after the noun of a port or a place ("the barcode station BCR", "gate EXIT") is a
         value; elsewhere capitals are words ("RTL, then land", "a UT reading", "the next ELISA plate")."""
-        nouns = self.port_nouns | {stem(w) for n in self.nodes for p in n.ports for w in name_words(p.name)} | _PLACE_NOUNS
         for k, t in enumerate(toks):
             if t.kind == "word" and len(t.text) >= 2 and t.text.isupper() and t.text.isalpha() and \
-                    k and toks[k - 1].kind == "word" and toks[k - 1].stem in nouns:
+                    k and toks[k - 1].kind == "word" and toks[k - 1].stem in self.value_nouns:
                 toks[k] = Tok("quoted", t.text)
         return toks
 
@@ -2972,6 +2950,33 @@ def _owner(toks: list[Tok], i: int, ms: list[Mention]) -> Mention | None:
         if bk is None or key < bk:
             best, bk = m, key
     return best
+
+
+def _first_value(node: NodeWords, text: str, kinds=("number", "quoted")) -> dict:
+    """The node's attributes from the first value of the text it takes ("must stay above 25 %" → percent=25)."""
+    toks = tokens(text)
+    vals = [i for i, t in enumerate(toks) if t.kind in kinds and _takes(node, t)][:1]
+    return assign(node, toks, vals)[0] if vals else {}
+
+
+def _naming(items: list[Node], words, tags: set[str] = frozenset()) -> list[int]:
+    """The indices of the items with a leaf of those tags, or whose leaves' IDs have one of the words ("if anything
+    goes wrong in the spray/wipe part", "the whole lane sweep has a hard limit ...")."""
+    return [k for k, x in enumerate(items) if (_tags([x]) & tags) or any(
+        same_word(w, stem(nw)) for lf in _leaves([x]) for nw in name_words(lf.tag) for w in words)]
+
+
+def _seconds(v: float, unit: str) -> float:
+    """A duration in seconds from its number and unit (ms, s, min, h in their written forms)."""
+    u = unit.lower()
+    if u in ("ms", "msec") or u.startswith("milli"):
+        return v / 1000
+    return v * (3600 if u.startswith("h") else 60 if u.startswith("min") else 1)
+
+
+def _in_ms(p) -> bool:
+    """The port counts milliseconds ("ms", "msec", "milliseconds" in its name)."""
+    return bool(re.search(r"ms|msec|milli", p.name, re.I))
 
 
 def _walk(items: list[Node]):
